@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(erp VERSION 0.1.0 LANGUAGES C CXX)
+
+# SystemC 2.3.4 in Debian is a C++17 build; every target follows it so the layers link together.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ERP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ERP_BUILD_TESTS "Build the CTest suite" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Threads REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+# Debian's NIFTI CMake config names library paths that the package does not install, and
+# teem's config is dated; plain find_library is reliable for both.
+find_library(NIFTIIO_LIBRARY niftiio REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(TEEM_LIBRARY teem REQUIRED)
+find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
+
+# Warnings are errors on our own code only; imported targets stay as their packagers built them.
+add_library(erp_warnings INTERFACE)
+target_compile_options(erp_warnings INTERFACE -Wall -Wextra -Werror)
+if(ERP_SANITIZE)
+  target_compile_options(erp_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                -fno-sanitize-recover=all)
+  target_link_options(erp_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(reference)
+add_subdirectory(app)
+
+if(ERP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+add_executable(erp
+  bench_command.cpp
+  main.cpp
+  phantom_command.cpp
+  render_command.cpp
+  scene_options.cpp
+)
+target_link_libraries(erp PRIVATE erp_reference erp_warnings CLI11::CLI11)

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace erp {
+
+// An RGBA float image, premultiplied over black, row 0 at the top.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> rgba;  // 4 floats per pixel
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0.0f) {}
+  float* pixel(int x, int y) { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
+  const float* pixel(int x, int y) const {
+    return &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
+  }
+};
+
+// Throws InputError unless OpenImageIO can write a file with this name's extension.
+void check_image_writable(const std::string& path);
+
+// Writes RGB through OpenImageIO, the format chosen by extension. Float formats (.exr, .hdr,
+// .pfm) keep the floats; others are quantised to 8 bits as round(clamp(c) * 255). The file
+// appears complete or not at all (written beside it, then renamed).
+void write_image(const std::string& path, const Image& image);
+
+// 8-bit quantisation used for every 8-bit output and for 8-bit error figures.
+std::vector<unsigned char> to_rgb8(const Image& image);
+
+struct ImageDifference {
+  double psnr_db = 0;     // over the RGB 8-bit images, peak 255; infinity when identical
+  int max_abs = 0;        // largest 8-bit channel difference
+  double mean_abs = 0;    // in 8-bit levels
+};
+ImageDifference compare_rgb8(const Image& a, const Image& b);
+
+}  // namespace erp

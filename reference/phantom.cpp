@@ -1,0 +1,83 @@
+#include "reference/phantom.h"
+
+#include <vector>
+
+#include "reference/error.h"
+
+namespace erp {
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto end = s.find(sep, start);
+    parts.push_back(s.substr(start, end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return parts;
+}
+
+int parse_int(const std::string& text, const std::string& what, int lo, int hi) {
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || value < lo || value > hi) {
+    throw InputError("phantom " + what + " '" + text + "' is not a whole number in [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return value;
+}
+
+// Fills the floor, left wall and rear wall; `solid(u, v)` decides per in-plane coordinate.
+template <typename Solid>
+void fill_planes(Volume& v, int thickness, Solid solid) {
+  const int n = v.dims[0];
+  for (int z = 0; z < n; ++z) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        float value = 0;
+        if (z >= n - thickness && solid(x, y)) value = kPhantomWallValue;      // rear wall
+        if (x < thickness && solid(y, z)) value = kPhantomWallValue;           // left wall
+        if (y >= n - thickness && solid(x, z)) value = kPhantomFloorValue;     // floor
+        v.values[v.index(x, y, z)] = value;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Volume make_phantom(const std::string& spec) {
+  const auto parts = split(spec, ':');
+  const std::string& name = parts[0];
+  if (name != "checker" && name != "grid") {
+    throw InputError("unknown phantom '" + name + "' (expected checker[:N[:CUBE]] or grid[:N[:PITCH]])");
+  }
+  if (parts.size() > 3) throw InputError("phantom '" + spec + "' has too many fields");
+  const int n = parts.size() > 1 ? parse_int(parts[1], "size", 8, 1024) : 256;
+  Volume v;
+  v.dims = {n, n, n};
+  v.natural_range = {0, 255};
+  v.values.assign(v.voxel_count(), 0.0f);
+  if (name == "checker") {
+    const int cube = parts.size() > 2 ? parse_int(parts[2], "cube size", 1, n / 2) : 5;
+    fill_planes(v, cube, [cube](int u, int w) { return ((u / cube) + (w / cube)) % 2 == 0; });
+  } else {
+    const int pitch = parts.size() > 2 ? parse_int(parts[2], "line pitch", 2, n / 2) : 3;
+    fill_planes(v, 2, [pitch](int u, int w) { return u % pitch == 0 || w % pitch == 0; });
+  }
+  return v;
+}
+
+PaperView paper_view(int n) {
+  const double c = 0.5 * n;
+  return {{c, c, -0.25 * n}, {c, c, 0.5 * n}, {0, -1, 0}, 127.0};
+}
+
+}  // namespace erp

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <vector>
+
+#include "reference/plan.h"
+#include "reference/transfer_function.h"
+
+namespace erp {
+
+// The compositing buffer of one region: premultiplied RGBA per ray of the region's window,
+// x fastest. Ray (kx, ky) of the lattice lives at (kx - x.lo, ky - y.lo).
+struct RayBuffer {
+  Lattice x, y;
+  std::vector<Rgba> rays;
+
+  RayBuffer() = default;
+  RayBuffer(const Lattice& lx, const Lattice& ly)
+      : x(lx), y(ly), rays(static_cast<std::size_t>(lx.count()) * ly.count()) {}
+  int nx() const { return x.count(); }
+  int ny() const { return y.count(); }
+  Rgba& at_local(int ix, int iy) { return rays[static_cast<std::size_t>(iy) * nx() + ix]; }
+  const Rgba& at_local(int ix, int iy) const {
+    return rays[static_cast<std::size_t>(iy) * nx() + ix];
+  }
+};
+
+// Region boundary, back to front: ray j of `front` becomes the 3x3 Bartlett filter (1/4, 1/2,
+// 1/4 per axis) of the rays around its centre 2j - shift of `back`; rays outside `back`'s window
+// count as empty. `back` is region i's buffer, `front` the lattices of region i-1.
+RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const Region& front);
+
+// Region boundary, front to back: every ray of `back` (region i) either continues a ray of
+// `front` (region i-1) or starts between two (four) of them and takes their bilinear average;
+// rays of `front`'s window that are missing count as empty. The transpose of the merge.
+RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region);
+
+}  // namespace erp

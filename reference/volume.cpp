@@ -1,0 +1,58 @@
+#include "reference/volume.h"
+
+#include <algorithm>
+
+#include "reference/error.h"
+
+namespace erp {
+
+VoxelType parse_voxel_type(const std::string& name) {
+  if (name == "uint8") return VoxelType::kUint8;
+  if (name == "uint16") return VoxelType::kUint16;
+  if (name == "int16") return VoxelType::kInt16;
+  throw InputError("unknown voxel type '" + name + "' (expected uint8, uint16 or int16)");
+}
+
+std::string voxel_type_name(VoxelType type) {
+  switch (type) {
+    case VoxelType::kUint8:
+      return "uint8";
+    case VoxelType::kUint16:
+      return "uint16";
+    case VoxelType::kInt16:
+      return "int16";
+  }
+  return "unknown";
+}
+
+void check_dims(const std::array<long long, 3>& dims, const std::string& what) {
+  long double count = 1;
+  for (int a = 0; a < 3; ++a) {
+    if (dims[a] < 2 || dims[a] > kMaxAxisVoxels) {
+      throw InputError(what + ": dimension " + std::to_string(dims[a]) + " along axis " +
+                       std::to_string(a) + " is outside [2, " + std::to_string(kMaxAxisVoxels) +
+                       "]");
+    }
+    count *= static_cast<long double>(dims[a]);
+  }
+  if (count > static_cast<long double>(kMaxVoxels)) {
+    throw InputError(what + ": " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+                     std::to_string(dims[2]) + " voxels exceeds the limit of " +
+                     std::to_string(kMaxVoxels));
+  }
+}
+
+std::vector<float> apply_window(const Volume& volume, Window window) {
+  if (!(window.hi > window.lo)) {
+    throw InputError("window " + std::to_string(window.lo) + "," + std::to_string(window.hi) +
+                     " is empty (HI must exceed LO)");
+  }
+  const double scale = 1.0 / (window.hi - window.lo);
+  std::vector<float> out(volume.values.size());
+  std::transform(volume.values.begin(), volume.values.end(), out.begin(), [&](float v) {
+    return static_cast<float>(std::clamp((v - window.lo) * scale, 0.0, 1.0));
+  });
+  return out;
+}
+
+}  // namespace erp

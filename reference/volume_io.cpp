@@ -1,0 +1,318 @@
+#include "reference/volume_io.h"
+
+#include <nifti1_io.h>
+#include <teem/nrrd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <memory>
+
+#include "reference/error.h"
+
+namespace erp {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+std::array<double, 2> type_range(VoxelType type) {
+  switch (type) {
+    case VoxelType::kUint8:
+      return {0, 255};
+    case VoxelType::kUint16:
+      return {0, 65535};
+    case VoxelType::kInt16:
+      return {-32768, 32767};
+  }
+  return {0, 1};
+}
+
+std::size_t type_bytes(VoxelType type) { return type == VoxelType::kUint8 ? 1 : 2; }
+
+// Converts `count` stored values of `type` to float, swapping bytes when the file's byte order
+// differs from this machine's (little-endian x86/ARM is all erp targets).
+void decode(const unsigned char* bytes, std::size_t count, VoxelType type, Endian endian,
+            float* out) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (type == VoxelType::kUint8) {
+      out[i] = bytes[i];
+      continue;
+    }
+    const unsigned char b0 = bytes[2 * i], b1 = bytes[2 * i + 1];
+    const std::uint16_t u = endian == Endian::kLittle ? static_cast<std::uint16_t>(b0 | (b1 << 8))
+                                                      : static_cast<std::uint16_t>(b1 | (b0 << 8));
+    out[i] = type == VoxelType::kUint16 ? static_cast<float>(u)
+                                        : static_cast<float>(static_cast<std::int16_t>(u));
+  }
+}
+
+long long quantize(float v, VoxelType type) {
+  const auto range = type_range(type);
+  return static_cast<long long>(std::clamp(std::nearbyint(static_cast<double>(v)), range[0],
+                                           range[1]));
+}
+
+std::vector<unsigned char> encode(const Volume& volume, VoxelType type, Endian endian) {
+  std::vector<unsigned char> bytes(volume.voxel_count() * type_bytes(type));
+  for (std::size_t i = 0; i < volume.voxel_count(); ++i) {
+    const long long q = quantize(volume.values[i], type);
+    if (type == VoxelType::kUint8) {
+      bytes[i] = static_cast<unsigned char>(q);
+      continue;
+    }
+    const auto u = static_cast<std::uint16_t>(q & 0xffff);
+    const unsigned char lo = u & 0xff, hi = u >> 8;
+    bytes[2 * i] = endian == Endian::kLittle ? lo : hi;
+    bytes[2 * i + 1] = endian == Endian::kLittle ? hi : lo;
+  }
+  return bytes;
+}
+
+void check_spacing(const std::array<double, 3>& spacing, const std::string& what) {
+  for (double s : spacing) {
+    if (!(s > 0) || !std::isfinite(s) || s > 1e6) {
+      throw InputError(what + ": voxel spacing " + std::to_string(s) + " is not a positive size");
+    }
+  }
+}
+
+// ---------------------------------------------------------------- raw
+Volume load_raw(const std::string& path, const RawLayout& raw) {
+  const auto& dims = *raw.dims;
+  check_dims(dims, "--dims");
+  check_spacing(raw.spacing, "--spacing");
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
+  if (!file) throw InputError("cannot open raw volume '" + path + "'");
+  const auto size = static_cast<long long>(file.tellg());
+  const long long expected =
+      dims[0] * dims[1] * dims[2] * static_cast<long long>(type_bytes(raw.type));
+  if (size != expected) {
+    throw InputError("raw volume '" + path + "' has " + std::to_string(size) + " bytes but --dims " +
+                     std::to_string(dims[0]) + "," + std::to_string(dims[1]) + "," +
+                     std::to_string(dims[2]) + " of " + voxel_type_name(raw.type) + " needs " +
+                     std::to_string(expected) + (size < expected ? " (truncated)" : ""));
+  }
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+  file.seekg(0);
+  file.read(reinterpret_cast<char*>(bytes.data()), size);
+  if (!file) throw InputError("cannot read raw volume '" + path + "'");
+  Volume v;
+  v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
+  v.spacing = raw.spacing;
+  v.natural_range = type_range(raw.type);
+  v.values.resize(v.voxel_count());
+  decode(bytes.data(), v.voxel_count(), raw.type, raw.endian, v.values.data());
+  return v;
+}
+
+// ---------------------------------------------------------------- NRRD (teem)
+std::string teem_error() {
+  char* text = biffGetDone(NRRD);
+  std::string all = text ? text : "";
+  std::free(text);
+  // biff stacks messages caller-first; the deepest (last) line names the actual cause.
+  std::string last;
+  std::size_t start = 0;
+  while (start < all.size()) {
+    std::size_t end = all.find('\n', start);
+    if (end == std::string::npos) end = all.size();
+    std::string line = all.substr(start, end - start);
+    if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+    start = end + 1;
+  }
+  const auto colon = last.find(": ");
+  if (last.rfind("[nrrd]", 0) == 0 && colon != std::string::npos) last = last.substr(colon + 2);
+  return last.empty() ? "unreadable" : last;
+}
+
+struct NrrdDeleter {
+  void operator()(Nrrd* n) const { nrrdNuke(n); }
+};
+
+Volume load_nrrd(const std::string& path) {
+  std::unique_ptr<Nrrd, NrrdDeleter> nrrd(nrrdNew());
+  if (nrrdLoad(nrrd.get(), path.c_str(), nullptr)) {
+    throw InputError("cannot read NRRD '" + path + "': " + teem_error());
+  }
+  const Nrrd* n = nrrd.get();
+  if (n->dim != 3) {
+    throw InputError("NRRD '" + path + "' has " + std::to_string(n->dim) +
+                     " axes; a scalar volume needs 3");
+  }
+  VoxelType type;
+  switch (n->type) {
+    case nrrdTypeUChar:
+      type = VoxelType::kUint8;
+      break;
+    case nrrdTypeUShort:
+      type = VoxelType::kUint16;
+      break;
+    case nrrdTypeShort:
+      type = VoxelType::kInt16;
+      break;
+    default:
+      throw InputError("NRRD '" + path + "' has voxel type '" +
+                       std::string(airEnumStr(nrrdType, n->type)) +
+                       "'; erp reads uint8, uint16 and int16");
+  }
+  std::array<long long, 3> dims{};
+  std::array<double, 3> spacing{1, 1, 1};
+  for (unsigned a = 0; a < 3; ++a) {
+    dims[a] = static_cast<long long>(n->axis[a].size);
+    double s = 1;
+    double direction[NRRD_SPACE_DIM_MAX];
+    const int status = nrrdSpacingCalculate(n, a, &s, direction);
+    if (status == nrrdSpacingStatusDirection) {
+      spacing[a] = s;  // length of the space direction vector
+    } else if (status == nrrdSpacingStatusScalarNoSpace ||
+               status == nrrdSpacingStatusScalarWithSpace) {
+      spacing[a] = std::fabs(s);
+    }
+  }
+  check_dims(dims, "NRRD '" + path + "'");
+  check_spacing(spacing, "NRRD '" + path + "'");
+  Volume v;
+  v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
+  v.spacing = spacing;
+  v.natural_range = type_range(type);
+  v.values.resize(v.voxel_count());
+  // teem has already converted the data to this machine's byte order.
+  const auto* bytes = static_cast<const unsigned char*>(n->data);
+  decode(bytes, v.voxel_count(), type, Endian::kLittle, v.values.data());
+  return v;
+}
+
+// ---------------------------------------------------------------- NIfTI-1 (nifticlib)
+struct NiftiDeleter {
+  void operator()(nifti_image* n) const { nifti_image_free(n); }
+};
+
+Volume load_nifti(const std::string& path) {
+  nifti_set_debug_level(0);  // errors reach the user through our one-line message instead
+  std::unique_ptr<nifti_image, NiftiDeleter> nim(nifti_image_read(path.c_str(), 0));
+  if (!nim) throw InputError("cannot read NIfTI '" + path + "': missing file or corrupt header");
+  const int ndim = nim->dim[0];
+  if (ndim < 3 || ndim > 7) {
+    throw InputError("NIfTI '" + path + "' has " + std::to_string(ndim) +
+                     " dimensions; a scalar volume needs 3");
+  }
+  for (int d = 4; d <= ndim; ++d) {
+    if (nim->dim[d] != 1) {
+      throw InputError("NIfTI '" + path + "' has " + std::to_string(nim->dim[d]) +
+                       " entries along dimension " + std::to_string(d) +
+                       "; erp renders one 3D volume");
+    }
+  }
+  const std::array<long long, 3> dims{nim->nx, nim->ny, nim->nz};
+  check_dims(dims, "NIfTI '" + path + "'");
+  const std::array<double, 3> spacing{std::fabs(nim->dx), std::fabs(nim->dy),
+                                      std::fabs(nim->dz)};
+  check_spacing(spacing, "NIfTI '" + path + "'");
+  VoxelType type;
+  switch (nim->datatype) {
+    case DT_UINT8:
+      type = VoxelType::kUint8;
+      break;
+    case DT_UINT16:
+      type = VoxelType::kUint16;
+      break;
+    case DT_INT16:
+      type = VoxelType::kInt16;
+      break;
+    default:
+      throw InputError("NIfTI '" + path + "' has datatype " +
+                       std::string(nifti_datatype_string(nim->datatype)) +
+                       "; erp reads uint8, uint16 and int16");
+  }
+  if (nifti_image_load(nim.get()) != 0 || nim->data == nullptr) {
+    throw InputError("NIfTI '" + path + "': voxel data is truncated or unreadable");
+  }
+  Volume v;
+  v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
+  v.spacing = spacing;
+  v.values.resize(v.voxel_count());
+  decode(static_cast<const unsigned char*>(nim->data), v.voxel_count(), type, Endian::kLittle,
+         v.values.data());
+  auto range = type_range(type);
+  const bool scaled = nim->scl_slope != 0 && std::isfinite(nim->scl_slope) &&
+                      !(nim->scl_slope == 1 && nim->scl_inter == 0);
+  if (scaled) {
+    const float slope = nim->scl_slope, inter = nim->scl_inter;
+    for (float& x : v.values) x = x * slope + inter;
+    range = {range[0] * slope + inter, range[1] * slope + inter};
+    if (range[0] > range[1]) std::swap(range[0], range[1]);
+  }
+  if (nim->cal_max > nim->cal_min) range = {nim->cal_min, nim->cal_max};
+  v.natural_range = range;
+  return v;
+}
+
+}  // namespace
+
+Volume load_volume(const std::string& path, const RawLayout& raw) {
+  if (raw.dims) return load_raw(path, raw);
+  if (ends_with(path, ".nrrd") || ends_with(path, ".nhdr")) return load_nrrd(path);
+  if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return load_nifti(path);
+  throw InputError("cannot tell the format of '" + path +
+                   "': use .nrrd, .nhdr, .nii or .nii.gz, or give --dims and --type for raw");
+}
+
+void save_raw(const Volume& volume, const std::string& path, VoxelType type, Endian endian) {
+  const auto bytes = encode(volume, type, endian);
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<long>(bytes.size()));
+  if (!file) throw InputError("cannot write '" + path + "'");
+}
+
+void save_nrrd(const Volume& volume, const std::string& path, VoxelType type, bool gzip) {
+  auto bytes = encode(volume, type, Endian::kLittle);
+  const int nrrd_type = type == VoxelType::kUint8    ? nrrdTypeUChar
+                        : type == VoxelType::kUint16 ? nrrdTypeUShort
+                                                     : nrrdTypeShort;
+  std::unique_ptr<Nrrd, NrrdDeleter> holder(nrrdNew());
+  Nrrd* n = holder.get();
+  if (nrrdWrap_va(n, bytes.data(), nrrd_type, 3, static_cast<size_t>(volume.dims[0]),
+                  static_cast<size_t>(volume.dims[1]), static_cast<size_t>(volume.dims[2]))) {
+    throw InputError("cannot wrap NRRD for '" + path + "': " + teem_error());
+  }
+  for (int a = 0; a < 3; ++a) n->axis[a].spacing = volume.spacing[a];
+  NrrdIoState* nio = nrrdIoStateNew();
+  nio->encoding = gzip ? nrrdEncodingGzip : nrrdEncodingRaw;
+  const int failed = nrrdSave(path.c_str(), n, nio);
+  nrrdIoStateNix(nio);
+  n->data = nullptr;  // owned by `bytes`
+  if (failed) throw InputError("cannot write NRRD '" + path + "': " + teem_error());
+}
+
+void save_nifti(const Volume& volume, const std::string& path, VoxelType type) {
+  nifti_set_debug_level(0);
+  const int datatype = type == VoxelType::kUint8    ? DT_UINT8
+                       : type == VoxelType::kUint16 ? DT_UINT16
+                                                    : DT_INT16;
+  const int dims[8] = {3, volume.dims[0], volume.dims[1], volume.dims[2], 1, 1, 1, 1};
+  std::unique_ptr<nifti_image, NiftiDeleter> nim(nifti_make_new_nim(dims, datatype, 0));
+  if (!nim) throw InputError("cannot create NIfTI header for '" + path + "'");
+  nim->dx = nim->pixdim[1] = static_cast<float>(volume.spacing[0]);
+  nim->dy = nim->pixdim[2] = static_cast<float>(volume.spacing[1]);
+  nim->dz = nim->pixdim[3] = static_cast<float>(volume.spacing[2]);
+  auto bytes = encode(volume, type, Endian::kLittle);
+  nim->data = bytes.data();
+  if (nifti_set_filenames(nim.get(), path.c_str(), 0, 1) != 0) {
+    nim->data = nullptr;
+    throw InputError("cannot name NIfTI output '" + path + "'");
+  }
+  nifti_image_write(nim.get());
+  nim->data = nullptr;  // owned by `bytes`
+  std::ifstream check(path, std::ios::binary);
+  if (!check) throw InputError("cannot write NIfTI '" + path + "'");
+}
+
+}  // namespace erp
