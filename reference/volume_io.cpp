@@ -1,7 +1,9 @@
 #include "reference/volume_io.h"
 
 #include <nifti1_io.h>
+#include <fcntl.h>
 #include <teem/nrrd.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -191,13 +193,46 @@ Volume load_nrrd(const std::string& path) {
 }
 
 // ---------------------------------------------------------------- NIfTI-1 (nifticlib)
+constexpr int kNiftiMsbFirst = 2;  // nifti1_io.h's MSB_FIRST, which the header #undefs
+
 struct NiftiDeleter {
   void operator()(nifti_image* n) const { nifti_image_free(n); }
 };
 
+// nifticlib prints some complaints to stderr whatever its debug level; the user gets our one
+// line instead, so stderr is pointed at /dev/null while it parses a header.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(dup(STDERR_FILENO)) {
+    const int null_fd = open("/dev/null", O_WRONLY);
+    if (null_fd >= 0) {
+      std::fflush(stderr);
+      dup2(null_fd, STDERR_FILENO);
+      close(null_fd);
+    }
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) {
+      std::fflush(stderr);
+      dup2(saved_, STDERR_FILENO);
+      close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+nifti_image* read_nifti_header(const std::string& path) {
+  QuietStderr quiet;
+  nifti_set_debug_level(0);
+  return nifti_image_read(path.c_str(), 0);
+}
+
 Volume load_nifti(const std::string& path) {
-  nifti_set_debug_level(0);  // errors reach the user through our one-line message instead
-  std::unique_ptr<nifti_image, NiftiDeleter> nim(nifti_image_read(path.c_str(), 0));
+  std::unique_ptr<nifti_image, NiftiDeleter> nim(read_nifti_header(path));
   if (!nim) throw InputError("cannot read NIfTI '" + path + "': missing file or corrupt header");
   const int ndim = nim->dim[0];
   if (ndim < 3 || ndim > 7) {
@@ -232,15 +267,23 @@ Volume load_nifti(const std::string& path) {
                        std::string(nifti_datatype_string(nim->datatype)) +
                        "; erp reads uint8, uint16 and int16");
   }
-  if (nifti_image_load(nim.get()) != 0 || nim->data == nullptr) {
-    throw InputError("NIfTI '" + path + "': voxel data is truncated or unreadable");
-  }
   Volume v;
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = spacing;
   v.values.resize(v.voxel_count());
-  decode(static_cast<const unsigned char*>(nim->data), v.voxel_count(), type, Endian::kLittle,
-         v.values.data());
+  // nifticlib accepts a short data section silently, so the data is read and counted here.
+  std::vector<unsigned char> bytes(v.voxel_count() * type_bytes(type));
+  znzFile file = znzopen(nim->iname, "rb", nifti_is_gzfile(nim->iname));
+  if (znz_isnull(file)) throw InputError("NIfTI '" + path + "': cannot open its voxel data");
+  const bool positioned = znzseek(file, static_cast<long>(nim->iname_offset), SEEK_SET) >= 0;
+  const std::size_t got = positioned ? znzread(bytes.data(), 1, bytes.size(), file) : 0;
+  znzclose(file);
+  if (got != bytes.size()) {
+    throw InputError("NIfTI '" + path + "': voxel data is truncated (" + std::to_string(got) +
+                     " of " + std::to_string(bytes.size()) + " bytes)");
+  }
+  decode(bytes.data(), v.voxel_count(), type,
+         nim->byteorder == kNiftiMsbFirst ? Endian::kBig : Endian::kLittle, v.values.data());
   auto range = type_range(type);
   const bool scaled = nim->scl_slope != 0 && std::isfinite(nim->scl_slope) &&
                       !(nim->scl_slope == 1 && nim->scl_inter == 0);

@@ -1,5 +1,6 @@
 #include "reference/warp.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace erp {
@@ -47,10 +48,6 @@ Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Ca
   const Homography h = baseplane_homography(plan, cam);
   Image image(cam.width, cam.height);
   const int nx = baseplane.nx(), ny = baseplane.ny();
-  auto fetch = [&](int i, int j) -> const Rgba* {
-    if (i < 0 || j < 0 || i >= nx || j >= ny) return nullptr;
-    return &baseplane.at_local(i, j);
-  };
   pool.parallel_for(cam.height, [&](long long y0, long long y1, int) {
     for (long long py = y0; py < y1; ++py) {
       for (int px = 0; px < cam.width; ++px) {
@@ -59,19 +56,37 @@ Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Ca
         if (!(w > 0)) continue;
         const double bi = (h[0] * u + h[1] * v + h[2]) / w;
         const double bj = (h[3] * u + h[4] * v + h[5]) / w;
-        if (!(bi > -1 && bj > -1 && bi < nx && bj < ny)) continue;
-        const int i = static_cast<int>(std::floor(bi)), j = static_cast<int>(std::floor(bj));
-        const float fx = static_cast<float>(bi - i), fy = static_cast<float>(bj - j);
-        const float wts[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
-        const Rgba* taps[4] = {fetch(i, j), fetch(i + 1, j), fetch(i, j + 1), fetch(i + 1, j + 1)};
-        float* out = image.pixel(px, static_cast<int>(py));
-        for (int t = 0; t < 4; ++t) {
-          if (!taps[t]) continue;
-          out[0] += wts[t] * taps[t]->r;
-          out[1] += wts[t] * taps[t]->g;
-          out[2] += wts[t] * taps[t]->b;
-          out[3] += wts[t] * taps[t]->a;
+        // Tent radius: one baseplane pixel (plain bilinear) or, where the baseplane is denser
+        // than the image, the pixel's footprint on it, so dense baseplanes are filtered, not
+        // point-sampled. The footprint comes from the homography's Jacobian.
+        const double di_du = (h[0] - bi * h[6]) / w, di_dv = (h[1] - bi * h[7]) / w;
+        const double dj_du = (h[3] - bj * h[6]) / w, dj_dv = (h[4] - bj * h[7]) / w;
+        const double rx = std::max(1.0, std::max(std::fabs(di_du), std::fabs(di_dv)));
+        const double ry = std::max(1.0, std::max(std::fabs(dj_du), std::fabs(dj_dv)));
+        if (!(bi > -rx && bj > -ry && bi < nx - 1 + rx && bj < ny - 1 + ry)) continue;
+        if (rx > 64 || ry > 64) continue;  // a grazing ray; nothing sensible to gather
+        const int i0 = static_cast<int>(std::floor(bi - rx)) + 1;
+        const int i1 = static_cast<int>(std::ceil(bi + rx)) - 1;
+        const int j0 = static_cast<int>(std::floor(bj - ry)) + 1;
+        const int j1 = static_cast<int>(std::ceil(bj + ry)) - 1;
+        double acc[4] = {0, 0, 0, 0};
+        double total = 0;
+        for (int j = j0; j <= j1; ++j) {
+          const double wy = 1 - std::fabs(j - bj) / ry;
+          if (wy <= 0) continue;
+          for (int i = i0; i <= i1; ++i) {
+            const double wx = 1 - std::fabs(i - bi) / rx;
+            if (wx <= 0) continue;
+            const double wt = wx * wy;
+            total += wt;  // taps off the baseplane count, as empty rays
+            if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
+            const Rgba& r = baseplane.at_local(i, j);
+            acc[0] += wt * r.r, acc[1] += wt * r.g, acc[2] += wt * r.b, acc[3] += wt * r.a;
+          }
         }
+        if (!(total > 0)) continue;
+        float* out = image.pixel(px, static_cast<int>(py));
+        for (int c = 0; c < 4; ++c) out[c] = static_cast<float>(acc[c] / total);
       }
     }
   });

@@ -16,8 +16,9 @@ namespace erp {
 using Homography = std::array<double, 9>;
 Homography baseplane_homography(const RenderPlan& plan, const Camera& camera);
 
-// The final image: each pixel bilinearly samples the baseplane through the homography; rays
-// off the baseplane are empty (black, transparent).
+// The final image: each pixel samples the baseplane through the homography with a tent filter,
+// bilinear where the baseplane is as coarse as the image or coarser, widened to the pixel's
+// footprint where it is denser (oversampling's baseplane); rays off the baseplane are empty.
 Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Camera& camera,
                     ThreadPool& pool);
 

@@ -1,1 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One executable per area; gtest_discover_tests makes each TEST its own CTest entry.
+function(erp_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE erp_reference erp_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+erp_test(test_plan unit test_plan.cpp)
+erp_test(test_filter unit test_filter.cpp)
+erp_test(test_volume_io unit test_volume_io.cpp)
+erp_test(test_render render test_render.cpp)
+
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:erp>)
+add_test(NAME cli_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:erp>)
+set_tests_properties(cli_bad_input cli_render PROPERTIES LABELS "cli")

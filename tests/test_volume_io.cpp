@@ -1,0 +1,148 @@
+// Volume loading: round trips through every format and type, the Debian MRI, and bad files.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "reference/error.h"
+#include "reference/volume_io.h"
+
+namespace erp {
+namespace {
+
+namespace fs = std::filesystem;
+
+class VolumeIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("erp_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  static Volume sample_volume(VoxelType type) {
+    Volume v;
+    v.dims = {5, 4, 3};
+    v.spacing = {0.5, 1.25, 2.0};
+    v.values.resize(v.voxel_count());
+    std::mt19937 rng(7);
+    const double lo = type == VoxelType::kInt16 ? -32768 : 0;
+    const double hi = type == VoxelType::kUint8 ? 255 : (type == VoxelType::kUint16 ? 65535 : 32767);
+    std::uniform_int_distribution<int> d(static_cast<int>(lo), static_cast<int>(hi));
+    for (float& x : v.values) x = static_cast<float>(d(rng));
+    v.values[0] = static_cast<float>(lo);
+    v.values[1] = static_cast<float>(hi);
+    return v;
+  }
+  static void expect_same(const Volume& a, const Volume& b, bool spacing = true) {
+    EXPECT_EQ(a.dims, b.dims);
+    if (spacing) {
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.spacing[i], b.spacing[i], 1e-6);
+    }
+    EXPECT_EQ(a.values, b.values);
+  }
+  void write_bytes(const std::string& p, const std::string& bytes) const {
+    std::ofstream(p, std::ios::binary) << bytes;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(VolumeIo, RoundTripsEveryFormatAndType) {
+  for (VoxelType t : {VoxelType::kUint8, VoxelType::kUint16, VoxelType::kInt16}) {
+    const Volume v = sample_volume(t);
+    const std::string name = voxel_type_name(t);
+    save_nrrd(v, path(name + ".nrrd"), t, false);
+    expect_same(v, load_volume(path(name + ".nrrd")));
+    save_nrrd(v, path(name + "_gz.nrrd"), t, true);
+    expect_same(v, load_volume(path(name + "_gz.nrrd")));
+    save_nifti(v, path(name + ".nii"), t);
+    expect_same(v, load_volume(path(name + ".nii")));
+    save_nifti(v, path(name + ".nii.gz"), t);
+    expect_same(v, load_volume(path(name + ".nii.gz")));
+    for (Endian e : {Endian::kLittle, Endian::kBig}) {
+      save_raw(v, path(name + ".raw"), t, e);
+      RawLayout raw;
+      raw.dims = {5, 4, 3};
+      raw.type = t;
+      raw.endian = e;
+      raw.spacing = v.spacing;
+      expect_same(v, load_volume(path(name + ".raw"), raw));
+    }
+  }
+}
+
+TEST_F(VolumeIo, NaturalRangeIsTheTypeRange) {
+  const Volume v = sample_volume(VoxelType::kInt16);
+  save_nrrd(v, path("a.nrrd"), VoxelType::kInt16, true);
+  const Volume back = load_volume(path("a.nrrd"));
+  EXPECT_EQ(back.natural_range[0], -32768);
+  EXPECT_EQ(back.natural_range[1], 32767);
+}
+
+TEST_F(VolumeIo, DebianColin27MriLoads) {
+  const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
+  ASSERT_TRUE(fs::exists(ch2)) << "install Debian's mricron-data (scripts/setup.sh does)";
+  const Volume v = load_volume(ch2);
+  EXPECT_EQ(v.dims, (std::array<int, 3>{181, 217, 181}));
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(v.spacing[a], 1.0, 1e-6);
+  float hi = 0;
+  for (float x : v.values) hi = std::max(hi, x);
+  EXPECT_GT(hi, 50);
+}
+
+TEST_F(VolumeIo, TruncatedAndOversizedRawAreErrors) {
+  write_bytes(path("t.raw"), std::string(59, 'x'));
+  RawLayout raw;
+  raw.dims = {5, 4, 3};
+  EXPECT_THROW(load_volume(path("t.raw"), raw), InputError);
+  write_bytes(path("t.raw"), std::string(61, 'x'));
+  EXPECT_THROW(load_volume(path("t.raw"), raw), InputError);
+  raw.type = VoxelType::kUint16;
+  write_bytes(path("t.raw"), std::string(60, 'x'));
+  try {
+    load_volume(path("t.raw"), raw);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(VolumeIo, AbsurdDimensionsAreErrors) {
+  RawLayout raw;
+  raw.dims = {100000, 10, 10};
+  write_bytes(path("a.raw"), "x");
+  EXPECT_THROW(load_volume(path("a.raw"), raw), InputError);
+  raw.dims = {4096, 4096, 4096};
+  EXPECT_THROW(load_volume(path("a.raw"), raw), InputError);
+  raw.dims = {0, 10, 10};
+  EXPECT_THROW(load_volume(path("a.raw"), raw), InputError);
+  write_bytes(path("big.nrrd"),
+              "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 90000 90000 90000\nencoding: raw\n\nx");
+  EXPECT_THROW(load_volume(path("big.nrrd")), InputError);
+}
+
+TEST_F(VolumeIo, CorruptHeadersAreErrors) {
+  write_bytes(path("bad.nrrd"), "NRRD0004\ntype: banana\ndimension: 3\n\n");
+  EXPECT_THROW(load_volume(path("bad.nrrd")), InputError);
+  write_bytes(path("short.nrrd"),
+              "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n0123456789");
+  EXPECT_THROW(load_volume(path("short.nrrd")), InputError);
+  write_bytes(path("bad.nii"), std::string(400, '\0'));
+  EXPECT_THROW(load_volume(path("bad.nii")), InputError);
+  // A valid header with its data cut short.
+  const Volume v = sample_volume(VoxelType::kUint8);
+  save_nifti(v, path("cut.nii"), VoxelType::kUint8);
+  fs::resize_file(path("cut.nii"), fs::file_size(path("cut.nii")) - 10);
+  EXPECT_THROW(load_volume(path("cut.nii")), InputError);
+  EXPECT_THROW(load_volume(path("missing.nrrd")), InputError);
+  EXPECT_THROW(load_volume(path("volume.xyz")), InputError);
+}
+
+}  // namespace
+}  // namespace erp
