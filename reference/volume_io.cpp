@@ -139,7 +139,26 @@ struct NrrdDeleter {
   void operator()(Nrrd* n) const { nrrdNuke(n); }
 };
 
+struct NrrdIoDeleter {
+  void operator()(NrrdIoState* n) const { nrrdIoStateNix(n); }
+};
+
 Volume load_nrrd(const std::string& path) {
+  // The header first, so absurd sizes are refused before teem tries to allocate them.
+  {
+    std::unique_ptr<Nrrd, NrrdDeleter> header(nrrdNew());
+    std::unique_ptr<NrrdIoState, NrrdIoDeleter> nio(nrrdIoStateNew());
+    nio->skipData = 1;
+    if (nrrdLoad(header.get(), path.c_str(), nio.get())) {
+      throw InputError("cannot read NRRD '" + path + "': " + teem_error());
+    }
+    if (header->dim == 3) {
+      check_dims({static_cast<long long>(header->axis[0].size),
+                  static_cast<long long>(header->axis[1].size),
+                  static_cast<long long>(header->axis[2].size)},
+                 "NRRD '" + path + "'");
+    }
+  }
   std::unique_ptr<Nrrd, NrrdDeleter> nrrd(nrrdNew());
   if (nrrdLoad(nrrd.get(), path.c_str(), nullptr)) {
     throw InputError("cannot read NRRD '" + path + "': " + teem_error());

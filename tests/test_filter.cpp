@@ -111,7 +111,11 @@ TEST_P(FilterTest, SplitIsTheTransposeOfTheMerge) {
 
 INSTANTIATE_TEST_SUITE_P(Eyes, FilterTest,
                          ::testing::Values(Vec3{31, 31, -4}, Vec3{20.3, 40.7, -3.6},
-                                           Vec3{-15, 30, -4.5}));
+                                           Vec3{-15, 30, -4.5}),
+                         [](const ::testing::TestParamInfo<Vec3>& info) {
+                           const char* names[] = {"IntegerEye", "FractionalEye", "EyeBeside"};
+                           return std::string(names[info.index]);
+                         });
 
 // The same fact through the whole renderer: a single bright slice in region i, seen through a
 // faint transfer function (compositing aside), adds up on the baseplane to samples * eps / 4^i.
