@@ -51,10 +51,11 @@ void run_bench(const BenchArgs& args) {
   }
   const Scene scene = load_scene(request);
   ThreadPool pool(args.threads);
-  std::printf("erp bench: checker:%d, paper view (eye %.0f,%.0f,%.0f, %.0f deg), %dx%d, %d threads, "
-              "best of %d\n",
-              args.size, scene.view.eye.x, scene.view.eye.y, scene.view.eye.z, scene.view.fov_deg,
-              scene.view.width, scene.view.height, pool.size(), args.repeat);
+  std::printf(
+      "erp bench: checker:%d, paper view (eye %.0f,%.0f,%.0f, %.0f deg), %dx%d, %d threads, "
+      "best of %d\n",
+      args.size, scene.view.eye.x, scene.view.eye.y, scene.view.eye.z, scene.view.fov_deg,
+      scene.view.width, scene.view.height, pool.size(), args.repeat);
   std::printf("%-10s %-9s %14s %12s %12s %14s\n", "model", "method", "samples", "render ms",
               "frame ms", "Msamples/s");
   nlohmann::json rows = nlohmann::json::array();
@@ -86,7 +87,8 @@ void run_bench(const BenchArgs& args) {
 void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Time each method on the paper's checker scene");
-  cmd->add_option("--volume-size", args->size, "Phantom size N (N^3 voxels)")->capture_default_str();
+  cmd->add_option("--volume-size", args->size, "Phantom size N (N^3 voxels)")
+      ->capture_default_str();
   cmd->add_option("--methods", args->methods, "Comma list of er, er-f2b, under, over")
       ->capture_default_str();
   cmd->add_option("--size", args->image, "Image size WxH")->capture_default_str();

@@ -25,8 +25,9 @@ void run_render(const RenderArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   // Everything that can be checked before the work is checked first.
   if (args.precision == "fixed") {
-    throw InputError("--precision fixed needs the fixed-point golden model, which this build "
-                     "does not have yet; use --precision float");
+    throw InputError(
+        "--precision fixed needs the fixed-point golden model, which this build "
+        "does not have yet; use --precision float");
   }
   if (args.precision != "float") {
     throw InputError("--precision '" + args.precision + "' must be float or fixed");
@@ -91,9 +92,8 @@ void run_render(const RenderArgs& args) {
     throw;
   }
   std::cerr << "erp render: " << method_name(options.method) << " " << order_name(options.order)
-            << ", " << frame.result.plan.regions.size() << " region(s), "
-            << frame.result.samples << " samples in " << frame.times.render_s << " s -> "
-            << args.out << "\n";
+            << ", " << frame.result.plan.regions.size() << " region(s), " << frame.result.samples
+            << " samples in " << frame.times.render_s << " s -> " << args.out << "\n";
 }
 
 }  // namespace

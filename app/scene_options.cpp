@@ -61,7 +61,8 @@ SceneRequest SceneOptions::request() const {
   SceneRequest r;
   r.volume_path = volume;
   r.phantom = phantom;
-  const bool raw_options = !dims.empty() || type != "uint8" || endian != "little" || !spacing.empty();
+  const bool raw_options =
+      !dims.empty() || type != "uint8" || endian != "little" || !spacing.empty();
   if (!dims.empty()) {
     const auto d = parse_numbers(dims, 3, "--dims");
     std::array<long long, 3> whole{};

@@ -18,7 +18,7 @@ Frame render_frame(const Scene& scene, const RenderOptions& options, ThreadPool&
   const Volume& v = scene.volume;
   const RenderPlan plan = make_plan(v.dims, v.spacing, f.camera, options.method);
   auto t = std::chrono::steady_clock::now();
-  const RenderVolume rv = to_render_frame(apply_window(v, scene.window), v.dims, plan.frame);
+  const RenderVolume rv = to_render_frame(v, scene.window, plan.frame, pool);
   f.times.prepare_s = seconds_since(t);
   t = std::chrono::steady_clock::now();
   f.result = render_reference(rv, plan, f.camera, tf, options, pool);

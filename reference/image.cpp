@@ -17,11 +17,14 @@ std::string extension_of(const std::string& path) {
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
-bool is_float_format(const std::string& ext) { return ext == ".exr" || ext == ".hdr" || ext == ".pfm"; }
+bool is_float_format(const std::string& ext) {
+  return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
+}
 
 // Same directory and extension, so the format is the same and rename() is atomic.
 std::string partial_name(const std::string& path) {
@@ -62,8 +65,8 @@ void write_image(const std::string& path, const Image& image) {
   const std::string temp = partial_name(path);
   auto out = OIIO::ImageOutput::create(path);
   const bool floats = is_float_format(ext);
-  OIIO::ImageSpec spec(image.width, image.height, 3, floats ? OIIO::TypeDesc::FLOAT
-                                                            : OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec(image.width, image.height, 3,
+                       floats ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   bool ok = out->open(temp, spec);
   if (ok) {
     if (floats) {
@@ -105,8 +108,8 @@ ImageDifference compare_rgb8(const Image& a, const Image& b) {
   }
   ImageDifference r;
   const double mse = sum_sq / static_cast<double>(qa.size());
-  r.psnr_db = mse == 0 ? std::numeric_limits<double>::infinity()
-                       : 10.0 * std::log10(255.0 * 255.0 / mse);
+  r.psnr_db =
+      mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
   r.max_abs = max_abs;
   r.mean_abs = sum_abs / static_cast<double>(qa.size());
   return r;

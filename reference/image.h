@@ -30,9 +30,9 @@ void write_image(const std::string& path, const Image& image);
 std::vector<unsigned char> to_rgb8(const Image& image);
 
 struct ImageDifference {
-  double psnr_db = 0;     // over the RGB 8-bit images, peak 255; infinity when identical
-  int max_abs = 0;        // largest 8-bit channel difference
-  double mean_abs = 0;    // in 8-bit levels
+  double psnr_db = 0;   // over the RGB 8-bit images, peak 255; infinity when identical
+  int max_abs = 0;      // largest 8-bit channel difference
+  double mean_abs = 0;  // in 8-bit levels
 };
 ImageDifference compare_rgb8(const Image& a, const Image& b);
 

@@ -42,9 +42,9 @@ void fill_planes(Volume& v, int thickness, Solid solid) {
     for (int y = 0; y < n; ++y) {
       for (int x = 0; x < n; ++x) {
         float value = 0;
-        if (z >= n - thickness && solid(x, y)) value = kPhantomWallValue;      // rear wall
-        if (x < thickness && solid(y, z)) value = kPhantomWallValue;           // left wall
-        if (y >= n - thickness && solid(x, z)) value = kPhantomFloorValue;     // floor
+        if (z >= n - thickness && solid(x, y)) value = kPhantomWallValue;   // rear wall
+        if (x < thickness && solid(y, z)) value = kPhantomWallValue;        // left wall
+        if (y >= n - thickness && solid(x, z)) value = kPhantomFloorValue;  // floor
         v.values[v.index(x, y, z)] = value;
       }
     }
@@ -57,7 +57,8 @@ Volume make_phantom(const std::string& spec) {
   const auto parts = split(spec, ':');
   const std::string& name = parts[0];
   if (name != "checker" && name != "grid") {
-    throw InputError("unknown phantom '" + name + "' (expected checker[:N[:CUBE]] or grid[:N[:PITCH]])");
+    throw InputError("unknown phantom '" + name +
+                     "' (expected checker[:N[:CUBE]] or grid[:N[:PITCH]])");
   }
   if (parts.size() > 3) throw InputError("phantom '" + spec + "' has too many fields");
   const int n = parts.size() > 1 ? parse_int(parts[1], "size", 8, 1024) : 256;

@@ -134,7 +134,7 @@ Lattice cover(double eye_c, double e, int n, double z_lo, double z_hi, double de
   return l;
 }
 
-void check_window(const Region& r) {
+void check_window_size(const Region& r) {
   const long long rays = static_cast<long long>(r.x.count()) * r.y.count();
   if (rays > kMaxWindowRays) {
     throw InputError("ray window of " + std::to_string(r.x.count()) + "x" +
@@ -194,7 +194,7 @@ RenderPlan make_plan(const std::array<int, 3>& index_dims, const std::array<doub
       Region& r = plan.regions[i];
       r.x = cover(plan.eye.x, e, nx, r.z_front, last, r.depth, ox);
       r.y = cover(plan.eye.y, e, ny, r.z_front, last, r.depth, oy);
-      check_window(r);
+      check_window_size(r);
       const double tx = plan.eye.x + ox, ty = plan.eye.y + oy;
       r.continuation_shift_x = static_cast<int>(std::floor(tx));
       r.continuation_shift_y = static_cast<int>(std::floor(ty));
@@ -211,7 +211,7 @@ RenderPlan make_plan(const std::array<int, 3>& index_dims, const std::array<doub
     r.slice_last = nz - 1;
     r.x = cover(plan.eye.x, e, nx, 0, last, r.depth, 0);
     r.y = cover(plan.eye.y, e, ny, 0, last, r.depth, 0);
-    check_window(r);
+    check_window_size(r);
     plan.regions.push_back(r);
   }
 

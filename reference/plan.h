@@ -42,7 +42,7 @@ struct Lattice {
 struct Region {
   int index = 0;
   double z_front = 0, z_rear = 0;
-  double depth = 0;                     // eye-depth of the plane where the lattice is spaced 1
+  double depth = 0;                      // eye-depth of the plane where the lattice is spaced 1
   int slice_first = 0, slice_last = -1;  // sampled slices, inclusive (may be empty)
   Lattice x, y;
   // Ray j of region index-1 continues ray 2*j - shift of this region (the Bartlett centre).

@@ -13,14 +13,16 @@ Shading parse_shading(const std::string& name) {
   throw InputError("unknown shading '" + name + "' (expected phong or none)");
 }
 
-RenderVolume to_render_frame(const std::vector<float>& intensities,
-                             const std::array<int, 3>& index_dims, const AxisFrame& frame) {
+RenderVolume to_render_frame(const Volume& volume, Window window, const AxisFrame& frame,
+                             ThreadPool& pool) {
+  check_window(window);
   RenderVolume v;
+  const std::array<int, 3>& index_dims = volume.dims;
   v.dims = frame.dims_to_render(index_dims);
-  v.values.resize(intensities.size());
+  v.values.resize(volume.values.size());
   // Stride of each render axis in the index-space array, and where render index 0 starts.
-  const std::array<long long, 3> index_stride{1, index_dims[0],
-                                              static_cast<long long>(index_dims[0]) * index_dims[1]};
+  const std::array<long long, 3> index_stride{
+      1, index_dims[0], static_cast<long long>(index_dims[0]) * index_dims[1]};
   std::array<long long, 3> stride{};
   long long origin = 0;
   for (int p = 0; p < 3; ++p) {
@@ -28,13 +30,18 @@ RenderVolume to_render_frame(const std::vector<float>& intensities,
     stride[p] = frame.flip[p] ? -index_stride[a] : index_stride[a];
     if (frame.flip[p]) origin += (index_dims[a] - 1) * index_stride[a];
   }
-  std::size_t out = 0;
-  for (int z = 0; z < v.dims[2]; ++z) {
-    for (int y = 0; y < v.dims[1]; ++y) {
-      long long src = origin + z * stride[2] + y * stride[1];
-      for (int x = 0; x < v.dims[0]; ++x, src += stride[0]) v.values[out++] = intensities[src];
+  const float* in = volume.values.data();
+  pool.parallel_for(v.dims[2], [&](long long z0, long long z1, int) {
+    for (long long z = z0; z < z1; ++z) {
+      std::size_t out = static_cast<std::size_t>(z) * v.dims[1] * v.dims[0];
+      for (int y = 0; y < v.dims[1]; ++y) {
+        long long src = origin + z * stride[2] + y * stride[1];
+        for (int x = 0; x < v.dims[0]; ++x, src += stride[0]) {
+          v.values[out++] = windowed(in[src], window);
+        }
+      }
     }
-  }
+  });
   return v;
 }
 
@@ -77,7 +84,8 @@ void compute_gradients(const RenderVolume& v, const std::array<double, 3>& spaci
       for (int x = 0; x < nx; ++x) {
         const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, nx - 1);
         const std::size_t i = static_cast<std::size_t>(y) * nx + x;
-        g.gx[i] = (v.at(x1, y, z) - v.at(x0, y, z)) * static_cast<float>(1.0 / ((x1 - x0) * spacing[0]));
+        g.gx[i] =
+            (v.at(x1, y, z) - v.at(x0, y, z)) * static_cast<float>(1.0 / ((x1 - x0) * spacing[0]));
         g.gy[i] = (v.at(x, y1, z) - v.at(x, y0, z)) * sy;
         g.gz[i] = (v.at(x, y, z1) - v.at(x, y, z0)) * sz;
       }
@@ -201,9 +209,10 @@ RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan
     RayBuffer buffer;
     for (int i = count - 1; i >= 0; --i) {
       const Region& r = plan.regions[i];
-      buffer = i == count - 1 ? RayBuffer(r.x, r.y)
-                              : bartlett_merge(buffer, plan.regions[i + 1], r);
-      for (int z = r.slice_last; z >= r.slice_first; --z) record(slices.sample_slice(z, buffer, nullptr));
+      buffer =
+          i == count - 1 ? RayBuffer(r.x, r.y) : bartlett_merge(buffer, plan.regions[i + 1], r);
+      for (int z = r.slice_last; z >= r.slice_first; --z)
+        record(slices.sample_slice(z, buffer, nullptr));
     }
     result.baseplane = std::move(buffer);
     return result;
@@ -219,7 +228,8 @@ RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan
     const Region& r = plan.regions[i];
     opacity = i == 0 ? RayBuffer(r.x, r.y) : bilinear_split(opacity, r);
     colour[i] = RayBuffer(r.x, r.y);
-    for (int z = r.slice_first; z <= r.slice_last; ++z) record(slices.sample_slice(z, colour[i], &opacity));
+    for (int z = r.slice_first; z <= r.slice_last; ++z)
+      record(slices.sample_slice(z, colour[i], &opacity));
   }
   for (int i = count - 1; i >= 1; --i) {
     const RayBuffer merged = bartlett_merge(colour[i], plan.regions[i], plan.regions[i - 1]);

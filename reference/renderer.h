@@ -8,6 +8,7 @@
 #include "reference/thread_pool.h"
 #include "reference/transfer_function.h"
 #include "reference/view.h"
+#include "reference/volume.h"
 
 namespace erp {
 
@@ -37,7 +38,7 @@ struct SliceStat {
 
 struct RenderResult {
   RenderPlan plan;
-  RayBuffer baseplane;  // region 0's window on slice 0 (the single region for under/over)
+  RayBuffer baseplane;            // region 0's window on slice 0 (the single region for under/over)
   std::vector<SliceStat> slices;  // in processing order
   long long samples = 0;
 };
@@ -50,8 +51,9 @@ struct RenderVolume {
     return values[(static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + x];
   }
 };
-RenderVolume to_render_frame(const std::vector<float>& intensities,
-                             const std::array<int, 3>& index_dims, const AxisFrame& frame);
+// Windows and reorients the volume in one pass (per frame: the orientation depends on the eye).
+RenderVolume to_render_frame(const Volume& volume, Window window, const AxisFrame& frame,
+                             ThreadPool& pool);
 
 // The floating-point ER-Perspective reference (and its under/over sampling comparators).
 RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan,

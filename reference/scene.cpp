@@ -24,8 +24,8 @@ Scene load_scene(const SceneRequest& req) {
     s.volume = load_volume(req.volume_path, req.raw);
     int16 = req.raw.dims ? req.raw.type == VoxelType::kInt16 : s.volume.natural_range[0] < 0;
   }
-  s.window = req.window ? *req.window
-                        : Window{s.volume.natural_range[0], s.volume.natural_range[1]};
+  s.window =
+      req.window ? *req.window : Window{s.volume.natural_range[0], s.volume.natural_range[1]};
   s.tf = !req.tf.empty() ? req.tf : (s.is_phantom ? "checker" : (int16 ? "ct" : "mri"));
 
   const Volume& v = s.volume;

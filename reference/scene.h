@@ -3,9 +3,9 @@
 #include <optional>
 #include <string>
 
+#include "reference/view.h"
 #include "reference/volume.h"
 #include "reference/volume_io.h"
-#include "reference/view.h"
 
 namespace erp {
 

@@ -21,16 +21,16 @@ nlohmann::json plan_json(const RenderPlan& plan) {
                        {"lattice_offset", {r.x.offset, r.y.offset}}});
   }
   const BaseplaneGeometry& b = plan.baseplane;
-  return {{"method", method_name(plan.method)},
-          {"major_axis", plan.frame.major_axis_name()},
-          {"render_axes", {plan.frame.axis[0], plan.frame.axis[1], plan.frame.axis[2]}},
-          {"e", plan.e},
-          {"eye_render_frame", {plan.eye.x, plan.eye.y, plan.eye.z}},
-          {"render_dims", {plan.dims[0], plan.dims[1], plan.dims[2]}},
-          {"regions", regions},
-          {"baseplane",
-           {{"size", {b.nx, b.ny}}, {"origin", {b.x0, b.y0}}, {"spacing", {b.dx, b.dy}}}},
-          {"window_rays_total", plan.total_rays()}};
+  return {
+      {"method", method_name(plan.method)},
+      {"major_axis", plan.frame.major_axis_name()},
+      {"render_axes", {plan.frame.axis[0], plan.frame.axis[1], plan.frame.axis[2]}},
+      {"e", plan.e},
+      {"eye_render_frame", {plan.eye.x, plan.eye.y, plan.eye.z}},
+      {"render_dims", {plan.dims[0], plan.dims[1], plan.dims[2]}},
+      {"regions", regions},
+      {"baseplane", {{"size", {b.nx, b.ny}}, {"origin", {b.x0, b.y0}}, {"spacing", {b.dx, b.dy}}}},
+      {"window_rays_total", plan.total_rays()}};
 }
 
 nlohmann::json samples_json(const RenderResult& result) {

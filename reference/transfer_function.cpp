@@ -53,28 +53,21 @@ TransferFunction TransferFunction::from_spec(const std::string& spec) {
     // Keyed on the phantom's stored values: floor cubes blue, wall cubes white, both opaque.
     const double floor = kPhantomFloorValue / 255.0, wall = kPhantomWallValue / 255.0;
     const double mid = 0.5 * (floor + wall);
-    return TransferFunction({P{0.0, {0, 0, 0, 0}},
-                             P{0.6 * floor, {0.1f, 0.2f, 0.9f, 0}},
+    return TransferFunction({P{0.0, {0, 0, 0, 0}}, P{0.6 * floor, {0.1f, 0.2f, 0.9f, 0}},
                              P{0.9 * floor, {0.1f, 0.2f, 0.9f, 1}},
-                             P{mid - 0.05, {0.1f, 0.2f, 0.9f, 1}},
-                             P{mid + 0.05, {1, 1, 1, 1}},
+                             P{mid - 0.05, {0.1f, 0.2f, 0.9f, 1}}, P{mid + 0.05, {1, 1, 1, 1}},
                              P{1.0, {1, 1, 1, 1}}});
   }
   if (spec == "ct") {
     // Soft tissue faint and warm, bone opaque and white (for a window around -1000..2000 HU).
-    return TransferFunction({P{0.0, {0, 0, 0, 0}},
-                             P{0.30, {0.8f, 0.4f, 0.3f, 0}},
-                             P{0.38, {0.9f, 0.55f, 0.45f, 0.04f}},
-                             P{0.50, {0.95f, 0.9f, 0.8f, 0.3f}},
-                             P{0.65, {1, 1, 0.95f, 0.9f}},
-                             P{1.0, {1, 1, 1, 1}}});
+    return TransferFunction(
+        {P{0.0, {0, 0, 0, 0}}, P{0.30, {0.8f, 0.4f, 0.3f, 0}}, P{0.38, {0.9f, 0.55f, 0.45f, 0.04f}},
+         P{0.50, {0.95f, 0.9f, 0.8f, 0.3f}}, P{0.65, {1, 1, 0.95f, 0.9f}}, P{1.0, {1, 1, 1, 1}}});
   }
   if (spec == "mri") {
     // T1 brain (e.g. Colin27): background clear, grey and white matter as a translucent shell.
-    return TransferFunction({P{0.0, {0, 0, 0, 0}},
-                             P{0.16, {0.9f, 0.7f, 0.6f, 0}},
-                             P{0.30, {0.95f, 0.8f, 0.7f, 0.15f}},
-                             P{0.45, {1, 0.95f, 0.9f, 0.6f}},
+    return TransferFunction({P{0.0, {0, 0, 0, 0}}, P{0.16, {0.9f, 0.7f, 0.6f, 0}},
+                             P{0.30, {0.95f, 0.8f, 0.7f, 0.15f}}, P{0.45, {1, 0.95f, 0.9f, 0.6f}},
                              P{1.0, {1, 1, 1, 0.9f}}});
   }
   std::ifstream file(spec);
@@ -88,13 +81,13 @@ TransferFunction TransferFunction::from_spec(const std::string& spec) {
     for (const auto& p : json.at("points")) {
       const auto& c = p.at("rgba");
       if (c.size() != 4) throw InputError("rgba needs 4 numbers");
-      points.push_back({p.at("value").get<double>(),
-                        {c[0].get<float>(), c[1].get<float>(), c[2].get<float>(),
-                         c[3].get<float>()}});
+      points.push_back(
+          {p.at("value").get<double>(),
+           {c[0].get<float>(), c[1].get<float>(), c[2].get<float>(), c[3].get<float>()}});
     }
   } catch (const nlohmann::json::exception& e) {
-    throw InputError("transfer function '" + spec + "' is not valid JSON control points: " +
-                     e.what());
+    throw InputError("transfer function '" + spec +
+                     "' is not valid JSON control points: " + e.what());
   } catch (const InputError& e) {
     throw InputError("transfer function '" + spec + "': " + e.what());
   }

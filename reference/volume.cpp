@@ -1,7 +1,5 @@
 #include "reference/volume.h"
 
-#include <algorithm>
-
 #include "reference/error.h"
 
 namespace erp {
@@ -42,17 +40,11 @@ void check_dims(const std::array<long long, 3>& dims, const std::string& what) {
   }
 }
 
-std::vector<float> apply_window(const Volume& volume, Window window) {
+void check_window(Window window) {
   if (!(window.hi > window.lo)) {
     throw InputError("window " + std::to_string(window.lo) + "," + std::to_string(window.hi) +
                      " is empty (HI must exceed LO)");
   }
-  const double scale = 1.0 / (window.hi - window.lo);
-  std::vector<float> out(volume.values.size());
-  std::transform(volume.values.begin(), volume.values.end(), out.begin(), [&](float v) {
-    return static_cast<float>(std::clamp((v - window.lo) * scale, 0.0, 1.0));
-  });
-  return out;
 }
 
 }  // namespace erp

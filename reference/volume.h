@@ -30,9 +30,7 @@ struct Volume {
   std::vector<float> values;  // x fastest, then y, then z
   std::array<double, 2> natural_range{0, 255};
 
-  std::size_t voxel_count() const {
-    return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
-  }
+  std::size_t voxel_count() const { return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]; }
   std::size_t index(int x, int y, int z) const {
     return (static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + x;
   }
@@ -44,7 +42,13 @@ struct Window {
   double lo = 0, hi = 1;
 };
 
-// The normalised intensities [0,1] the transfer function sees, same layout as volume.values.
-std::vector<float> apply_window(const Volume& volume, Window window);
+// Throws InputError for an empty window (HI not above LO).
+void check_window(Window window);
+
+// The normalised intensity [0,1] the transfer function sees for a stored value.
+inline float windowed(float value, Window window) {
+  const double t = (value - window.lo) / (window.hi - window.lo);
+  return static_cast<float>(t < 0 ? 0 : (t > 1 ? 1 : t));
+}
 
 }  // namespace erp

@@ -1,7 +1,7 @@
 #include "reference/volume_io.h"
 
-#include <nifti1_io.h>
 #include <fcntl.h>
+#include <nifti1_io.h>
 #include <teem/nrrd.h>
 #include <unistd.h>
 
@@ -58,8 +58,8 @@ void decode(const unsigned char* bytes, std::size_t count, VoxelType type, Endia
 
 long long quantize(float v, VoxelType type) {
   const auto range = type_range(type);
-  return static_cast<long long>(std::clamp(std::nearbyint(static_cast<double>(v)), range[0],
-                                           range[1]));
+  return static_cast<long long>(
+      std::clamp(std::nearbyint(static_cast<double>(v)), range[0], range[1]));
 }
 
 std::vector<unsigned char> encode(const Volume& volume, VoxelType type, Endian endian) {
@@ -97,10 +97,11 @@ Volume load_raw(const std::string& path, const RawLayout& raw) {
   const long long expected =
       dims[0] * dims[1] * dims[2] * static_cast<long long>(type_bytes(raw.type));
   if (size != expected) {
-    throw InputError("raw volume '" + path + "' has " + std::to_string(size) + " bytes but --dims " +
-                     std::to_string(dims[0]) + "," + std::to_string(dims[1]) + "," +
-                     std::to_string(dims[2]) + " of " + voxel_type_name(raw.type) + " needs " +
-                     std::to_string(expected) + (size < expected ? " (truncated)" : ""));
+    throw InputError("raw volume '" + path + "' has " + std::to_string(size) +
+                     " bytes but --dims " + std::to_string(dims[0]) + "," +
+                     std::to_string(dims[1]) + "," + std::to_string(dims[2]) + " of " +
+                     voxel_type_name(raw.type) + " needs " + std::to_string(expected) +
+                     (size < expected ? " (truncated)" : ""));
   }
   std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
   file.seekg(0);
@@ -267,8 +268,7 @@ Volume load_nifti(const std::string& path) {
   }
   const std::array<long long, 3> dims{nim->nx, nim->ny, nim->nz};
   check_dims(dims, "NIfTI '" + path + "'");
-  const std::array<double, 3> spacing{std::fabs(nim->dx), std::fabs(nim->dy),
-                                      std::fabs(nim->dz)};
+  const std::array<double, 3> spacing{std::fabs(nim->dx), std::fabs(nim->dy), std::fabs(nim->dz)};
   check_spacing(spacing, "NIfTI '" + path + "'");
   VoxelType type;
   switch (nim->datatype) {

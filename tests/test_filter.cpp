@@ -109,13 +109,15 @@ TEST_P(FilterTest, SplitIsTheTransposeOfTheMerge) {
   }
 }
 
+std::string eye_name(const ::testing::TestParamInfo<Vec3>& info) {
+  static const char* const kNames[] = {"IntegerEye", "FractionalEye", "EyeBeside"};
+  return kNames[info.index];
+}
+
 INSTANTIATE_TEST_SUITE_P(Eyes, FilterTest,
                          ::testing::Values(Vec3{31, 31, -4}, Vec3{20.3, 40.7, -3.6},
                                            Vec3{-15, 30, -4.5}),
-                         [](const ::testing::TestParamInfo<Vec3>& info) {
-                           const char* names[] = {"IntegerEye", "FractionalEye", "EyeBeside"};
-                           return std::string(names[info.index]);
-                         });
+                         eye_name);
 
 // The same fact through the whole renderer: a single bright slice in region i, seen through a
 // faint transfer function (compositing aside), adds up on the baseplane to samples * eps / 4^i.
@@ -124,8 +126,8 @@ TEST(FilterRender, SampleWeightThroughTheRenderer) {
   const Vec3 eye{31, 31, -4};
   const RenderPlan plan = test::plan_for(n, eye);
   const float eps = 1.0f / 1024;
-  const TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.5, {0, 0, 0, 0}}, {0.51, {1, 1, 1, eps}},
-                             {1.0, {1, 1, 1, eps}}});
+  const TransferFunction tf(
+      {{0.0, {0, 0, 0, 0}}, {0.5, {0, 0, 0, 0}}, {0.51, {1, 1, 1, eps}}, {1.0, {1, 1, 1, eps}}});
   RenderOptions opt;
   opt.shading = Shading::kNone;
   ThreadPool pool(2);
@@ -136,7 +138,8 @@ TEST(FilterRender, SampleWeightThroughTheRenderer) {
     for (std::size_t i = 0; i < static_cast<std::size_t>(n) * n; ++i) {
       v.values[static_cast<std::size_t>(z0) * n * n + i] = 1.0f;
     }
-    const RenderResult r = render_reference(v, plan, test::camera_at(eye, {31, 31, 31}), tf, opt, pool);
+    const RenderResult r =
+        render_reference(v, plan, test::camera_at(eye, {31, 31, 31}), tf, opt, pool);
     const int region = plan.region_of_slice(z0);
     const double expected = plan.slice_rays(z0).samples() * double(eps) / std::pow(4.0, region);
     const double got = sum_alpha(r.baseplane);

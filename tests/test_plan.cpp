@@ -98,8 +98,8 @@ TEST(Plan, WindowIsAboutTwoNOverTheVolumeAndWiderOffToTheSide) {
   EXPECT_NEAR(over.baseplane.dx, 0.5, 1e-12);
   EXPECT_EQ(over.baseplane.nx, over.regions[0].x.count());
   // Eye beside the volume, looking along +z: rays also enter through the x = 0 face.
-  const RenderPlan side =
-      make_plan({64, 64, 64}, {1, 1, 1}, test::camera_at({-30, 32, -40}, {-30, 32, 0}), Method::kEr);
+  const RenderPlan side = make_plan({64, 64, 64}, {1, 1, 1},
+                                    test::camera_at({-30, 32, -40}, {-30, 32, 0}), Method::kEr);
   EXPECT_EQ(side.frame.major_axis_name(), "+z");
   EXPECT_GT(side.regions[0].x.count(), 2 * 64 + 16);
 }
@@ -178,9 +178,9 @@ TEST(Plan, MajorAxisAndFlipForAllSixSides) {
     Vec3 eye;
     const char* axis;
   };
-  for (const Case& c : {Case{{16, 16, -20}, "+z"}, Case{{16, 16, 60}, "-z"},
-                        Case{{-20, 16, 16}, "+x"}, Case{{60, 16, 16}, "-x"},
-                        Case{{16, -20, 16}, "+y"}, Case{{16, 60, 16}, "-y"}}) {
+  for (const Case& c :
+       {Case{{16, 16, -20}, "+z"}, Case{{16, 16, 60}, "-z"}, Case{{-20, 16, 16}, "+x"},
+        Case{{60, 16, 16}, "-x"}, Case{{16, -20, 16}, "+y"}, Case{{16, 60, 16}, "-y"}}) {
     const RenderPlan plan = plan_for(n, c.eye);
     EXPECT_EQ(plan.frame.major_axis_name(), c.axis);
     EXPECT_DOUBLE_EQ(plan.e, 20 + (c.eye.x == 60 || c.eye.y == 60 || c.eye.z == 60 ? 9 : 0));

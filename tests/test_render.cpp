@@ -27,7 +27,7 @@ Frame render(const Scene& s, Method m, Order o = Order::kBackToFront, int thread
 
 // A proper rotation (det +1) of index space about the volume centre, as a signed permutation.
 struct Rotation {
-  int axis[3];    // new coordinate a is old coordinate axis[a] ...
+  int axis[3];     // new coordinate a is old coordinate axis[a] ...
   double sign[3];  // ... times sign[a]
   Vec3 apply(Vec3 d) const {
     return {sign[0] * d[axis[0]], sign[1] * d[axis[1]], sign[2] * d[axis[2]]};
@@ -111,10 +111,11 @@ TEST(Render, ErIsMuchCloserToOversamplingThanUndersamplingIs) {
     const Frame under = render(s, Method::kUnder);
     const ImageDifference d_er = compare_rgb8(er.image, over.image);
     const ImageDifference d_under = compare_rgb8(under.image, over.image);
-    std::printf("%-14s ER vs over: PSNR %.2f dB, max %d/255 | under vs over: PSNR %.2f dB, max "
-                "%d/255 | samples er %lld under %lld over %lld\n",
-                spec, d_er.psnr_db, d_er.max_abs, d_under.psnr_db, d_under.max_abs,
-                er.result.samples, under.result.samples, over.result.samples);
+    std::printf(
+        "%-14s ER vs over: PSNR %.2f dB, max %d/255 | under vs over: PSNR %.2f dB, max "
+        "%d/255 | samples er %lld under %lld over %lld\n",
+        spec, d_er.psnr_db, d_er.max_abs, d_under.psnr_db, d_under.max_abs, er.result.samples,
+        under.result.samples, over.result.samples);
     EXPECT_GE(d_er.psnr_db, d_under.psnr_db + 6.0) << spec;
   }
 }

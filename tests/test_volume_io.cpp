@@ -32,7 +32,8 @@ class VolumeIo : public ::testing::Test {
     v.values.resize(v.voxel_count());
     std::mt19937 rng(7);
     const double lo = type == VoxelType::kInt16 ? -32768 : 0;
-    const double hi = type == VoxelType::kUint8 ? 255 : (type == VoxelType::kUint16 ? 65535 : 32767);
+    const double hi =
+        type == VoxelType::kUint8 ? 255 : (type == VoxelType::kUint16 ? 65535 : 32767);
     std::uniform_int_distribution<int> d(static_cast<int>(lo), static_cast<int>(hi));
     for (float& x : v.values) x = static_cast<float>(d(rng));
     v.values[0] = static_cast<float>(lo);
