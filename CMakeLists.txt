@@ -40,7 +40,16 @@ if(ERP_SANITIZE)
   target_link_options(erp_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Every bit width comes from constraints/formats.json through one generated header.
+include(cmake/GenerateFormats.cmake)
+set(ERP_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+erp_generate_formats(${PROJECT_SOURCE_DIR}/constraints/formats.json
+                     ${ERP_GENERATED_DIR}/erp/formats.h)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS constraints/formats.json)
+
 add_subdirectory(reference)
+add_subdirectory(hls)
+add_subdirectory(host)
 add_subdirectory(app)
 
 if(ERP_BUILD_TESTS)

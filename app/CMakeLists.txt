@@ -5,4 +5,4 @@ add_executable(erp
   render_command.cpp
   scene_options.cpp
 )
-target_link_libraries(erp PRIVATE erp_reference erp_warnings CLI11::CLI11)
+target_link_libraries(erp PRIVATE erp_host erp_reference erp_warnings CLI11::CLI11)

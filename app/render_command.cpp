@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "app/scene_options.h"
+#include "host/formats_text.h"
+#include "host/golden_frame.h"
 #include "reference/error.h"
 #include "reference/frame.h"
 #include "reference/stats.h"
@@ -17,19 +19,15 @@ namespace {
 struct RenderArgs {
   SceneOptions scene;
   std::string precision = "float", method = "er", order = "b2f", shading = "phong";
-  std::string out = "erp.png", baseplane, stats;
+  std::string out = "erp.png", baseplane, stats, bits;
   int threads = 0;
 };
 
 void run_render(const RenderArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   // Everything that can be checked before the work is checked first.
-  if (args.precision == "fixed") {
-    throw InputError(
-        "--precision fixed needs the fixed-point golden model, which this build "
-        "does not have yet; use --precision float");
-  }
-  if (args.precision != "float") {
+  const bool fixed = args.precision == "fixed";
+  if (!fixed && args.precision != "float") {
     throw InputError("--precision '" + args.precision + "' must be float or fixed");
   }
   RenderOptions options;
@@ -37,13 +35,17 @@ void run_render(const RenderArgs& args) {
   options.order = parse_order(args.order);
   options.shading = parse_shading(args.shading);
   if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
+  if (!fixed && !args.bits.empty()) throw InputError("--bits applies to --precision fixed");
+  const hw::Formats formats = host::parse_format_overrides(args.bits, hw::kDefaultFormats);
   check_image_writable(args.out);
   if (!args.baseplane.empty()) check_image_writable(args.baseplane);
   const SceneRequest request = args.scene.request();
   const Scene scene = load_scene(request);
   TransferFunction::from_spec(scene.tf);  // fail on a bad --tf before loading threads
   ThreadPool pool(args.threads);
-  const Frame frame = render_frame(scene, options, pool);
+  host::GoldenFrame golden;
+  if (fixed) golden = host::render_golden_frame(scene, options, formats, pool);
+  const Frame frame = fixed ? std::move(golden.frame) : render_frame(scene, options, pool);
 
   // Outputs last, each complete or absent; a later failure removes the earlier files.
   std::vector<std::string> written;
@@ -84,6 +86,16 @@ void run_render(const RenderArgs& args) {
             {"warp", frame.times.warp_s},
             {"total", total}}},
           {"samples_per_second", frame.result.samples / std::max(frame.times.render_s, 1e-9)}};
+      if (fixed) {
+        stats["formats"] = host::formats_json(formats);
+        char hash[40];
+        std::snprintf(hash, sizeof hash, "%016llx",
+                      static_cast<unsigned long long>(golden.baseplane_hash));
+        stats["content_hash"] = {{"baseplane_fnv1a64", hash}};
+        std::snprintf(hash, sizeof hash, "%016llx",
+                      static_cast<unsigned long long>(golden.image_hash));
+        stats["content_hash"]["image_rgb8_fnv1a64"] = hash;
+      }
       write_json(args.stats, stats);
       written.push_back(args.stats);
     }
@@ -91,9 +103,10 @@ void run_render(const RenderArgs& args) {
     for (const auto& f : written) std::remove(f.c_str());
     throw;
   }
-  std::cerr << "erp render: " << method_name(options.method) << " " << order_name(options.order)
-            << ", " << frame.result.plan.regions.size() << " region(s), " << frame.result.samples
-            << " samples in " << frame.times.render_s << " s -> " << args.out << "\n";
+  std::cerr << "erp render: " << args.precision << " " << method_name(options.method) << " "
+            << order_name(options.order) << ", " << frame.result.plan.regions.size()
+            << " region(s), " << frame.result.samples << " samples in " << frame.times.render_s
+            << " s -> " << args.out << "\n";
 }
 
 }  // namespace
@@ -104,6 +117,8 @@ void add_render_command(CLI::App& app) {
   args->scene.add_to(*cmd);
   cmd->add_option("--precision", args->precision, "float (reference) or fixed (golden)")
       ->capture_default_str();
+  cmd->add_option("--bits", args->bits,
+                  "Fixed-point widths NAME=BITS[,...] over constraints/formats.json");
   cmd->add_option("--method", args->method, "er, under or over")->capture_default_str();
   cmd->add_option("--order", args->order, "b2f (merge) or f2b (split, early termination)")
       ->capture_default_str();

@@ -5,23 +5,28 @@
 #include "reference/warp.h"
 
 namespace erp {
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-}  // namespace
+
+FrameSetup prepare_frame(const Scene& scene, const RenderOptions& options, ThreadPool& pool) {
+  const auto start = std::chrono::steady_clock::now();
+  const Camera camera = make_camera(scene.view);
+  TransferFunction tf = TransferFunction::from_spec(scene.tf);
+  const Volume& v = scene.volume;
+  RenderPlan plan = make_plan(v.dims, v.spacing, camera, options.method);
+  RenderVolume volume = to_render_frame(v, scene.window, plan.frame, pool);
+  return {camera, std::move(tf), std::move(plan), std::move(volume), seconds_since(start)};
+}
 
 Frame render_frame(const Scene& scene, const RenderOptions& options, ThreadPool& pool) {
+  const FrameSetup setup = prepare_frame(scene, options, pool);
   Frame f;
-  f.camera = make_camera(scene.view);
-  const TransferFunction tf = TransferFunction::from_spec(scene.tf);
-  const Volume& v = scene.volume;
-  const RenderPlan plan = make_plan(v.dims, v.spacing, f.camera, options.method);
+  f.camera = setup.camera;
+  f.times.prepare_s = setup.prepare_s;
   auto t = std::chrono::steady_clock::now();
-  const RenderVolume rv = to_render_frame(v, scene.window, plan.frame, pool);
-  f.times.prepare_s = seconds_since(t);
-  t = std::chrono::steady_clock::now();
-  f.result = render_reference(rv, plan, f.camera, tf, options, pool);
+  f.result = render_reference(setup.volume, setup.plan, f.camera, setup.tf, options, pool);
   f.times.render_s = seconds_since(t);
   t = std::chrono::steady_clock::now();
   f.image = warp_to_image(f.result.baseplane, f.result.plan, f.camera, pool);

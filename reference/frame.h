@@ -1,5 +1,7 @@
 #pragma once
 
+#include <chrono>
+
 #include "reference/image.h"
 #include "reference/renderer.h"
 #include "reference/scene.h"
@@ -12,6 +14,17 @@ struct FrameTimes {
   double warp_s = 0;
 };
 
+// What every model of a frame starts from: the camera, the plan and the volume in the render
+// frame (windowed intensities).
+struct FrameSetup {
+  Camera camera;
+  TransferFunction tf;
+  RenderPlan plan;
+  RenderVolume volume;
+  double prepare_s = 0;
+};
+FrameSetup prepare_frame(const Scene& scene, const RenderOptions& options, ThreadPool& pool);
+
 struct Frame {
   Camera camera;
   RenderResult result;
@@ -21,5 +34,7 @@ struct Frame {
 
 // One whole frame of the float reference: plan, render, warp.
 Frame render_frame(const Scene& scene, const RenderOptions& options, ThreadPool& pool);
+
+double seconds_since(std::chrono::steady_clock::time_point start);
 
 }  // namespace erp

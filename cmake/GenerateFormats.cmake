@@ -1,0 +1,46 @@
+# Writes the C++ formats header from constraints/formats.json so every width has one source.
+# Usage: erp_generate_formats(<json> <output header>)
+function(erp_generate_formats json header)
+  file(READ "${json}" text)
+  string(JSON count LENGTH "${text}" formats)
+  math(EXPR last "${count} - 1")
+  set(fields "")
+  set(defaults "")
+  set(limits "")
+  foreach(i RANGE ${last})
+    string(JSON name MEMBER "${text}" formats ${i})
+    string(JSON value GET "${text}" formats ${name} default)
+    string(JSON lo GET "${text}" formats ${name} min)
+    string(JSON hi GET "${text}" formats ${name} max)
+    string(APPEND fields "  int ${name};\n")
+    string(APPEND defaults "    ${value},  // ${name}\n")
+    string(APPEND limits "    {\"${name}\", &Formats::${name}, ${lo}, ${hi}},\n")
+  endforeach()
+  set(content "// Generated from constraints/formats.json by cmake/GenerateFormats.cmake; do not edit.
+#pragma once
+
+namespace erp::hw {
+
+// Widths of the fixed-point pipeline. Kernels take them as configuration registers; a Vitis
+// build passes kDefaultFormats, a constant, so every width folds into the datapath.
+struct Formats {
+${fields}};
+
+inline constexpr Formats kDefaultFormats = {
+${defaults}};
+
+struct FormatField {
+  const char* name;
+  int Formats::*member;
+  int min, max;
+};
+
+inline constexpr FormatField kFormatFields[] = {
+${limits}};
+
+}  // namespace erp::hw
+")
+  file(WRITE "${header}.tmp" "${content}")
+  file(COPY_FILE "${header}.tmp" "${header}" ONLY_IF_DIFFERENT)
+  file(REMOVE "${header}.tmp")
+endfunction()

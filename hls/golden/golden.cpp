@@ -1,0 +1,103 @@
+#include "golden.h"
+
+namespace erp::hw {
+namespace {
+
+// First and last index with in_volume set; positions rise with the index, so it is one run.
+void in_volume_run(const std::vector<AxisPosition>& p, int& first, int& last) {
+  first = 0;
+  last = -1;
+  const int n = static_cast<int>(p.size());
+  while (first < n && !p[first].in_volume) ++first;
+  last = first - 1;
+  while (last + 1 < n && p[last + 1].in_volume) ++last;
+}
+
+}  // namespace
+
+void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const AxisStepper& sy,
+                   const Formats& f, int z, SliceWork& work) {
+  work.z = z;
+  work.x.resize(region.x.count);
+  work.y.resize(region.y.count);
+  step_axis(region.step_x, sx, f, work.x.data());
+  step_axis(region.step_y, sy, f, work.y.data());
+  in_volume_run(work.x, work.x_first, work.x_last);
+  in_volume_run(work.y, work.y_first, work.y_last);
+  if (work.x_last < work.x_first || work.y_last < work.y_first) {
+    work.x_last = work.x_first - 1;
+    work.y_last = work.y_first - 1;
+  }
+}
+
+void gradient_rows(const VoxelMemory& v, int z, int row_begin, int row_end, SliceWork& work) {
+  const int nx = v.dims[0], ny = v.dims[1], nz = v.dims[2];
+  const std::uint16_t* here = v.slice(z);
+  const std::uint16_t* before = v.slice(z > 0 ? z - 1 : z);
+  const std::uint16_t* after = v.slice(z < nz - 1 ? z + 1 : z);
+  const int z_scale = (z > 0 && z < nz - 1) ? 1 : 2;
+gradient_y:
+  for (int y = row_begin; y < row_end; ++y) {
+    const int y0 = y > 0 ? y - 1 : y, y1 = y < ny - 1 ? y + 1 : y;
+    const int y_scale = (y > 0 && y < ny - 1) ? 1 : 2;
+  gradient_x:
+    for (int x = 0; x < nx; ++x) {
+#pragma HLS PIPELINE II = 1
+      const int x0 = x > 0 ? x - 1 : x, x1 = x < nx - 1 ? x + 1 : x;
+      const int x_scale = (x > 0 && x < nx - 1) ? 1 : 2;
+      const std::size_t i = static_cast<std::size_t>(y) * nx + x;
+      work.gx[i] = x_scale * (here[static_cast<std::size_t>(y) * nx + x1] -
+                              here[static_cast<std::size_t>(y) * nx + x0]);
+      work.gy[i] = y_scale * (here[static_cast<std::size_t>(y1) * nx + x] -
+                              here[static_cast<std::size_t>(y0) * nx + x]);
+      work.gz[i] = z_scale * (after[i] - before[i]);
+    }
+  }
+}
+
+long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
+                         const RegionRegisters& region, const VoxelMemory& volume,
+                         const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
+                         std::uint32_t* opacity) {
+  const Formats& f = regs.formats;
+  const int nx = volume.dims[0], ny = volume.dims[1];
+  const std::uint16_t* slice = volume.slice(work.z);
+  const bool f2b = opacity != nullptr;
+  long long taken = 0;
+composite_row_loop:
+  for (int row = row_begin; row < row_end; ++row) {
+    const int ky = work.y_first + row;
+    const AxisTap ty = axis_tap(work.y[ky].weighted, ny, f);
+    const std::size_t ray_row = static_cast<std::size_t>(ky) * region.x.count;
+  composite_ray_loop:
+    for (int kx = work.x_first; kx <= work.x_last; ++kx) {
+#pragma HLS PIPELINE II = 1
+      const std::size_t ray = ray_row + kx;
+      if (f2b && opacity[ray] >= regs.termination_opacity) continue;
+      ++taken;
+      const AxisTap tx = axis_tap(work.x[kx].weighted, nx, f);
+      const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
+      const std::uint32_t sample = sample_voxels(slice[at], slice[at + 1], slice[at + nx],
+                                                 slice[at + nx + 1], tx.weight, ty.weight, f);
+      if (tables.rgba[sample][3] == 0) continue;  // transparent: nothing to shade or add
+      std::int32_t gradient[3] = {0, 0, 0};
+      if (regs.shader.phong) {
+        const std::vector<std::int32_t>* g[3] = {&work.gx, &work.gy, &work.gz};
+        for (int c = 0; c < 3; ++c) {
+          const std::int32_t* s = g[c]->data();
+          gradient[c] = sample_gradient(s[at], s[at + 1], s[at + nx], s[at + nx + 1], tx.weight,
+                                        ty.weight, f);
+        }
+      }
+      const Rgba16 colour = shade_sample(sample, gradient, tables, regs.shader, f);
+      if (f2b) {
+        composite_f2b(buffer[ray], opacity[ray], colour, f);
+      } else {
+        buffer[ray] = composite_b2f(buffer[ray], colour, f);
+      }
+    }
+  }
+  return taken;
+}
+
+}  // namespace erp::hw

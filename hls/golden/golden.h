@@ -1,0 +1,70 @@
+#pragma once
+// The golden model's untimed composition: per slice, the ray stepper's positions, the gradient
+// slice, and sample -> shade -> composite for a band of rows of the in-volume window. The host
+// side (host/) quantises the plan into these registers, runs the regions and threads the rows.
+
+#include <cstdint>
+#include <vector>
+
+#include "../compositor/compositor.h"
+#include "../ray_stepper/ray_stepper.h"
+#include "../resampler/resampler.h"
+#include "../sampler/sampler.h"
+#include "../shader/shader.h"
+
+namespace erp::hw {
+
+struct RegionRegisters {
+  std::int32_t slice_first = 0, slice_last = -1;
+  WindowAxis x, y;
+  std::int32_t shift_x = 0, shift_y = 0;  // continuation of region index-1's rays
+  AxisRegisters step_x, step_y;           // from the first slice in processing order
+};
+
+struct FrameRegisters {
+  Formats formats = kDefaultFormats;
+  std::int32_t dims[3] = {0, 0, 0};  // render frame
+  bool front_to_back = false;
+  std::uint32_t termination_opacity = 0;  // accum_bits; front to back only
+  ShaderRegisters shader;
+  std::vector<RegionRegisters> regions;
+};
+
+// The volume as volume memory holds it: voxel_bits words in the render frame, x fastest.
+struct VoxelMemory {
+  std::int32_t dims[3] = {0, 0, 0};
+  std::vector<std::uint16_t> words;
+  const std::uint16_t* slice(int z) const {
+    return &words[static_cast<std::size_t>(z) * dims[0] * dims[1]];
+  }
+};
+
+// What one slice needs: positions of every window ray along each axis, the in-volume window
+// (first/last index into those), and the gradient slice when shading.
+struct SliceWork {
+  int z = 0;
+  std::vector<AxisPosition> x, y;
+  int x_first = 0, x_last = -1, y_first = 0, y_last = -1;
+  std::vector<std::int32_t> gx, gy, gz;
+  long long columns() const { return x_last >= x_first ? x_last - x_first + 1 : 0; }
+  long long rows() const { return y_last >= y_first ? y_last - y_first + 1 : 0; }
+};
+
+// Steps both axes to the current slice and finds the in-volume window.
+void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const AxisStepper& sy,
+                   const Formats& f, int z, SliceWork& work);
+
+// Central differences times two (one-sided differences times two at the borders), so every
+// gradient of voxel_bits data is an exact integer. work.gx/gy/gz must already hold a slice;
+// row bands may run concurrently.
+void gradient_rows(const VoxelMemory& volume, int z, int row_begin, int row_end, SliceWork& work);
+
+// Samples rows [row_begin, row_end) of the in-volume window into the region's compositing
+// buffer (window-indexed); front to back also reads and updates the opacity buffer and skips
+// terminated rays. Returns the samples taken.
+long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
+                         const RegionRegisters& region, const VoxelMemory& volume,
+                         const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
+                         std::uint32_t* opacity);
+
+}  // namespace erp::hw

@@ -1,0 +1,108 @@
+#pragma once
+// Shader/classifier: the transfer-function table turns a sample into RGBA; Phong shading from
+// the interpolated central-difference gradient scales the colour through a reflectance table
+// indexed by |N.L|; the result leaves premultiplied in the accumulator format.
+
+#include <cstdint>
+
+#include "erp/formats.h"
+#include "erp_fixed.h"
+#include "hls_stream.h"
+
+namespace erp::hw {
+
+constexpr int kMaxTableEntries = 1 << 16;        // 2^voxel_bits, voxel_bits <= 16
+constexpr int kMaxReflectanceEntries = 1 << 14;  // 2^normal_bits, normal_bits <= 14
+constexpr int kLightFracBits = 14;               // light vector, Q1.14
+constexpr int kAnisotropyFracBits = 15;          // per-axis gradient scale, Q1.15
+
+// Premultiplied RGBA in accum_bits unsigned fraction (full scale 2^accum_bits - 1).
+struct Rgba16 {
+  std::uint32_t r = 0, g = 0, b = 0, a = 0;
+};
+
+struct ShaderTables {
+  std::uint16_t rgba[kMaxTableEntries][4];               // colour_bits RGB, alpha_bits A
+  std::uint16_t reflectance[kMaxReflectanceEntries][2];  // shade, highlight: reflectance_bits
+};
+
+struct ShaderRegisters {
+  std::int32_t light[3] = {0, 0, 0};       // unit headlight in the render frame, Q1.14
+  std::int32_t anisotropy[3] = {0, 0, 0};  // min spacing / axis spacing, Q1.15
+  std::uint32_t zero_gradient_shade = 0;   // shade where the gradient vanishes
+  bool phong = true;
+};
+
+// |N.L| as a reflectance-table index in [0, 2^normal_bits - 1], from a gradient with
+// gradient_frac_bits of fraction. The gradient is normalised exactly: shifted up by an even
+// amount so its squared length fills 62 bits, square-rooted, then divided.
+inline std::uint32_t normal_index(const std::int32_t gradient[3], const ShaderRegisters& regs,
+                                  const Formats& f, bool& zero) {
+  std::int64_t g[3];
+  std::uint64_t length2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    g[i] = round_shift(static_cast<std::int64_t>(gradient[i]) * regs.anisotropy[i],
+                       kAnisotropyFracBits);
+    length2 += static_cast<std::uint64_t>(g[i] * g[i]);
+  }
+  zero = length2 == 0;
+  if (zero) return 0;
+  const int top = highest_bit(length2);
+  const int shift = top < 61 ? (61 - top) & ~1 : 0;
+  const std::uint64_t root = isqrt(length2 << shift);  // |g| * 2^(shift/2)
+  std::int64_t dot = 0;
+  for (int i = 0; i < 3; ++i) dot += g[i] * regs.light[i];
+  if (dot < 0) dot = -dot;
+  const std::uint64_t numerator = (static_cast<std::uint64_t>(dot) << (shift / 2)) *
+                                  static_cast<std::uint64_t>(full_scale(f.normal_bits));
+  const std::uint64_t denominator = root << kLightFracBits;
+  const std::uint64_t index = (numerator + denominator / 2) / denominator;
+  const std::uint64_t max = static_cast<std::uint64_t>(full_scale(f.normal_bits));
+  return static_cast<std::uint32_t>(index > max ? max : index);
+}
+
+// One sample: classify, shade, premultiply. Transparent samples leave as zero at once (the
+// gradient is not needed for them).
+inline Rgba16 shade_sample(std::uint32_t sample, const std::int32_t gradient[3],
+                           const ShaderTables& t, const ShaderRegisters& regs, const Formats& f) {
+  const std::uint16_t* entry = t.rgba[sample];
+  const std::int64_t alpha = entry[3];
+  if (alpha == 0) return {};
+  std::int64_t shade = full_scale(f.reflectance_bits), highlight = 0;
+  bool unit_shade = true;
+  if (regs.phong) {
+    bool zero = false;
+    const std::uint32_t index = normal_index(gradient, regs, f, zero);
+    shade = zero ? regs.zero_gradient_shade : t.reflectance[index][0];
+    highlight = zero ? 0 : t.reflectance[index][1];
+    unit_shade = false;
+  }
+  const int to_accum = f.colour_bits + f.alpha_bits - f.accum_bits;
+  std::int64_t c[3];
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t lit =
+        unit_shade ? entry[i]
+                   : saturate_unsigned(round_shift(entry[i] * shade + (highlight << f.colour_bits),
+                                                   f.reflectance_bits),
+                                       f.colour_bits);
+    c[i] = saturate_unsigned(round_shift(lit * alpha, to_accum), f.accum_bits);
+  }
+  Rgba16 out;
+  out.r = static_cast<std::uint32_t>(c[0]);
+  out.g = static_cast<std::uint32_t>(c[1]);
+  out.b = static_cast<std::uint32_t>(c[2]);
+  out.a = static_cast<std::uint32_t>(
+      saturate_unsigned(round_shift(alpha, f.alpha_bits - f.accum_bits), f.accum_bits));
+  return out;
+}
+
+struct ShaderRequest {
+  std::uint16_t sample = 0;
+  std::int32_t gradient[3] = {0, 0, 0};
+};
+
+// Vitis top: one premultiplied RGBA per request.
+void shader(const ShaderTables& tables, const ShaderRegisters& regs,
+            hls::stream<ShaderRequest>& requests, hls::stream<Rgba16>& colours, int count);
+
+}  // namespace erp::hw

@@ -1,0 +1,3 @@
+# The host driver: quantises the float plan into registers and tables, runs the golden model.
+add_library(erp_host formats_text.cpp golden_frame.cpp registers.cpp)
+target_link_libraries(erp_host PUBLIC erp_hls erp_reference PRIVATE erp_warnings)

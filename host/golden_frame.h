@@ -1,0 +1,28 @@
+#pragma once
+// A whole frame of the bit-exact golden model: the host quantises the plan, the golden
+// composition renders the baseplane in fixed point, and the same float warp as the reference
+// makes the image.
+
+#include <cstdint>
+#include <vector>
+
+#include "hls/golden/golden.h"
+#include "reference/frame.h"
+
+namespace erp::host {
+
+struct GoldenFrame {
+  Frame frame;  // baseplane as floats (word / 2^accum_bits), image, stats, times
+  std::vector<hw::Rgba16> baseplane_words;
+  std::uint64_t baseplane_hash = 0;  // FNV-1a over the baseplane words
+  std::uint64_t image_hash = 0;      // FNV-1a over the 8-bit RGB image
+};
+
+GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options,
+                                const hw::Formats& formats, ThreadPool& pool);
+
+// FNV-1a, 64 bit: a content hash for stats and regressions.
+std::uint64_t fnv1a(const void* data, std::size_t bytes,
+                    std::uint64_t seed = 1469598103934665603ull);
+
+}  // namespace erp::host

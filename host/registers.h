@@ -1,0 +1,32 @@
+#pragma once
+// The host driver's side of the fixed-point pipeline: the float plan, transfer function and
+// view quantised into the register values and tables the hardware steps with.
+
+#include <memory>
+
+#include "hls/golden/golden.h"
+#include "reference/plan.h"
+#include "reference/renderer.h"
+#include "reference/transfer_function.h"
+#include "reference/view.h"
+
+namespace erp::host {
+
+// Throws InputError for widths outside their ranges in constraints/formats.json.
+void check_formats(const hw::Formats& f);
+
+// Round-to-nearest quantisation of x into Q(frac_bits).
+std::int64_t to_fixed(double x, int frac_bits);
+
+hw::FrameRegisters make_registers(const RenderPlan& plan, const Camera& camera,
+                                  const RenderOptions& options, const hw::Formats& formats);
+
+// The transfer-function table (2^voxel_bits entries, entry i at intensity i / (2^voxel_bits-1))
+// and the reflectance table, quantised from the float models.
+std::unique_ptr<hw::ShaderTables> make_tables(const TransferFunction& tf, const PhongParams& phong,
+                                              const hw::Formats& formats);
+
+// Windowed intensities [0,1] in the render frame -> voxel_bits words.
+hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& formats);
+
+}  // namespace erp::host
