@@ -19,7 +19,7 @@ using hw::Rgba16;
 
 struct RegionBuffer {
   std::vector<Rgba16> rays;
-  std::vector<std::uint32_t> opacity;  // front to back only
+  std::vector<std::uint32_t> opacity;  // front to back: opacity in front of the region
 };
 
 class GoldenRenderer {
@@ -106,42 +106,38 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
       renderer.render_region(i, buffer, result.slices, result.samples);
     }
   } else {
-    // Opacity travels back with the rays (split at each boundary); each region's attenuated
-    // colour is gathered to the baseplane through the Bartlett merges, as in the reference.
-    std::vector<std::vector<Rgba16>> colour(count);
-    std::vector<Rgba16> opacity_rays;
+    // As the reference: each region's own part, the opacity in front split to the next region
+    // for early termination, then the parts combined from the back.
+    std::vector<std::vector<Rgba16>> own(count);
+    std::vector<Rgba16> in_front;
     for (int i = 0; i < count; ++i) {
       const hw::RegionRegisters& r = regs.regions[i];
       std::vector<Rgba16> split(window_size(r));
       if (i > 0) {
         const hw::RegionRegisters& front = regs.regions[i - 1];
-        hw::bilinear_split(opacity_rays.data(), front.x, front.y, r.shift_x, r.shift_y,
-                           split.data(), r.x, r.y, formats);
+        hw::bilinear_split(in_front.data(), front.x, front.y, r.shift_x, r.shift_y, split.data(),
+                           r.x, r.y, formats);
       }
       buffer.rays.assign(window_size(r), Rgba16{});
       buffer.opacity.resize(window_size(r));
       for (std::size_t k = 0; k < split.size(); ++k) buffer.opacity[k] = split[k].a;
       renderer.render_region(i, buffer, result.slices, result.samples);
-      opacity_rays.assign(window_size(r), Rgba16{});
-      for (std::size_t k = 0; k < split.size(); ++k) opacity_rays[k].a = buffer.opacity[k];
-      colour[i] = std::move(buffer.rays);
+      in_front.assign(window_size(r), Rgba16{});
+      for (std::size_t k = 0; k < split.size(); ++k) {
+        in_front[k].a = hw::opacity_through(buffer.opacity[k], buffer.rays[k].a, formats);
+      }
+      own[i] = std::move(buffer.rays);
     }
     for (int i = count - 1; i >= 1; --i) {
       const hw::RegionRegisters &back = regs.regions[i], &front = regs.regions[i - 1];
-      std::vector<Rgba16> merged(window_size(front));
-      hw::bartlett_merge(colour[i].data(), back.x, back.y, back.shift_x, back.shift_y,
-                         merged.data(), front.x, front.y, formats);
-      for (std::size_t k = 0; k < merged.size(); ++k) {
-        Rgba16& a = colour[i - 1][k];
-        const Rgba16& b = merged[k];
-        auto add = [&](std::uint32_t x, std::uint32_t y) {
-          return static_cast<std::uint32_t>(
-              hw::saturate_unsigned(std::int64_t{x} + y, formats.accum_bits));
-        };
-        a = {add(a.r, b.r), add(a.g, b.g), add(a.b, b.b), add(a.a, b.a)};
+      std::vector<Rgba16> behind(window_size(front));
+      hw::bartlett_merge(own[i].data(), back.x, back.y, back.shift_x, back.shift_y, behind.data(),
+                         front.x, front.y, formats);
+      for (std::size_t k = 0; k < behind.size(); ++k) {
+        own[i - 1][k] = hw::composite_b2f(behind[k], own[i - 1][k], formats);
       }
     }
-    buffer.rays = std::move(colour[0]);
+    buffer.rays = std::move(own[0]);
   }
   f.times.render_s = seconds_since(t);
 

@@ -82,8 +82,11 @@ hw::FrameRegisters make_registers(const RenderPlan& plan, const Camera& camera,
     s.anisotropy[a] =
         static_cast<std::int32_t>(to_fixed(min_spacing / plan.spacing[a], hw::kAnisotropyFracBits));
   }
-  s.zero_gradient_shade = static_cast<std::uint32_t>(
-      to_fraction(options.phong.ambient + options.phong.diffuse, f.reflectance_bits));
+  // The fixed gradient is 2 * (2^voxel_bits - 1) * 2^gradient_frac_bits * min spacing times
+  // the physical one, so the fade length scales the same way.
+  s.fade_length = std::max<std::int64_t>(
+      1, to_fixed(options.phong.gradient_fade * 2.0 * ((1 << f.voxel_bits) - 1) * min_spacing,
+                  f.gradient_frac_bits));
   return regs;
 }
 

@@ -108,10 +108,11 @@ class SliceRenderer {
     per_thread_samples_.resize(pool.size());
   }
 
-  // Samples slice z into `buffer` (region's window). Back to front composites each sample under
-  // the partial ray; front to back accumulates in front of it, reading and updating the ray's
-  // opacity in `opacity` and skipping rays already past the termination opacity.
-  SliceStat sample_slice(int z, RayBuffer& buffer, RayBuffer* opacity) {
+  // Samples slice z into `buffer` (region's window). Back to front composites each sample in
+  // front of the partial ray; front to back accumulates the region's own part behind what the
+  // ray already holds, and skips rays whose opacity, with what lies in front of the region
+  // (`inherited`), has reached the termination opacity.
+  SliceStat sample_slice(int z, RayBuffer& buffer, const RayBuffer* inherited) {
     const SliceRays s = plan_.slice_rays(z);
     SliceStat stat{z, s.region, s.columns(), s.rows(), 0};
     if (s.samples() == 0) return stat;
@@ -126,7 +127,7 @@ class SliceRenderer {
     const PhongParams& ph = options_.phong;
     const float lx = static_cast<float>(light_.x), ly = static_cast<float>(light_.y),
                 lz = static_cast<float>(light_.z);
-    const bool f2b = opacity != nullptr;
+    const bool f2b = inherited != nullptr;
     const float stop = options_.termination_opacity;
     std::fill(per_thread_samples_.begin(), per_thread_samples_.end(), 0);
 
@@ -137,9 +138,10 @@ class SliceRenderer {
         const std::size_t yoff = static_cast<std::size_t>(ty.index[row]) * stride;
         const float fy = ty.frac[row];
         Rgba* out = &buffer.at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo);
-        Rgba* cover = f2b ? &opacity->at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo) : nullptr;
+        const Rgba* front =
+            f2b ? &inherited->at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo) : nullptr;
         for (std::size_t c = 0; c < tx.index.size(); ++c) {
-          if (f2b && cover[c].a >= stop) continue;
+          if (f2b && front[c].a + (1 - front[c].a) * out[c].a >= stop) continue;
           ++taken;
           const std::size_t base = yoff + static_cast<std::size_t>(tx.index[c]);
           const float fx = tx.frac[c];
@@ -150,14 +152,15 @@ class SliceRenderer {
             const float gx = bilerp(&gradients_.gx[base], stride, fx, fy);
             const float gy = bilerp(&gradients_.gy[base], stride, fx, fy);
             const float gz = bilerp(&gradients_.gz[base], stride, fx, fy);
-            const float len2 = gx * gx + gy * gy + gz * gz;
-            if (len2 > 1e-12f) {
-              const float ndotl = std::fabs(gx * lx + gy * ly + gz * lz) / std::sqrt(len2);
-              shade = ph.ambient + ph.diffuse * ndotl;
-              highlight = ph.specular * std::pow(ndotl, ph.shininess);
-            } else {
-              shade = ph.ambient + ph.diffuse;
-            }
+            // Shading fades in with the gradient's length: where it is too small to have a
+            // direction (flat interiors, quantisation noise) the sample is lit as facing the
+            // light, and the blend keeps the result continuous in the gradient.
+            const float length = std::sqrt(gx * gx + gy * gy + gz * gz);
+            const float fade = std::min(1.0f, length / ph.gradient_fade);
+            const float ndotl = length > 0 ? std::fabs(gx * lx + gy * ly + gz * lz) / length : 0.0f;
+            const float facing = ndotl + (1 - ndotl) * (1 - fade);
+            shade = ph.ambient + ph.diffuse * facing;
+            highlight = ph.specular * std::pow(ndotl, ph.shininess) * fade;
           }
           const float a = sample.a;
           const float cr = std::min(1.0f, sample.r * shade + highlight) * a;
@@ -168,9 +171,8 @@ class SliceRenderer {
             const float t = 1 - a;
             acc = {cr + t * acc.r, cg + t * acc.g, cb + t * acc.b, a + t * acc.a};
           } else {
-            const float t = 1 - cover[c].a;
+            const float t = 1 - acc.a;
             acc.r += t * cr, acc.g += t * cg, acc.b += t * cb, acc.a += t * a;
-            cover[c].a += t * a;
           }
         }
       }
@@ -218,28 +220,34 @@ RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan
     return result;
   }
 
-  // Front to back: opacity (1 - transmittance) travels with the rays and is split at each
-  // boundary; each region's colour, already attenuated by the opacity in front of it, is
-  // gathered back to the baseplane through the same Bartlett merges the back-to-front order
-  // uses (the gather is linear, so its order is free).
-  std::vector<RayBuffer> colour(count);
-  RayBuffer opacity;
+  // Front to back: each region composites its own part of every ray; the opacity in front of
+  // the region travels with the rays, split at each boundary, and only decides early
+  // termination. The parts are then combined from the back, each region over the Bartlett
+  // merge of the ones behind it, which is the back-to-front result whenever no ray stopped.
+  std::vector<RayBuffer> own(count);
+  RayBuffer in_front;
   for (int i = 0; i < count; ++i) {
     const Region& r = plan.regions[i];
-    opacity = i == 0 ? RayBuffer(r.x, r.y) : bilinear_split(opacity, r);
-    colour[i] = RayBuffer(r.x, r.y);
-    for (int z = r.slice_first; z <= r.slice_last; ++z)
-      record(slices.sample_slice(z, colour[i], &opacity));
-  }
-  for (int i = count - 1; i >= 1; --i) {
-    const RayBuffer merged = bartlett_merge(colour[i], plan.regions[i], plan.regions[i - 1]);
-    for (std::size_t k = 0; k < merged.rays.size(); ++k) {
-      Rgba& a = colour[i - 1].rays[k];
-      const Rgba& b = merged.rays[k];
-      a = {a.r + b.r, a.g + b.g, a.b + b.b, a.a + b.a};
+    in_front = i == 0 ? RayBuffer(r.x, r.y) : bilinear_split(in_front, r);
+    own[i] = RayBuffer(r.x, r.y);
+    for (int z = r.slice_first; z <= r.slice_last; ++z) {
+      record(slices.sample_slice(z, own[i], &in_front));
+    }
+    for (std::size_t k = 0; k < in_front.rays.size(); ++k) {
+      float& o = in_front.rays[k].a;
+      o += (1 - o) * own[i].rays[k].a;
     }
   }
-  result.baseplane = std::move(colour[0]);
+  for (int i = count - 1; i >= 1; --i) {
+    const RayBuffer behind = bartlett_merge(own[i], plan.regions[i], plan.regions[i - 1]);
+    for (std::size_t k = 0; k < behind.rays.size(); ++k) {
+      Rgba& a = own[i - 1].rays[k];
+      const Rgba& b = behind.rays[k];
+      const float t = 1 - a.a;
+      a = {a.r + t * b.r, a.g + t * b.g, a.b + t * b.b, a.a + t * b.a};
+    }
+  }
+  result.baseplane = std::move(own[0]);
   return result;
 }
 

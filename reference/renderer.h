@@ -16,9 +16,12 @@ enum class Shading { kNone, kPhong };
 Shading parse_shading(const std::string& name);
 
 // Phong with a headlight (light and viewer along the view direction), two-sided, applied to the
-// transfer function's colour; normals from central-difference gradients in physical units.
+// transfer function's colour; normals from central-difference gradients in physical units
+// (normalised intensity per unit of spacing). Below `gradient_fade` the shading fades towards
+// "facing the light" in proportion to the gradient's length.
 struct PhongParams {
   float ambient = 0.25f, diffuse = 0.7f, specular = 0.3f, shininess = 24.0f;
+  float gradient_fade = 0.02f;
 };
 
 struct RenderOptions {

@@ -16,3 +16,7 @@ erp_test(test_render render test_render.cpp)
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:erp>)
 add_test(NAME cli_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_bad_input cli_render PROPERTIES LABELS "cli")
+
+add_executable(test_golden test_golden.cpp)
+target_link_libraries(test_golden PRIVATE erp_host erp_warnings GTest::gtest_main)
+gtest_discover_tests(test_golden PROPERTIES LABELS "golden" DISCOVERY_TIMEOUT 60)

@@ -21,15 +21,16 @@ inline Rgba16 composite_b2f(const Rgba16& acc, const Rgba16& s, const Formats& f
   return {over(s.r, acc.r), over(s.g, acc.g), over(s.b, acc.b), over(s.a, acc.a)};
 }
 
-// acc += (1 - opacity) * sample and opacity += (1 - opacity) * sample.a.
-inline void composite_f2b(Rgba16& acc, std::uint32_t& opacity, const Rgba16& s, const Formats& f) {
-  const std::int64_t through = (std::int64_t{1} << f.accum_bits) - opacity;
-  auto add = [&](std::uint32_t sum, std::uint32_t value) {
-    return static_cast<std::uint32_t>(
-        saturate_unsigned(sum + round_shift(through * value, f.accum_bits), f.accum_bits));
-  };
-  acc = {add(acc.r, s.r), add(acc.g, s.g), add(acc.b, s.b), add(acc.a, s.a)};
-  opacity = add(opacity, s.a);
+// Front to back: acc += (1 - acc.a) * sample, per channel.
+inline Rgba16 composite_f2b(const Rgba16& acc, const Rgba16& s, const Formats& f) {
+  return composite_b2f(s, acc, f);  // acc in front of the sample: the same "over"
+}
+
+// Opacity of a ray that has `front` in front of `own`: front + (1 - front) * own.
+inline std::uint32_t opacity_through(std::uint32_t front, std::uint32_t own, const Formats& f) {
+  const std::int64_t through = (std::int64_t{1} << f.accum_bits) - front;
+  return static_cast<std::uint32_t>(
+      saturate_unsigned(front + round_shift(through * own, f.accum_bits), f.accum_bits));
 }
 
 struct CompositorBeat {

@@ -58,11 +58,11 @@ gradient_y:
 long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
                          const RegionRegisters& region, const VoxelMemory& volume,
                          const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
-                         std::uint32_t* opacity) {
+                         const std::uint32_t* in_front) {
   const Formats& f = regs.formats;
   const int nx = volume.dims[0], ny = volume.dims[1];
   const std::uint16_t* slice = volume.slice(work.z);
-  const bool f2b = opacity != nullptr;
+  const bool f2b = in_front != nullptr;
   long long taken = 0;
 composite_row_loop:
   for (int row = row_begin; row < row_end; ++row) {
@@ -73,7 +73,9 @@ composite_row_loop:
     for (int kx = work.x_first; kx <= work.x_last; ++kx) {
 #pragma HLS PIPELINE II = 1
       const std::size_t ray = ray_row + kx;
-      if (f2b && opacity[ray] >= regs.termination_opacity) continue;
+      if (f2b && opacity_through(in_front[ray], buffer[ray].a, f) >= regs.termination_opacity) {
+        continue;
+      }
       ++taken;
       const AxisTap tx = axis_tap(work.x[kx].weighted, nx, f);
       const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
@@ -91,7 +93,7 @@ composite_row_loop:
       }
       const Rgba16 colour = shade_sample(sample, gradient, tables, regs.shader, f);
       if (f2b) {
-        composite_f2b(buffer[ray], opacity[ray], colour, f);
+        buffer[ray] = composite_f2b(buffer[ray], colour, f);
       } else {
         buffer[ray] = composite_b2f(buffer[ray], colour, f);
       }

@@ -60,11 +60,12 @@ void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const A
 void gradient_rows(const VoxelMemory& volume, int z, int row_begin, int row_end, SliceWork& work);
 
 // Samples rows [row_begin, row_end) of the in-volume window into the region's compositing
-// buffer (window-indexed); front to back also reads and updates the opacity buffer and skips
-// terminated rays. Returns the samples taken.
+// buffer (window-indexed). Front to back, the buffer holds the region's own part of each ray
+// and `in_front` the opacity in front of the region; rays past the termination opacity are
+// skipped. Returns the samples taken.
 long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
                          const RegionRegisters& region, const VoxelMemory& volume,
                          const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
-                         std::uint32_t* opacity);
+                         const std::uint32_t* in_front);
 
 }  // namespace erp::hw

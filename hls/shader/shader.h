@@ -29,15 +29,23 @@ struct ShaderTables {
 struct ShaderRegisters {
   std::int32_t light[3] = {0, 0, 0};       // unit headlight in the render frame, Q1.14
   std::int32_t anisotropy[3] = {0, 0, 0};  // min spacing / axis spacing, Q1.15
-  std::uint32_t zero_gradient_shade = 0;   // shade where the gradient vanishes
+  // Scaled gradient length (gradient_frac_bits units) above which shading is at full strength;
+  // below it the sample fades towards "facing the light" in proportion to the length.
+  std::int64_t fade_length = 1;
   bool phong = true;
 };
 
-// |N.L| as a reflectance-table index in [0, 2^normal_bits - 1], from a gradient with
-// gradient_frac_bits of fraction. The gradient is normalised exactly: shifted up by an even
-// amount so its squared length fills 62 bits, square-rooted, then divided.
-inline std::uint32_t normal_index(const std::int32_t gradient[3], const ShaderRegisters& regs,
-                                  const Formats& f, bool& zero) {
+// |N.L| and the shading strength of a gradient with gradient_frac_bits of fraction, both as
+// normal_bits fractions: |N.L| in [0, 2^n - 1] (the reflectance-table index), strength in
+// [0, 2^n]. The gradient is normalised exactly: shifted up by an even amount so its squared
+// length fills 62 bits, square-rooted, then divided.
+struct NormalTerms {
+  std::uint32_t ndotl = 0;
+  std::uint32_t strength = 0;
+};
+
+inline NormalTerms normal_terms(const std::int32_t gradient[3], const ShaderRegisters& regs,
+                                const Formats& f) {
   std::int64_t g[3];
   std::uint64_t length2 = 0;
   for (int i = 0; i < 3; ++i) {
@@ -45,20 +53,24 @@ inline std::uint32_t normal_index(const std::int32_t gradient[3], const ShaderRe
                        kAnisotropyFracBits);
     length2 += static_cast<std::uint64_t>(g[i] * g[i]);
   }
-  zero = length2 == 0;
-  if (zero) return 0;
+  NormalTerms t;
+  if (length2 == 0) return t;
   const int top = highest_bit(length2);
   const int shift = top < 61 ? (61 - top) & ~1 : 0;
   const std::uint64_t root = isqrt(length2 << shift);  // |g| * 2^(shift/2)
   std::int64_t dot = 0;
   for (int i = 0; i < 3; ++i) dot += g[i] * regs.light[i];
   if (dot < 0) dot = -dot;
-  const std::uint64_t numerator = (static_cast<std::uint64_t>(dot) << (shift / 2)) *
-                                  static_cast<std::uint64_t>(full_scale(f.normal_bits));
-  const std::uint64_t denominator = root << kLightFracBits;
-  const std::uint64_t index = (numerator + denominator / 2) / denominator;
   const std::uint64_t max = static_cast<std::uint64_t>(full_scale(f.normal_bits));
-  return static_cast<std::uint32_t>(index > max ? max : index);
+  const std::uint64_t numerator = (static_cast<std::uint64_t>(dot) << (shift / 2)) * max;
+  const std::uint64_t denominator = root << kLightFracBits;
+  const std::uint64_t ndotl = (numerator + denominator / 2) / denominator;
+  t.ndotl = static_cast<std::uint32_t>(ndotl > max ? max : ndotl);
+  const std::uint64_t one = std::uint64_t{1} << f.normal_bits;
+  const std::uint64_t reference = static_cast<std::uint64_t>(regs.fade_length) << (shift / 2);
+  const std::uint64_t strength = ((root << f.normal_bits) + reference / 2) / reference;
+  t.strength = static_cast<std::uint32_t>(strength > one ? one : strength);
+  return t;
 }
 
 // One sample: classify, shade, premultiply. Transparent samples leave as zero at once (the
@@ -68,23 +80,24 @@ inline Rgba16 shade_sample(std::uint32_t sample, const std::int32_t gradient[3],
   const std::uint16_t* entry = t.rgba[sample];
   const std::int64_t alpha = entry[3];
   if (alpha == 0) return {};
-  std::int64_t shade = full_scale(f.reflectance_bits), highlight = 0;
-  bool unit_shade = true;
+  std::int64_t shade = 0, highlight = 0;
   if (regs.phong) {
-    bool zero = false;
-    const std::uint32_t index = normal_index(gradient, regs, f, zero);
-    shade = zero ? regs.zero_gradient_shade : t.reflectance[index][0];
-    highlight = zero ? 0 : t.reflectance[index][1];
-    unit_shade = false;
+    const NormalTerms n = normal_terms(gradient, regs, f);
+    // facing = ndotl + (1 - ndotl) * (1 - strength)
+    const std::int64_t max = full_scale(f.normal_bits);
+    const std::int64_t weak = (std::int64_t{1} << f.normal_bits) - n.strength;
+    const std::int64_t facing = n.ndotl + round_shift((max - n.ndotl) * weak, f.normal_bits);
+    shade = t.reflectance[facing][0];
+    highlight = round_shift(std::int64_t{t.reflectance[n.ndotl][1]} * n.strength, f.normal_bits);
   }
   const int to_accum = f.colour_bits + f.alpha_bits - f.accum_bits;
   std::int64_t c[3];
   for (int i = 0; i < 3; ++i) {
     const std::int64_t lit =
-        unit_shade ? entry[i]
-                   : saturate_unsigned(round_shift(entry[i] * shade + (highlight << f.colour_bits),
-                                                   f.reflectance_bits),
-                                       f.colour_bits);
+        !regs.phong ? entry[i]
+                    : saturate_unsigned(round_shift(entry[i] * shade + (highlight << f.colour_bits),
+                                                    f.reflectance_bits),
+                                        f.colour_bits);
     c[i] = saturate_unsigned(round_shift(lit * alpha, to_accum), f.accum_bits);
   }
   Rgba16 out;

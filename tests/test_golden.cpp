@@ -1,0 +1,182 @@
+// The fixed-point golden model against the float reference: whole frames within the error
+// budget, determinism, and the plan and filter facts the float model satisfies.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "host/golden_frame.h"
+#include "host/registers.h"
+#include "reference/frame.h"
+#include "test_support.h"
+
+namespace erp {
+namespace {
+
+Scene scene_of(const std::string& phantom_or_file, int size) {
+  SceneRequest req;
+  if (phantom_or_file.find('/') == std::string::npos) {
+    req.phantom = phantom_or_file;
+  } else {
+    req.volume_path = phantom_or_file;
+  }
+  req.width = req.height = size;
+  return load_scene(req);
+}
+
+struct Pair {
+  Frame reference;
+  host::GoldenFrame golden;
+  ImageDifference diff;
+};
+
+Pair both(const Scene& s, const RenderOptions& opt = {}, int threads = 2) {
+  ThreadPool pool(threads);
+  Pair p{render_frame(s, opt, pool), host::render_golden_frame(s, opt, hw::kDefaultFormats, pool), {}};
+  p.diff = compare_rgb8(p.golden.frame.image, p.reference.image);
+  return p;
+}
+
+void expect_within_budget(const Pair& p, const std::string& what) {
+  std::printf("%-40s fixed vs float: PSNR %6.2f dB, max %d/255, mean %.4f; samples %lld\n",
+              what.c_str(), p.diff.psnr_db, p.diff.max_abs, p.diff.mean_abs,
+              p.golden.frame.result.samples);
+  EXPECT_GE(p.diff.psnr_db, 45.0) << what;
+  EXPECT_LE(p.diff.max_abs, 3) << what;
+}
+
+TEST(Golden, CheckerPaperViewsWithinBudget) {
+  Scene s = scene_of("checker", 512);
+  expect_within_budget(both(s), "checker:256 eye -64, 127 deg");
+  s.view.eye = {128, 128, -128};
+  s.view.fov_deg = 90;
+  expect_within_budget(both(s), "checker:256 eye -128, 90 deg");
+}
+
+TEST(Golden, Colin27MriWithinBudget) {
+  const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
+  ASSERT_TRUE(std::filesystem::exists(ch2)) << "install Debian's mricron-data";
+  Scene s = scene_of(ch2, 512);
+  expect_within_budget(both(s), "ch2 default view");
+  s.view.eye = {-150, 108, 90};  // from the side, close: several regions
+  s.view.look_at = {90, 108, 90};
+  s.view.up = {0, 0, -1};
+  s.view.fov_deg = 70;
+  expect_within_budget(both(s), "ch2 from the -x side");
+}
+
+TEST(Golden, EveryMethodOrderAndShadingWithinBudget) {
+  const Scene s = scene_of("checker:96", 256);
+  for (Method m : {Method::kEr, Method::kUnder, Method::kOver}) {
+    for (Order o : {Order::kBackToFront, Order::kFrontToBack}) {
+      for (Shading sh : {Shading::kPhong, Shading::kNone}) {
+        RenderOptions opt;
+        opt.method = m, opt.order = o, opt.shading = sh;
+        expect_within_budget(both(s, opt), method_name(m) + " " + order_name(o) +
+                                               (sh == Shading::kPhong ? " phong" : " none"));
+      }
+    }
+  }
+}
+
+TEST(Golden, EyesVeryNearAndVeryFarWithinBudget) {
+  Scene s = scene_of("grid:64", 256);
+  for (double e : {0.25, 1.0, 3.5, 1000.0}) {
+    s.view.eye = {31.3, 30.6, -e};
+    s.view.look_at = {31.5, 31.5, 31.5};
+    s.view.fov_deg = e > 100 ? 4 : 120;
+    expect_within_budget(both(s), "grid:64 eye distance " + std::to_string(e));
+  }
+}
+
+TEST(Golden, SameBytesForAnyThreadCountAndRun) {
+  const Scene s = scene_of("checker:64:3", 128);
+  for (Order o : {Order::kBackToFront, Order::kFrontToBack}) {
+    RenderOptions opt;
+    opt.order = o;
+    ThreadPool one(1);
+    const auto first = host::render_golden_frame(s, opt, hw::kDefaultFormats, one);
+    for (int threads : {1, 2, 3}) {
+      ThreadPool pool(threads);
+      const auto again = host::render_golden_frame(s, opt, hw::kDefaultFormats, pool);
+      EXPECT_EQ(again.baseplane_hash, first.baseplane_hash) << threads;
+      EXPECT_EQ(again.image_hash, first.image_hash) << threads;
+      EXPECT_TRUE(again.baseplane_words.size() == first.baseplane_words.size());
+    }
+    std::printf("%s baseplane hash %016llx\n", order_name(o).c_str(),
+                static_cast<unsigned long long>(first.baseplane_hash));
+  }
+}
+
+// Per-slice counts (SPEC section 1): the fixed positions give the same in-volume rays as the
+// float plan, so the bounds of equations 13 and 14 hold for the golden model too.
+TEST(Golden, PerSliceCountsMatchTheFloatPlan) {
+  const int n = 48;
+  for (double e : {1.0, 5.0, 13.0, 47.0, 200.0}) {
+    for (Method m : {Method::kEr, Method::kUnder, Method::kOver}) {
+      Scene s = scene_of("checker:48", 64);
+      s.view.eye = {24, 20, -e};
+      s.view.look_at = {24, 20, 24};
+      ThreadPool pool(2);
+      RenderOptions opt;
+      opt.method = m;
+      const auto g = host::render_golden_frame(s, opt, hw::kDefaultFormats, pool);
+      const RenderPlan& plan = g.frame.result.plan;
+      for (const SliceStat& st : g.frame.result.slices) {
+        const SliceRays r = plan.slice_rays(st.z);
+        EXPECT_EQ(st.columns, r.columns()) << method_name(m) << " e " << e << " z " << st.z;
+        EXPECT_EQ(st.rows, r.rows()) << method_name(m) << " e " << e << " z " << st.z;
+        EXPECT_EQ(st.samples, st.columns * st.rows);
+        if (m == Method::kEr) {
+          EXPECT_GE(st.samples, n * n);
+          EXPECT_LE(st.samples, 4 * n * n);
+        }
+      }
+    }
+  }
+}
+
+// Equation 6 and section 3.1 in fixed point: an impulse of 255*256 (so no rounding is needed)
+// through two merges gives 255 * [1,2,3,4,3,2,1] x [...] exactly, and a region-i impulse of
+// 15*16^i reaches the baseplane with total weight 1/4^i, exactly.
+TEST(Golden, FixedMergesKeepTheBartlettWeights) {
+  const RenderPlan plan = test::plan_for(64, {31, 31, -4});
+  const hw::FrameRegisters regs =
+      host::make_registers(plan, test::camera_at({31, 31, -4}, {31, 31, 31}), {}, hw::kDefaultFormats);
+  auto merge_down = [&](std::vector<hw::Rgba16> buf, int from) {
+    for (int i = from; i > 0; --i) {
+      const hw::RegionRegisters &back = regs.regions[i], &front = regs.regions[i - 1];
+      std::vector<hw::Rgba16> out(static_cast<std::size_t>(front.x.count) * front.y.count);
+      hw::bartlett_merge(buf.data(), back.x, back.y, back.shift_x, back.shift_y, out.data(),
+                         front.x, front.y, hw::kDefaultFormats);
+      buf = std::move(out);
+    }
+    return buf;
+  };
+  const hw::RegionRegisters &r0 = regs.regions[0], &r1 = regs.regions[1], &r2 = regs.regions[2];
+  const int jx = 31, jy = 31;  // the ray under the eye
+  const int cx = 2 * (2 * jx - r1.shift_x) - r2.shift_x, cy = 2 * (2 * jy - r1.shift_y) - r2.shift_y;
+  const int tent[9] = {0, 1, 2, 3, 4, 3, 2, 1, 0};
+  for (int dy = -4; dy <= 4; ++dy) {
+    for (int dx = -4; dx <= 4; ++dx) {
+      std::vector<hw::Rgba16> impulse(static_cast<std::size_t>(r2.x.count) * r2.y.count);
+      impulse[static_cast<std::size_t>(cy + dy - r2.y.first) * r2.x.count + (cx + dx - r2.x.first)].a =
+          255 * 256;
+      const auto out = merge_down(impulse, 2);
+      const auto got = out[static_cast<std::size_t>(jy - r0.y.first) * r0.x.count + (jx - r0.x.first)].a;
+      EXPECT_EQ(got, static_cast<std::uint32_t>(255 * tent[dx + 4] * tent[dy + 4])) << dx << "," << dy;
+    }
+  }
+  for (int i = 1; i <= 3; ++i) {
+    const hw::RegionRegisters& r = regs.regions[i];
+    std::vector<hw::Rgba16> impulse(static_cast<std::size_t>(r.x.count) * r.y.count);
+    const std::uint32_t value = 15u << (4 * i);
+    impulse[static_cast<std::size_t>(r.y.count / 2) * r.x.count + r.x.count / 2 + 1].a = value;
+    long long total = 0;
+    for (const hw::Rgba16& v : merge_down(impulse, i)) total += v.a;
+    EXPECT_EQ(total * (1ll << (2 * i)), value) << "region " << i;
+  }
+}
+
+}  // namespace
+}  // namespace erp
