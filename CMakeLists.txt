@@ -40,6 +40,10 @@ if(ERP_SANITIZE)
   target_link_options(erp_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(ERP_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # Every bit width comes from constraints/formats.json through one generated header.
 include(cmake/GenerateFormats.cmake)
 set(ERP_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
@@ -53,6 +57,5 @@ add_subdirectory(host)
 add_subdirectory(app)
 
 if(ERP_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

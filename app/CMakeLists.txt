@@ -2,6 +2,7 @@ add_executable(erp
   bench_command.cpp
   main.cpp
   phantom_command.cpp
+  precision_command.cpp
   render_command.cpp
   scene_options.cpp
 )

@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "host/golden_frame.h"
 #include "reference/error.h"
 #include "reference/frame.h"
 #include "reference/stats.h"
@@ -13,16 +14,24 @@ namespace {
 
 struct BenchArgs {
   int size = 256, repeat = 3, threads = 0;
-  std::string methods = "er,er-f2b,under,over", image = "512x512", json;
+  std::string methods = "er,er-f2b,under,over,fixed-er,fixed-er-f2b", image = "512x512", json;
 };
 
 struct Variant {
   std::string name;
   RenderOptions options;
+  bool fixed = false;
 };
 
 Variant parse_variant(const std::string& name) {
   Variant v{name, {}};
+  // "fixed-<method>" is the golden model of the same method.
+  if (name.rfind("fixed-", 0) == 0) {
+    v = parse_variant(name.substr(6));
+    v.name = name;
+    v.fixed = true;
+    return v;
+  }
   if (name == "er") return v;
   if (name == "er-f2b") {
     v.options.order = Order::kFrontToBack;
@@ -32,7 +41,8 @@ Variant parse_variant(const std::string& name) {
     v.options.method = parse_method(name);
     return v;
   }
-  throw InputError("unknown bench method '" + name + "' (expected er, er-f2b, under, over)");
+  throw InputError("unknown bench method '" + name +
+                   "' (expected er, er-f2b, under, over, each optionally prefixed fixed-)");
 }
 
 void run_bench(const BenchArgs& args) {
@@ -56,23 +66,26 @@ void run_bench(const BenchArgs& args) {
       "best of %d\n",
       args.size, scene.view.eye.x, scene.view.eye.y, scene.view.eye.z, scene.view.fov_deg,
       scene.view.width, scene.view.height, pool.size(), args.repeat);
-  std::printf("%-10s %-9s %14s %12s %12s %14s\n", "model", "method", "samples", "render ms",
+  std::printf("%-10s %-13s %14s %12s %12s %14s\n", "model", "method", "samples", "render ms",
               "frame ms", "Msamples/s");
   nlohmann::json rows = nlohmann::json::array();
   for (const Variant& v : variants) {
     double best_render = 1e300, best_frame = 1e300;
     long long samples = 0;
     for (int r = 0; r < args.repeat; ++r) {
-      const Frame f = render_frame(scene, v.options, pool);
+      const Frame f =
+          v.fixed ? host::render_golden_frame(scene, v.options, hw::kDefaultFormats, pool).frame
+                  : render_frame(scene, v.options, pool);
       best_render = std::min(best_render, f.times.render_s);
       best_frame = std::min(best_frame, f.times.prepare_s + f.times.render_s + f.times.warp_s);
       samples = f.result.samples;
     }
     const double rate = samples / best_render / 1e6;
-    std::printf("%-10s %-9s %14lld %12.1f %12.1f %14.1f\n", "float", v.name.c_str(), samples,
+    const char* model = v.fixed ? "fixed" : "float";
+    std::printf("%-10s %-13s %14lld %12.1f %12.1f %14.1f\n", model, v.name.c_str(), samples,
                 best_render * 1e3, best_frame * 1e3, rate);
     std::fflush(stdout);
-    rows.push_back({{"model", "float"},
+    rows.push_back({{"model", model},
                     {"method", v.name},
                     {"samples", samples},
                     {"render_ms", best_render * 1e3},
@@ -89,7 +102,8 @@ void add_bench_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Time each method on the paper's checker scene");
   cmd->add_option("--volume-size", args->size, "Phantom size N (N^3 voxels)")
       ->capture_default_str();
-  cmd->add_option("--methods", args->methods, "Comma list of er, er-f2b, under, over")
+  cmd->add_option("--methods", args->methods,
+                  "Comma list of er, er-f2b, under, over; fixed-<method> for the golden model")
       ->capture_default_str();
   cmd->add_option("--size", args->image, "Image size WxH")->capture_default_str();
   cmd->add_option("--repeat", args->repeat, "Runs per method (best is reported)")

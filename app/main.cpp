@@ -4,6 +4,7 @@
 
 #include "app/bench_command.h"
 #include "app/phantom_command.h"
+#include "app/precision_command.h"
 #include "app/render_command.h"
 #include "reference/error.h"
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   erp::app::add_render_command(app);
   erp::app::add_bench_command(app);
   erp::app::add_phantom_command(app);
+  erp::app::add_precision_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

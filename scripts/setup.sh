@@ -7,7 +7,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopencv-core-dev
   libcli11-dev nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  mricron-data
+  mricron-data fonts-dejavu-core
 )
 
 missing=()

@@ -20,3 +20,10 @@ set_tests_properties(cli_bad_input cli_render PROPERTIES LABELS "cli")
 add_executable(test_golden test_golden.cpp)
 target_link_libraries(test_golden PRIVATE erp_host erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_golden PROPERTIES LABELS "golden" DISCOVERY_TIMEOUT 60)
+
+add_executable(test_precision test_precision.cpp)
+target_link_libraries(test_precision PRIVATE erp_host erp_warnings GTest::gtest_main)
+gtest_discover_tests(test_precision PROPERTIES LABELS "golden" DISCOVERY_TIMEOUT 60)
+
+add_test(NAME hls_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_hls_files.sh)
+set_tests_properties(hls_files PROPERTIES LABELS "golden")

@@ -78,6 +78,10 @@ expect_error "bad phantom" "phantom" render --phantom checker:3 --out "$O"
 expect_error "negative threads" "threads" render $P --threads -2 --out "$O"
 expect_error "oversampling window too large" "exceeds the limit" render --phantom checker:256 --method over --eye 128,128,-0.01 --out "$O"
 expect_error "unknown precision" "precision" render $P --precision double --out "$O"
+expect_error "bits without fixed" "--bits" render $P --bits alpha_bits=8 --out "$O"
+expect_error "unknown format name" "NAME one of" render $P --precision fixed --bits beta_bits=8 --out "$O"
+expect_error "format width out of range" "outside" render $P --precision fixed --bits alpha_bits=40 --out "$O"
+expect_error "fixed eye inside" "inside the volume" render $P --precision fixed --eye 16,16,10 --out "$O"
 
 echo "$((cases - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -59,10 +59,28 @@ check "major axis -x" grep -qF '"major_axis": "-x"' "$work/side.json"
 check "anisotropic raw spacing" render --volume "$work/c.raw" --dims 32,32,32 --spacing 1,1,2.5 \
   --tf checker --size 64x64 --out "$work/aniso.png"
 
+# The golden model takes every input the float model takes, and its bytes are reproducible.
+render --phantom checker:64 --size 128x128 --precision fixed --threads 1 --out "$work/g1.png" --stats "$work/g1.json"
+render --phantom checker:64 --size 128x128 --precision fixed --threads 2 --out "$work/g2.png" --stats "$work/g2.json"
+check "fixed: same bytes for 1 and 2 threads" cmp -s "$work/g1.png" "$work/g2.png"
+check "fixed: stats hold the content hash" grep -qF '"baseplane_fnv1a64"' "$work/g1.json"
+check "fixed: stats hold the formats" grep -qF '"alpha_bits": 12' "$work/g1.json"
+check "fixed: same hash for 1 and 2 threads" bash -c "diff <(grep fnv1a64 '$work/g1.json') <(grep fnv1a64 '$work/g2.json')"
+check "fixed: raw input" render --volume "$work/c.raw" --dims 32,32,32 --spacing 1,1,2.5 --tf checker --size 64x64 --precision fixed --out "$work/graw.png"
+check "fixed: NRRD input, f2b, no shading" render --volume "$work/c.nrrd" --tf checker --order f2b --shading none --size 64x64 --precision fixed --out "$work/gnrrd.png"
+check "fixed: oversampling from the +y side" render --phantom grid:32 --method over --eye 16,60,16 --look-at 16,16,16 --up 0,0,1 --size 64x64 --precision fixed --out "$work/gover.exr"
+check "fixed: width overrides" render --phantom checker:32 --size 64x64 --precision fixed --bits alpha_bits=8,weight_bits=6 --out "$work/gbits.png" --stats "$work/gbits.json"
+check "fixed: overrides in stats" grep -qF '"alpha_bits": 8' "$work/gbits.json"
+
+check "precision sweep" bash -c "'$erp' precision --phantom checker:32 --size 64x64 --formats alpha_bits,colour_bits --out '$work/prec' >'$work/prec.txt' 2>>'$work/log'"
+check "precision JSON, CSV and plot" bash -c "test -s '$work/prec.json' && test -s '$work/prec.png' && grep -q '^alpha_bits,4,' '$work/prec.csv'"
+check "precision table printed" grep -q "narrowest alone" "$work/prec.txt"
+
 ch2=/usr/share/mricron/templates/ch2.nii.gz
 if [ -f "$ch2" ]; then
   check "Colin27 MRI renders" render --volume "$ch2" --size 256x256 --out "$work/ch2.png" --stats "$work/ch2.json"
   check "MRI dims in stats" grep -qE '"dims": \[' "$work/ch2.json"
+  check "Colin27 MRI renders in fixed point" render --volume "$ch2" --size 256x256 --precision fixed --out "$work/ch2_fixed.png"
 else
   echo "FAIL Colin27 MRI missing: install Debian's mricron-data (scripts/setup.sh does)"
   failures=$((failures + 1))

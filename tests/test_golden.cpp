@@ -32,7 +32,8 @@ struct Pair {
 
 Pair both(const Scene& s, const RenderOptions& opt = {}, int threads = 2) {
   ThreadPool pool(threads);
-  Pair p{render_frame(s, opt, pool), host::render_golden_frame(s, opt, hw::kDefaultFormats, pool), {}};
+  Pair p{
+      render_frame(s, opt, pool), host::render_golden_frame(s, opt, hw::kDefaultFormats, pool), {}};
   p.diff = compare_rgb8(p.golden.frame.image, p.reference.image);
   return p;
 }
@@ -141,8 +142,8 @@ TEST(Golden, PerSliceCountsMatchTheFloatPlan) {
 // 15*16^i reaches the baseplane with total weight 1/4^i, exactly.
 TEST(Golden, FixedMergesKeepTheBartlettWeights) {
   const RenderPlan plan = test::plan_for(64, {31, 31, -4});
-  const hw::FrameRegisters regs =
-      host::make_registers(plan, test::camera_at({31, 31, -4}, {31, 31, 31}), {}, hw::kDefaultFormats);
+  const hw::FrameRegisters regs = host::make_registers(
+      plan, test::camera_at({31, 31, -4}, {31, 31, 31}), {}, hw::kDefaultFormats);
   auto merge_down = [&](std::vector<hw::Rgba16> buf, int from) {
     for (int i = from; i > 0; --i) {
       const hw::RegionRegisters &back = regs.regions[i], &front = regs.regions[i - 1];
@@ -155,16 +156,19 @@ TEST(Golden, FixedMergesKeepTheBartlettWeights) {
   };
   const hw::RegionRegisters &r0 = regs.regions[0], &r1 = regs.regions[1], &r2 = regs.regions[2];
   const int jx = 31, jy = 31;  // the ray under the eye
-  const int cx = 2 * (2 * jx - r1.shift_x) - r2.shift_x, cy = 2 * (2 * jy - r1.shift_y) - r2.shift_y;
+  const int cx = 2 * (2 * jx - r1.shift_x) - r2.shift_x,
+            cy = 2 * (2 * jy - r1.shift_y) - r2.shift_y;
   const int tent[9] = {0, 1, 2, 3, 4, 3, 2, 1, 0};
   for (int dy = -4; dy <= 4; ++dy) {
     for (int dx = -4; dx <= 4; ++dx) {
       std::vector<hw::Rgba16> impulse(static_cast<std::size_t>(r2.x.count) * r2.y.count);
-      impulse[static_cast<std::size_t>(cy + dy - r2.y.first) * r2.x.count + (cx + dx - r2.x.first)].a =
-          255 * 256;
+      impulse[static_cast<std::size_t>(cy + dy - r2.y.first) * r2.x.count + (cx + dx - r2.x.first)]
+          .a = 255 * 256;
       const auto out = merge_down(impulse, 2);
-      const auto got = out[static_cast<std::size_t>(jy - r0.y.first) * r0.x.count + (jx - r0.x.first)].a;
-      EXPECT_EQ(got, static_cast<std::uint32_t>(255 * tent[dx + 4] * tent[dy + 4])) << dx << "," << dy;
+      const auto got =
+          out[static_cast<std::size_t>(jy - r0.y.first) * r0.x.count + (jx - r0.x.first)].a;
+      EXPECT_EQ(got, static_cast<std::uint32_t>(255 * tent[dx + 4] * tent[dy + 4]))
+          << dx << "," << dy;
     }
   }
   for (int i = 1; i <= 3; ++i) {
