@@ -2,6 +2,7 @@
 // budget, determinism, and the plan and filter facts the float model satisfies.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -179,6 +180,58 @@ TEST(Golden, FixedMergesKeepTheBartlettWeights) {
     long long total = 0;
     for (const hw::Rgba16& v : merge_down(impulse, i)) total += v.a;
     EXPECT_EQ(total * (1ll << (2 * i)), value) << "region " << i;
+  }
+}
+
+// The stepper over the longest region of real plans: every stepped position within half a
+// weight step of the exact ray position, for both processing orders.
+TEST(Golden, StepperDriftOverTheLongestRegion) {
+  struct Case {
+    const char* name;
+    std::array<int, 3> dims;
+    Vec3 eye, look;
+  };
+  const Case cases[] = {
+      {"checker:256 paper view", {256, 256, 256}, {128, 128, -64}, {128, 128, 128}},
+      {"Colin27 default view", {181, 217, 181}, {90, 108, -180}, {90, 108, 90}},
+      {"near fractional eye", {256, 256, 256}, {100.37, 140.81, -1.7}, {128, 128, 128}}};
+  const hw::Formats& f = hw::kDefaultFormats;
+  for (const Case& c : cases) {
+    const Camera cam = test::camera_at(c.eye, c.look);
+    const RenderPlan plan = make_plan(c.dims, {1, 1, 1}, cam, Method::kEr);
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < plan.regions.size(); ++i) {
+      const Region& r = plan.regions[i];
+      if (r.slice_last - r.slice_first >
+          plan.regions[longest].slice_last - plan.regions[longest].slice_first) {
+        longest = i;
+      }
+    }
+    double worst = 0;
+    for (Order o : {Order::kBackToFront, Order::kFrontToBack}) {
+      RenderOptions opt;
+      opt.order = o;
+      const hw::FrameRegisters regs = host::make_registers(plan, cam, opt, f);
+      const hw::RegionRegisters& rr = regs.regions[longest];
+      const Region& r = plan.regions[longest];
+      hw::AxisStepper sx(rr.step_x);
+      const int count = r.slice_last - r.slice_first + 1;
+      for (int n = 0; n < count; ++n) {
+        const int z = o == Order::kFrontToBack ? r.slice_first + n : r.slice_last - n;
+        if (n > 0) sx.next_slice(rr.step_x);
+        std::int64_t position = sx.first_position;
+        for (int k = 0; k < rr.x.count; ++k, position += sx.spacing) {
+          const double exact =
+              RenderPlan::ray_position(plan.eye.x, r.x.offset, r.x.lo + k, (z + plan.e) / r.depth);
+          worst = std::max(worst,
+                           std::fabs(std::ldexp(double(position), -f.position_frac_bits) - exact));
+        }
+      }
+    }
+    std::printf("%-24s longest region %zu (%d slices, %d rays): worst drift %.3g voxel\n", c.name,
+                longest, plan.regions[longest].slice_last - plan.regions[longest].slice_first + 1,
+                plan.regions[longest].x.count(), worst);
+    EXPECT_LT(worst, std::ldexp(0.5, -f.weight_bits)) << c.name;
   }
 }
 
