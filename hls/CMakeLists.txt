@@ -2,6 +2,7 @@
 # outside the testbenches.
 add_library(erp_hls
   compositor/compositor.cpp
+  golden/engine.cpp
   golden/golden.cpp
   ray_stepper/ray_stepper.cpp
   resampler/resampler.cpp

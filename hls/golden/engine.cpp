@@ -1,0 +1,87 @@
+#include "engine.h"
+
+namespace erp::hw {
+namespace {
+
+std::size_t window_size(const RegionRegisters& r) {
+  return static_cast<std::size_t>(r.x.count) * r.y.count;
+}
+
+}  // namespace
+
+FrameEngine::FrameEngine(const FrameRegisters& regs, const ShaderTables& tables,
+                         const VoxelMemory& volume)
+    : regs_(regs), tables_(tables), volume_(volume) {
+  if (regs_.front_to_back) parts_.resize(regs_.regions.size());
+}
+
+int FrameEngine::slice_count(int region) const {
+  const RegionRegisters& r = regs_.regions[region];
+  return r.slice_last >= r.slice_first ? r.slice_last - r.slice_first + 1 : 0;
+}
+
+int FrameEngine::slice_at(int region, int n) const {
+  const RegionRegisters& r = regs_.regions[region];
+  return regs_.front_to_back ? r.slice_first + n : r.slice_last - n;
+}
+
+void FrameEngine::begin_region(int region) {
+  const RegionRegisters& r = regs_.regions[region];
+  const Formats& f = regs_.formats;
+  std::vector<Rgba16> next(window_size(r));
+  resampled_rays_ = 0;
+  if (!regs_.front_to_back) {
+    if (current_ >= 0) {
+      const RegionRegisters& back = regs_.regions[current_];
+      bartlett_merge(buffer_.data(), back.x, back.y, back.shift_x, back.shift_y, next.data(), r.x,
+                     r.y, f);
+      resampled_rays_ = static_cast<long long>(next.size());
+    }
+    buffer_ = std::move(next);
+  } else {
+    std::vector<Rgba16> split(window_size(r));
+    if (current_ >= 0) {
+      const RegionRegisters& front = regs_.regions[current_];
+      std::vector<Rgba16> opacity(in_front_.size());
+      for (std::size_t k = 0; k < opacity.size(); ++k) opacity[k].a = in_front_[k];
+      bilinear_split(opacity.data(), front.x, front.y, r.shift_x, r.shift_y, split.data(), r.x, r.y,
+                     f);
+      resampled_rays_ = static_cast<long long>(split.size());
+    }
+    in_front_.resize(split.size());
+    for (std::size_t k = 0; k < split.size(); ++k) in_front_[k] = split[k].a;
+    buffer_ = std::move(next);
+  }
+  current_ = region;
+}
+
+long long FrameEngine::composite(const SliceWork& work, int row_begin, int row_end) {
+  return composite_rows(regs_, tables_, regs_.regions[current_], volume_, work, row_begin, row_end,
+                        buffer_.data(), regs_.front_to_back ? in_front_.data() : nullptr);
+}
+
+void FrameEngine::end_region() {
+  if (!regs_.front_to_back) return;
+  for (std::size_t k = 0; k < buffer_.size(); ++k) {
+    in_front_[k] = opacity_through(in_front_[k], buffer_[k].a, regs_.formats);
+  }
+  parts_[current_] = buffer_;
+}
+
+std::vector<Rgba16> FrameEngine::finish() {
+  if (!regs_.front_to_back) return std::move(buffer_);
+  // Each region over the Bartlett merge of the regions behind it, from the back.
+  const Formats& f = regs_.formats;
+  for (int i = regions() - 1; i >= 1; --i) {
+    const RegionRegisters &back = regs_.regions[i], &front = regs_.regions[i - 1];
+    std::vector<Rgba16> behind(window_size(front));
+    bartlett_merge(parts_[i].data(), back.x, back.y, back.shift_x, back.shift_y, behind.data(),
+                   front.x, front.y, f);
+    for (std::size_t k = 0; k < behind.size(); ++k) {
+      parts_[i - 1][k] = composite_b2f(behind[k], parts_[i - 1][k], f);
+    }
+  }
+  return std::move(parts_[0]);
+}
+
+}  // namespace erp::hw

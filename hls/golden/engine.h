@@ -1,0 +1,49 @@
+#pragma once
+// The frame's compositing-buffer side, shared by every driver of the golden kernels (the
+// untimed golden frame and the SystemC pipeline): region by region it holds the buffer, runs
+// the resampler at each boundary, composites rows of prepared slices, and at the end combines
+// the front-to-back parts into the baseplane. Row bands of one slice may run concurrently.
+
+#include <vector>
+
+#include "golden.h"
+
+namespace erp::hw {
+
+class FrameEngine {
+ public:
+  FrameEngine(const FrameRegisters& regs, const ShaderTables& tables, const VoxelMemory& volume);
+
+  int regions() const { return static_cast<int>(regs_.regions.size()); }
+  // Regions in processing order: back to front (last index first) or front to back.
+  int region_at(int step) const { return regs_.front_to_back ? step : regions() - 1 - step; }
+  // Slice z of the n-th slice of a region in processing order.
+  int slice_at(int region, int n) const;
+  int slice_count(int region) const;
+
+  // Enters a region: back to front merges the buffer of the region behind into this one's
+  // window (empty at the back); front to back splits the opacity in front into it.
+  void begin_region(int region);
+  // Composites rows [row_begin, row_end) of a prepared slice of the current region.
+  long long composite(const SliceWork& work, int row_begin, int row_end);
+  // Leaves the region (front to back: folds its part into the opacity in front).
+  void end_region();
+  // The baseplane (region 0's window): the buffer, or the front-to-back parts combined.
+  std::vector<Rgba16> finish();
+
+  const FrameRegisters& registers() const { return regs_; }
+  // Resampler work of the last boundary: output rays and taps read outside the source window.
+  long long resampled_rays() const { return resampled_rays_; }
+
+ private:
+  const FrameRegisters& regs_;
+  const ShaderTables& tables_;
+  const VoxelMemory& volume_;
+  int current_ = -1;
+  std::vector<Rgba16> buffer_;              // current region's window
+  std::vector<std::uint32_t> in_front_;     // front to back: opacity in front
+  std::vector<std::vector<Rgba16>> parts_;  // front to back: each region's own part
+  long long resampled_rays_ = 0;
+};
+
+}  // namespace erp::hw
