@@ -29,6 +29,8 @@ find_library(NIFTIIO_LIBRARY niftiio REQUIRED)
 find_library(ZNZ_LIBRARY znz REQUIRED)
 find_path(NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
 find_library(TEEM_LIBRARY teem REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
 
 # Warnings are errors on our own code only; imported targets stay as their packagers built them.
@@ -49,11 +51,15 @@ include(cmake/GenerateFormats.cmake)
 set(ERP_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 erp_generate_formats(${PROJECT_SOURCE_DIR}/constraints/formats.json
                      ${ERP_GENERATED_DIR}/erp/formats.h)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS constraints/formats.json)
+erp_generate_parameters(${PROJECT_SOURCE_DIR}/constraints/pipeline.json
+                        ${ERP_GENERATED_DIR}/erp/pipeline.h PipelineParams kDefaultPipeline)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS constraints/formats.json
+                                                               constraints/pipeline.json)
 
 add_subdirectory(reference)
 add_subdirectory(hls)
 add_subdirectory(host)
+add_subdirectory(tlm)
 add_subdirectory(app)
 
 if(ERP_BUILD_TESTS)

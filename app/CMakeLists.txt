@@ -4,6 +4,7 @@ add_executable(erp
   phantom_command.cpp
   precision_command.cpp
   render_command.cpp
+  sim_command.cpp
   scene_options.cpp
 )
-target_link_libraries(erp PRIVATE erp_host erp_reference erp_warnings CLI11::CLI11)
+target_link_libraries(erp PRIVATE erp_tlm erp_host erp_reference erp_warnings CLI11::CLI11)

@@ -6,6 +6,7 @@
 #include "app/phantom_command.h"
 #include "app/precision_command.h"
 #include "app/render_command.h"
+#include "app/sim_command.h"
 #include "reference/error.h"
 
 namespace {
@@ -20,6 +21,10 @@ std::string one_line(std::string text) {
 
 }  // namespace
 
+// libsystemc's own entry point refers to sc_main; erp enters through main() and elaborates its
+// simulations itself (tlm/simulation.cpp), so this is never called.
+extern "C" int sc_main(int, char*[]) { return 1; }
+
 int main(int argc, char** argv) {
   CLI::App app{"erp: ER-Perspective volume rendering, modelled for hardware"};
   app.require_subcommand(1);
@@ -27,6 +32,7 @@ int main(int argc, char** argv) {
   erp::app::add_bench_command(app);
   erp::app::add_phantom_command(app);
   erp::app::add_precision_command(app);
+  erp::app::add_sim_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -44,3 +44,35 @@ ${limits}};
   file(COPY_FILE "${header}.tmp" "${header}" ONLY_IF_DIFFERENT)
   file(REMOVE "${header}.tmp")
 endfunction()
+
+# Writes a header of numeric design-point constants from a {"parameters": {name: {"value": v}}}
+# JSON file. Usage: erp_generate_parameters(<json> <header> <struct name> <constant name>)
+function(erp_generate_parameters json header struct constant)
+  file(READ "${json}" text)
+  string(JSON count LENGTH "${text}" parameters)
+  math(EXPR last "${count} - 1")
+  set(fields "")
+  set(values "")
+  foreach(i RANGE ${last})
+    string(JSON name MEMBER "${text}" parameters ${i})
+    string(JSON value GET "${text}" parameters ${name} value)
+    string(APPEND fields "  double ${name};\n")
+    string(APPEND values "    ${value},  // ${name}\n")
+  endforeach()
+  set(content "// Generated from ${json} by cmake/GenerateFormats.cmake; do not edit.
+#pragma once
+
+namespace erp::hw {
+
+struct ${struct} {
+${fields}};
+
+inline constexpr ${struct} ${constant} = {
+${values}};
+
+}  // namespace erp::hw
+")
+  file(WRITE "${header}.tmp" "${content}")
+  file(COPY_FILE "${header}.tmp" "${header}" ONLY_IF_DIFFERENT)
+  file(REMOVE "${header}.tmp")
+endfunction()

@@ -27,3 +27,10 @@ gtest_discover_tests(test_precision PROPERTIES LABELS "golden" DISCOVERY_TIMEOUT
 
 add_test(NAME hls_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_hls_files.sh)
 set_tests_properties(hls_files PROPERTIES LABELS "golden")
+
+add_test(NAME cli_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.sh $<TARGET_FILE:erp>)
+set_tests_properties(cli_sim PROPERTIES LABELS "tlm")
+
+add_executable(test_register_map test_register_map.cpp)
+target_link_libraries(test_register_map PRIVATE erp_tlm erp_warnings GTest::gtest_main)
+gtest_discover_tests(test_register_map PROPERTIES LABELS "tlm;unit" DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,131 @@
+#include "app/sim_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "app/scene_options.h"
+#include "host/formats_text.h"
+#include "reference/error.h"
+#include "reference/stats.h"
+#include "reference/warp.h"
+#include "tlm/simulation.h"
+
+namespace erp::app {
+namespace {
+
+struct SimArgs {
+  SceneOptions scene;
+  std::string method = "er", order = "b2f", shading = "phong", bits;
+  std::string out = "erp_sim.png", baseplane, report, trace;
+  int pes = 1, fifo_depth = 0, threads = 0;
+  double clock_mhz = 0, stall = 0;
+  unsigned long long seed = 1;
+};
+
+void run_sim(const SimArgs& args) {
+  RenderOptions options;
+  options.method = parse_method(args.method);
+  options.order = parse_order(args.order);
+  options.shading = parse_shading(args.shading);
+  const hw::Formats formats = host::parse_format_overrides(args.bits, hw::kDefaultFormats);
+  if (!(args.stall >= 0 && args.stall <= 1)) throw InputError("--stall must be in [0, 1]");
+  if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
+  check_image_writable(args.out);
+  if (!args.baseplane.empty()) check_image_writable(args.baseplane);
+  if (!args.trace.empty() &&
+      (args.trace.size() < 5 || args.trace.substr(args.trace.size() - 4) != ".vcd")) {
+    throw InputError("--trace '" + args.trace + "' must name a .vcd file");
+  }
+  const Scene scene = load_scene(args.scene.request());
+
+  tlm_model::SimOptions sim;
+  sim.pipeline.pes = args.pes;
+  if (args.fifo_depth != 0)
+    sim.pipeline.fifo_depth = args.fifo_depth;
+  else
+    sim.pipeline.fifo_depth = static_cast<int>(sim.pipeline.params.fifo_depth_rows);
+  if (args.clock_mhz != 0) sim.pipeline.params.clock_mhz = args.clock_mhz;
+  sim.pipeline.stall_probability = args.stall;
+  sim.pipeline.seed = args.seed;
+  sim.trace_path = args.trace;
+  const auto start = std::chrono::steady_clock::now();
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  int last_decile = -1;
+  sim.pipeline.progress = [&](int done, int total) {
+    const double elapsed = seconds_since(start);
+    if (elapsed < 3 || total <= 0) return;  // short runs stay quiet
+    const int percent = std::min(100, 100 * done / total);
+    if (tty) {
+      const int bar = percent / 4;
+      std::fprintf(stderr, "\rerp sim: [%-25.*s] %3d%% slice %d/%d, %.0f s", bar,
+                   "#########################", percent, done, total, elapsed);
+    } else if (percent / 10 != last_decile) {
+      std::fprintf(stderr, "erp sim: %d%% (slice %d/%d, %.0f s)\n", percent, done, total, elapsed);
+    }
+    last_decile = percent / 10;
+  };
+  ThreadPool pool(args.threads);
+  const tlm_model::SimResult r = tlm_model::run_simulation(scene, options, formats, sim, pool);
+  if (tty && last_decile >= 0) std::fprintf(stderr, "\n");
+
+  std::vector<std::string> written;
+  try {
+    write_image(args.out, r.frame.frame.image);
+    written.push_back(args.out);
+    if (!args.baseplane.empty()) {
+      write_image(args.baseplane, baseplane_image(r.frame.frame.result.baseplane));
+      written.push_back(args.baseplane);
+    }
+    if (!args.report.empty()) {
+      nlohmann::json report = r.report;
+      report["source"] = scene.source;
+      report["method"] = args.method;
+      report["order"] = args.order;
+      report["shading"] = args.shading;
+      write_json(args.report, report);
+      written.push_back(args.report);
+    }
+  } catch (...) {
+    for (const auto& f : written) std::remove(f.c_str());
+    throw;
+  }
+  std::fprintf(stderr,
+               "erp sim: %d PE(s) at %.0f MHz: %lld cycles, %.2f frames/s, %lld samples "
+               "(%.2f per cycle); %.2f s wall -> %s\n",
+               args.pes, sim.pipeline.params.clock_mhz, r.report["cycles"].get<long long>(),
+               r.report["frames_per_second"].get<double>(), r.counters.samples,
+               r.report["samples_per_cycle"].get<double>(), r.wall_seconds, args.out.c_str());
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* cmd = app.add_subcommand("sim", "Run a frame through the SystemC TLM pipeline");
+  args->scene.add_to(*cmd);
+  cmd->add_option("--pes", args->pes, "Processing elements (pipelines), 1 to 16")
+      ->capture_default_str();
+  cmd->add_option("--clock-mhz", args->clock_mhz,
+                  "Pipeline clock (default constraints/pipeline.json)");
+  cmd->add_option("--fifo-depth", args->fifo_depth,
+                  "Scanline FIFO depth (default constraints/pipeline.json)");
+  cmd->add_option("--stall", args->stall, "Probability of a random PE-array stall per scanline")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the stall generator")->capture_default_str();
+  cmd->add_option("--method", args->method, "er, under or over")->capture_default_str();
+  cmd->add_option("--order", args->order, "b2f or f2b")->capture_default_str();
+  cmd->add_option("--shading", args->shading, "phong or none")->capture_default_str();
+  cmd->add_option("--bits", args->bits, "Fixed-point widths NAME=BITS[,...]");
+  cmd->add_option("--out", args->out, "Output image")->capture_default_str();
+  cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
+  cmd->add_option("--report", args->report, "Cycles, traffic, buffers and hashes as JSON");
+  cmd->add_option("--trace", args->trace, "VCD of the FIFO level, fetched slice and samples");
+  cmd->add_option("--threads", args->threads, "Threads for the host side (warp)")
+      ->capture_default_str();
+  cmd->callback([args] { run_sim(*args); });
+}
+
+}  // namespace erp::app

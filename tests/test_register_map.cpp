@@ -1,0 +1,67 @@
+// The control-register image: what the driver writes decodes to exactly the registers the host
+// quantised, tables included, and a damaged image is refused.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "host/registers.h"
+#include "test_support.h"
+#include "tlm/register_map.h"
+
+namespace erp {
+namespace {
+
+TEST(RegisterMap, FrameRegistersRoundTrip) {
+  for (Order o : {Order::kBackToFront, Order::kFrontToBack}) {
+    const Camera cam = test::camera_at({10.3, 80.7, -7.1}, {31, 31, 31});
+    const RenderPlan plan = make_plan({64, 50, 70}, {1, 1.5, 0.8}, cam, Method::kEr);
+    RenderOptions opt;
+    opt.order = o;
+    const hw::FrameRegisters regs = host::make_registers(plan, cam, opt, hw::kDefaultFormats);
+    const hw::FrameRegisters back = tlm_model::decode_frame(tlm_model::encode_frame(regs));
+    EXPECT_EQ(std::memcmp(&back.formats, &regs.formats, sizeof regs.formats), 0);
+    EXPECT_EQ(back.front_to_back, regs.front_to_back);
+    EXPECT_EQ(back.termination_opacity, regs.termination_opacity);
+    EXPECT_EQ(back.shader.fade_length, regs.shader.fade_length);
+    ASSERT_EQ(back.regions.size(), regs.regions.size());
+    for (std::size_t i = 0; i < regs.regions.size(); ++i) {
+      const hw::RegionRegisters &a = regs.regions[i], &b = back.regions[i];
+      EXPECT_EQ(a.slice_first, b.slice_first);
+      EXPECT_EQ(a.x.first, b.x.first);
+      EXPECT_EQ(a.y.count, b.y.count);
+      EXPECT_EQ(a.shift_x, b.shift_x);
+      EXPECT_EQ(a.step_x.first_position, b.step_x.first_position);
+      EXPECT_EQ(a.step_y.spacing_step, b.step_y.spacing_step);
+      EXPECT_EQ(a.step_y.position_step, b.step_y.position_step);
+    }
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(back.dims[a], regs.dims[a]);
+      EXPECT_EQ(back.shader.light[a], regs.shader.light[a]);
+      EXPECT_EQ(back.shader.anisotropy[a], regs.shader.anisotropy[a]);
+    }
+  }
+}
+
+TEST(RegisterMap, TablesRoundTripAndDamageIsRefused) {
+  const hw::Formats& f = hw::kDefaultFormats;
+  const auto tables = host::make_tables(TransferFunction::from_spec("mri"), {}, f);
+  auto back = std::make_unique<hw::ShaderTables>();
+  const auto words = tlm_model::encode_tables(*tables, f);
+  tlm_model::decode_tables(words, f, *back);
+  EXPECT_EQ(std::memcmp(back->rgba, tables->rgba, sizeof(tables->rgba[0]) << f.voxel_bits), 0);
+  EXPECT_EQ(std::memcmp(back->reflectance, tables->reflectance,
+                        sizeof(tables->reflectance[0]) << f.normal_bits),
+            0);
+  EXPECT_THROW(tlm_model::decode_tables({words.begin(), words.begin() + 10}, f, *back),
+               std::runtime_error);
+  auto frame = tlm_model::encode_frame(host::make_registers(
+      test::plan_for(16, {8, 8, -3}), test::camera_at({8, 8, -3}, {7.5, 7.5, 7.5}), {}, f));
+  frame[0] ^= 1;
+  EXPECT_THROW(tlm_model::decode_frame(frame), std::runtime_error);
+  frame[0] ^= 1;
+  frame.resize(frame.size() - 3);
+  EXPECT_THROW(tlm_model::decode_frame(frame), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace erp

@@ -1,0 +1,4 @@
+# The SystemC TLM-2.0 pipeline around the golden kernels.
+add_library(erp_tlm control_block.cpp host_driver.cpp pipeline.cpp register_map.cpp simulation.cpp
+                    volume_memory.cpp)
+target_link_libraries(erp_tlm PUBLIC erp_host PkgConfig::SYSTEMC PRIVATE erp_warnings)

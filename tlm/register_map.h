@@ -1,0 +1,31 @@
+#pragma once
+// The control/status register map the host driver writes once per frame: the frame registers
+// as 32-bit words, then the shader tables in their own window. The pipeline decodes the same
+// words, so what the hardware steps with is exactly what crossed the bus.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hls/golden/golden.h"
+
+namespace erp::tlm_model {
+
+// Byte addresses in the control block.
+constexpr std::uint64_t kRegStart = 0x0000;     // write 1: start the frame
+constexpr std::uint64_t kRegStatus = 0x0004;    // reads 1 while busy, 2 when done
+constexpr std::uint64_t kRegFrame = 0x0100;     // frame registers, see encode_frame()
+constexpr std::uint64_t kRegTables = 0x100000;  // RGBA table, then reflectance table
+constexpr std::uint64_t kControlSize = 0x200000;
+
+std::vector<std::uint32_t> encode_frame(const hw::FrameRegisters& regs);
+// Throws std::runtime_error on a malformed image (a driver bug, not user input).
+hw::FrameRegisters decode_frame(const std::vector<std::uint32_t>& words);
+
+// Tables as 32-bit words: per RGBA entry two words (r | g << 16, b | a << 16), then per
+// reflectance entry one word (shade | highlight << 16).
+std::vector<std::uint32_t> encode_tables(const hw::ShaderTables& tables, const hw::Formats& f);
+void decode_tables(const std::vector<std::uint32_t>& words, const hw::Formats& f,
+                   hw::ShaderTables& tables);
+
+}  // namespace erp::tlm_model

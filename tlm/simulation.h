@@ -1,0 +1,30 @@
+#pragma once
+// One frame through the SystemC pipeline: host-side quantisation as for the golden model, the
+// modules built and run, the baseplane warped with the reference warp, and the report.
+// SystemC elaborates once per process, so one simulation per process.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "host/golden_frame.h"
+#include "tlm/pipeline.h"
+
+namespace erp::tlm_model {
+
+struct SimOptions {
+  PipelineConfig pipeline;
+  std::string trace_path;  // VCD of FIFO level, slice and samples, or empty
+  bool progress = true;    // a progress line on stderr for runs longer than a few seconds
+};
+
+struct SimResult {
+  host::GoldenFrame frame;  // image, baseplane words and hashes, as the golden model's
+  PipelineCounters counters;
+  nlohmann::json report;
+  double wall_seconds = 0;
+};
+
+SimResult run_simulation(const Scene& scene, const RenderOptions& options,
+                         const hw::Formats& formats, const SimOptions& sim, ThreadPool& pool);
+
+}  // namespace erp::tlm_model
