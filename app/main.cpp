@@ -21,10 +21,6 @@ std::string one_line(std::string text) {
 
 }  // namespace
 
-// libsystemc's own entry point refers to sc_main; erp enters through main() and elaborates its
-// simulations itself (tlm/simulation.cpp), so this is never called.
-extern "C" int sc_main(int, char*[]) { return 1; }
-
 int main(int argc, char** argv) {
   CLI::App app{"erp: ER-Perspective volume rendering, modelled for hardware"};
   app.require_subcommand(1);

@@ -33,4 +33,4 @@ set_tests_properties(cli_sim PROPERTIES LABELS "tlm")
 
 add_executable(test_register_map test_register_map.cpp)
 target_link_libraries(test_register_map PRIVATE erp_tlm erp_warnings GTest::gtest_main)
-gtest_discover_tests(test_register_map PROPERTIES LABELS "tlm;unit" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_register_map PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
