@@ -1,6 +1,7 @@
 add_executable(erp
   bench_command.cpp
   main.cpp
+  model_options.cpp
   phantom_command.cpp
   precision_command.cpp
   render_command.cpp

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/model_options.h"
 #include "app/scene_options.h"
 #include "host/formats_text.h"
 #include "host/precision_plot.h"
@@ -22,7 +23,8 @@ struct PrecisionArgs {
   SceneOptions scene;
   double psnr = 45;
   int max_err = 3;
-  std::string formats, out = "erp_precision", method = "er", order = "b2f", shading = "phong";
+  ModelOptions model;
+  std::string formats, out = "erp_precision";
   int threads = 0;
 };
 
@@ -33,29 +35,11 @@ nlohmann::json evaluation_json(const host::Evaluation& e) {
           {"meets", e.meets}};
 }
 
-void write_text(const std::string& path, const std::string& content) {
-  const std::string temp = path + ".partial";
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    out << content;
-    if (!out) {
-      std::remove(temp.c_str());
-      throw InputError("cannot write '" + path + "'");
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw InputError("cannot move the finished file into place at '" + path + "'");
-  }
-}
-
 void run_precision(const PrecisionArgs& args) {
   if (!(args.psnr > 0 && args.psnr < 200)) throw InputError("--psnr must be in (0, 200) dB");
   if (args.max_err < 0 || args.max_err > 255) throw InputError("--max-err must be in [0, 255]");
-  RenderOptions options;
-  options.method = parse_method(args.method);
-  options.order = parse_order(args.order);
-  options.shading = parse_shading(args.shading);
+  if (!args.model.bits.empty()) throw InputError("--bits does not apply to erp precision");
+  const RenderOptions options = args.model.render_options();
   std::vector<std::string> names;
   std::stringstream list(args.formats);
   for (std::string item; std::getline(list, item, ',');) {
@@ -144,9 +128,7 @@ void add_precision_command(CLI::App& app) {
   cmd->add_option("--max-err", args->max_err, "Largest 8-bit difference allowed")
       ->capture_default_str();
   cmd->add_option("--formats", args->formats, "Comma list of formats to sweep (default: all)");
-  cmd->add_option("--method", args->method, "er, under or over")->capture_default_str();
-  cmd->add_option("--order", args->order, "b2f or f2b")->capture_default_str();
-  cmd->add_option("--shading", args->shading, "phong or none")->capture_default_str();
+  args->model.add_to(*cmd);
   cmd->add_option("--out", args->out, "Output prefix for .json, .csv and .png")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")

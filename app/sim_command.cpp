@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/model_options.h"
 #include "app/scene_options.h"
 #include "host/formats_text.h"
 #include "reference/error.h"
@@ -18,7 +19,7 @@ namespace {
 
 struct SimArgs {
   SceneOptions scene;
-  std::string method = "er", order = "b2f", shading = "phong", bits;
+  ModelOptions model;
   std::string out = "erp_sim.png", baseplane, report, trace;
   int pes = 1, fifo_depth = 0, threads = 0;
   double clock_mhz = 0, stall = 0;
@@ -26,11 +27,8 @@ struct SimArgs {
 };
 
 void run_sim(const SimArgs& args) {
-  RenderOptions options;
-  options.method = parse_method(args.method);
-  options.order = parse_order(args.order);
-  options.shading = parse_shading(args.shading);
-  const hw::Formats formats = host::parse_format_overrides(args.bits, hw::kDefaultFormats);
+  const RenderOptions options = args.model.render_options();
+  const hw::Formats formats = args.model.formats();
   if (!(args.stall >= 0 && args.stall <= 1)) throw InputError("--stall must be in [0, 1]");
   if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
   check_image_writable(args.out);
@@ -71,27 +69,12 @@ void run_sim(const SimArgs& args) {
   const tlm_model::SimResult r = tlm_model::run_simulation(scene, options, formats, sim, pool);
   if (tty && last_decile >= 0) std::fprintf(stderr, "\n");
 
-  std::vector<std::string> written;
-  try {
-    write_image(args.out, r.frame.frame.image);
-    written.push_back(args.out);
-    if (!args.baseplane.empty()) {
-      write_image(args.baseplane, baseplane_image(r.frame.frame.result.baseplane));
-      written.push_back(args.baseplane);
-    }
-    if (!args.report.empty()) {
-      nlohmann::json report = r.report;
-      report["source"] = scene.source;
-      report["method"] = args.method;
-      report["order"] = args.order;
-      report["shading"] = args.shading;
-      write_json(args.report, report);
-      written.push_back(args.report);
-    }
-  } catch (...) {
-    for (const auto& f : written) std::remove(f.c_str());
-    throw;
-  }
+  nlohmann::json report = r.report;
+  report["source"] = scene.source;
+  report["method"] = args.model.method;
+  report["order"] = args.model.order;
+  report["shading"] = args.model.shading;
+  write_frame_outputs(r.frame.frame, args.out, args.baseplane, args.report, report);
   std::fprintf(stderr,
                "erp sim: %d PE(s) at %.0f MHz: %lld cycles, %.2f frames/s, %lld samples "
                "(%.2f per cycle); %.2f s wall -> %s\n",
@@ -115,10 +98,7 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--stall", args->stall, "Probability of a random PE-array stall per scanline")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the stall generator")->capture_default_str();
-  cmd->add_option("--method", args->method, "er, under or over")->capture_default_str();
-  cmd->add_option("--order", args->order, "b2f or f2b")->capture_default_str();
-  cmd->add_option("--shading", args->shading, "phong or none")->capture_default_str();
-  cmd->add_option("--bits", args->bits, "Fixed-point widths NAME=BITS[,...]");
+  args->model.add_to(*cmd);
   cmd->add_option("--out", args->out, "Output image")->capture_default_str();
   cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
   cmd->add_option("--report", args->report, "Cycles, traffic, buffers and hashes as JSON");

@@ -1,6 +1,7 @@
 #include "host/golden_frame.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "hls/golden/engine.h"
 #include "host/registers.h"
@@ -54,7 +55,6 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   GoldenFrame g;
   Frame& f = g.frame;
   const FrameSetup setup = prepare_frame(scene, options, pool);
-  f.camera = setup.camera;
   auto t = std::chrono::steady_clock::now();
   const hw::FrameRegisters regs = make_registers(setup.plan, setup.camera, options, formats);
   const auto tables = make_tables(setup.tf, options.phong, formats);
@@ -64,7 +64,6 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   t = std::chrono::steady_clock::now();
   hw::FrameEngine engine(regs, *tables, volume);
   RenderResult& result = f.result;
-  result.plan = setup.plan;
   hw::SliceWork work;
   for (int step = 0; step < engine.regions(); ++step) {
     const int region = engine.region_at(step);
@@ -74,7 +73,18 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   }
   g.baseplane_words = engine.finish();
   f.times.render_s = seconds_since(t);
+  t = std::chrono::steady_clock::now();
+  finish_golden_frame(g, setup, formats, pool);
+  f.times.warp_s = seconds_since(t);
+  return g;
+}
 
+void finish_golden_frame(GoldenFrame& g, const FrameSetup& setup, const hw::Formats& formats,
+                         ThreadPool& pool) {
+  Frame& f = g.frame;
+  RenderResult& result = f.result;
+  result.plan = setup.plan;
+  f.camera = setup.camera;
   g.baseplane_hash = fnv1a(g.baseplane_words.data(), g.baseplane_words.size() * sizeof(hw::Rgba16));
   const Region& front = setup.plan.regions[0];
   result.baseplane = RayBuffer(front.x, front.y);
@@ -83,12 +93,18 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
     const hw::Rgba16& w = g.baseplane_words[k];
     result.baseplane.rays[k] = {w.r * scale, w.g * scale, w.b * scale, w.a * scale};
   }
-  t = std::chrono::steady_clock::now();
   f.image = warp_to_image(result.baseplane, result.plan, f.camera, pool);
-  f.times.warp_s = seconds_since(t);
   const auto rgb = to_rgb8(f.image);
   g.image_hash = fnv1a(rgb.data(), rgb.size());
-  return g;
+}
+
+nlohmann::json content_hash_json(const GoldenFrame& g) {
+  auto hex = [](std::uint64_t v) {
+    char text[24];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+    return std::string(text);
+  };
+  return {{"baseplane_fnv1a64", hex(g.baseplane_hash)}, {"image_rgb8_fnv1a64", hex(g.image_hash)}};
 }
 
 }  // namespace erp::host

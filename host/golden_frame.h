@@ -4,6 +4,7 @@
 // makes the image.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "hls/golden/golden.h"
@@ -20,6 +21,14 @@ struct GoldenFrame {
 
 GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options,
                                 const hw::Formats& formats, ThreadPool& pool);
+
+// From baseplane words (already in g.baseplane_words) to the frame: the float baseplane
+// (word / 2^accum_bits), the reference warp, and both content hashes.
+void finish_golden_frame(GoldenFrame& g, const FrameSetup& setup, const hw::Formats& formats,
+                         ThreadPool& pool);
+
+// {"baseplane_fnv1a64": ..., "image_rgb8_fnv1a64": ...} as hex strings.
+nlohmann::json content_hash_json(const GoldenFrame& g);
 
 // FNV-1a, 64 bit: a content hash for stats and regressions.
 std::uint64_t fnv1a(const void* data, std::size_t bytes,

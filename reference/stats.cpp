@@ -52,11 +52,11 @@ nlohmann::json samples_json(const RenderResult& result) {
           {"max_per_slice", hi}};
 }
 
-void write_json(const std::string& path, const nlohmann::json& json) {
+void write_text(const std::string& path, const std::string& content) {
   const std::string temp = path + ".partial";
   {
     std::ofstream out(temp, std::ios::trunc);
-    out << json.dump(2) << '\n';
+    out << content;
     if (!out) {
       std::remove(temp.c_str());
       throw InputError("cannot write '" + path + "'");
@@ -66,6 +66,10 @@ void write_json(const std::string& path, const nlohmann::json& json) {
     std::remove(temp.c_str());
     throw InputError("cannot move the finished file into place at '" + path + "'");
   }
+}
+
+void write_json(const std::string& path, const nlohmann::json& json) {
+  write_text(path, json.dump(2) + "\n");
 }
 
 }  // namespace erp

@@ -3,10 +3,7 @@
 # leave no output file (nor a partial one) behind.
 set -u
 erp=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-cases=0
+source "$(dirname "$0")/lib.sh"
 
 # expect_error NAME PATTERN ARGS...: PATTERN is a grep -E the error line must match.
 expect_error() {
@@ -83,5 +80,4 @@ expect_error "unknown format name" "NAME one of" render $P --precision fixed --b
 expect_error "format width out of range" "outside" render $P --precision fixed --bits alpha_bits=40 --out "$O"
 expect_error "fixed eye inside" "inside the volume" render $P --precision fixed --eye 16,16,10 --out "$O"
 
-echo "$((cases - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

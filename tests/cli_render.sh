@@ -2,22 +2,8 @@
 # `erp render` end to end: formats in and out, stats content, thread invariance, the Debian MRI.
 set -u
 erp=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-cases=0
+source "$(dirname "$0")/lib.sh"
 
-check() {
-  local name=$1
-  shift
-  cases=$((cases + 1))
-  if "$@"; then
-    echo "ok   $name"
-  else
-    echo "FAIL $name"
-    failures=$((failures + 1))
-  fi
-}
 
 render() { "$erp" render "$@" 2>>"$work/log"; }
 
@@ -86,5 +72,4 @@ else
   failures=$((failures + 1))
 fi
 
-echo "$((cases - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

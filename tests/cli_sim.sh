@@ -3,17 +3,8 @@
 # random back-pressure too; counters consistent with the golden statistics; bad options refused.
 set -u
 erp=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-cases=0
+source "$(dirname "$0")/lib.sh"
 
-check() {
-  local name=$1
-  shift
-  cases=$((cases + 1))
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
 hash_of() { grep -o '"baseplane_fnv1a64": "[0-9a-f]*"' "$1" | head -1; }
 number() { grep -oE "\"$1\": [0-9]+" "$2" | head -1 | grep -oE '[0-9]+$'; }
 
@@ -79,5 +70,4 @@ refuse "bad trace name" --phantom checker:32 --trace "$work/t.txt"
 refuse "bad stall probability" --phantom checker:32 --stall 2
 refuse "eye inside" --phantom checker:32 --eye 16,16,10
 
-echo "$((cases - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -15,12 +15,6 @@
 namespace erp::tlm_model {
 namespace {
 
-std::string hex(std::uint64_t v) {
-  char text[24];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
-
 nlohmann::json make_report(const SimOptions& sim, const PipelineCounters& c,
                            const hw::FrameRegisters& regs, const VolumeMemory& memory,
                            const ControlBlock& control, const host::GoldenFrame& frame,
@@ -83,9 +77,7 @@ nlohmann::json make_report(const SimOptions& sim, const PipelineCounters& c,
            {{"sustained_bytes_per_second", dram.sustained_bytes_per_second()},
             {"needed_bytes_per_second_at_modelled_rate", frame_dram * fps},
             {"needed_bytes_per_second_at_30hz", frame_dram * 30}}},
-          {"content_hash",
-           {{"baseplane_fnv1a64", hex(frame.baseplane_hash)},
-            {"image_rgb8_fnv1a64", hex(frame.image_hash)}}},
+          {"content_hash", host::content_hash_json(frame)},
           {"wall_seconds", wall},
           {"simulated_samples_per_wall_second", wall > 0 ? c.samples / wall : 0}};
 }
@@ -110,9 +102,7 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   const auto wall_start = std::chrono::steady_clock::now();
   SimResult result;
   host::GoldenFrame& g = result.frame;
-  Frame& f = g.frame;
   const FrameSetup setup = prepare_frame(scene, options, pool);
-  f.camera = setup.camera;
   const hw::FrameRegisters regs = host::make_registers(setup.plan, setup.camera, options, formats);
   const auto tables = host::make_tables(setup.tf, options.phong, formats);
   const hw::VoxelMemory volume = host::quantise_volume(setup.volume, formats);
@@ -149,21 +139,8 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   }
 
   g.baseplane_words = host_driver.baseplane_words();
-  g.baseplane_hash =
-      host::fnv1a(g.baseplane_words.data(), g.baseplane_words.size() * sizeof(hw::Rgba16));
-  RenderResult& rr = f.result;
-  rr.plan = setup.plan;
-  rr.samples = pipeline.counters().samples;
-  const Region& front = setup.plan.regions[0];
-  rr.baseplane = RayBuffer(front.x, front.y);
-  const float scale = 1.0f / static_cast<float>(std::int64_t{1} << formats.accum_bits);
-  for (std::size_t k = 0; k < g.baseplane_words.size(); ++k) {
-    const hw::Rgba16& w = g.baseplane_words[k];
-    rr.baseplane.rays[k] = {w.r * scale, w.g * scale, w.b * scale, w.a * scale};
-  }
-  f.image = warp_to_image(rr.baseplane, rr.plan, f.camera, pool);
-  const auto rgb = to_rgb8(f.image);
-  g.image_hash = host::fnv1a(rgb.data(), rgb.size());
+  finish_golden_frame(g, setup, formats, pool);
+  g.frame.result.samples = pipeline.counters().samples;
   result.counters = pipeline.counters();
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -1,0 +1,52 @@
+#include "app/model_options.h"
+
+#include <cstdio>
+
+#include "host/formats_text.h"
+#include "reference/stats.h"
+#include "reference/warp.h"
+
+namespace erp::app {
+
+void ModelOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("--method", method, "er, under or over")->capture_default_str();
+  cmd.add_option("--order", order, "b2f (merge) or f2b (split, early termination)")
+      ->capture_default_str();
+  cmd.add_option("--shading", shading, "phong or none")->capture_default_str();
+  cmd.add_option("--bits", bits,
+                 "Fixed-point widths NAME=BITS[,...] over constraints/formats.json");
+}
+
+RenderOptions ModelOptions::render_options() const {
+  RenderOptions o;
+  o.method = parse_method(method);
+  o.order = parse_order(order);
+  o.shading = parse_shading(shading);
+  return o;
+}
+
+hw::Formats ModelOptions::formats() const {
+  return host::parse_format_overrides(bits, hw::kDefaultFormats);
+}
+
+void write_frame_outputs(const Frame& frame, const std::string& image, const std::string& baseplane,
+                         const std::string& json_path, const nlohmann::json& json) {
+  std::vector<std::string> written;
+  try {
+    write_image(image, frame.image);
+    written.push_back(image);
+    if (!baseplane.empty()) {
+      write_image(baseplane, baseplane_image(frame.result.baseplane));
+      written.push_back(baseplane);
+    }
+    if (!json_path.empty()) {
+      write_json(json_path, json);
+      written.push_back(json_path);
+    }
+  } catch (...) {
+    for (const auto& f : written) std::remove(f.c_str());
+    throw;
+  }
+}
+
+}  // namespace erp::app
