@@ -7,6 +7,7 @@ function(erp_generate_formats json header)
   set(fields "")
   set(defaults "")
   set(limits "")
+  set(sv_params "")
   foreach(i RANGE ${last})
     string(JSON name MEMBER "${text}" formats ${i})
     string(JSON value GET "${text}" formats ${name} default)
@@ -15,6 +16,8 @@ function(erp_generate_formats json header)
     string(APPEND fields "  int ${name};\n")
     string(APPEND defaults "    ${value},  // ${name}\n")
     string(APPEND limits "    {\"${name}\", &Formats::${name}, ${lo}, ${hi}},\n")
+    string(TOUPPER "${name}" upper)
+    string(APPEND sv_params "  localparam int ${upper} = ${value};\n")
   endforeach()
   set(content "// Generated from constraints/formats.json by cmake/GenerateFormats.cmake; do not edit.
 #pragma once
@@ -43,6 +46,15 @@ ${limits}};
   file(WRITE "${header}.tmp" "${content}")
   file(COPY_FILE "${header}.tmp" "${header}" ONLY_IF_DIFFERENT)
   file(REMOVE "${header}.tmp")
+  # The same numbers for the RTL, as a SystemVerilog package next to the header.
+  get_filename_component(dir "${header}" DIRECTORY)
+  set(sv "// Generated from constraints/formats.json by cmake/GenerateFormats.cmake; do not edit.
+package erp_formats_pkg;
+${sv_params}endpackage
+")
+  file(WRITE "${dir}/erp_formats_pkg.sv.tmp" "${sv}")
+  file(COPY_FILE "${dir}/erp_formats_pkg.sv.tmp" "${dir}/erp_formats_pkg.sv" ONLY_IF_DIFFERENT)
+  file(REMOVE "${dir}/erp_formats_pkg.sv.tmp")
 endfunction()
 
 # Writes a header of numeric design-point constants from a {"parameters": {name: {"value": v}}}

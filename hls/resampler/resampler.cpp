@@ -24,7 +24,6 @@ int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
 
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
                     Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f) {
-  static const std::int64_t kTap[3] = {1, 2, 1};
 merge_rows:
   for (int jy = 0; jy < dst_y.count; ++jy) {
     const int cy = 2 * (dst_y.first + jy) - shift_y;
@@ -32,18 +31,32 @@ merge_rows:
     for (int jx = 0; jx < dst_x.count; ++jx) {
 #pragma HLS PIPELINE II = 1
       const int cx = 2 * (dst_x.first + jx) - shift_x;
-      Sum sum;
+      MergeWindow w;
       for (int dy = -1; dy <= 1; ++dy) {
-        if (!inside(src_y, cy + dy)) continue;
         for (int dx = -1; dx <= 1; ++dx) {
-          if (!inside(src_x, cx + dx)) continue;
-          const std::size_t at = static_cast<std::size_t>(cy + dy - src_y.first) * src_x.count +
-                                 (cx + dx - src_x.first);
-          sum.add(src[at], kTap[dx + 1] * kTap[dy + 1]);
+          Rgba16& tap = w.tap[(dy + 1) * 3 + dx + 1];
+          tap = {};
+          if (!inside(src_y, cy + dy) || !inside(src_x, cx + dx)) continue;
+          tap = src[static_cast<std::size_t>(cy + dy - src_y.first) * src_x.count +
+                    (cx + dx - src_x.first)];
         }
       }
-      dst[static_cast<std::size_t>(jy) * dst_x.count + jx] = sum.rounded(4, f);
+      dst[static_cast<std::size_t>(jy) * dst_x.count + jx] = bartlett_filter(w, f);
     }
+  }
+}
+
+void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int count) {
+  // clang-format off
+#pragma HLS INTERFACE mode=axis port=windows
+#pragma HLS INTERFACE mode=axis port=rays
+#pragma HLS INTERFACE mode=s_axilite port=count
+#pragma HLS INTERFACE mode=s_axilite port=return
+  // clang-format on
+merge_windows:
+  for (int i = 0; i < count; ++i) {
+#pragma HLS PIPELINE II = 1
+    rays.write(bartlett_filter(windows.read(), kDefaultFormats));
   }
 }
 

@@ -9,6 +9,7 @@
 #include "../shader/shader.h"
 #include "erp/formats.h"
 #include "erp_fixed.h"
+#include "hls_stream.h"
 
 namespace erp::hw {
 
@@ -17,6 +18,29 @@ struct WindowAxis {
   std::int32_t first = 0;
   std::int32_t count = 0;
 };
+
+// The nine rays around a merged ray's centre, row by row from (-1,-1) to (+1,+1); rays outside
+// the source window are empty (zero).
+struct MergeWindow {
+  Rgba16 tap[9];
+};
+
+// The 3x3 Bartlett filter of a window: (sum of w * v + 8) >> 4, weights 1,2,1 x 1,2,1.
+inline Rgba16 bartlett_filter(const MergeWindow& w, const Formats& f) {
+  static const std::int64_t kWeight[9] = {1, 2, 1, 2, 4, 2, 1, 2, 1};
+  std::int64_t sum[4] = {0, 0, 0, 0};
+  for (int t = 0; t < 9; ++t) {
+    sum[0] += kWeight[t] * w.tap[t].r, sum[1] += kWeight[t] * w.tap[t].g;
+    sum[2] += kWeight[t] * w.tap[t].b, sum[3] += kWeight[t] * w.tap[t].a;
+  }
+  auto q = [&](std::int64_t x) {
+    return static_cast<std::uint32_t>(saturate_unsigned(round_shift(x, 4), f.accum_bits));
+  };
+  return {q(sum[0]), q(sum[1]), q(sum[2]), q(sum[3])};
+}
+
+// Vitis top: one merged ray per window (the streaming form the RTL implements).
+void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int count);
 
 // Region i (src) -> region i-1 (dst): ray j of dst is centred on ray 2j - shift of src.
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,

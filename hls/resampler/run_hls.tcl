@@ -1,4 +1,4 @@
 # Vitis HLS, Tcl flow: vitis_hls -f run_hls.tcl (from this folder).
 set kernel resampler
-set top bartlett_merge
+set top resampler
 source ../include/run_kernel.tcl
