@@ -12,6 +12,7 @@ endif()
 
 option(ERP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ERP_BUILD_TESTS "Build the CTest suite" ON)
+option(ERP_BUILD_RTL "Verilate the kernels' RTL and Yosys netlists (needs verilator, yosys)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -64,4 +65,7 @@ add_subdirectory(app)
 
 if(ERP_BUILD_TESTS)
   add_subdirectory(tests)
+  if(ERP_BUILD_RTL)
+    add_subdirectory(testbench)
+  endif()
 endif()

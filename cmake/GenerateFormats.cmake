@@ -50,7 +50,10 @@ ${limits}};
   get_filename_component(dir "${header}" DIRECTORY)
   set(sv "// Generated from constraints/formats.json by cmake/GenerateFormats.cmake; do not edit.
 package erp_formats_pkg;
-${sv_params}endpackage
+  // Each kernel uses some of these widths; the package holds them all.
+  /* verilator lint_off UNUSEDPARAM */
+${sv_params}  /* verilator lint_on UNUSEDPARAM */
+endpackage
 ")
   file(WRITE "${dir}/erp_formats_pkg.sv.tmp" "${sv}")
   file(COPY_FILE "${dir}/erp_formats_pkg.sv.tmp" "${dir}/erp_formats_pkg.sv" ONLY_IF_DIFFERENT)

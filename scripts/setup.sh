@@ -7,6 +7,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopencv-core-dev
   libcli11-dev nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev libsystemc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  verilator yosys
   mricron-data fonts-dejavu-core
 )
 

@@ -1,0 +1,48 @@
+// The resampler RTL (or its Yosys netlist) against hw::bartlett_filter: random windows with
+// empty (zero), full and random rays under random TVALID/TREADY stalls.
+#include "axis_bench.h"
+#include "hls/resampler/resampler.h"
+#include MODEL_HEADER
+
+namespace {
+
+struct Ports {
+  static auto& in_data(MODEL& m) { return m.windows_TDATA; }
+  static auto& in_valid(MODEL& m) { return m.windows_TVALID; }
+  static auto& in_ready(MODEL& m) { return m.windows_TREADY; }
+  static auto& out_data(MODEL& m) { return m.rays_TDATA; }
+  static auto& out_valid(MODEL& m) { return m.rays_TVALID; }
+  static auto& out_ready(MODEL& m) { return m.rays_TREADY; }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace erp;
+  const char* name = BENCH_NAME;
+  const rtl::BenchOptions options = rtl::bench_options(argc, argv, name);
+  const hw::Formats& f = hw::kDefaultFormats;
+  const int F = f.accum_bits;
+  const std::uint32_t max = (1u << F) - 1;
+  std::mt19937_64 rng(options.seed);
+  std::vector<rtl::Words> inputs, expected;
+  const int beats = 120000;
+  for (int i = 0; i < beats; ++i) {
+    hw::MergeWindow w;
+    std::vector<std::uint32_t> fields;
+    const int mode = static_cast<int>(rng() % 5);
+    for (auto& tap : w.tap) {
+      const int kind = mode == 0 ? 1 : static_cast<int>(rng() % 4);  // mode 0: all full scale
+      auto v = [&] {
+        return kind == 0 ? 0u : (kind == 1 ? max : static_cast<std::uint32_t>(rng() % (max + 1)));
+      };
+      tap = {v(), v(), v(), v()};
+      fields.insert(fields.end(), {tap.r, tap.g, tap.b, tap.a});
+    }
+    inputs.push_back(rtl::pack(fields, F));
+    const hw::Rgba16 out = hw::bartlett_filter(w, f);
+    expected.push_back(rtl::pack({out.r, out.g, out.b, out.a}, F));
+  }
+  const auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * F + 31) / 32, options);
+  return rtl::verdict(name, r);
+}
