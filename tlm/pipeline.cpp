@@ -137,13 +137,14 @@ void Pipeline::account_row(const hw::SliceWork& work, int row, tlm_utils::tlm_qu
     busiest = std::max(busiest, per_pe[p]);
     counters_.slot_cycles += per_pe[p];
   }
-  // One ray per PE per clock; the pipeline fills once per slice.
+  // One ray per PE every II clocks; the pipeline fills once per slice.
   const hw::PipelineParams& k = config_.params;
   const long long fill = row == 0 ? static_cast<long long>(k.stepper_latency + k.sampler_latency +
                                                            k.shader_latency + k.compositor_latency)
                                   : 0;
-  counters_.compute_cycles += busiest + fill;
-  qk.inc(cycles(busiest + fill));
+  const long long busy = busiest * static_cast<long long>(k.pe_initiation_interval) + fill;
+  counters_.compute_cycles += busy;
+  qk.inc(cycles(busy));
 }
 
 void Pipeline::account_resample(int region, tlm_utils::tlm_quantumkeeper& qk) {
