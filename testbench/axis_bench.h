@@ -55,7 +55,8 @@ Words read_port(const Port& port, std::size_t count) {
     words[0] = static_cast<std::uint32_t>(v);
     if (count > 1) words[1] = static_cast<std::uint32_t>(v >> 32);
   } else {
-    for (std::size_t i = 0; i < count && i < sizeof(port) / sizeof(port[0]); ++i) words[i] = port[i];
+    for (std::size_t i = 0; i < count && i < sizeof(port) / sizeof(port[0]); ++i)
+      words[i] = port[i];
   }
   return words;
 }

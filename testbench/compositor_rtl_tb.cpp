@@ -36,9 +36,8 @@ int main(int argc, char** argv) {
   const int beats = 120000;
   for (int i = 0; i < beats; ++i) {
     const hw::Rgba16 sample = rgba(), partial = rgba();
-    inputs.push_back(rtl::pack({sample.r, sample.g, sample.b, sample.a, partial.r, partial.g,
-                                partial.b, partial.a},
-                               F));
+    inputs.push_back(rtl::pack(
+        {sample.r, sample.g, sample.b, sample.a, partial.r, partial.g, partial.b, partial.a}, F));
     const hw::Rgba16 out = hw::composite_b2f(partial, sample, f);
     expected.push_back(rtl::pack({out.r, out.g, out.b, out.a}, F));
   }
