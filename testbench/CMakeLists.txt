@@ -20,6 +20,10 @@ function(erp_rtl_bench kernel variant top sources extra_args)
                                            FAIL_REGULAR_EXPRESSION "FAIL")
 endfunction()
 
+# The sampler's slice buffer is memory that generic synthesis would flatten into flip-flops;
+# its RTL bench runs, its netlist waits for a memory-mapping flow.
+erp_rtl_bench(sampler rtl sampler "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/sampler.sv" "-Wall")
+
 foreach(kernel ${ERP_RTL_KERNELS})
   set(source ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv)
   erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${source}" "-Wall")

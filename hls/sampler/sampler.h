@@ -59,10 +59,17 @@ struct SamplerRequest {
   std::int32_t x_weighted = 0, y_weighted = 0;  // from the ray stepper
 };
 
-constexpr int kMaxSliceVoxels = 1024 * 1024;
+// The slice buffer: four banks by (y parity, x parity), so the four voxels of any bilinear
+// footprint come from four different single-port memories in one cycle.
+constexpr int kMaxSliceSide = 256;
+constexpr int kBankWords = (kMaxSliceSide / 2) * (kMaxSliceSide / 2);
 
-// Vitis top: one sample per request from a slice of nx * ny voxels.
-void sampler(const std::uint16_t slice[kMaxSliceVoxels], int nx, int ny,
+inline int bank_of(int x, int y) { return ((y & 1) << 1) | (x & 1); }
+inline int bank_address(int x, int y) { return (y >> 1) * (kMaxSliceSide / 2) + (x >> 1); }
+
+// Vitis top: loads one slice of nx * ny voxels (row by row, nx, ny <= kMaxSliceSide) into the
+// banked slice buffer, then answers `count` requests with one sample each.
+void sampler(hls::stream<std::uint16_t>& voxels, int nx, int ny,
              hls::stream<SamplerRequest>& requests, hls::stream<std::uint16_t>& samples, int count);
 
 }  // namespace erp::hw

@@ -12,10 +12,10 @@ int main() {
   erp::tb::Bench bench("sampler");
   const Formats& f = kDefaultFormats;
   const int one = 1 << f.weight_bits;
-  static std::uint16_t slice[kMaxSliceVoxels];
+  static std::uint16_t slice[kMaxSliceSide * kMaxSliceSide];
   for (int trial = 0; trial < 200; ++trial) {
-    const int nx = static_cast<int>(bench.uniform(2, 200)),
-              ny = static_cast<int>(bench.uniform(2, 200));
+    const int nx = static_cast<int>(bench.uniform(2, kMaxSliceSide)),
+              ny = static_cast<int>(bench.uniform(2, kMaxSliceSide));
     const int max = (1 << f.voxel_bits) - 1;
     for (int i = 0; i < nx * ny; ++i) {
       const int kind = static_cast<int>(bench.uniform(0, 9));
@@ -45,7 +45,9 @@ int main() {
       requests.write(r);
       sent.push_back(r);
     }
-    sampler(slice, nx, ny, requests, samples, count);
+    hls::stream<std::uint16_t> voxels("voxels");
+    for (int i = 0; i < nx * ny; ++i) voxels.write(slice[i]);
+    sampler(voxels, nx, ny, requests, samples, count);
     for (const SamplerRequest& r : sent) {
       const double x = static_cast<double>(r.x_weighted) / one,
                    y = static_cast<double>(r.y_weighted) / one;
