@@ -23,6 +23,7 @@ endfunction()
 # The sampler's slice buffer is memory that generic synthesis would flatten into flip-flops;
 # its RTL bench runs, its netlist waits for a memory-mapping flow.
 erp_rtl_bench(sampler rtl sampler "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/sampler.sv" "-Wall")
+erp_rtl_bench(shader rtl shader "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/shader.sv" "-Wall")
 erp_rtl_bench(ray_stepper rtl ray_stepper
               "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/ray_stepper.sv" "-Wall")
 

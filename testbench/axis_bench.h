@@ -10,6 +10,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -88,10 +89,13 @@ struct BenchResult {
 
 // `Ports` names the model's stream ports: in_data/in_valid/in_ready, out_data/out_valid/
 // out_ready as static accessors.
+// `setup` (optional) runs after reset, before the stream, with a clock tick callback: table
+// loads and register writes.
 template <typename Model, typename Ports>
-BenchResult run_stream(const char* name, const std::vector<Words>& inputs,
-                       const std::vector<Words>& expected, std::size_t out_words,
-                       const BenchOptions& options) {
+BenchResult run_stream(
+    const char* name, const std::vector<Words>& inputs, const std::vector<Words>& expected,
+    std::size_t out_words, const BenchOptions& options,
+    const std::function<void(Model&, const std::function<void()>&)>& setup = {}) {
   auto context = std::make_unique<VerilatedContext>();
   if (options.trace) context->traceEverOn(true);
   auto model = std::make_unique<Model>(context.get());
@@ -120,6 +124,7 @@ BenchResult run_stream(const char* name, const std::vector<Words>& inputs,
   Ports::out_ready(*model) = 0;
   for (int i = 0; i < 4; ++i) tick();
   model->ap_rst_n = 1;
+  if (setup) setup(*model, tick);
 
   std::size_t sent = 0, received = 0;
   double p_valid = options.valid_probability, p_ready = options.ready_probability;
