@@ -3,7 +3,10 @@
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 find_program(YOSYS_PROGRAM yosys REQUIRED)
 set(ERP_FORMATS_SV ${ERP_GENERATED_DIR}/erp/erp_formats_pkg.sv)
-set(ERP_RTL_KERNELS compositor resampler)
+# Kernels synthesised to gates and benched again as netlists. The sampler and shader (on-chip
+# memories, and size casts Yosys 0.23's front end does not parse) have their RTL bench only.
+set(ERP_RTL_KERNELS compositor resampler ray_stepper)
+set(ERP_RTL_MEMORY_KERNELS sampler shader)
 
 function(erp_rtl_bench kernel variant top sources extra_args)
   set(bench ${kernel}_${variant}_tb)
@@ -20,34 +23,34 @@ function(erp_rtl_bench kernel variant top sources extra_args)
                                            FAIL_REGULAR_EXPRESSION "FAIL")
 endfunction()
 
-# The sampler's slice buffer is memory that generic synthesis would flatten into flip-flops;
-# its RTL bench runs, its netlist waits for a memory-mapping flow.
-erp_rtl_bench(sampler rtl sampler "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/sampler.sv" "-Wall")
-erp_rtl_bench(shader rtl shader "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/shader.sv" "-Wall")
-erp_rtl_bench(ray_stepper rtl ray_stepper
-              "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/ray_stepper.sv" "-Wall")
+# Runs a Yosys script template for one kernel at configure time (verilate() reads netlists
+# then); the cell counts land in <kernel>_cells.txt.
+function(erp_yosys kernel template)
+  set(PACKAGE ${ERP_FORMATS_SV})
+  set(SOURCE ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv)
+  set(KERNEL ${kernel})
+  set(NETLIST ${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v)
+  set(STAT ${CMAKE_CURRENT_BINARY_DIR}/${kernel}_cells.txt)
+  configure_file(${PROJECT_SOURCE_DIR}/constraints/yosys/${template}.ys.in
+                 ${CMAKE_CURRENT_BINARY_DIR}/${template}_${kernel}.ys @ONLY)
+  execute_process(COMMAND ${YOSYS_PROGRAM} -q -l ${CMAKE_CURRENT_BINARY_DIR}/${template}_${kernel}.log
+                          -s ${CMAKE_CURRENT_BINARY_DIR}/${template}_${kernel}.ys
+                  RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "Yosys failed on ${kernel}: see ${CMAKE_CURRENT_BINARY_DIR}/${template}_${kernel}.log")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SOURCE}
+                                                                 ${PROJECT_SOURCE_DIR}/constraints/yosys/${template}.ys.in)
+endfunction()
+
+foreach(kernel ${ERP_RTL_MEMORY_KERNELS})
+  erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv" "-Wall")
+endforeach()
 
 foreach(kernel ${ERP_RTL_KERNELS})
-  set(source ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv)
-  erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${source}" "-Wall")
-
-  # verilate() reads the netlist at configure time, so Yosys runs now.
-  set(netlist ${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v)
-  set(PACKAGE ${ERP_FORMATS_SV})
-  set(SOURCE ${source})
-  set(KERNEL ${kernel})
-  set(NETLIST ${netlist})
-  set(STAT ${CMAKE_CURRENT_BINARY_DIR}/${kernel}_cells.txt)
-  configure_file(${PROJECT_SOURCE_DIR}/constraints/yosys/synth.ys.in
-                 ${CMAKE_CURRENT_BINARY_DIR}/synth_${kernel}.ys @ONLY)
-  execute_process(COMMAND ${YOSYS_PROGRAM} -q -l ${CMAKE_CURRENT_BINARY_DIR}/synth_${kernel}.log
-                          -s ${CMAKE_CURRENT_BINARY_DIR}/synth_${kernel}.ys
-                  RESULT_VARIABLE yosys_status)
-  if(NOT yosys_status EQUAL 0)
-    message(FATAL_ERROR "Yosys failed on ${kernel}: see ${CMAKE_CURRENT_BINARY_DIR}/synth_${kernel}.log")
-  endif()
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source}
-                                                                 ${PROJECT_SOURCE_DIR}/constraints/yosys/synth.ys.in)
+  erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv" "-Wall")
+  erp_yosys(${kernel} synth)
   # Yosys writes plain gate-level Verilog; its generated names are not ours to lint.
-  erp_rtl_bench(${kernel} netlist ${kernel}_netlist "${netlist}" "-Wno-fatal;-Wno-lint;-Wno-style")
+  erp_rtl_bench(${kernel} netlist ${kernel}_netlist "${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v"
+                "-Wno-fatal;-Wno-lint;-Wno-style")
 endforeach()
