@@ -7,6 +7,7 @@
 #include <verilated.h>
 #include <verilated_vcd_c.h>
 
+#include <chrono>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -85,6 +86,20 @@ inline BenchOptions bench_options(int argc, char** argv, const char* name) {
 
 struct BenchResult {
   long long beats = 0, mismatches = 0, cycles = 0;
+  double seconds = 0;  // wall time spent simulating (stimulus and golden model excluded)
+};
+
+// Adds the wall time of its lifetime to a result.
+class SimulationTimer {
+ public:
+  explicit SimulationTimer(BenchResult& r) : r_(r), start_(std::chrono::steady_clock::now()) {}
+  ~SimulationTimer() {
+    r_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  BenchResult& r_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 // `Ports` names the model's stream ports: in_data/in_valid/in_ready, out_data/out_valid/
@@ -126,6 +141,7 @@ BenchResult run_stream(
   model->ap_rst_n = 1;
   if (setup) setup(*model, tick);
 
+  SimulationTimer timer(r);
   std::size_t sent = 0, received = 0;
   double p_valid = options.valid_probability, p_ready = options.ready_probability;
   const long long limit = 40ll * static_cast<long long>(inputs.size()) + 1000;
@@ -186,8 +202,9 @@ BenchResult run_stream(
 }
 
 inline int verdict(const char* name, const BenchResult& r) {
-  std::printf("%s: %lld beats in %lld cycles, %lld mismatches: %s\n", name, r.beats, r.cycles,
-              r.mismatches, r.mismatches == 0 && r.beats > 0 ? "PASS" : "FAIL");
+  std::printf("%s: %lld beats in %lld cycles (%.2f M cycles/s), %lld mismatches: %s\n", name,
+              r.beats, r.cycles, r.seconds > 0 ? r.cycles / r.seconds / 1e6 : 0.0, r.mismatches,
+              r.mismatches == 0 && r.beats > 0 ? "PASS" : "FAIL");
   return r.mismatches == 0 && r.beats > 0 ? 0 : 1;
 }
 

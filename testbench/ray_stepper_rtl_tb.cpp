@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     hls::stream<hw::AxisPosition> golden("positions");
     hw::ray_stepper(regs, slices, golden);
 
+    rtl::SimulationTimer timer(r);
     m->first_position = static_cast<std::uint64_t>(regs.first_position);
     m->first_spacing = static_cast<std::uint64_t>(regs.first_spacing);
     m->position_step = static_cast<std::uint64_t>(regs.position_step);

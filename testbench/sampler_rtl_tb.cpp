@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
     for (auto& q : requests) reqs.write(q);
     hw::sampler(voxels, nx, ny, reqs, samples, count);
 
+    rtl::SimulationTimer timer(r);
     m->nx = nx;
     m->ny = ny;
     m->count = count;

@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
     const auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected,
                                                  (4 * f.accum_bits + 31) / 32, options, setup);
     total.beats += r.beats, total.cycles += r.cycles, total.mismatches += r.mismatches;
+    total.seconds += r.seconds;
     if (r.mismatches) break;
   }
   return rtl::verdict(name, total);
