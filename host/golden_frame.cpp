@@ -20,10 +20,14 @@ namespace {
 // Every slice of one region in processing order: positions, gradients and rows across threads.
 void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int index,
                    ThreadPool& pool, hw::SliceWork& work, std::vector<SliceStat>& stats,
-                   long long& samples) {
+                   long long& samples, hw::StageRecord* record) {
   const hw::FrameRegisters& regs = engine.registers();
   const hw::RegionRegisters& r = regs.regions[index];
   hw::AxisStepper sx(r.step_x), sy(r.step_y);
+  if (record) {
+    record->steppers.push_back({r.step_x, engine.slice_count(index)});
+    record->steppers.push_back({r.step_y, engine.slice_count(index)});
+  }
   for (int n = 0; n < engine.slice_count(index); ++n) {
     const int z = engine.slice_at(index, n);
     if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
@@ -37,11 +41,21 @@ void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int i
           hw::gradient_rows(volume, z, static_cast<int>(b), static_cast<int>(e), work);
         });
       }
-      std::vector<long long> taken(pool.size(), 0);
-      pool.parallel_for(work.rows(), [&](long long b, long long e, int worker) {
-        taken[worker] += engine.composite(work, static_cast<int>(b), static_cast<int>(e));
-      });
-      for (long long t : taken) stat.samples += t;
+      if (record) {
+        const std::size_t n_voxels = static_cast<std::size_t>(volume.dims[0]) * volume.dims[1];
+        record->slices.push_back({volume.dims[0],
+                                  volume.dims[1],
+                                  {volume.slice(z), volume.slice(z) + n_voxels},
+                                  {},
+                                  {}});
+        stat.samples = engine.composite(work, 0, static_cast<int>(work.rows()));
+      } else {
+        std::vector<long long> taken(pool.size(), 0);
+        pool.parallel_for(work.rows(), [&](long long b, long long e, int worker) {
+          taken[worker] += engine.composite(work, static_cast<int>(b), static_cast<int>(e));
+        });
+        for (long long t : taken) stat.samples += t;
+      }
     }
     samples += stat.samples;
     stats.push_back(stat);
@@ -51,7 +65,8 @@ void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int i
 }  // namespace
 
 GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options,
-                                const hw::Formats& formats, ThreadPool& pool) {
+                                const hw::Formats& formats, ThreadPool& pool,
+                                hw::StageRecord* record) {
   GoldenFrame g;
   Frame& f = g.frame;
   const FrameSetup setup = prepare_frame(scene, options, pool);
@@ -63,15 +78,20 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
 
   t = std::chrono::steady_clock::now();
   hw::FrameEngine engine(regs, *tables, volume);
+  engine.set_record(record);
   RenderResult& result = f.result;
   hw::SliceWork work;
   for (int step = 0; step < engine.regions(); ++step) {
     const int region = engine.region_at(step);
     engine.begin_region(region);
-    render_region(engine, volume, region, pool, work, result.slices, result.samples);
+    render_region(engine, volume, region, pool, work, result.slices, result.samples, record);
     engine.end_region();
   }
   g.baseplane_words = engine.finish();
+  if (record) {
+    g.registers = std::make_shared<hw::FrameRegisters>(regs);
+    g.tables = std::make_shared<hw::ShaderTables>(*tables);
+  }
   f.times.render_s = seconds_since(t);
   t = std::chrono::steady_clock::now();
   finish_golden_frame(g, setup, formats, pool);

@@ -4,6 +4,7 @@
 // makes the image.
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -17,10 +18,15 @@ struct GoldenFrame {
   std::vector<hw::Rgba16> baseplane_words;
   std::uint64_t baseplane_hash = 0;  // FNV-1a over the baseplane words
   std::uint64_t image_hash = 0;      // FNV-1a over the 8-bit RGB image
+  // With a record: the registers and tables the frame ran with, for replays.
+  std::shared_ptr<hw::FrameRegisters> registers;
+  std::shared_ptr<hw::ShaderTables> tables;
 };
 
+// `record`, when given, receives every kernel's streams (the frame then runs single-threaded).
 GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options,
-                                const hw::Formats& formats, ThreadPool& pool);
+                                const hw::Formats& formats, ThreadPool& pool,
+                                hw::StageRecord* record = nullptr);
 
 // From baseplane words (already in g.baseplane_words) to the frame: the float baseplane
 // (word / 2^accum_bits), the reference warp, and both content hashes.

@@ -13,7 +13,7 @@ function(erp_rtl_bench kernel variant top sources extra_args)
   add_executable(${bench} ${kernel}_rtl_tb.cpp)
   target_compile_definitions(${bench} PRIVATE MODEL=V${top} MODEL_HEADER="V${top}.h"
                                               BENCH_NAME="${kernel}_${variant}")
-  target_link_libraries(${bench} PRIVATE erp_hls)
+  target_link_libraries(${bench} PRIVATE erp_host)
   target_include_directories(${bench} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The Verilated C++ is generated; our warnings flags stay on our own sources only.
   verilate(${bench} SOURCES ${sources} TOP_MODULE ${top} PREFIX V${top} TRACE

@@ -2,6 +2,7 @@
 // opaque and saturating beats under random TVALID/TREADY stalls.
 #include "axis_bench.h"
 #include "hls/compositor/compositor.h"
+#include "recorded_frames.h"
 #include MODEL_HEADER
 
 namespace {
@@ -41,6 +42,22 @@ int main(int argc, char** argv) {
     const hw::Rgba16 out = hw::composite_b2f(partial, sample, f);
     expected.push_back(rtl::pack({out.r, out.g, out.b, out.a}, F));
   }
-  const auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * F + 31) / 32, options);
+  auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * F + 31) / 32, options);
+  // Then the beats of real frames.
+  for (const auto& frame : rtl::recorded_frames()) {
+    std::vector<rtl::Words> in, out;
+    for (const auto& b : frame.record.compositor_in) {
+      in.push_back(rtl::pack({b.sample.r, b.sample.g, b.sample.b, b.sample.a, b.partial.r,
+                              b.partial.g, b.partial.b, b.partial.a},
+                             F));
+    }
+    for (const auto& c : frame.record.compositor_out)
+      out.push_back(rtl::pack({c.r, c.g, c.b, c.a}, F));
+    const auto replay = rtl::run_stream<MODEL, Ports>(name, in, out, (4 * F + 31) / 32, options);
+    std::printf("%s: replay of %s: %lld beats, %lld mismatches\n", name, frame.name.c_str(),
+                replay.beats, replay.mismatches);
+    r.beats += replay.beats, r.cycles += replay.cycles, r.mismatches += replay.mismatches;
+    r.seconds += replay.seconds;
+  }
   return rtl::verdict(name, r);
 }

@@ -1,48 +1,90 @@
 // The ray stepper RTL against the golden stepper: random regions (eyes near and far, inside
-// and beside the volume, both processing directions) under random TREADY stalls.
+// and beside the volume, both processing directions) under random TREADY stalls; then every
+// region axis of real frames.
 #include <cmath>
-#include <memory>
 
-#include "axis_bench.h"
+#include "harness.h"
 #include "hls/ray_stepper/ray_stepper.h"
+#include "recorded_frames.h"
 #include MODEL_HEADER
 
+namespace {
+
+using namespace erp;
+
+// Steps one region axis and compares every position with the golden stepper's.
+bool run_region(rtl::Harness<MODEL>& h, std::mt19937_64& rng, const char* name,
+                const hw::AxisRegisters& regs, int slices) {
+  std::uniform_real_distribution<double> coin(0, 1);
+  hls::stream<hw::AxisPosition> golden("positions");
+  hw::ray_stepper(regs, slices, golden);
+  MODEL& m = *h.model;
+  rtl::BenchResult& r = h.result;
+  rtl::SimulationTimer timer(r);
+  m.first_position = static_cast<std::uint64_t>(regs.first_position);
+  m.first_spacing = static_cast<std::uint64_t>(regs.first_spacing);
+  m.position_step = static_cast<std::uint64_t>(regs.position_step);
+  m.spacing_step = static_cast<std::uint64_t>(regs.spacing_step);
+  m.rays = static_cast<std::uint32_t>(regs.rays);
+  m.voxels = static_cast<std::uint32_t>(regs.voxels);
+  m.slices = static_cast<std::uint32_t>(slices);
+  m.ap_start = 1;
+  h.tick();
+  m.ap_start = 0;
+  const double p_ready = 0.2 + 0.8 * coin(rng);
+  const long long expected = static_cast<long long>(regs.rays) * slices;
+  long long received = 0;
+  const long long limit = r.cycles + 20 * expected + 100;
+  while (received < expected && r.cycles < limit) {
+    m.positions_TREADY = coin(rng) < p_ready;
+    m.eval();
+    if (m.positions_TVALID && m.positions_TREADY) {
+      const hw::AxisPosition want = golden.read();
+      const auto weighted = static_cast<std::int32_t>(m.positions_TDATA & 0xffffffffu);
+      const bool inside = (m.positions_TDATA >> 32) & 1;
+      ++r.beats;
+      if (weighted != want.weighted || inside != want.in_volume) {
+        if (r.mismatches == 0) {
+          std::printf("%s: first mismatch at position %lld: got %d/%d expected %d/%d\n", name,
+                      received, weighted, inside, want.weighted, want.in_volume);
+        }
+        ++r.mismatches;
+      }
+      ++received;
+    }
+    h.tick();
+  }
+  bool ok = received == expected;
+  if (!ok) std::printf("%s: %lld of %lld positions came out\n", name, received, expected);
+  m.positions_TREADY = 1;
+  for (int i = 0; i < 3; ++i) {
+    m.eval();
+    if (m.positions_TVALID) {
+      std::printf("%s: an extra position after the last\n", name);
+      ok = false;
+    }
+    h.tick();
+  }
+  if (!ok) ++r.mismatches;
+  return ok;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace erp;
   const char* name = BENCH_NAME;
   const rtl::BenchOptions options = rtl::bench_options(argc, argv, name);
   const hw::Formats& f = hw::kDefaultFormats;
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> coin(0, 1);
   auto real = [&](double lo, double hi) { return lo + (hi - lo) * coin(rng); };
-  auto context = std::make_unique<VerilatedContext>();
-  if (options.trace) context->traceEverOn(true);
-  auto m = std::make_unique<MODEL>(context.get());
-  std::unique_ptr<VerilatedVcdC> waves;
-  if (options.trace) {
-    waves = std::make_unique<VerilatedVcdC>();
-    m->trace(waves.get(), 99);
-    waves->open(options.trace_path.c_str());
-  }
-  rtl::BenchResult r;
-  auto tick = [&] {
-    m->ap_clk = 1;
-    m->eval();
-    if (waves) waves->dump(context->time());
-    context->timeInc(1);
-    m->ap_clk = 0;
-    m->eval();
-    if (waves) waves->dump(context->time());
-    context->timeInc(1);
-    ++r.cycles;
-  };
-  m->ap_rst_n = 0;
-  m->ap_start = 0;
-  m->positions_TREADY = 0;
-  for (int i = 0; i < 4; ++i) tick();
-  m->ap_rst_n = 1;
+  rtl::Harness<MODEL> h(options);
+  h.model->ap_start = 0;
+  h.model->positions_TREADY = 0;
+  h.reset();
   auto fixed = [&](double x) { return std::llround(std::ldexp(x, f.position_frac_bits)); };
-  for (int trial = 0; r.beats < 150000 && r.mismatches == 0; ++trial) {
+  bool ok = true;
+  for (int trial = 0; ok && h.result.beats < 150000; ++trial) {
     const int voxels = 8 + static_cast<int>(rng() % 505);
     const double eye = real(-2.0 * voxels, 3.0 * voxels);
     const double e =
@@ -62,58 +104,15 @@ int main(int argc, char** argv) {
     regs.spacing_step = fixed(direction / depth);
     regs.rays = rays;
     regs.voxels = voxels;
-    hls::stream<hw::AxisPosition> golden("positions");
-    hw::ray_stepper(regs, slices, golden);
-
-    rtl::SimulationTimer timer(r);
-    m->first_position = static_cast<std::uint64_t>(regs.first_position);
-    m->first_spacing = static_cast<std::uint64_t>(regs.first_spacing);
-    m->position_step = static_cast<std::uint64_t>(regs.position_step);
-    m->spacing_step = static_cast<std::uint64_t>(regs.spacing_step);
-    m->rays = static_cast<std::uint32_t>(rays);
-    m->voxels = static_cast<std::uint32_t>(voxels);
-    m->slices = static_cast<std::uint32_t>(slices);
-    m->ap_start = 1;
-    tick();
-    m->ap_start = 0;
-    const double p_ready = 0.2 + 0.8 * coin(rng);
-    const long long expected = static_cast<long long>(rays) * slices;
-    long long received = 0;
-    const long long limit = r.cycles + 20 * expected + 100;
-    while (received < expected && r.cycles < limit) {
-      m->positions_TREADY = coin(rng) < p_ready;
-      m->eval();
-      if (m->positions_TVALID && m->positions_TREADY) {
-        const hw::AxisPosition want = golden.read();
-        const std::int32_t weighted = static_cast<std::int32_t>(m->positions_TDATA & 0xffffffffu);
-        const bool inside = (m->positions_TDATA >> 32) & 1;
-        ++r.beats;
-        if (weighted != want.weighted || inside != want.in_volume) {
-          if (r.mismatches == 0) {
-            std::printf("%s: first mismatch, trial %d position %lld: got %d/%d expected %d/%d\n",
-                        name, trial, received, weighted, inside, want.weighted, want.in_volume);
-          }
-          ++r.mismatches;
-        }
-        ++received;
-      }
-      tick();
-    }
-    if (received != expected) {
-      std::printf("%s: trial %d gave %lld of %lld positions\n", name, trial, received, expected);
-      ++r.mismatches;
-    }
-    m->positions_TREADY = 1;
-    for (int i = 0; i < 3; ++i) {
-      m->eval();
-      if (m->positions_TVALID) {
-        std::printf("%s: an extra position after trial %d\n", name, trial);
-        ++r.mismatches;
-      }
-      tick();
-    }
+    ok = run_region(h, rng, name, regs, slices);
   }
-  if (waves) waves->close();
-  m->final();
-  return rtl::verdict(name, r);
+  for (const auto& frame : rtl::recorded_frames()) {
+    const long long before = h.result.beats, wrong = h.result.mismatches;
+    for (const auto& s : frame.record.steppers) {
+      if (ok && s.slices > 0) ok = run_region(h, rng, name, s.regs, s.slices);
+    }
+    std::printf("%s: replay of %s: %lld beats, %lld mismatches\n", name, frame.name.c_str(),
+                h.result.beats - before, h.result.mismatches - wrong);
+  }
+  return rtl::verdict(name, h.result);
 }

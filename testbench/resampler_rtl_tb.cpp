@@ -2,6 +2,7 @@
 // empty (zero), full and random rays under random TVALID/TREADY stalls.
 #include "axis_bench.h"
 #include "hls/resampler/resampler.h"
+#include "recorded_frames.h"
 #include MODEL_HEADER
 
 namespace {
@@ -43,6 +44,21 @@ int main(int argc, char** argv) {
     const hw::Rgba16 out = hw::bartlett_filter(w, f);
     expected.push_back(rtl::pack({out.r, out.g, out.b, out.a}, F));
   }
-  const auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * F + 31) / 32, options);
+  auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * F + 31) / 32, options);
+  // Then the merges of real frames.
+  for (const auto& frame : rtl::recorded_frames()) {
+    std::vector<rtl::Words> in, out;
+    for (const auto& w : frame.record.merge_in) {
+      std::vector<std::uint32_t> fields;
+      for (const auto& t : w.tap) fields.insert(fields.end(), {t.r, t.g, t.b, t.a});
+      in.push_back(rtl::pack(fields, F));
+    }
+    for (const auto& c : frame.record.merge_out) out.push_back(rtl::pack({c.r, c.g, c.b, c.a}, F));
+    const auto replay = rtl::run_stream<MODEL, Ports>(name, in, out, (4 * F + 31) / 32, options);
+    std::printf("%s: replay of %s: %lld beats, %lld mismatches\n", name, frame.name.c_str(),
+                replay.beats, replay.mismatches);
+    r.beats += replay.beats, r.cycles += replay.cycles, r.mismatches += replay.mismatches;
+    r.seconds += replay.seconds;
+  }
   return rtl::verdict(name, r);
 }

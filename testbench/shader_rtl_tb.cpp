@@ -6,6 +6,7 @@
 
 #include "axis_bench.h"
 #include "hls/shader/shader.h"
+#include "recorded_frames.h"
 #include MODEL_HEADER
 
 namespace {
@@ -20,6 +21,13 @@ struct Ports {
 };
 
 }  // namespace
+
+// Loads the tables and registers through the kernel's ports, then streams the requests.
+erp::rtl::BenchResult run_shader(const char* name, const erp::hw::ShaderTables& tables,
+                                 const erp::hw::ShaderRegisters& regs,
+                                 const std::vector<erp::hw::ShaderRequest>& requests,
+                                 const std::vector<erp::hw::Rgba16>& colours,
+                                 const erp::rtl::BenchOptions& options);
 
 int main(int argc, char** argv) {
   using namespace erp;
@@ -60,9 +68,7 @@ int main(int argc, char** argv) {
     }
     regs.fade_length = trial % 4 == 0 ? 1 : uniform(1, 1 << 16);
     regs.phong = trial % 4 != 3;
-    std::vector<rtl::Words> inputs, expected;
-    hls::stream<hw::ShaderRequest> requests("requests");
-    hls::stream<hw::Rgba16> colours("colours");
+    std::vector<hw::ShaderRequest> requests;
     const int count = 15000;
     const int gmax = (2 << f.voxel_bits) << f.gradient_frac_bits;
     for (int i = 0; i < count; ++i) {
@@ -76,52 +82,75 @@ int main(int argc, char** argv) {
                                       : kind == 2 ? (c == i % 3 ? uniform(-gmax, gmax) : 0)
                                                   : uniform(-gmax, gmax));
       }
-      requests.write(q);
-      // Fields packed back to back from bit 0 (Vitis' default for a struct on an AXI stream).
-      inputs.push_back(rtl::pack({q.sample, static_cast<std::uint32_t>(q.gradient[0]) & 0xffffu,
-                                  static_cast<std::uint32_t>(q.gradient[0]) >> 16,
-                                  static_cast<std::uint32_t>(q.gradient[1]) & 0xffffu,
-                                  static_cast<std::uint32_t>(q.gradient[1]) >> 16,
-                                  static_cast<std::uint32_t>(q.gradient[2]) & 0xffffu,
-                                  static_cast<std::uint32_t>(q.gradient[2]) >> 16},
-                                 16));
+      requests.push_back(q);
     }
-    hw::shader(*tables, regs, requests, colours, count);
-    for (int i = 0; i < count; ++i) {
-      const hw::Rgba16 c = colours.read();
-      expected.push_back(rtl::pack({c.r, c.g, c.b, c.a}, f.accum_bits));
-    }
-    // Registers and tables go in before the stream starts, as a driver would.
-    const auto setup = [&](MODEL& m, const std::function<void()>& tick) {
-      m.light_x = regs.light[0], m.light_y = regs.light[1], m.light_z = regs.light[2];
-      m.anisotropy_x = regs.anisotropy[0], m.anisotropy_y = regs.anisotropy[1];
-      m.anisotropy_z = regs.anisotropy[2];
-      m.fade_length = static_cast<std::uint64_t>(regs.fade_length);
-      m.phong = regs.phong;
-      m.table_we = 1;
-      m.table_select = 0;
-      for (int i = 0; i < (1 << f.voxel_bits); ++i) {
-        m.table_address = static_cast<std::uint16_t>(i);
-        m.table_data =
-            std::uint64_t{tables->rgba[i][0]} | (std::uint64_t{tables->rgba[i][1]} << 16) |
-            (std::uint64_t{tables->rgba[i][2]} << 32) | (std::uint64_t{tables->rgba[i][3]} << 48);
-        tick();
-      }
-      m.table_select = 1;
-      for (int i = 0; i < (1 << f.normal_bits); ++i) {
-        m.table_address = static_cast<std::uint16_t>(i);
-        m.table_data = std::uint64_t{tables->reflectance[i][0]} |
-                       (std::uint64_t{tables->reflectance[i][1]} << 16);
-        tick();
-      }
-      m.table_we = 0;
-    };
+    hls::stream<hw::ShaderRequest> in("requests");
+    hls::stream<hw::Rgba16> out("colours");
+    for (const auto& q : requests) in.write(q);
+    hw::shader(*tables, regs, in, out, count);
+    std::vector<hw::Rgba16> expected;
+    for (int i = 0; i < count; ++i) expected.push_back(out.read());
     options.seed = rng();
-    const auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected,
-                                                 (4 * f.accum_bits + 31) / 32, options, setup);
+    const auto r = run_shader(name, *tables, regs, requests, expected, options);
     total.beats += r.beats, total.cycles += r.cycles, total.mismatches += r.mismatches;
     total.seconds += r.seconds;
     if (r.mismatches) break;
   }
+  // Then the shaded samples of real frames, with their tables and registers.
+  for (const auto& frame : rtl::recorded_frames()) {
+    const auto r = run_shader(name, *frame.frame.tables, frame.frame.registers->shader,
+                              frame.record.shader_in, frame.record.shader_out, options);
+    std::printf("%s: replay of %s: %lld beats, %lld mismatches\n", name, frame.name.c_str(),
+                r.beats, r.mismatches);
+    total.beats += r.beats, total.cycles += r.cycles, total.mismatches += r.mismatches;
+    total.seconds += r.seconds;
+  }
   return rtl::verdict(name, total);
+}
+
+erp::rtl::BenchResult run_shader(const char* name, const erp::hw::ShaderTables& tables,
+                                 const erp::hw::ShaderRegisters& regs,
+                                 const std::vector<erp::hw::ShaderRequest>& requests,
+                                 const std::vector<erp::hw::Rgba16>& colours,
+                                 const erp::rtl::BenchOptions& options) {
+  using namespace erp;
+  const hw::Formats& f = hw::kDefaultFormats;
+  std::vector<rtl::Words> inputs, expected;
+  for (const auto& q : requests) {
+    // Fields packed back to back from bit 0 (Vitis' default for a struct on an AXI stream).
+    std::vector<std::uint32_t> halves{q.sample};
+    for (int c = 0; c < 3; ++c) {
+      const auto g = static_cast<std::uint32_t>(q.gradient[c]);
+      halves.push_back(g & 0xffffu);
+      halves.push_back(g >> 16);
+    }
+    inputs.push_back(rtl::pack(halves, 16));
+  }
+  for (const auto& c : colours) expected.push_back(rtl::pack({c.r, c.g, c.b, c.a}, f.accum_bits));
+  const auto setup = [&](MODEL& m, const std::function<void()>& tick) {
+    m.light_x = regs.light[0], m.light_y = regs.light[1], m.light_z = regs.light[2];
+    m.anisotropy_x = regs.anisotropy[0], m.anisotropy_y = regs.anisotropy[1];
+    m.anisotropy_z = regs.anisotropy[2];
+    m.fade_length = static_cast<std::uint64_t>(regs.fade_length);
+    m.phong = regs.phong;
+    m.table_we = 1;
+    m.table_select = 0;
+    for (int i = 0; i < (1 << f.voxel_bits); ++i) {
+      m.table_address = static_cast<std::uint16_t>(i);
+      m.table_data = std::uint64_t{tables.rgba[i][0]} | (std::uint64_t{tables.rgba[i][1]} << 16) |
+                     (std::uint64_t{tables.rgba[i][2]} << 32) |
+                     (std::uint64_t{tables.rgba[i][3]} << 48);
+      tick();
+    }
+    m.table_select = 1;
+    for (int i = 0; i < (1 << f.normal_bits); ++i) {
+      m.table_address = static_cast<std::uint16_t>(i);
+      m.table_data =
+          std::uint64_t{tables.reflectance[i][0]} | (std::uint64_t{tables.reflectance[i][1]} << 16);
+      tick();
+    }
+    m.table_we = 0;
+  };
+  return rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * f.accum_bits + 31) / 32,
+                                       options, setup);
 }

@@ -34,7 +34,8 @@ void FrameEngine::begin_region(int region) {
     if (current_ >= 0) {
       const RegionRegisters& back = regs_.regions[current_];
       bartlett_merge(buffer_.data(), back.x, back.y, back.shift_x, back.shift_y, next.data(), r.x,
-                     r.y, f);
+                     r.y, f, record_ ? &record_->merge_in : nullptr);
+      if (record_) record_->merge_out.insert(record_->merge_out.end(), next.begin(), next.end());
       resampled_rays_ = static_cast<long long>(next.size());
     }
     buffer_ = std::move(next);
@@ -57,7 +58,7 @@ void FrameEngine::begin_region(int region) {
 
 long long FrameEngine::composite(const SliceWork& work, int row_begin, int row_end) {
   return composite_rows(regs_, tables_, regs_.regions[current_], volume_, work, row_begin, row_end,
-                        buffer_.data(), regs_.front_to_back ? in_front_.data() : nullptr);
+                        buffer_.data(), regs_.front_to_back ? in_front_.data() : nullptr, record_);
 }
 
 void FrameEngine::end_region() {

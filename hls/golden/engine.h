@@ -32,6 +32,8 @@ class FrameEngine {
   std::vector<Rgba16> finish();
 
   const FrameRegisters& registers() const { return regs_; }
+  // Keep every kernel's streams in `record` (composite must then run single-threaded).
+  void set_record(StageRecord* record) { record_ = record; }
   // Resampler work of the last boundary: output rays and taps read outside the source window.
   long long resampled_rays() const { return resampled_rays_; }
 
@@ -44,6 +46,7 @@ class FrameEngine {
   std::vector<std::uint32_t> in_front_;     // front to back: opacity in front
   std::vector<std::vector<Rgba16>> parts_;  // front to back: each region's own part
   long long resampled_rays_ = 0;
+  StageRecord* record_ = nullptr;
 };
 
 }  // namespace erp::hw

@@ -58,7 +58,7 @@ gradient_y:
 long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
                          const RegionRegisters& region, const VoxelMemory& volume,
                          const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
-                         const std::uint32_t* in_front) {
+                         const std::uint32_t* in_front, StageRecord* record) {
   const Formats& f = regs.formats;
   const int nx = volume.dims[0], ny = volume.dims[1];
   const std::uint16_t* slice = volume.slice(work.z);
@@ -81,6 +81,10 @@ composite_row_loop:
       const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
       const std::uint32_t sample = sample_voxels(slice[at], slice[at + 1], slice[at + nx],
                                                  slice[at + nx + 1], tx.weight, ty.weight, f);
+      if (record) {
+        record->slices.back().requests.push_back({work.x[kx].weighted, work.y[ky].weighted});
+        record->slices.back().samples.push_back(static_cast<std::uint16_t>(sample));
+      }
       if (tables.rgba[sample][3] == 0) continue;  // transparent: nothing to shade or add
       std::int32_t gradient[3] = {0, 0, 0};
       if (regs.shader.phong) {
@@ -92,10 +96,22 @@ composite_row_loop:
         }
       }
       const Rgba16 colour = shade_sample(sample, gradient, tables, regs.shader, f);
+      const Rgba16 partial = buffer[ray];
       if (f2b) {
         buffer[ray] = composite_f2b(buffer[ray], colour, f);
       } else {
         buffer[ray] = composite_b2f(buffer[ray], colour, f);
+      }
+      if (record) {
+        ShaderRequest q;
+        q.sample = static_cast<std::uint16_t>(sample);
+        for (int c = 0; c < 3; ++c) q.gradient[c] = gradient[c];
+        record->shader_in.push_back(q);
+        record->shader_out.push_back(colour);
+        if (!f2b) {
+          record->compositor_in.push_back({colour, partial});
+          record->compositor_out.push_back(buffer[ray]);
+        }
       }
     }
   }

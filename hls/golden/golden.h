@@ -50,6 +50,29 @@ struct SliceWork {
   long long rows() const { return y_last >= y_first ? y_last - y_first + 1 : 0; }
 };
 
+// Per-stage streams of a frame, kept for replaying through the RTL kernels: every beat each
+// kernel saw and produced. Recording runs single-threaded.
+struct StageRecord {
+  struct Stepper {
+    AxisRegisters regs;
+    int slices = 0;
+  };
+  struct Slice {
+    int nx = 0, ny = 0;
+    std::vector<std::uint16_t> voxels;
+    std::vector<SamplerRequest> requests;
+    std::vector<std::uint16_t> samples;
+  };
+  std::vector<Stepper> steppers;
+  std::vector<Slice> slices;
+  std::vector<ShaderRequest> shader_in;
+  std::vector<Rgba16> shader_out;
+  std::vector<CompositorBeat> compositor_in;  // back to front
+  std::vector<Rgba16> compositor_out;
+  std::vector<MergeWindow> merge_in;
+  std::vector<Rgba16> merge_out;
+};
+
 // Steps both axes to the current slice and finds the in-volume window.
 void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const AxisStepper& sy,
                    const Formats& f, int z, SliceWork& work);
@@ -66,6 +89,6 @@ void gradient_rows(const VoxelMemory& volume, int z, int row_begin, int row_end,
 long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
                          const RegionRegisters& region, const VoxelMemory& volume,
                          const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
-                         const std::uint32_t* in_front);
+                         const std::uint32_t* in_front, StageRecord* record = nullptr);
 
 }  // namespace erp::hw

@@ -23,7 +23,8 @@ int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
 }  // namespace
 
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
-                    Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f) {
+                    Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f,
+                    std::vector<MergeWindow>* windows) {
 merge_rows:
   for (int jy = 0; jy < dst_y.count; ++jy) {
     const int cy = 2 * (dst_y.first + jy) - shift_y;
@@ -42,6 +43,7 @@ merge_rows:
         }
       }
       dst[static_cast<std::size_t>(jy) * dst_x.count + jx] = bartlett_filter(w, f);
+      if (windows) windows->push_back(w);
     }
   }
 }

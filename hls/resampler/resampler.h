@@ -5,6 +5,7 @@
 // also starts the rays that widen the destination window.
 
 #include <cstdint>
+#include <vector>
 
 #include "../shader/shader.h"
 #include "erp/formats.h"
@@ -43,8 +44,10 @@ inline Rgba16 bartlett_filter(const MergeWindow& w, const Formats& f) {
 void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int count);
 
 // Region i (src) -> region i-1 (dst): ray j of dst is centred on ray 2j - shift of src.
+// `windows`, when given, receives every window in output order (for replays).
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
-                    Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f);
+                    Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f,
+                    std::vector<MergeWindow>* windows = nullptr);
 
 // Region i-1 (src) -> region i (dst): ray k of dst continues ray (k + shift) / 2 of src when
 // k + shift is even and averages the two around it otherwise, per axis.
