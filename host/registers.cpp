@@ -32,6 +32,8 @@ std::int64_t to_fraction(double x, int bits) {
   return std::clamp<std::int64_t>(to_fixed(x, bits), 0, (std::int64_t{1} << bits) - 1);
 }
 
+}  // namespace
+
 hw::AxisRegisters axis_registers(double eye, const Lattice& lattice, double e, double depth,
                                  int first_slice, int direction, int voxels, int frac_bits) {
   hw::AxisRegisters r;
@@ -45,8 +47,6 @@ hw::AxisRegisters axis_registers(double eye, const Lattice& lattice, double e, d
   r.voxels = voxels;
   return r;
 }
-
-}  // namespace
 
 hw::FrameRegisters make_registers(const RenderPlan& plan, const Camera& camera,
                                   const RenderOptions& options, const hw::Formats& f) {

@@ -18,6 +18,12 @@ void check_formats(const hw::Formats& f);
 // Round-to-nearest quantisation of x into Q(frac_bits).
 std::int64_t to_fixed(double x, int frac_bits);
 
+// One axis of one region: the stepper registers for a lattice seen from `eye` (that axis's eye
+// coordinate) at eye distance e, the lattice spaced 1 at eye-depth `depth`, stepping from
+// `first_slice` in `direction` (+1 or -1 slice per step).
+hw::AxisRegisters axis_registers(double eye, const Lattice& lattice, double e, double depth,
+                                 int first_slice, int direction, int voxels, int frac_bits);
+
 hw::FrameRegisters make_registers(const RenderPlan& plan, const Camera& camera,
                                   const RenderOptions& options, const hw::Formats& formats);
 

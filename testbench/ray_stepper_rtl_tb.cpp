@@ -5,6 +5,7 @@
 
 #include "harness.h"
 #include "hls/ray_stepper/ray_stepper.h"
+#include "host/registers.h"
 #include "recorded_frames.h"
 #include MODEL_HEADER
 
@@ -82,7 +83,6 @@ int main(int argc, char** argv) {
   h.model->ap_start = 0;
   h.model->positions_TREADY = 0;
   h.reset();
-  auto fixed = [&](double x) { return std::llround(std::ldexp(x, f.position_frac_bits)); };
   bool ok = true;
   for (int trial = 0; ok && h.result.beats < 150000; ++trial) {
     const int voxels = 8 + static_cast<int>(rng() % 505);
@@ -95,15 +95,10 @@ int main(int argc, char** argv) {
     const int rays = 1 + static_cast<int>(rng() % (2 * voxels));
     const int slices = 1 + static_cast<int>(rng() % 24);
     const int direction = trial % 2 == 0 ? -1 : 1;
-    const int first_slice = direction < 0 ? slices - 1 : 0;
-    const double from_eye = offset + first_ray - eye;
-    hw::AxisRegisters regs;
-    regs.first_position = fixed(eye + from_eye * (first_slice + e) / depth);
-    regs.first_spacing = fixed((first_slice + e) / depth);
-    regs.position_step = fixed(direction * from_eye / depth);
-    regs.spacing_step = fixed(direction / depth);
-    regs.rays = rays;
-    regs.voxels = voxels;
+    const Lattice lattice{offset, first_ray, first_ray + rays - 1};
+    const hw::AxisRegisters regs =
+        host::axis_registers(eye, lattice, e, depth, direction < 0 ? slices - 1 : 0, direction,
+                             voxels, f.position_frac_bits);
     ok = run_region(h, rng, name, regs, slices);
   }
   for (const auto& frame : rtl::recorded_frames()) {

@@ -2,5 +2,5 @@
 add_library(erp_tlm control_block.cpp host_driver.cpp pipeline.cpp register_map.cpp simulation.cpp
                     volume_memory.cpp)
 target_link_libraries(erp_tlm PUBLIC erp_host PkgConfig::SYSTEMC PRIVATE erp_warnings)
-# Every executable linking SystemC needs an sc_main symbol; see sc_main_stub.cpp.
-target_sources(erp_tlm INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sc_main_stub.cpp)
+# Every executable linking SystemC needs an sc_main symbol; see systemc_entry.cpp.
+target_sources(erp_tlm INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/systemc_entry.cpp)
