@@ -102,6 +102,46 @@ class SimulationTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
+// A Verilated model with its clock, reset and optional waves; benches that drive ports
+// themselves (control handshakes, several streams) use it directly.
+template <typename Model>
+struct Harness {
+  std::unique_ptr<VerilatedContext> context = std::make_unique<VerilatedContext>();
+  std::unique_ptr<Model> model;
+  std::unique_ptr<VerilatedVcdC> waves;
+  BenchResult result;
+
+  explicit Harness(const BenchOptions& options) {
+    if (options.trace) context->traceEverOn(true);
+    model = std::make_unique<Model>(context.get());
+    if (options.trace) {
+      waves = std::make_unique<VerilatedVcdC>();
+      model->trace(waves.get(), 99);
+      waves->open(options.trace_path.c_str());
+    }
+  }
+  ~Harness() {
+    if (waves) waves->close();
+    model->final();
+  }
+  void tick() {
+    model->ap_clk = 1;
+    model->eval();
+    if (waves) waves->dump(context->time());
+    context->timeInc(1);
+    model->ap_clk = 0;
+    model->eval();
+    if (waves) waves->dump(context->time());
+    context->timeInc(1);
+    ++result.cycles;
+  }
+  void reset() {
+    model->ap_rst_n = 0;
+    for (int i = 0; i < 4; ++i) tick();
+    model->ap_rst_n = 1;
+  }
+};
+
 // `Ports` names the model's stream ports: in_data/in_valid/in_ready, out_data/out_valid/
 // out_ready as static accessors.
 // `setup` (optional) runs after reset, before the stream, with a clock tick callback: table
@@ -111,34 +151,15 @@ BenchResult run_stream(
     const char* name, const std::vector<Words>& inputs, const std::vector<Words>& expected,
     std::size_t out_words, const BenchOptions& options,
     const std::function<void(Model&, const std::function<void()>&)>& setup = {}) {
-  auto context = std::make_unique<VerilatedContext>();
-  if (options.trace) context->traceEverOn(true);
-  auto model = std::make_unique<Model>(context.get());
-  std::unique_ptr<VerilatedVcdC> waves;
-  if (options.trace) {
-    waves = std::make_unique<VerilatedVcdC>();
-    model->trace(waves.get(), 99);
-    waves->open(options.trace_path.c_str());
-  }
+  Harness<Model> h(options);
+  Model* model = h.model.get();
+  BenchResult& r = h.result;
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> coin(0, 1);
-  BenchResult r;
-  auto tick = [&] {
-    model->ap_clk = 0;
-    model->eval();
-    if (waves) waves->dump(context->time());
-    context->timeInc(1);
-    model->ap_clk = 1;
-    model->eval();
-    if (waves) waves->dump(context->time());
-    context->timeInc(1);
-    ++r.cycles;
-  };
-  model->ap_rst_n = 0;
+  const std::function<void()> tick = [&h] { h.tick(); };
   Ports::in_valid(*model) = 0;
   Ports::out_ready(*model) = 0;
-  for (int i = 0; i < 4; ++i) tick();
-  model->ap_rst_n = 1;
+  h.reset();
   if (setup) setup(*model, tick);
 
   SimulationTimer timer(r);
@@ -196,8 +217,6 @@ BenchResult run_stream(
     }
     tick();
   }
-  if (waves) waves->close();
-  model->final();
   return r;
 }
 

@@ -3,7 +3,7 @@
 // region axis of real frames.
 #include <cmath>
 
-#include "harness.h"
+#include "axis_bench.h"
 #include "hls/ray_stepper/ray_stepper.h"
 #include "host/registers.h"
 #include "recorded_frames.h"

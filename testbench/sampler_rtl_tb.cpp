@@ -2,7 +2,7 @@
 // loaded through the voxel stream, then random positions (voxel centres, the last voxel,
 // anywhere) under random TVALID/TREADY stalls on all three streams; then every slice of real
 // frames.
-#include "harness.h"
+#include "axis_bench.h"
 #include "hls/sampler/sampler.h"
 #include "recorded_frames.h"
 #include MODEL_HEADER
