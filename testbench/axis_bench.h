@@ -162,7 +162,7 @@ BenchResult run_stream(
   h.reset();
   if (setup) setup(*model, tick);
 
-  SimulationTimer timer(r);
+  const auto start = std::chrono::steady_clock::now();  // simulation time only
   std::size_t sent = 0, received = 0;
   double p_valid = options.valid_probability, p_ready = options.ready_probability;
   const long long limit = 40ll * static_cast<long long>(inputs.size()) + 1000;
@@ -217,6 +217,7 @@ BenchResult run_stream(
     }
     tick();
   }
+  r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
