@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "tlm/staged_slice.h"
+
 namespace erp::tlm_model {
 
 std::ostream& operator<<(std::ostream& os, const Scanline& s) {
@@ -21,6 +23,9 @@ Pipeline::Pipeline(sc_core::sc_module_name name, ControlBlock& control,
       rng_(config.seed) {
   counters_.pe_busy.assign(config_.pes, 0);
   counters_.link_words.assign(config_.pes, 0);
+  if (config_.kernels) {
+    runner_ = std::make_unique<StageRunner>(*config_.kernels, config_.params);
+  }
   baseplane_port.register_b_transport(this, &Pipeline::baseplane_transport);
   SC_THREAD(fetcher);
   SC_THREAD(pe_array);
@@ -54,6 +59,10 @@ void Pipeline::fetcher() {
   for (int a = 0; a < 3; ++a) slices_.dims[a] = regs_.dims[a];
   slices_.words.assign(static_cast<std::size_t>(regs_.dims[0]) * regs_.dims[1] * regs_.dims[2], 0);
   engine_ = std::make_unique<hw::FrameEngine>(regs_, *tables_, slices_);
+  if (runner_) {
+    engine_->set_merge_kernel([this](const std::vector<hw::MergeWindow>& windows,
+                                     hw::Rgba16* rays) { merge_through_kernels(windows, rays); });
+  }
   frame_loaded_.notify(sc_core::SC_ZERO_TIME);
 
   tlm_utils::tlm_quantumkeeper qk;
@@ -75,8 +84,10 @@ void Pipeline::fetcher() {
   for (int step = 0; step < engine_->regions(); ++step) {
     const int region = engine_->region_at(step);
     const hw::RegionRegisters& r = regs_.regions[region];
-    push({Scanline::Kind::kBeginRegion, region, nullptr, 0});
+    push({Scanline::Kind::kBeginRegion, region, nullptr, 0, 0});
     hw::AxisStepper sx(r.step_x), sy(r.step_y);
+    std::vector<StepperBurst> axes;
+    if (runner_) step_region(r, engine_->slice_count(region), axes, qk);
     for (int n = 0; n < engine_->slice_count(region); ++n) {
       const int z = engine_->slice_at(region, n);
       if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
@@ -89,7 +100,17 @@ void Pipeline::fetcher() {
       counters_.slices_resident_max =
           std::max(counters_.slices_resident_max, static_cast<int>(resident_.size()));
       auto work = std::make_shared<hw::SliceWork>();
-      hw::prepare_slice(r, sx, sy, regs_.formats, z, *work);
+      if (runner_) {
+        // The stepper ran the region already: this slice's positions along each axis.
+        work->z = z;
+        work->x.assign(axes[0].positions.begin() + static_cast<std::ptrdiff_t>(n) * r.x.count,
+                       axes[0].positions.begin() + static_cast<std::ptrdiff_t>(n + 1) * r.x.count);
+        work->y.assign(axes[1].positions.begin() + static_cast<std::ptrdiff_t>(n) * r.y.count,
+                       axes[1].positions.begin() + static_cast<std::ptrdiff_t>(n + 1) * r.y.count);
+        hw::find_in_volume_window(*work);
+      } else {
+        hw::prepare_slice(r, sx, sy, regs_.formats, z, *work);
+      }
       if (stencil && work->rows() > 0) {
         const std::size_t voxels = static_cast<std::size_t>(slices_.dims[0]) * slices_.dims[1];
         work->gx.resize(voxels), work->gy.resize(voxels), work->gz.resize(voxels);
@@ -97,15 +118,40 @@ void Pipeline::fetcher() {
       }
       qk.sync();  // the scanlines leave once their slices are in the buffer
       current_slice.write(z);
-      for (int row = 0; row < work->rows(); ++row) push({Scanline::Kind::kRow, region, work, row});
+      const int rows = static_cast<int>(work->rows());
+      if (runner_ && rows > 0) {
+        push({Scanline::Kind::kRow, region, work, 0, rows});  // the kernels take whole slices
+      } else {
+        for (int row = 0; row < rows; ++row)
+          push({Scanline::Kind::kRow, region, work, row, row + 1});
+      }
     }
-    push({Scanline::Kind::kEndRegion, region, nullptr, 0});
+    push({Scanline::Kind::kEndRegion, region, nullptr, 0, 0});
   }
-  push({Scanline::Kind::kFinish, 0, nullptr, 0});
+  push({Scanline::Kind::kFinish, 0, nullptr, 0, 0});
   qk.sync();
 }
 
-void Pipeline::account_row(const hw::SliceWork& work, int row, tlm_utils::tlm_quantumkeeper& qk) {
+void Pipeline::step_region(const hw::RegionRegisters& r, int slices,
+                           std::vector<StepperBurst>& axes, tlm_utils::tlm_quantumkeeper& qk) {
+  axes.assign(2, StepperBurst{});
+  axes[0].regs = r.step_x;
+  axes[1].regs = r.step_y;
+  for (StepperBurst& a : axes) a.slices = slices;
+  runner_->run(Stage::kStepper, axes, qk);
+}
+
+void Pipeline::merge_through_kernels(const std::vector<hw::MergeWindow>& windows,
+                                     hw::Rgba16* rays) {
+  // Output ray k is filtered by PE k mod P.
+  const int P = config_.pes;
+  std::vector<ResamplerBurst> lanes(P);
+  for (std::size_t k = 0; k < windows.size(); ++k) lanes[k % P].windows.push_back(windows[k]);
+  runner_->run(Stage::kResampler, lanes, *pe_time_);
+  for (std::size_t k = 0; k < windows.size(); ++k) rays[k] = lanes[k % P].rays[k / P];
+}
+
+long long Pipeline::account_row(const hw::SliceWork& work, int row) {
   const int P = config_.pes;
   const hw::Formats& f = regs_.formats;
   const hw::RegionRegisters& r = regs_.regions[owner_region_];
@@ -144,13 +190,14 @@ void Pipeline::account_row(const hw::SliceWork& work, int row, tlm_utils::tlm_qu
                                   : 0;
   const long long busy = busiest * static_cast<long long>(k.pe_initiation_interval) + fill;
   counters_.compute_cycles += busy;
-  qk.inc(cycles(busy));
+  return busy;
 }
 
-void Pipeline::account_resample(int region, tlm_utils::tlm_quantumkeeper& qk) {
+long long Pipeline::account_resample(int region) {
   const hw::RegionRegisters& r = regs_.regions[region];
   const int P = config_.pes;
   std::vector<signed char> next(static_cast<std::size_t>(r.x.count) * r.y.count, -1);
+  long long c = 0;
   if (owner_region_ >= 0 && engine_->resampled_rays() > 0) {
     // Each output ray is computed where its centre (continued) ray lives; the x-neighbour taps
     // held by other PEs cross links. Rays with no centre in the old window start unowned.
@@ -179,14 +226,14 @@ void Pipeline::account_resample(int region, tlm_utils::tlm_quantumkeeper& qk) {
       }
     }
     const long long ray_cycles = (engine_->resampled_rays() + P - 1) / P;
-    const long long c = ray_cycles + static_cast<long long>(config_.params.resampler_latency);
+    c = ray_cycles + static_cast<long long>(config_.params.resampler_latency);
     counters_.resample_cycles += c;
-    qk.inc(cycles(c));
   }
   owner_ = std::move(next);
   owner_region_ = region;
   counters_.window_rays_max =
       std::max(counters_.window_rays_max, static_cast<long long>(r.x.count) * r.y.count);
+  return c;
 }
 
 void Pipeline::record_banks() {
@@ -204,6 +251,8 @@ void Pipeline::pe_array() {
   std::bernoulli_distribution stall(config_.stall_probability);
   std::uniform_int_distribution<int> stall_length(1, config_.max_stall_cycles);
   int last_slice_z = -1;
+  pe_time_ = &qk;
+  if (runner_) counters_.table_cycles = runner_->kernels().load_tables(*tables_, regs_.shader, qk);
   while (true) {
     Scanline s;
     if (scanlines_.num_available() == 0) {
@@ -219,8 +268,8 @@ void Pipeline::pe_array() {
     if (s.kind == Scanline::Kind::kFinish) break;
     switch (s.kind) {
       case Scanline::Kind::kBeginRegion:
-        engine_->begin_region(s.region);
-        account_resample(s.region, qk);
+        engine_->begin_region(s.region);  // in co-simulation the merge times itself
+        if (const long long c = account_resample(s.region); !runner_) qk.inc(cycles(c));
         break;
       case Scanline::Kind::kEndRegion:
         engine_->end_region();
@@ -232,8 +281,14 @@ void Pipeline::pe_array() {
           last_slice_z = s.work->z;
           if (config_.progress) config_.progress(slices_done_++, regs_.dims[2]);
         }
-        counters_.samples += engine_->composite(*s.work, s.row, s.row + 1);
-        account_row(*s.work, s.row, qk);
+        if (runner_) {
+          counters_.samples += composite_slice(regs_, *tables_, slices_, *s.work, *engine_,
+                                               config_.pes, *runner_, qk);
+          for (int row = s.row; row < s.row_end; ++row) account_row(*s.work, row);
+        } else {
+          counters_.samples += engine_->composite(*s.work, s.row, s.row_end);
+          qk.inc(cycles(account_row(*s.work, s.row)));
+        }
         if (config_.stall_probability > 0 && stall(rng_)) {
           const int n = stall_length(rng_);
           counters_.stall_cycles += n;
@@ -248,8 +303,9 @@ void Pipeline::pe_array() {
     }
     if (qk.need_sync()) qk.sync();
   }
-  // Front to back, the parts are combined from the back: one merge and composite per boundary.
-  if (regs_.front_to_back) {
+  // Front to back, the parts are combined from the back: one merge and composite per boundary
+  // (in co-simulation the merges time themselves).
+  if (regs_.front_to_back && !runner_) {
     long long rays = 0;
     for (std::size_t i = 0; i + 1 < regs_.regions.size(); ++i) {
       rays += static_cast<long long>(regs_.regions[i].x.count) * regs_.regions[i].y.count;
@@ -262,6 +318,7 @@ void Pipeline::pe_array() {
   }
   baseplane_ = engine_->finish();
   qk.sync();
+  if (runner_) counters_.stages = runner_->tallies();
   counters_.end_time = sc_core::sc_time_stamp();
   control_.set_done();
 }

@@ -21,6 +21,7 @@
 #include "erp/pipeline.h"
 #include "hls/golden/engine.h"
 #include "tlm/control_block.h"
+#include "tlm/stage_kernels.h"
 
 namespace erp::tlm_model {
 
@@ -33,14 +34,18 @@ struct PipelineConfig {
   unsigned long long seed = 1;
   // Called by the PE array as each slice starts: slices done, slices in the frame.
   std::function<void(int, int)> progress;
+  // Co-simulation: run every kernel burst by burst through these (some of them RTL) instead of
+  // the per-scanline golden model; the simulated time is then what the kernels take.
+  StageKernels* kernels = nullptr;
 };
 
-// One FIFO beat: a scanline of a prepared slice, or a region boundary marker.
+// One FIFO beat: scanlines [row, row_end) of a prepared slice (one scanline, or in
+// co-simulation the whole slice), or a region boundary marker.
 struct Scanline {
   enum class Kind { kBeginRegion, kRow, kEndRegion, kFinish } kind = Kind::kRow;
   int region = 0;
   std::shared_ptr<const hw::SliceWork> work;
-  int row = 0;
+  int row = 0, row_end = 0;
 };
 std::ostream& operator<<(std::ostream& os, const Scanline& s);
 
@@ -63,6 +68,9 @@ struct PipelineCounters {
   long long window_rays_max = 0;
   long long baseplane_bytes = 0;
   sc_core::sc_time start_time, end_time;
+  // Co-simulation only: each kernel's bursts, and the shader table load.
+  StageTallies stages{};
+  long long table_cycles = 0;
 };
 
 class Pipeline : public sc_core::sc_module {
@@ -84,8 +92,12 @@ class Pipeline : public sc_core::sc_module {
   void fetcher();
   void pe_array();
   void fetch_slice(int z, tlm_utils::tlm_quantumkeeper& qk);
-  void account_row(const hw::SliceWork& work, int row, tlm_utils::tlm_quantumkeeper& qk);
-  void account_resample(int region, tlm_utils::tlm_quantumkeeper& qk);
+  // The TLM model's cycles for a scanline and for a region boundary (with their traffic).
+  long long account_row(const hw::SliceWork& work, int row);
+  long long account_resample(int region);
+  void step_region(const hw::RegionRegisters& r, int slices, std::vector<StepperBurst>& axes,
+                   tlm_utils::tlm_quantumkeeper& qk);
+  void merge_through_kernels(const std::vector<hw::MergeWindow>& windows, hw::Rgba16* rays);
   void record_banks();
   void baseplane_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   sc_core::sc_time cycles(long long n) const {
@@ -107,6 +119,8 @@ class Pipeline : public sc_core::sc_module {
   std::mt19937_64 rng_;
   int slices_done_ = 0;
   sc_core::sc_event frame_loaded_;
+  std::unique_ptr<StageRunner> runner_;              // co-simulation
+  tlm_utils::tlm_quantumkeeper* pe_time_ = nullptr;  // the PE array's, for the resampler
 };
 
 }  // namespace erp::tlm_model

@@ -82,13 +82,26 @@ nlohmann::json make_report(const SimOptions& sim, const PipelineCounters& c,
           {"simulated_samples_per_wall_second", wall > 0 ? c.samples / wall : 0}};
 }
 
+nlohmann::json stages_json(const PipelineCounters& c) {
+  nlohmann::json stages = nlohmann::json::object();
+  for (int s = 0; s < kStageCount; ++s) {
+    const StageTally& t = c.stages[s];
+    stages[stage_name(static_cast<Stage>(s))] = {
+        {"model", t.rtl ? "rtl" : "golden"},
+        {"bursts", t.bursts},
+        {"beats", t.beats},
+        {"cycles", t.cycles},
+        {"tlm_estimate_cycles", t.estimated_cycles},
+        {"cycles_over_estimate",
+         t.estimated_cycles > 0 ? static_cast<double>(t.cycles) / t.estimated_cycles : 0.0}};
+  }
+  stages["shader_table_load_cycles"] = c.table_cycles;
+  return stages;
+}
+
 }  // namespace
 
-SimResult run_simulation(const Scene& scene, const RenderOptions& options,
-                         const hw::Formats& formats, const SimOptions& sim, ThreadPool& pool) {
-  static bool elaborated = false;
-  if (elaborated) throw std::logic_error("run_simulation: one SystemC simulation per process");
-  elaborated = true;
+void check_sim_options(const SimOptions& sim) {
   if (sim.pipeline.pes < 1 || sim.pipeline.pes > static_cast<int>(sim.pipeline.params.max_pes)) {
     throw InputError("--pes must be in [1, " + std::to_string(int(sim.pipeline.params.max_pes)) +
                      "]");
@@ -99,6 +112,14 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   if (!(sim.pipeline.params.clock_mhz > 0 && sim.pipeline.params.clock_mhz <= 10000)) {
     throw InputError("--clock-mhz must be in (0, 10000]");
   }
+}
+
+SimResult run_simulation(const Scene& scene, const RenderOptions& options,
+                         const hw::Formats& formats, const SimOptions& sim, ThreadPool& pool) {
+  static bool elaborated = false;
+  if (elaborated) throw std::logic_error("run_simulation: one SystemC simulation per process");
+  elaborated = true;
+  check_sim_options(sim);
   const auto wall_start = std::chrono::steady_clock::now();
   SimResult result;
   host::GoldenFrame& g = result.frame;
@@ -147,6 +168,7 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   result.report = make_report(sim, result.counters, regs, memory, control, g, result.wall_seconds);
   result.report["formats"] = host::formats_json(formats);
   result.report["plan"] = plan_json(setup.plan);
+  if (sim.pipeline.kernels) result.report["stages"] = stages_json(result.counters);
   return result;
 }
 

@@ -24,6 +24,11 @@ struct SimResult {
   double wall_seconds = 0;
 };
 
+// Throws InputError on options out of range (PEs, FIFO depth, clock).
+void check_sim_options(const SimOptions& sim);
+
+// With sim.pipeline.kernels set, the report gains "stages": each kernel's cycles next to the
+// TLM model's estimate of the same bursts.
 SimResult run_simulation(const Scene& scene, const RenderOptions& options,
                          const hw::Formats& formats, const SimOptions& sim, ThreadPool& pool);
 

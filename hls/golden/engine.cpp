@@ -25,6 +25,18 @@ int FrameEngine::slice_at(int region, int n) const {
   return regs_.front_to_back ? r.slice_first + n : r.slice_last - n;
 }
 
+void FrameEngine::merge(const Rgba16* src, const RegionRegisters& back, Rgba16* dst,
+                        const RegionRegisters& front, std::vector<MergeWindow>* recorded) {
+  if (merge_) {
+    std::vector<MergeWindow> windows;
+    merge_windows(src, back.x, back.y, back.shift_x, back.shift_y, front.x, front.y, windows);
+    merge_(windows, dst);
+    return;
+  }
+  bartlett_merge(src, back.x, back.y, back.shift_x, back.shift_y, dst, front.x, front.y,
+                 regs_.formats, recorded);
+}
+
 void FrameEngine::begin_region(int region) {
   const RegionRegisters& r = regs_.regions[region];
   const Formats& f = regs_.formats;
@@ -33,8 +45,7 @@ void FrameEngine::begin_region(int region) {
   if (!regs_.front_to_back) {
     if (current_ >= 0) {
       const RegionRegisters& back = regs_.regions[current_];
-      bartlett_merge(buffer_.data(), back.x, back.y, back.shift_x, back.shift_y, next.data(), r.x,
-                     r.y, f, record_ ? &record_->merge_in : nullptr);
+      merge(buffer_.data(), back, next.data(), r, record_ ? &record_->merge_in : nullptr);
       if (record_) record_->merge_out.insert(record_->merge_out.end(), next.begin(), next.end());
       resampled_rays_ = static_cast<long long>(next.size());
     }
@@ -76,8 +87,7 @@ std::vector<Rgba16> FrameEngine::finish() {
   for (int i = regions() - 1; i >= 1; --i) {
     const RegionRegisters &back = regs_.regions[i], &front = regs_.regions[i - 1];
     std::vector<Rgba16> behind(window_size(front));
-    bartlett_merge(parts_[i].data(), back.x, back.y, back.shift_x, back.shift_y, behind.data(),
-                   front.x, front.y, f);
+    merge(parts_[i].data(), back, behind.data(), front, nullptr);
     for (std::size_t k = 0; k < behind.size(); ++k) {
       parts_[i - 1][k] = composite_b2f(behind[k], parts_[i - 1][k], f);
     }

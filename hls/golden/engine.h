@@ -4,6 +4,7 @@
 // the resampler at each boundary, composites rows of prepared slices, and at the end combines
 // the front-to-back parts into the baseplane. Row bands of one slice may run concurrently.
 
+#include <functional>
 #include <vector>
 
 #include "golden.h"
@@ -12,6 +13,9 @@ namespace erp::hw {
 
 class FrameEngine {
  public:
+  // A resampler other than the golden one (an RTL model): one merged ray per window.
+  using MergeKernel = std::function<void(const std::vector<MergeWindow>& windows, Rgba16* rays)>;
+
   FrameEngine(const FrameRegisters& regs, const ShaderTables& tables, const VoxelMemory& volume);
 
   int regions() const { return static_cast<int>(regs_.regions.size()); }
@@ -34,6 +38,13 @@ class FrameEngine {
   const FrameRegisters& registers() const { return regs_; }
   // Keep every kernel's streams in `record` (composite must then run single-threaded).
   void set_record(StageRecord* record) { record_ = record; }
+  // Run every Bartlett merge through `merge` instead of the golden filter.
+  void set_merge_kernel(MergeKernel merge) { merge_ = std::move(merge); }
+  // The current region's compositing buffer and, front to back, the opacity in front of it,
+  // for drivers that run the per-sample kernels themselves.
+  Rgba16* buffer() { return buffer_.data(); }
+  const std::uint32_t* in_front() const { return regs_.front_to_back ? in_front_.data() : nullptr; }
+  const RegionRegisters& region() const { return regs_.regions[current_]; }
   // Resampler work of the last boundary: output rays and taps read outside the source window.
   long long resampled_rays() const { return resampled_rays_; }
 
@@ -47,6 +58,10 @@ class FrameEngine {
   std::vector<std::vector<Rgba16>> parts_;  // front to back: each region's own part
   long long resampled_rays_ = 0;
   StageRecord* record_ = nullptr;
+  MergeKernel merge_;
+
+  void merge(const Rgba16* src, const RegionRegisters& back, Rgba16* dst,
+             const RegionRegisters& front, std::vector<MergeWindow>* recorded);
 };
 
 }  // namespace erp::hw

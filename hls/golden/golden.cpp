@@ -22,6 +22,10 @@ void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const A
   work.y.resize(region.y.count);
   step_axis(region.step_x, sx, f, work.x.data());
   step_axis(region.step_y, sy, f, work.y.data());
+  find_in_volume_window(work);
+}
+
+void find_in_volume_window(SliceWork& work) {
   in_volume_run(work.x, work.x_first, work.x_last);
   in_volume_run(work.y, work.y_first, work.y_last);
   if (work.x_last < work.x_first || work.y_last < work.y_first) {

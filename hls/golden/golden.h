@@ -77,6 +77,9 @@ struct StageRecord {
 void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const AxisStepper& sy,
                    const Formats& f, int z, SliceWork& work);
 
+// The in-volume window of a slice whose positions (work.x, work.y) are already stepped.
+void find_in_volume_window(SliceWork& work);
+
 // Central differences times two (one-sided differences times two at the borders), so every
 // gradient of voxel_bits data is an exact integer. work.gx/gy/gz must already hold a slice;
 // row bands may run concurrently.

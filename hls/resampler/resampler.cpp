@@ -22,6 +22,32 @@ int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
 
 }  // namespace
 
+MergeWindow merge_window(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int cx, int cy) {
+  MergeWindow w;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      Rgba16& tap = w.tap[(dy + 1) * 3 + dx + 1];
+      tap = {};
+      if (!inside(src_y, cy + dy) || !inside(src_x, cx + dx)) continue;
+      tap = src[static_cast<std::size_t>(cy + dy - src_y.first) * src_x.count +
+                (cx + dx - src_x.first)];
+    }
+  }
+  return w;
+}
+
+void merge_windows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
+                   WindowAxis dst_x, WindowAxis dst_y, std::vector<MergeWindow>& windows) {
+  windows.clear();
+  windows.reserve(static_cast<std::size_t>(dst_x.count) * dst_y.count);
+  for (int jy = 0; jy < dst_y.count; ++jy) {
+    for (int jx = 0; jx < dst_x.count; ++jx) {
+      windows.push_back(merge_window(src, src_x, src_y, 2 * (dst_x.first + jx) - shift_x,
+                                     2 * (dst_y.first + jy) - shift_y));
+    }
+  }
+}
+
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
                     Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f,
                     std::vector<MergeWindow>* windows) {
@@ -31,17 +57,7 @@ merge_rows:
   merge_rays:
     for (int jx = 0; jx < dst_x.count; ++jx) {
 #pragma HLS PIPELINE II = 1
-      const int cx = 2 * (dst_x.first + jx) - shift_x;
-      MergeWindow w;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          Rgba16& tap = w.tap[(dy + 1) * 3 + dx + 1];
-          tap = {};
-          if (!inside(src_y, cy + dy) || !inside(src_x, cx + dx)) continue;
-          tap = src[static_cast<std::size_t>(cy + dy - src_y.first) * src_x.count +
-                    (cx + dx - src_x.first)];
-        }
-      }
+      const MergeWindow w = merge_window(src, src_x, src_y, 2 * (dst_x.first + jx) - shift_x, cy);
       dst[static_cast<std::size_t>(jy) * dst_x.count + jx] = bartlett_filter(w, f);
       if (windows) windows->push_back(w);
     }

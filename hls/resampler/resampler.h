@@ -43,6 +43,13 @@ inline Rgba16 bartlett_filter(const MergeWindow& w, const Formats& f) {
 // Vitis top: one merged ray per window (the streaming form the RTL implements).
 void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int count);
 
+// The window of the merged ray centred on source ray (cx, cy).
+MergeWindow merge_window(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int cx, int cy);
+
+// Every window of a merge in output order: what a streaming resampler is fed.
+void merge_windows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
+                   WindowAxis dst_x, WindowAxis dst_y, std::vector<MergeWindow>& windows);
+
 // Region i (src) -> region i-1 (dst): ray j of dst is centred on ray 2j - shift of src.
 // `windows`, when given, receives every window in output order (for replays).
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
