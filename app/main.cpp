@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/bench_command.h"
+#include "app/cosim_command.h"
 #include "app/phantom_command.h"
 #include "app/precision_command.h"
 #include "app/render_command.h"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   erp::app::add_phantom_command(app);
   erp::app::add_precision_command(app);
   erp::app::add_sim_command(app);
+  erp::app::add_cosim_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -44,6 +46,9 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "erp: error: out of memory\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "erp: internal error: " << one_line(e.what()) << "\n";
+    return 1;
   }
   return 0;
 }

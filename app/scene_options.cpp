@@ -49,6 +49,9 @@ void SceneOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--endian", endian, "Raw byte order: little or big")->capture_default_str();
   cmd.add_option("--spacing", spacing, "Raw voxel spacing X,Y,Z (physical units)");
   cmd.add_option("--window", window, "Stored values LO,HI mapped to intensity 0..1");
+  cmd.add_option("--crop", crop,
+                 "Render only the sub-volume X,Y,Z,NX,NY,NZ (first voxel, then size); the "
+                 "default view then frames the crop");
   cmd.add_option("--eye", eye, "Eye position X,Y,Z (physical units)");
   cmd.add_option("--look-at", look_at, "Look-at point X,Y,Z");
   cmd.add_option("--up", up, "Up vector X,Y,Z (default 0,-1,0: image y follows volume +y)");
@@ -88,6 +91,17 @@ SceneRequest SceneOptions::request() const {
   if (!window.empty()) {
     const auto w = parse_numbers(window, 2, "--window");
     r.window = Window{w[0], w[1]};
+  }
+  if (!crop.empty()) {
+    const auto c = parse_numbers(crop, 6, "--crop");
+    std::array<int, 6> whole{};
+    for (int i = 0; i < 6; ++i) {
+      if (c[i] != std::floor(c[i]) || std::fabs(c[i]) > 1e6) {
+        throw InputError("--crop '" + crop + "' needs six whole numbers X,Y,Z,NX,NY,NZ");
+      }
+      whole[i] = static_cast<int>(c[i]);
+    }
+    r.crop = whole;
   }
   if (!eye.empty()) r.eye = parse_vec3(eye, "--eye");
   if (!look_at.empty()) r.look_at = parse_vec3(look_at, "--look-at");

@@ -11,7 +11,7 @@ namespace erp::app {
 // malformed value gets a message that names its option.
 struct SceneOptions {
   std::string volume, phantom, dims, type = "uint8", endian = "little", spacing, window;
-  std::string eye, look_at, up, fov, size = "512x512", tf;
+  std::string eye, look_at, up, fov, size = "512x512", tf, crop;
 
   void add_to(CLI::App& command);
   SceneRequest request() const;

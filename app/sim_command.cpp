@@ -15,18 +15,8 @@
 #include "tlm/simulation.h"
 
 namespace erp::app {
-namespace {
 
-struct SimArgs {
-  SceneOptions scene;
-  ModelOptions model;
-  std::string out = "erp_sim.png", baseplane, report, trace;
-  int pes = 1, fifo_depth = 0, threads = 0;
-  double clock_mhz = 0, stall = 0;
-  unsigned long long seed = 1;
-};
-
-void run_sim(const SimArgs& args) {
+void run_sim(const SimArgs& args, const char* command, const SimExtension& extension) {
   const RenderOptions options = args.model.render_options();
   const hw::Formats formats = args.model.formats();
   if (!(args.stall >= 0 && args.stall <= 1)) throw InputError("--stall must be in [0, 1]");
@@ -49,6 +39,7 @@ void run_sim(const SimArgs& args) {
   sim.pipeline.stall_probability = args.stall;
   sim.pipeline.seed = args.seed;
   sim.trace_path = args.trace;
+  sim.make_kernels = extension.make_kernels;
   const auto start = std::chrono::steady_clock::now();
   const bool tty = isatty(STDERR_FILENO) != 0;
   int last_decile = -1;
@@ -58,10 +49,11 @@ void run_sim(const SimArgs& args) {
     const int percent = std::min(100, 100 * done / total);
     if (tty) {
       const int bar = percent / 4;
-      std::fprintf(stderr, "\rerp sim: [%-25.*s] %3d%% slice %d/%d, %.0f s", bar,
+      std::fprintf(stderr, "\rerp %s: [%-25.*s] %3d%% slice %d/%d, %.0f s", command, bar,
                    "#########################", percent, done, total, elapsed);
     } else if (percent / 10 != last_decile) {
-      std::fprintf(stderr, "erp sim: %d%% (slice %d/%d, %.0f s)\n", percent, done, total, elapsed);
+      std::fprintf(stderr, "erp %s: %d%% (slice %d/%d, %.0f s)\n", command, percent, done, total,
+                   elapsed);
     }
     last_decile = percent / 10;
   };
@@ -74,20 +66,20 @@ void run_sim(const SimArgs& args) {
   report["method"] = args.model.method;
   report["order"] = args.model.order;
   report["shading"] = args.model.shading;
+  if (extension.finish) extension.finish(r, report);
   write_frame_outputs(r.frame.frame, args.out, args.baseplane, args.report, report);
   std::fprintf(stderr,
-               "erp sim: %d PE(s) at %.0f MHz: %lld cycles, %.2f frames/s, %lld samples "
+               "erp %s: %d PE(s) at %.0f MHz: %lld cycles, %.2f frames/s, %lld samples "
                "(%.2f per cycle); %.2f s wall -> %s\n",
-               args.pes, sim.pipeline.params.clock_mhz, r.report["cycles"].get<long long>(),
-               r.report["frames_per_second"].get<double>(), r.counters.samples,
-               r.report["samples_per_cycle"].get<double>(), r.wall_seconds, args.out.c_str());
+               command, args.pes, sim.pipeline.params.clock_mhz,
+               r.report["cycles"].get<long long>(), r.report["frames_per_second"].get<double>(),
+               r.counters.samples, r.report["samples_per_cycle"].get<double>(), r.wall_seconds,
+               args.out.c_str());
 }
 
-}  // namespace
-
-void add_sim_command(CLI::App& app) {
-  auto args = std::make_shared<SimArgs>();
-  CLI::App* cmd = app.add_subcommand("sim", "Run a frame through the SystemC TLM pipeline");
+void add_sim_options(CLI::App& cmd_ref, SimArgs& args_ref) {
+  CLI::App* cmd = &cmd_ref;
+  SimArgs* args = &args_ref;
   args->scene.add_to(*cmd);
   cmd->add_option("--pes", args->pes, "Processing elements (pipelines), 1 to 16")
       ->capture_default_str();
@@ -105,7 +97,13 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--trace", args->trace, "VCD of the FIFO level, fetched slice and samples");
   cmd->add_option("--threads", args->threads, "Threads for the host side (warp)")
       ->capture_default_str();
-  cmd->callback([args] { run_sim(*args); });
+}
+
+void add_sim_command(CLI::App& app) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* cmd = app.add_subcommand("sim", "Run a frame through the SystemC TLM pipeline");
+  add_sim_options(*cmd, *args);
+  cmd->callback([args] { run_sim(*args, "sim"); });
 }
 
 }  // namespace erp::app

@@ -24,6 +24,10 @@ Scene load_scene(const SceneRequest& req) {
     s.volume = load_volume(req.volume_path, req.raw);
     int16 = req.raw.dims ? req.raw.type == VoxelType::kInt16 : s.volume.natural_range[0] < 0;
   }
+  if (req.crop) {
+    const auto& c = *req.crop;
+    s.volume = crop_volume(s.volume, {c[0], c[1], c[2]}, {c[3], c[4], c[5]});
+  }
   s.window =
       req.window ? *req.window : Window{s.volume.natural_range[0], s.volume.natural_range[1]};
   s.tf = !req.tf.empty() ? req.tf : (s.is_phantom ? "checker" : (int16 ? "ct" : "mri"));

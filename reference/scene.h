@@ -14,6 +14,7 @@ struct SceneRequest {
   std::string volume_path;  // a file, or empty
   std::string phantom;      // a phantom spec, or empty
   RawLayout raw;
+  std::optional<std::array<int, 6>> crop;  // first voxel x, y, z, then size x, y, z
   std::optional<Window> window;
   std::optional<Vec3> eye, look_at, up;
   std::optional<double> fov_deg;

@@ -47,4 +47,28 @@ void check_window(Window window) {
   }
 }
 
+Volume crop_volume(const Volume& v, const std::array<int, 3>& first,
+                   const std::array<int, 3>& size) {
+  for (int a = 0; a < 3; ++a) {
+    if (size[a] < 2 || first[a] < 0 || first[a] + static_cast<long long>(size[a]) > v.dims[a]) {
+      throw InputError("--crop: voxels " + std::to_string(first[a]) + " to " +
+                       std::to_string(static_cast<long long>(first[a]) + size[a] - 1) +
+                       " along axis " + "xyz"[a] + " leave the volume (" +
+                       std::to_string(v.dims[a]) + " voxels) or span fewer than 2");
+    }
+  }
+  Volume c;
+  c.dims = size;
+  c.spacing = v.spacing;
+  c.natural_range = v.natural_range;
+  c.values.resize(c.voxel_count());
+  for (int z = 0; z < size[2]; ++z) {
+    for (int y = 0; y < size[1]; ++y) {
+      for (int x = 0; x < size[0]; ++x)
+        c.values[c.index(x, y, z)] = v.at(first[0] + x, first[1] + y, first[2] + z);
+    }
+  }
+  return c;
+}
+
 }  // namespace erp

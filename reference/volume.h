@@ -37,6 +37,11 @@ struct Volume {
   float at(int x, int y, int z) const { return values[index(x, y, z)]; }
 };
 
+// The sub-volume of `size` voxels from voxel `first`, spacing and natural range kept. Throws
+// InputError if it leaves the volume or is smaller than 2 voxels along an axis.
+Volume crop_volume(const Volume& v, const std::array<int, 3>& first,
+                   const std::array<int, 3>& size);
+
 // Intensity window: stored value lo maps to 0, hi to 1, clamped outside.
 struct Window {
   double lo = 0, hi = 1;

@@ -3,6 +3,27 @@
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 find_program(YOSYS_PROGRAM yosys REQUIRED)
 set(ERP_FORMATS_SV ${ERP_GENERATED_DIR}/erp/erp_formats_pkg.sv)
+
+# Co-simulation (erp cosim): every kernel as a Verilated SystemC model behind transactors. One
+# library holds the models and the Verilator runtime, verilated once.
+set(ERP_COSIM_SOURCES cosim/axis_transactor.cpp cosim/rtl_kernels.cpp)
+add_library(erp_cosim ${ERP_COSIM_SOURCES})
+target_link_libraries(erp_cosim PUBLIC erp_tlm PkgConfig::SYSTEMC)
+foreach(kernel ray_stepper sampler shader compositor resampler)
+  verilate(erp_cosim SYSTEMC SOURCES ${ERP_FORMATS_SV} ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv
+           TOP_MODULE ${kernel} PREFIX Vsc_${kernel} VERILATOR_ARGS --no-timing -O3 -Wall)
+  target_include_directories(erp_cosim SYSTEM PRIVATE
+                             ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir/Vsc_${kernel}.dir)
+endforeach()
+# Warnings are errors on our sources; the Verilator runtime and generated models are included
+# as system headers and compiled as their generator wrote them.
+target_include_directories(erp_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include
+                                                    ${VERILATOR_ROOT}/include/vltstd)
+set_source_files_properties(${ERP_COSIM_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Werror")
+
+if(NOT ERP_BUILD_TESTS)
+  return()
+endif()
 # Kernels synthesised to gates and benched again as netlists. The sampler and shader (on-chip
 # memories, and size casts Yosys 0.23's front end does not parse) have their RTL bench only.
 set(ERP_RTL_KERNELS compositor resampler ray_stepper)

@@ -3,15 +3,12 @@
 // (32^3, paper view) and a 32^3 crop of the Colin27 MRI (Debian mricron-data) and keeps every
 // kernel's streams.
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "host/golden_frame.h"
-#include "reference/volume_io.h"
 
 namespace erp::rtl {
 
@@ -38,28 +35,12 @@ inline std::vector<RecordedFrame> recorded_frames() {
 
   const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
   if (std::filesystem::exists(ch2)) {
-    const Volume full = load_volume(ch2);
-    Volume crop;
-    crop.dims = {32, 32, 32};
-    crop.natural_range = full.natural_range;
-    crop.values.resize(crop.voxel_count());
-    const int x0 = full.dims[0] / 2 - 16, y0 = full.dims[1] / 2 - 16, z0 = full.dims[2] / 2 - 16;
-    for (int z = 0; z < 32; ++z) {
-      for (int y = 0; y < 32; ++y) {
-        for (int x = 0; x < 32; ++x)
-          crop.values[crop.index(x, y, z)] = full.at(x0 + x, y0 + y, z0 + z);
-      }
-    }
-    const std::string path = (std::filesystem::temp_directory_path() /
-                              ("erp_mri_crop_" + std::to_string(getpid()) + ".nrrd"))
-                                 .string();
-    save_nrrd(crop, path, VoxelType::kUint8, false);
     SceneRequest mri;
-    mri.volume_path = path;
+    mri.volume_path = ch2;
+    mri.crop = std::array<int, 6>{74, 92, 74, 32, 32, 32};  // the centre of the 181x217x181 head
     mri.width = mri.height = 64;
     mri.eye = Vec3{15.5, 15.5, -10};  // close: several regions
     record("Colin27 crop 32^3", mri);
-    std::filesystem::remove(path);
   } else {
     std::printf("recorded frames: FAIL: %s missing (install mricron-data)\n", ch2.c_str());
   }

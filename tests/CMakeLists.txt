@@ -30,6 +30,10 @@ set_tests_properties(hls_files PROPERTIES LABELS "golden")
 
 add_test(NAME cli_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_sim PROPERTIES LABELS "tlm")
+if(ERP_BUILD_RTL)
+  add_test(NAME cli_cosim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cosim.sh $<TARGET_FILE:erp>)
+  set_tests_properties(cli_cosim PROPERTIES LABELS "cosim")
+endif()
 
 add_executable(test_register_map test_register_map.cpp)
 target_link_libraries(test_register_map PRIVATE erp_tlm erp_warnings GTest::gtest_main)

@@ -5,29 +5,6 @@ set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
 
-# expect_error NAME PATTERN ARGS...: PATTERN is a grep -E the error line must match.
-expect_error() {
-  local name=$1 pattern=$2
-  shift 2
-  cases=$((cases + 1))
-  local out="$work/out" err="$work/stderr"
-  rm -rf "$out" && mkdir -p "$out"
-  "$erp" "$@" >/dev/null 2>"$err" </dev/null
-  local status=$?
-  local lines
-  lines=$(wc -l <"$err")
-  local left
-  left=$(ls -A "$out")
-  if [ "$status" -ne 2 ] || [ "$lines" -ne 1 ] || ! grep -qE "^erp: error: .*($pattern)" "$err" ||
-    [ -n "$left" ]; then
-    echo "FAIL $name: status $status, $lines stderr line(s), files left: '${left}'"
-    sed 's/^/    | /' "$err"
-    failures=$((failures + 1))
-  else
-    echo "ok   $name: $(cat "$err")"
-  fi
-}
-
 O="$work/out/image.png"
 S="$work/out/stats.json"
 B="$work/out/base.png"

@@ -50,24 +50,11 @@ check "stalls cost cycles" test "$(number cycles "$work/bp1.json")" -gt "$(numbe
 "$erp" sim --phantom checker:32 --size 64x64 --trace "$work/t.vcd" --out "$work/t.png" 2>>"$work/log"
 check "VCD trace written" grep -q fifo_level "$work/t.vcd"
 
-refuse() {
-  local name=$1
-  shift
-  cases=$((cases + 1))
-  "$erp" sim "$@" --out "$work/refused.png" >/dev/null 2>"$work/err"
-  local status=$?
-  if [ $status -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && [ ! -e "$work/refused.png" ]; then
-    echo "ok   $name: $(cat "$work/err")"
-  else
-    echo "FAIL $name: status $status"
-    cat "$work/err"
-    failures=$((failures + 1))
-  fi
-}
-refuse "no PEs" --phantom checker:32 --pes 0
-refuse "too many PEs" --phantom checker:32 --pes 17
-refuse "bad trace name" --phantom checker:32 --trace "$work/t.txt"
-refuse "bad stall probability" --phantom checker:32 --stall 2
-refuse "eye inside" --phantom checker:32 --eye 16,16,10
+O="$work/out/image.png"
+expect_error "no PEs" "--pes" sim --phantom checker:32 --pes 0 --out "$O"
+expect_error "too many PEs" "--pes" sim --phantom checker:32 --pes 17 --out "$O"
+expect_error "bad trace name" "--trace" sim --phantom checker:32 --trace "$work/out/t.txt" --out "$O"
+expect_error "bad stall probability" "--stall" sim --phantom checker:32 --stall 2 --out "$O"
+expect_error "eye inside" "inside the volume" sim --phantom checker:32 --eye 16,16,10 --out "$O"
 
 finish

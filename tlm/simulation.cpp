@@ -136,7 +136,12 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   VolumeMemory memory("volume_memory", volume.words.size() * 2,
                       DramModel::from(sim.pipeline.params));
   ControlBlock control("control");
-  Pipeline pipeline("pipeline", control, sim.pipeline);
+  PipelineConfig config = sim.pipeline;
+  if (sim.make_kernels) {
+    result.kernels = sim.make_kernels(regs, config);
+    config.kernels = result.kernels.get();
+  }
+  Pipeline pipeline("pipeline", control, config);
   HostDriver host_driver("host", volume, encode_frame(regs), encode_tables(*tables, formats),
                          baseplane_rays, control);
   host_driver.memory.bind(memory.upload);
@@ -168,7 +173,7 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   result.report = make_report(sim, result.counters, regs, memory, control, g, result.wall_seconds);
   result.report["formats"] = host::formats_json(formats);
   result.report["plan"] = plan_json(setup.plan);
-  if (sim.pipeline.kernels) result.report["stages"] = stages_json(result.counters);
+  if (config.kernels) result.report["stages"] = stages_json(result.counters);
   return result;
 }
 

@@ -66,8 +66,7 @@ long long GoldenKernels::charge(const std::vector<Burst>& lanes,
 long long GoldenKernels::load_tables(const hw::ShaderTables& tables,
                                      const hw::ShaderRegisters& regs,
                                      tlm_utils::tlm_quantumkeeper& qk) {
-  tables_ = &tables;
-  shader_ = regs;
+  set_tables(tables, regs);
   const long long c = estimate_table_cycles(hw::kDefaultFormats);
   qk.inc(sc_core::sc_time(static_cast<double>(c) * period_ns_, sc_core::SC_NS));
   return c;

@@ -81,6 +81,10 @@ class GoldenKernels : public StageKernels {
  public:
   GoldenKernels(const hw::PipelineParams& params, double clock_period_ns);
   bool is_rtl(Stage) const override { return false; }
+  void set_tables(const hw::ShaderTables& tables, const hw::ShaderRegisters& regs) {
+    tables_ = &tables;
+    shader_ = regs;
+  }
   long long load_tables(const hw::ShaderTables& tables, const hw::ShaderRegisters& regs,
                         tlm_utils::tlm_quantumkeeper& qk) override;
   long long run(std::vector<StepperBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) override;
