@@ -18,23 +18,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "axis_words.h"
+
 namespace erp::rtl {
-
-using Words = std::vector<std::uint32_t>;
-
-// Packs `values`, `bits` wide each, first value in the low bits.
-inline Words pack(const std::vector<std::uint32_t>& values, int bits) {
-  Words words((values.size() * bits + 31) / 32 + 1, 0);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    for (int b = 0; b < bits; ++b) {
-      if ((values[i] >> b) & 1u) {
-        const std::size_t at = i * bits + b;
-        words[at / 32] |= 1u << (at % 32);
-      }
-    }
-  }
-  return words;
-}
 
 template <typename Port>
 void write_port(Port& port, const Words& words) {

@@ -83,4 +83,27 @@ inline hw::AxisPosition unpack_position(const Words& w) {
   return p;
 }
 
+// The shader's tables as writes on its table port, one entry per clock: the RGBA table
+// ({a, b, g, r} x 16 bits), then the reflectance table ({highlight, shade} x 16 bits).
+struct TableWrite {
+  bool reflectance;
+  int address;
+  std::uint64_t data;
+};
+inline std::vector<TableWrite> shader_table_writes(const hw::ShaderTables& t) {
+  const hw::Formats& f = hw::kDefaultFormats;
+  std::vector<TableWrite> writes;
+  for (int i = 0; i < (1 << f.voxel_bits); ++i) {
+    writes.push_back({false, i,
+                      std::uint64_t{t.rgba[i][0]} | (std::uint64_t{t.rgba[i][1]} << 16) |
+                          (std::uint64_t{t.rgba[i][2]} << 32) |
+                          (std::uint64_t{t.rgba[i][3]} << 48)});
+  }
+  for (int i = 0; i < (1 << f.normal_bits); ++i) {
+    writes.push_back(
+        {true, i, std::uint64_t{t.reflectance[i][0]} | (std::uint64_t{t.reflectance[i][1]} << 16)});
+  }
+  return writes;
+}
+
 }  // namespace erp::rtl

@@ -37,22 +37,15 @@ int main(int argc, char** argv) {
   const int beats = 120000;
   for (int i = 0; i < beats; ++i) {
     const hw::Rgba16 sample = rgba(), partial = rgba();
-    inputs.push_back(rtl::pack(
-        {sample.r, sample.g, sample.b, sample.a, partial.r, partial.g, partial.b, partial.a}, F));
-    const hw::Rgba16 out = hw::composite_b2f(partial, sample, f);
-    expected.push_back(rtl::pack({out.r, out.g, out.b, out.a}, F));
+    inputs.push_back(rtl::pack_compositor_beat({sample, partial}, F));
+    expected.push_back(rtl::pack_rgba(hw::composite_b2f(partial, sample, f), F));
   }
   auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * F + 31) / 32, options);
   // Then the beats of real frames.
   for (const auto& frame : rtl::recorded_frames()) {
     std::vector<rtl::Words> in, out;
-    for (const auto& b : frame.record.compositor_in) {
-      in.push_back(rtl::pack({b.sample.r, b.sample.g, b.sample.b, b.sample.a, b.partial.r,
-                              b.partial.g, b.partial.b, b.partial.a},
-                             F));
-    }
-    for (const auto& c : frame.record.compositor_out)
-      out.push_back(rtl::pack({c.r, c.g, c.b, c.a}, F));
+    for (const auto& b : frame.record.compositor_in) in.push_back(rtl::pack_compositor_beat(b, F));
+    for (const auto& c : frame.record.compositor_out) out.push_back(rtl::pack_rgba(c, F));
     const auto replay = rtl::run_stream<MODEL, Ports>(name, in, out, (4 * F + 31) / 32, options);
     std::printf("%s: replay of %s: %lld beats, %lld mismatches\n", name, frame.name.c_str(),
                 replay.beats, replay.mismatches);

@@ -41,8 +41,9 @@ bool run_region(rtl::Harness<MODEL>& h, std::mt19937_64& rng, const char* name,
     m.eval();
     if (m.positions_TVALID && m.positions_TREADY) {
       const hw::AxisPosition want = golden.read();
-      const auto weighted = static_cast<std::int32_t>(m.positions_TDATA & 0xffffffffu);
-      const bool inside = (m.positions_TDATA >> 32) & 1;
+      const hw::AxisPosition got = rtl::unpack_position(rtl::read_port(m.positions_TDATA, 2));
+      const std::int32_t weighted = got.weighted;
+      const bool inside = got.in_volume;
       ++r.beats;
       if (weighted != want.weighted || inside != want.in_volume) {
         if (r.mismatches == 0) {

@@ -30,7 +30,6 @@ int main(int argc, char** argv) {
   const int beats = 120000;
   for (int i = 0; i < beats; ++i) {
     hw::MergeWindow w;
-    std::vector<std::uint32_t> fields;
     const int mode = static_cast<int>(rng() % 5);
     for (auto& tap : w.tap) {
       const int kind = mode == 0 ? 1 : static_cast<int>(rng() % 4);  // mode 0: all full scale
@@ -38,22 +37,16 @@ int main(int argc, char** argv) {
         return kind == 0 ? 0u : (kind == 1 ? max : static_cast<std::uint32_t>(rng() % (max + 1)));
       };
       tap = {v(), v(), v(), v()};
-      fields.insert(fields.end(), {tap.r, tap.g, tap.b, tap.a});
     }
-    inputs.push_back(rtl::pack(fields, F));
-    const hw::Rgba16 out = hw::bartlett_filter(w, f);
-    expected.push_back(rtl::pack({out.r, out.g, out.b, out.a}, F));
+    inputs.push_back(rtl::pack_merge_window(w, F));
+    expected.push_back(rtl::pack_rgba(hw::bartlett_filter(w, f), F));
   }
   auto r = rtl::run_stream<MODEL, Ports>(name, inputs, expected, (4 * F + 31) / 32, options);
   // Then the merges of real frames.
   for (const auto& frame : rtl::recorded_frames()) {
     std::vector<rtl::Words> in, out;
-    for (const auto& w : frame.record.merge_in) {
-      std::vector<std::uint32_t> fields;
-      for (const auto& t : w.tap) fields.insert(fields.end(), {t.r, t.g, t.b, t.a});
-      in.push_back(rtl::pack(fields, F));
-    }
-    for (const auto& c : frame.record.merge_out) out.push_back(rtl::pack({c.r, c.g, c.b, c.a}, F));
+    for (const auto& w : frame.record.merge_in) in.push_back(rtl::pack_merge_window(w, F));
+    for (const auto& c : frame.record.merge_out) out.push_back(rtl::pack_rgba(c, F));
     const auto replay = rtl::run_stream<MODEL, Ports>(name, in, out, (4 * F + 31) / 32, options);
     std::printf("%s: replay of %s: %lld beats, %lld mismatches\n", name, frame.name.c_str(),
                 replay.beats, replay.mismatches);

@@ -37,9 +37,7 @@ bool run_slice(rtl::Harness<MODEL>& h, std::mt19937_64& rng, const char* name, i
     const bool offer_request = sent < requests.size() && coin(rng) < p_valid;
     m.requests_TVALID = offer_request;
     if (offer_request) {
-      m.requests_TDATA =
-          static_cast<std::uint64_t>(static_cast<std::uint32_t>(requests[sent].x_weighted)) |
-          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(requests[sent].y_weighted)) << 32);
+      rtl::write_port(m.requests_TDATA, rtl::pack_sampler_request(requests[sent]));
     }
     m.samples_TREADY = coin(rng) < p_ready;
     m.eval();

@@ -116,17 +116,8 @@ erp::rtl::BenchResult run_shader(const char* name, const erp::hw::ShaderTables& 
   using namespace erp;
   const hw::Formats& f = hw::kDefaultFormats;
   std::vector<rtl::Words> inputs, expected;
-  for (const auto& q : requests) {
-    // Fields packed back to back from bit 0 (Vitis' default for a struct on an AXI stream).
-    std::vector<std::uint32_t> halves{q.sample};
-    for (int c = 0; c < 3; ++c) {
-      const auto g = static_cast<std::uint32_t>(q.gradient[c]);
-      halves.push_back(g & 0xffffu);
-      halves.push_back(g >> 16);
-    }
-    inputs.push_back(rtl::pack(halves, 16));
-  }
-  for (const auto& c : colours) expected.push_back(rtl::pack({c.r, c.g, c.b, c.a}, f.accum_bits));
+  for (const auto& q : requests) inputs.push_back(rtl::pack_shader_request(q));
+  for (const auto& c : colours) expected.push_back(rtl::pack_rgba(c, f.accum_bits));
   const auto setup = [&](MODEL& m, const std::function<void()>& tick) {
     m.light_x = regs.light[0], m.light_y = regs.light[1], m.light_z = regs.light[2];
     m.anisotropy_x = regs.anisotropy[0], m.anisotropy_y = regs.anisotropy[1];
@@ -134,19 +125,10 @@ erp::rtl::BenchResult run_shader(const char* name, const erp::hw::ShaderTables& 
     m.fade_length = static_cast<std::uint64_t>(regs.fade_length);
     m.phong = regs.phong;
     m.table_we = 1;
-    m.table_select = 0;
-    for (int i = 0; i < (1 << f.voxel_bits); ++i) {
-      m.table_address = static_cast<std::uint16_t>(i);
-      m.table_data = std::uint64_t{tables.rgba[i][0]} | (std::uint64_t{tables.rgba[i][1]} << 16) |
-                     (std::uint64_t{tables.rgba[i][2]} << 32) |
-                     (std::uint64_t{tables.rgba[i][3]} << 48);
-      tick();
-    }
-    m.table_select = 1;
-    for (int i = 0; i < (1 << f.normal_bits); ++i) {
-      m.table_address = static_cast<std::uint16_t>(i);
-      m.table_data =
-          std::uint64_t{tables.reflectance[i][0]} | (std::uint64_t{tables.reflectance[i][1]} << 16);
+    for (const rtl::TableWrite& w : rtl::shader_table_writes(tables)) {
+      m.table_select = w.reflectance;
+      m.table_address = static_cast<std::uint16_t>(w.address);
+      m.table_data = w.data;
       tick();
     }
     m.table_we = 0;

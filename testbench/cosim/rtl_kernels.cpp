@@ -234,19 +234,7 @@ class ShaderLane : public Lane {
   }
   // The tables as table-port writes, one entry per clock; the registers stay on their ports.
   void begin_tables(const hw::ShaderTables& t, const hw::ShaderRegisters& regs) {
-    const hw::Formats& f = hw::kDefaultFormats;
-    table_writes_.clear();
-    for (int i = 0; i < (1 << f.voxel_bits); ++i) {
-      table_writes_.push_back({false, i,
-                               std::uint64_t{t.rgba[i][0]} | (std::uint64_t{t.rgba[i][1]} << 16) |
-                                   (std::uint64_t{t.rgba[i][2]} << 32) |
-                                   (std::uint64_t{t.rgba[i][3]} << 48)});
-    }
-    for (int i = 0; i < (1 << f.normal_bits); ++i) {
-      table_writes_.push_back(
-          {true, i,
-           std::uint64_t{t.reflectance[i][0]} | (std::uint64_t{t.reflectance[i][1]} << 16)});
-    }
+    table_writes_ = rtl::shader_table_writes(t);
     next_write_ = 0;
     light_x.write(static_cast<std::uint32_t>(regs.light[0]));
     light_y.write(static_cast<std::uint32_t>(regs.light[1]));
@@ -274,7 +262,7 @@ class ShaderLane : public Lane {
     const bool writing = next_write_ < table_writes_.size();
     table_we.write(writing);
     if (writing) {
-      const TableWrite& w = table_writes_[next_write_];
+      const rtl::TableWrite& w = table_writes_[next_write_];
       table_select.write(w.reflectance);
       table_address.write(static_cast<std::uint32_t>(w.address));
       table_data.write(w.data);
@@ -308,12 +296,7 @@ class ShaderLane : public Lane {
   Vsc_shader model;
 
  private:
-  struct TableWrite {
-    bool reflectance;
-    int address;
-    std::uint64_t data;
-  };
-  std::vector<TableWrite> table_writes_;
+  std::vector<rtl::TableWrite> table_writes_;
   std::size_t next_write_ = 0;
 };
 
