@@ -24,10 +24,9 @@ set_source_files_properties(${ERP_COSIM_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wa
 if(NOT ERP_BUILD_TESTS)
   return()
 endif()
-# Kernels synthesised to gates and benched again as netlists. The sampler and shader (on-chip
-# memories, and size casts Yosys 0.23's front end does not parse) have their RTL bench only.
+# Every kernel is synthesised by Yosys; the netlists of all but the shader (173k cells, slow to
+# verilate) run the RTL's bench again. The sampler and shader keep their memories as $mem cells.
 set(ERP_RTL_KERNELS compositor resampler ray_stepper)
-set(ERP_RTL_MEMORY_KERNELS sampler shader)
 
 function(erp_rtl_bench kernel variant top sources extra_args)
   set(bench ${kernel}_${variant}_tb)
@@ -64,14 +63,22 @@ function(erp_yosys kernel template)
                                                                  ${PROJECT_SOURCE_DIR}/constraints/yosys/${template}.ys.in)
 endfunction()
 
-foreach(kernel ${ERP_RTL_MEMORY_KERNELS})
+foreach(kernel ${ERP_RTL_KERNELS} sampler shader)
   erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv" "-Wall")
 endforeach()
-
 foreach(kernel ${ERP_RTL_KERNELS})
-  erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv" "-Wall")
   erp_yosys(${kernel} synth)
+endforeach()
+foreach(kernel sampler shader)
+  erp_yosys(${kernel} synth_memories)
+endforeach()
+foreach(kernel ${ERP_RTL_KERNELS} sampler)
   # Yosys writes plain gate-level Verilog; its generated names are not ours to lint.
   erp_rtl_bench(${kernel} netlist ${kernel}_netlist "${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v"
                 "-Wno-fatal;-Wno-lint;-Wno-style")
 endforeach()
+# Yosys can read a design it does not understand into an empty one: every synthesised kernel
+# must have real logic, and the memory kernels their memories.
+add_test(NAME yosys_cells COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_cells.sh
+                                  ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(yosys_cells PROPERTIES LABELS "rtl")

@@ -52,8 +52,13 @@ module sampler #(
   assign requests_TREADY = state == Run && issued != count && advance;
   assign ap_idle = state == Idle;
 
+  // Functions assign their result to their name (no `return`): Yosys reads them too.
   function automatic logic [AW-1:0] address(input logic [31:0] x, input logic [31:0] y);
-    return AW'((y >> 1) * 32'(Half) + (x >> 1));
+    /* verilator lint_off UNUSEDSIGNAL */  // the bank address is the low AW bits
+    logic [31:0] word;
+    /* verilator lint_on UNUSEDSIGNAL */
+    word = (y >> 1) * 32'(Half) + (x >> 1);
+    address = word[AW-1:0];
   endfunction
 
   // Stage 0: the footprint of a request, one address per bank.

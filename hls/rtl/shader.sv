@@ -65,7 +65,7 @@ module shader (
                                                input logic signed [31:0] k);
     logic signed [63:0] p;
     p = 64'(g) * 64'(k) + (64'sd1 <<< (AnisoFrac - 1));
-    return p >>> AnisoFrac;
+    scale = p >>> AnisoFrac;
   endfunction
   logic s1_valid;
   logic [63:0] s1_entry;
@@ -100,27 +100,25 @@ module shader (
     top = 0;
     for (int i = 0; i < 64; i++) if (s2_length2[i]) top = 7'(i);
   end
-  typedef struct packed {
-    logic        valid;
-    logic [63:0] entry;
-    logic        zero;
-    logic [5:0]  half_shift;
-    logic [63:0] dot;
-    logic [63:0] x;     // square-root remainder
-    logic [63:0] root;
-  } root_stage_t;
-  root_stage_t rs[Roots+1];
+  // The pipelines below keep one array per field, element i the value after step i (arrays of
+  // plain vectors, which every synthesis front end reads).
+  logic [Roots:0] rs_valid, rs_zero;
+  logic [63:0] rs_entry[Roots+1], rs_dot[Roots+1], rs_root[Roots+1];
+  /* verilator lint_off UNUSEDSIGNAL */  // the remainder after the last step is not needed
+  logic [63:0] rs_x[Roots+1];  // square-root remainder
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [5:0] rs_half_shift[Roots+1];
   always_ff @(posedge ap_clk) begin
     if (advance) begin
       logic [6:0] shift;
       shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
-      rs[0].valid <= s2_valid;
-      rs[0].entry <= s2_entry;
-      rs[0].zero <= s2_length2 == 0;
-      rs[0].half_shift <= 6'(shift >> 1);
-      rs[0].dot <= s2_dot;
-      rs[0].x <= s2_length2 << shift;
-      rs[0].root <= 0;
+      rs_valid[0] <= s2_valid;
+      rs_entry[0] <= s2_entry;
+      rs_zero[0] <= s2_length2 == 0;
+      rs_half_shift[0] <= 6'(shift >> 1);
+      rs_dot[0] <= s2_dot;
+      rs_x[0] <= s2_length2 << shift;
+      rs_root[0] <= 0;
     end
   end
 
@@ -129,62 +127,73 @@ module shader (
     localparam logic [63:0] Bit = 64'd1 << (62 - 2 * i);
     always_ff @(posedge ap_clk) begin
       if (advance) begin
-        rs[i+1] <= rs[i];
-        if (rs[i].x >= rs[i].root + Bit) begin
-          rs[i+1].x <= rs[i].x - (rs[i].root + Bit);
-          rs[i+1].root <= (rs[i].root >> 1) + Bit;
+        rs_valid[i+1] <= rs_valid[i];
+        rs_entry[i+1] <= rs_entry[i];
+        rs_zero[i+1] <= rs_zero[i];
+        rs_half_shift[i+1] <= rs_half_shift[i];
+        rs_dot[i+1] <= rs_dot[i];
+        if (rs_x[i] >= rs_root[i] + Bit) begin
+          rs_x[i+1] <= rs_x[i] - (rs_root[i] + Bit);
+          rs_root[i+1] <= (rs_root[i] >> 1) + Bit;
         end else begin
-          rs[i+1].root <= rs[i].root >> 1;
+          rs_x[i+1] <= rs_x[i];
+          rs_root[i+1] <= rs_root[i] >> 1;
         end
       end
     end
   end
 
   // ---------------------------------------------------------------- two restoring divisions
-  typedef struct packed {
-    logic        valid;
-    logic [63:0] entry;
-    logic        zero;
-    logic [79:0] n_rem;    // |N.L|: remainder, divisor, quotient
-    logic [79:0] n_div;
-    logic [N+1:0] n_q;
-    logic [79:0] s_rem;    // strength
-    logic [79:0] s_div;
-    logic [N+1:0] s_q;
-    logic        s_full;   // strength saturates at one
-  } div_stage_t;
-  div_stage_t ds[Quotient+1];
+  // n: |N.L|, s: the shading strength (saturating at one): remainder, divisor, quotient each.
+  logic [Quotient:0] ds_valid, ds_zero, ds_s_full;
+  logic [63:0] ds_entry[Quotient+1];
+  /* verilator lint_off UNUSEDSIGNAL */  // the last step's remainders and divisors are not needed
+  logic [79:0] ds_n_rem[Quotient+1], ds_n_div[Quotient+1], ds_s_rem[Quotient+1];
+  logic [79:0] ds_s_div[Quotient+1];
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [N+1:0] ds_n_q[Quotient+1], ds_s_q[Quotient+1];
   always_ff @(posedge ap_clk) begin
     if (advance) begin
       logic [79:0] numerator, denominator, reference, strength_num;
-      numerator = (80'(rs[Roots].dot) << rs[Roots].half_shift) * 80'(NMax);
-      denominator = 80'(rs[Roots].root) << LightFrac;
-      reference = 80'(fade_length) << rs[Roots].half_shift;
-      strength_num = (80'(rs[Roots].root) << N) + (reference >> 1);
-      ds[0].valid <= rs[Roots].valid;
-      ds[0].entry <= rs[Roots].entry;
-      ds[0].zero <= rs[Roots].zero;
-      ds[0].n_rem <= numerator + (denominator >> 1);
-      ds[0].n_div <= denominator;
-      ds[0].n_q <= '0;
-      ds[0].s_rem <= strength_num;
-      ds[0].s_div <= reference;
-      ds[0].s_q <= '0;
-      ds[0].s_full <= (strength_num >> (N + 1)) >= reference;
+      numerator = (80'(rs_dot[Roots]) << rs_half_shift[Roots]) * 80'(NMax);
+      denominator = 80'(rs_root[Roots]) << LightFrac;
+      reference = 80'(fade_length) << rs_half_shift[Roots];
+      strength_num = (80'(rs_root[Roots]) << N) + (reference >> 1);
+      ds_valid[0] <= rs_valid[Roots];
+      ds_entry[0] <= rs_entry[Roots];
+      ds_zero[0] <= rs_zero[Roots];
+      ds_n_rem[0] <= numerator + (denominator >> 1);
+      ds_n_div[0] <= denominator;
+      ds_n_q[0] <= '0;
+      ds_s_rem[0] <= strength_num;
+      ds_s_div[0] <= reference;
+      ds_s_q[0] <= '0;
+      ds_s_full[0] <= (strength_num >> (N + 1)) >= reference;
     end
   end
   for (genvar j = 0; j < Quotient; j++) begin : g_divide
     localparam int Bit = Quotient - 1 - j;
     always_ff @(posedge ap_clk) begin
       if (advance) begin
-        ds[j+1] <= ds[j];
-        if (ds[j].n_rem >= (ds[j].n_div << Bit)) begin
-          ds[j+1].n_rem <= ds[j].n_rem - (ds[j].n_div << Bit);
-          ds[j+1].n_q[Bit] <= 1'b1;
+        ds_valid[j+1] <= ds_valid[j];
+        ds_entry[j+1] <= ds_entry[j];
+        ds_zero[j+1] <= ds_zero[j];
+        ds_s_full[j+1] <= ds_s_full[j];
+        ds_n_div[j+1] <= ds_n_div[j];
+        ds_s_div[j+1] <= ds_s_div[j];
+        if (ds_n_rem[j] >= (ds_n_div[j] << Bit)) begin
+          ds_n_rem[j+1] <= ds_n_rem[j] - (ds_n_div[j] << Bit);
+          ds_n_q[j+1] <= ds_n_q[j] | ((N + 2)'(1) << Bit);
+        end else begin
+          ds_n_rem[j+1] <= ds_n_rem[j];
+          ds_n_q[j+1] <= ds_n_q[j];
         end
-        if (!ds[j].s_full && ds[j].s_rem >= (ds[j].s_div << Bit)) begin
-          ds[j+1].s_rem <= ds[j].s_rem - (ds[j].s_div << Bit);
-          ds[j+1].s_q[Bit] <= 1'b1;
+        if (!ds_s_full[j] && ds_s_rem[j] >= (ds_s_div[j] << Bit)) begin
+          ds_s_rem[j+1] <= ds_s_rem[j] - (ds_s_div[j] << Bit);
+          ds_s_q[j+1] <= ds_s_q[j] | ((N + 2)'(1) << Bit);
+        end else begin
+          ds_s_rem[j+1] <= ds_s_rem[j];
+          ds_s_q[j+1] <= ds_s_q[j];
         end
       end
     end
@@ -194,10 +203,10 @@ module shader (
   logic [N:0] ndotl, strength;
   always_comb begin
     logic [63:0] n;
-    n = 64'(ds[Quotient].n_q);
-    ndotl = ds[Quotient].zero ? '0 : (n > NMax ? NMax[N:0] : n[N:0]);
-    strength = ds[Quotient].zero ? '0 : (ds[Quotient].s_full || 64'(ds[Quotient].s_q) > NOne
-                                        ? NOne[N:0] : ds[Quotient].s_q[N:0]);
+    n = 64'(ds_n_q[Quotient]);
+    ndotl = ds_zero[Quotient] ? '0 : (n > NMax ? NMax[N:0] : n[N:0]);
+    strength = ds_zero[Quotient] ? '0 : (ds_s_full[Quotient] || 64'(ds_s_q[Quotient]) > NOne
+                                        ? NOne[N:0] : ds_s_q[Quotient][N:0]);
   end
   logic t_valid;
   logic [63:0] t_entry;
@@ -217,8 +226,8 @@ module shader (
   end
   always_ff @(posedge ap_clk) begin
     if (advance) begin
-      t_valid <= ds[Quotient].valid;
-      t_entry <= ds[Quotient].entry;
+      t_valid <= ds_valid[Quotient];
+      t_entry <= ds_entry[Quotient];
       t_strength <= strength;
       t_shade <= reflect_shade[facing];
       t_highlight <= reflect_highlight[ndotl[N-1:0]];
@@ -245,12 +254,13 @@ module shader (
 
   // ---------------------------------------------------------------- premultiply, out
   localparam int ToAccum = C + A - F;
+  // Functions assign their result to their name (no `return`): Yosys reads them too.
   function automatic logic [F-1:0] saturate(input logic [63:0] v);
-    return v > 64'((1 << F) - 1) ? F'((1 << F) - 1) : v[F-1:0];
+    saturate = v > 64'((1 << F) - 1) ? {F{1'b1}} : v[F-1:0];
   endfunction
   function automatic logic [63:0] round_shift(input logic [63:0] v, input int s);
-    if (s > 0) return (v + (64'd1 << (s - 1))) >> s;
-    return v << (-s);
+    if (s > 0) round_shift = (v + (64'd1 << (s - 1))) >> s;
+    else round_shift = v << (-s);
   endfunction
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
