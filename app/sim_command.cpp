@@ -94,7 +94,9 @@ void add_sim_options(CLI::App& cmd_ref, SimArgs& args_ref) {
   cmd->add_option("--out", args->out, "Output image")->capture_default_str();
   cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
   cmd->add_option("--report", args->report, "Cycles, traffic, buffers and hashes as JSON");
-  cmd->add_option("--trace", args->trace, "VCD of the FIFO level, fetched slice and samples");
+  cmd->add_option(
+      "--trace", args->trace,
+      "VCD of the FIFO level, fetched slice and samples (cosim: and every RTL kernel's pins)");
   cmd->add_option("--threads", args->threads, "Threads for the host side (warp)")
       ->capture_default_str();
 }

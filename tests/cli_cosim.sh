@@ -62,6 +62,10 @@ args="--phantom checker:32 --size 64x64 --order f2b --shading none"
 check "f2b, unshaded, 3 PEs: baseplane equals golden" test "$(hash_of "$work/f2b.json")" = "$(hash_of "$work/f2b.golden.json")"
 check "f2b, unshaded, 3 PEs: cycles within 5%" calibrated "$work/f2b.json" all
 
+"$erp" cosim --rtl compositor --phantom checker:16 --size 32x32 --pes 2 --trace "$work/w.vcd" \
+  --out "$work/w.png" 2>>"$work/log"
+check "--trace: the RTL compositors' pins in the VCD" grep -q "compositor1_beats_TVALID" "$work/w.vcd"
+
 O="$work/out/image.png"
 expect_error "unknown stage" "unknown stage 'blender'" cosim --rtl sampler,blender --phantom checker:32 --out "$O"
 expect_error "no --rtl" "--rtl" cosim --phantom checker:32 --out "$O"

@@ -157,6 +157,7 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
     sc_core::sc_trace(trace, pipeline.fifo_level, "fifo_level");
     sc_core::sc_trace(trace, pipeline.current_slice, "fetched_slice");
     sc_core::sc_trace(trace, pipeline.samples_done, "samples");
+    if (config.kernels) config.kernels->trace(trace);
   }
   sc_core::sc_start();
   if (trace) sc_core::sc_close_vcd_trace_file(trace);

@@ -65,6 +65,8 @@ class StageKernels {
  public:
   virtual ~StageKernels() = default;
   virtual bool is_rtl(Stage stage) const = 0;
+  // Adds the kernels' pins, if they have any, to a VCD trace.
+  virtual void trace(sc_core::sc_trace_file*) {}
   // Before the frame: the shader tables and registers, into every shader lane.
   virtual long long load_tables(const hw::ShaderTables& tables, const hw::ShaderRegisters& regs,
                                 tlm_utils::tlm_quantumkeeper& qk) = 0;

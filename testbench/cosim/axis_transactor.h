@@ -63,6 +63,10 @@ class Source {
     next_ = 0;
   }
   bool drained() const { return next_ == beats_.size(); }
+  virtual void trace(sc_core::sc_trace_file* f) const {
+    sc_core::sc_trace(f, valid, valid.name());
+    sc_core::sc_trace(f, ready, ready.name());
+  }
   void drive() {
     offering_ = next_ < beats_.size();
     valid.write(offering_);
@@ -87,6 +91,10 @@ class TypedSource : public Source {
  public:
   explicit TypedSource(const std::string& name) : Source(name), data((name + "_TDATA").c_str()) {}
   sc_core::sc_signal<Data> data;
+  void trace(sc_core::sc_trace_file* f) const override {
+    Source::trace(f);
+    sc_core::sc_trace(f, data, data.name());
+  }
 
  private:
   void write_data(const Words& w) override { data.write(PortValue<Data>::from(w)); }
@@ -104,6 +112,10 @@ class Sink {
     expected_ = count;
   }
   bool complete() const { return beats.size() >= expected_; }
+  virtual void trace(sc_core::sc_trace_file* f) const {
+    sc_core::sc_trace(f, valid, valid.name());
+    sc_core::sc_trace(f, ready, ready.name());
+  }
   void drive() { ready.write(true); }
   void edge() {
     if (valid.read()) {
@@ -129,6 +141,10 @@ class TypedSink : public Sink {
  public:
   explicit TypedSink(const std::string& name) : Sink(name), data((name + "_TDATA").c_str()) {}
   sc_core::sc_signal<Data> data;
+  void trace(sc_core::sc_trace_file* f) const override {
+    Sink::trace(f);
+    sc_core::sc_trace(f, data, data.name());
+  }
 
  private:
   Words read_data() const override { return PortValue<Data>::to(data.read()); }
@@ -150,6 +166,11 @@ class Lane {
   virtual std::size_t burst_beats() const = 0;
   // Idle inputs while in reset.
   virtual void drive_idle() = 0;
+  // The clock, reset and stream pins into a VCD trace.
+  virtual void trace(sc_core::sc_trace_file* f) const {
+    sc_core::sc_trace(f, clock, clock.name());
+    sc_core::sc_trace(f, reset_n, reset_n.name());
+  }
 
   bool in_reset = true;  // held in reset until first clocked
 

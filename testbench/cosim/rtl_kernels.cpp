@@ -108,6 +108,12 @@ class StepperLane : public Lane {
     positions.edge();
   }
   bool finished() const override { return positions.complete() && done_; }
+  void trace(sc_core::sc_trace_file* f) const override {
+    Lane::trace(f);
+    sc_core::sc_trace(f, start, start.name());
+    sc_core::sc_trace(f, done, done.name());
+    positions.trace(f);
+  }
   std::size_t burst_beats() const override { return positions.beats.capacity(); }
   void drive_idle() override {
     start.write(false);
@@ -181,6 +187,14 @@ class SamplerLane : public Lane {
     samples.edge();
   }
   bool finished() const override { return samples.complete() && done_; }
+  void trace(sc_core::sc_trace_file* f) const override {
+    Lane::trace(f);
+    sc_core::sc_trace(f, start, start.name());
+    sc_core::sc_trace(f, done, done.name());
+    voxels.trace(f);
+    requests.trace(f);
+    samples.trace(f);
+  }
   std::size_t burst_beats() const override {
     return samples.beats.capacity() + nx.read() * std::size_t{ny.read()};
   }
@@ -278,6 +292,12 @@ class ShaderLane : public Lane {
   bool finished() const override {
     return next_write_ >= table_writes_.size() && requests.drained() && colours.complete();
   }
+  void trace(sc_core::sc_trace_file* f) const override {
+    Lane::trace(f);
+    sc_core::sc_trace(f, table_we, table_we.name());
+    requests.trace(f);
+    colours.trace(f);
+  }
   std::size_t burst_beats() const override {
     return table_writes_.size() + colours.beats.capacity();
   }
@@ -324,6 +344,11 @@ class StreamLane : public Lane {
     out.edge();
   }
   bool finished() const override { return in.drained() && out.complete(); }
+  void trace(sc_core::sc_trace_file* f) const override {
+    Lane::trace(f);
+    in.trace(f);
+    out.trace(f);
+  }
   std::size_t burst_beats() const override { return out.beats.capacity(); }
   void drive_idle() override {
     in.valid.write(false);
@@ -391,6 +416,14 @@ RtlKernels::RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& p
 }
 
 RtlKernels::~RtlKernels() = default;
+
+void RtlKernels::trace(sc_core::sc_trace_file* f) {
+  for (const auto& l : steppers_) l->trace(f);
+  for (const auto& l : samplers_) l->trace(f);
+  for (const auto& l : shaders_) l->trace(f);
+  for (const auto& l : compositors_) l->trace(f);
+  for (const auto& l : resamplers_) l->trace(f);
+}
 
 template <typename LaneT, typename Burst>
 long long RtlKernels::run_rtl(Stage stage, std::vector<std::unique_ptr<LaneT>>& models,

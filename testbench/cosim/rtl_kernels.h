@@ -31,6 +31,8 @@ class RtlKernels : public tlm_model::StageKernels {
   ~RtlKernels() override;
 
   bool is_rtl(tlm_model::Stage stage) const override { return rtl_[static_cast<int>(stage)]; }
+  // Every instance's clock, reset, control and stream pins.
+  void trace(sc_core::sc_trace_file* f) override;
   long long load_tables(const hw::ShaderTables& tables, const hw::ShaderRegisters& regs,
                         tlm_utils::tlm_quantumkeeper& qk) override;
   long long run(std::vector<tlm_model::StepperBurst>& lanes,
