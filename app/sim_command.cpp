@@ -36,6 +36,12 @@ void run_sim(const SimArgs& args, const char* command, const SimExtension& exten
   else
     sim.pipeline.fifo_depth = static_cast<int>(sim.pipeline.params.fifo_depth_rows);
   if (args.clock_mhz != 0) sim.pipeline.params.clock_mhz = args.clock_mhz;
+  if (!args.slice_load.empty()) {
+    if (args.slice_load != "overlapped" && args.slice_load != "serial") {
+      throw InputError("--slice-load '" + args.slice_load + "' must be overlapped or serial");
+    }
+    sim.pipeline.params.slice_load_overlapped = args.slice_load == "overlapped" ? 1 : 0;
+  }
   sim.pipeline.stall_probability = args.stall;
   sim.pipeline.seed = args.seed;
   sim.trace_path = args.trace;
@@ -87,6 +93,9 @@ void add_sim_options(CLI::App& cmd_ref, SimArgs& args_ref) {
                   "Pipeline clock (default constraints/pipeline.json)");
   cmd->add_option("--fifo-depth", args->fifo_depth,
                   "Scanline FIFO depth (default constraints/pipeline.json)");
+  cmd->add_option("--slice-load", args->slice_load,
+                  "overlapped (double-buffered sampler banks) or serial (each slice loaded before "
+                  "it is sampled); default constraints/pipeline.json");
   cmd->add_option("--stall", args->stall, "Probability of a random PE-array stall per scanline")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the stall generator")->capture_default_str();

@@ -14,7 +14,7 @@ namespace erp::app {
 struct SimArgs {
   SceneOptions scene;
   ModelOptions model;
-  std::string out = "erp_sim.png", baseplane, report, trace;
+  std::string out = "erp_sim.png", baseplane, report, trace, slice_load;
   int pes = 1, fifo_depth = 0, threads = 0;
   double clock_mhz = 0, stall = 0;
   unsigned long long seed = 1;

@@ -47,6 +47,14 @@ for depth in 1 2; do
 done
 check "stalls cost cycles" test "$(number cycles "$work/bp1.json")" -gt "$(number cycles "$work/paper.4.json")"
 
+# Single-buffered sampler banks: each slice's load is in series with its samples.
+"$erp" sim --phantom checker:64 --size 128x128 --pes 4 --slice-load serial --report "$work/serial.json" \
+  --out "$work/serial.png" 2>>"$work/log"
+check "serial slice load: same baseplane" test "$(hash_of "$work/serial.json")" = "$(hash_of "$work/paper.golden.json")"
+slices=$(grep -o '"slice_fetches": [0-9]*' "$work/paper.4.json" | grep -oE '[0-9]+$')
+check "serial slice load: at least a slice's voxels more per slice" \
+  test "$(number cycles "$work/serial.json")" -ge $(($(number cycles "$work/paper.4.json") + 64 * 64 * (slices / 2)))
+
 "$erp" sim --phantom checker:32 --size 64x64 --trace "$work/t.vcd" --out "$work/t.png" 2>>"$work/log"
 check "VCD trace written" grep -q fifo_level "$work/t.vcd"
 
@@ -55,6 +63,7 @@ expect_error "no PEs" "--pes" sim --phantom checker:32 --pes 0 --out "$O"
 expect_error "too many PEs" "--pes" sim --phantom checker:32 --pes 17 --out "$O"
 expect_error "bad trace name" "--trace" sim --phantom checker:32 --trace "$work/out/t.txt" --out "$O"
 expect_error "bad stall probability" "--stall" sim --phantom checker:32 --stall 2 --out "$O"
+expect_error "bad slice load" "--slice-load" sim --phantom checker:32 --slice-load twice --out "$O"
 expect_error "eye inside" "inside the volume" sim --phantom checker:32 --eye 16,16,10 --out "$O"
 
 finish

@@ -185,9 +185,13 @@ long long Pipeline::account_row(const hw::SliceWork& work, int row) {
   }
   // One ray per PE every II clocks; the pipeline fills once per slice.
   const hw::PipelineParams& k = config_.params;
-  const long long fill = row == 0 ? static_cast<long long>(k.stepper_latency + k.sampler_latency +
-                                                           k.shader_latency + k.compositor_latency)
-                                  : 0;
+  long long fill = 0;
+  if (row == 0) {
+    fill = static_cast<long long>(k.stepper_latency + k.sampler_latency + k.shader_latency +
+                                  k.compositor_latency);
+    // Single-buffered banks: every PE loads the whole slice before its first sample.
+    if (!k.slice_load_overlapped) fill += static_cast<long long>(regs_.dims[0]) * regs_.dims[1];
+  }
   const long long busy = busiest * static_cast<long long>(k.pe_initiation_interval) + fill;
   counters_.compute_cycles += busy;
   return busy;

@@ -37,6 +37,7 @@ nlohmann::json make_report(const SimOptions& sim, const PipelineCounters& c,
   const double frame_dram = static_cast<double>(memory.bytes_read()) * k.voxel_word_bytes / 2;
   return {{"pes", P},
           {"clock_mhz", k.clock_mhz},
+          {"slice_load", k.slice_load_overlapped ? "overlapped" : "serial"},
           {"cycles", static_cast<long long>(frame_cycles + 0.5)},
           {"frame_time_s", frame_s},
           {"frames_per_second", fps},
