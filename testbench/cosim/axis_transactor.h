@@ -112,6 +112,7 @@ class Sink {
     expected_ = count;
   }
   bool complete() const { return beats.size() >= expected_; }
+  std::size_t expected() const { return expected_; }
   virtual void trace(sc_core::sc_trace_file* f) const {
     sc_core::sc_trace(f, valid, valid.name());
     sc_core::sc_trace(f, ready, ready.name());

@@ -114,7 +114,7 @@ class StepperLane : public Lane {
     sc_core::sc_trace(f, done, done.name());
     positions.trace(f);
   }
-  std::size_t burst_beats() const override { return positions.beats.capacity(); }
+  std::size_t burst_beats() const override { return positions.expected(); }
   void drive_idle() override {
     start.write(false);
     positions.ready.write(false);
@@ -161,6 +161,7 @@ class SamplerLane : public Lane {
     count.write(static_cast<std::uint32_t>(b.requests.size()));
     std::vector<Words> words(static_cast<std::size_t>(b.nx) * b.ny);
     for (std::size_t i = 0; i < words.size(); ++i) words[i] = {b.slice[i]};
+    load_words_ = words.size();
     voxels.load(std::move(words));
     std::vector<Words> reqs;
     reqs.reserve(b.requests.size());
@@ -196,7 +197,7 @@ class SamplerLane : public Lane {
     samples.trace(f);
   }
   std::size_t burst_beats() const override {
-    return samples.beats.capacity() + nx.read() * std::size_t{ny.read()};
+    return samples.expected() + load_words_;
   }
   void drive_idle() override {
     start.write(false);
@@ -214,6 +215,7 @@ class SamplerLane : public Lane {
 
  private:
   bool started_ = false, done_ = false;
+  std::size_t load_words_ = 0;  // the signals show what begin() wrote only a delta later
 };
 
 // The shader: tables through the table write port, registers as plain ports, then requests.
@@ -299,7 +301,7 @@ class ShaderLane : public Lane {
     colours.trace(f);
   }
   std::size_t burst_beats() const override {
-    return table_writes_.size() + colours.beats.capacity();
+    return table_writes_.size() + colours.expected();
   }
   void drive_idle() override {
     table_we.write(false);
@@ -349,7 +351,7 @@ class StreamLane : public Lane {
     in.trace(f);
     out.trace(f);
   }
-  std::size_t burst_beats() const override { return out.beats.capacity(); }
+  std::size_t burst_beats() const override { return out.expected(); }
   void drive_idle() override {
     in.valid.write(false);
     out.ready.write(false);
