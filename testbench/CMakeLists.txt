@@ -19,7 +19,8 @@ endforeach()
 # as system headers and compiled as their generator wrote them.
 target_include_directories(erp_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include
                                                     ${VERILATOR_ROOT}/include/vltstd)
-set_source_files_properties(${ERP_COSIM_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Werror")
+set_source_files_properties(${ERP_COSIM_SOURCES} PROPERTIES COMPILE_OPTIONS
+                            "$<TARGET_PROPERTY:erp_warnings,INTERFACE_COMPILE_OPTIONS>")
 
 if(NOT ERP_BUILD_TESTS)
   return()
