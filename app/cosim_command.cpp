@@ -16,6 +16,7 @@ namespace {
 struct CosimArgs {
   SimArgs sim;
   std::string rtl;
+  double pin_rate = 1;
 };
 
 #ifdef ERP_HAVE_RTL
@@ -39,18 +40,21 @@ void check_rtl_frame(const hw::FrameRegisters& regs, const cosim::StageSet& stag
 
 void run_cosim(const CosimArgs& args) {
   const cosim::StageSet stages = cosim::parse_stage_set(args.rtl);
+  if (!(args.pin_rate > 0 && args.pin_rate <= 1)) throw InputError("--pin-rate must be in (0, 1]");
   cosim::RtlKernels* rtl = nullptr;
   SimExtension extension;
   extension.make_kernels = [&](const hw::FrameRegisters& regs,
                                const tlm_model::PipelineConfig& config) {
     check_rtl_frame(regs, stages);
-    auto kernels = std::make_unique<cosim::RtlKernels>(stages, config.pes, config.params);
+    auto kernels = std::make_unique<cosim::RtlKernels>(stages, config.pes, config.params,
+                                                       args.pin_rate, args.sim.seed);
     rtl = kernels.get();
     return std::unique_ptr<tlm_model::StageKernels>(std::move(kernels));
   };
   extension.finish = [&](const tlm_model::SimResult& r, nlohmann::json& report) {
     report["rtl"] = rtl->report();
     report["rtl"]["stages_requested"] = args.rtl;
+    report["rtl"]["pin_rate"] = args.pin_rate;
     const nlohmann::json& s = r.report["stages"];
     for (auto it = s.begin(); it != s.end(); ++it) {
       if (!it->is_object() || it->value("model", "") != "rtl") continue;
@@ -84,6 +88,10 @@ void add_cosim_command(CLI::App& app) {
                   "Kernels to run as RTL: stepper, sampler, shader, compositor, resampler "
                   "(comma-separated) or all")
       ->required();
+  cmd->add_option("--pin-rate", args->pin_rate,
+                  "Random back-pressure on the RTL's stream pins: each cycle a transactor offers a "
+                  "beat or is ready with this probability, seeded by --seed (1: full rate)")
+      ->capture_default_str();
   add_sim_options(*cmd, args->sim);
   cmd->callback([args] { run_cosim(*args); });
 }

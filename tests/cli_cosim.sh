@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `erp cosim` against the golden model: with every kernel as Verilated RTL, and with each one
 # alone, the frame is the golden frame byte for byte (checker 32^3 and a 32^3 crop of the
-# Colin27 MRI, 1 and 2 PEs); each RTL stage's cycles agree with the TLM estimate within 5%;
-# bad options are refused.
+# Colin27 MRI, 1 and 2 PEs), also under random back-pressure on every RTL stream pin; each RTL
+# stage's cycles agree with the TLM estimate within 5%; bad options are refused.
 set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
@@ -52,6 +52,21 @@ for entry in "${scenes[@]}"; do
   done
 done
 
+# Random back-pressure on every RTL stream pin: the same bytes, and the stalls cost cycles.
+for entry in "${scenes[@]}"; do
+  name=${entry%%|*}
+  args=${entry#*|}
+  # shellcheck disable=SC2086
+  "$erp" cosim --rtl all $args --pes 2 --pin-rate 0.3 --seed 5 --report "$work/$name.paced.json" \
+    --out "$work/$name.paced.png" 2>>"$work/log"
+  check "$name, pins at 30%: baseplane equals golden" test "$(hash_of "$work/$name.paced.json")" = "$(hash_of "$work/$name.golden.json")"
+  check "$name, pins at 30%: image bytes equal golden" cmp -s "$work/$name.paced.png" "$work/$name.golden.png"
+  check "$name, pins at 30%: the stalls cost cycles" python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))['stages']
+sys.exit(0 if all(s[k]['cycles'] > 2 * s[k]['tlm_estimate_cycles'] for k in ('sampler', 'shader', 'compositor')) else 1)" "$work/$name.paced.json"
+done
+
 # Front to back (the compositor fed the other way round, the merges at the end), no shading,
 # an odd PE count.
 args="--phantom checker:32 --size 64x64 --order f2b --shading none"
@@ -68,6 +83,7 @@ check "--trace: the RTL compositors' pins in the VCD" grep -q "compositor1_beats
 
 O="$work/out/image.png"
 expect_error "unknown stage" "unknown stage 'blender'" cosim --rtl sampler,blender --phantom checker:32 --out "$O"
+expect_error "pin rate out of range" "--pin-rate" cosim --rtl all --phantom checker:32 --pin-rate 0 --out "$O"
 expect_error "no --rtl" "--rtl" cosim --phantom checker:32 --out "$O"
 expect_error "widths the RTL was not built for" "built for alpha_bits" cosim --rtl all --phantom checker:32 --bits alpha_bits=8 --out "$O"
 expect_error "slices wider than the sampler's banks" "holds slices up to 256" cosim --rtl sampler --phantom checker:300 --size 16x16 --out "$O"

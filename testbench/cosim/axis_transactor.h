@@ -7,6 +7,7 @@
 // it, so what the transactor counts as transferred is what the RTL registered.
 
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <systemc>
@@ -52,7 +53,21 @@ struct PortValue<sc_dt::sc_bv<N>> {
   }
 };
 
-// Feeds beats into a kernel's slave stream port.
+// Random back-pressure for the transactors ("Pacer"): each cycle a source offers a new beat and
+// a sink is ready with probability `rate`; 1 drives the pins at full rate.
+class Pacer {
+ public:
+  Pacer(double rate, std::uint64_t seed) : rate_(rate), rng_(seed) {}
+  bool go() { return rate_ >= 1 || coin_(rng_) < rate_; }
+
+ private:
+  double rate_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> coin_{0, 1};
+};
+
+// Feeds beats into a kernel's slave stream port. A beat once offered stays offered until it is
+// taken, as AXI4-Stream requires.
 class Source {
  public:
   explicit Source(const std::string& name)
@@ -68,14 +83,18 @@ class Source {
     sc_core::sc_trace(f, ready, ready.name());
   }
   void drive() {
-    offering_ = next_ < beats_.size();
+    if (!offering_) offering_ = next_ < beats_.size() && (!pacer || pacer->go());
     valid.write(offering_);
     if (offering_) write_data(beats_[next_]);
   }
   void edge() {
-    if (offering_ && ready.read()) ++next_;
+    if (offering_ && ready.read()) {
+      ++next_;
+      offering_ = false;
+    }
   }
   sc_core::sc_signal<bool> valid, ready;
+  Pacer* pacer = nullptr;
 
  protected:
   virtual void write_data(const Words& w) = 0;
@@ -100,7 +119,7 @@ class TypedSource : public Source {
   void write_data(const Words& w) override { data.write(PortValue<Data>::from(w)); }
 };
 
-// Takes beats off a kernel's master stream port; always ready (the benches cover stalls).
+// Takes beats off a kernel's master stream port.
 class Sink {
  public:
   explicit Sink(const std::string& name)
@@ -117,9 +136,12 @@ class Sink {
     sc_core::sc_trace(f, valid, valid.name());
     sc_core::sc_trace(f, ready, ready.name());
   }
-  void drive() { ready.write(true); }
+  void drive() {
+    accepting_ = !pacer || pacer->go();
+    ready.write(accepting_);
+  }
   void edge() {
-    if (valid.read()) {
+    if (accepting_ && valid.read()) {
       if (beats.size() >= expected_) {
         throw std::runtime_error("RTL " + std::string(valid.name()) +
                                  ": a beat more than expected");
@@ -129,12 +151,14 @@ class Sink {
   }
   sc_core::sc_signal<bool> valid, ready;
   std::vector<Words> beats;
+  Pacer* pacer = nullptr;
 
  protected:
   virtual Words read_data() const = 0;
 
  private:
   std::size_t expected_ = 0;
+  bool accepting_ = false;
 };
 
 template <typename Data>
@@ -167,6 +191,8 @@ class Lane {
   virtual std::size_t burst_beats() const = 0;
   // Idle inputs while in reset.
   virtual void drive_idle() = 0;
+  // Random back-pressure on every stream port of the instance.
+  virtual void pace(Pacer* pacer) = 0;
   // The clock, reset and stream pins into a VCD trace.
   virtual void trace(sc_core::sc_trace_file* f) const {
     sc_core::sc_trace(f, clock, clock.name());

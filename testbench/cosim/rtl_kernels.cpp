@@ -119,6 +119,7 @@ class StepperLane : public Lane {
     start.write(false);
     positions.ready.write(false);
   }
+  void pace(Pacer* p) override { positions.pacer = p; }
 
   sc_core::sc_signal<bool> start, done, idle, ready;
   sc_core::sc_signal<std::uint64_t> first_position, first_spacing, position_step, spacing_step;
@@ -196,15 +197,14 @@ class SamplerLane : public Lane {
     requests.trace(f);
     samples.trace(f);
   }
-  std::size_t burst_beats() const override {
-    return samples.expected() + load_words_;
-  }
+  std::size_t burst_beats() const override { return samples.expected() + load_words_; }
   void drive_idle() override {
     start.write(false);
     voxels.valid.write(false);
     requests.valid.write(false);
     samples.ready.write(false);
   }
+  void pace(Pacer* p) override { voxels.pacer = requests.pacer = samples.pacer = p; }
 
   sc_core::sc_signal<bool> start, done, idle, ready;
   sc_core::sc_signal<std::uint32_t> nx, ny, count;
@@ -300,14 +300,13 @@ class ShaderLane : public Lane {
     requests.trace(f);
     colours.trace(f);
   }
-  std::size_t burst_beats() const override {
-    return table_writes_.size() + colours.expected();
-  }
+  std::size_t burst_beats() const override { return table_writes_.size() + colours.expected(); }
   void drive_idle() override {
     table_we.write(false);
     requests.valid.write(false);
     colours.ready.write(false);
   }
+  void pace(Pacer* p) override { requests.pacer = colours.pacer = p; }
 
   sc_core::sc_signal<bool> table_we, table_select, phong;
   sc_core::sc_signal<std::uint32_t> table_address, light_x, light_y, light_z, anisotropy_x,
@@ -356,6 +355,7 @@ class StreamLane : public Lane {
     in.valid.write(false);
     out.ready.write(false);
   }
+  void pace(Pacer* p) override { in.pacer = out.pacer = p; }
 
   TypedSource<PortType<InBits>> in;
   TypedSink<RgbaPort> out;
@@ -398,11 +398,14 @@ class ResamplerLane : public StreamLane<Vsc_resampler, 36 * kAccum> {
   }
 };
 
-RtlKernels::RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& params)
+RtlKernels::RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& params,
+                       double pin_rate, std::uint64_t seed)
     : rtl_(rtl),
       params_(params),
       period_(1e3 / params.clock_mhz, sc_core::SC_NS),
-      golden_(params, 1e3 / params.clock_mhz) {
+      golden_(params, 1e3 / params.clock_mhz),
+      pacer_(std::make_unique<Pacer>(pin_rate, seed)) {
+  if (!(pin_rate > 0 && pin_rate <= 1)) throw InputError("--pin-rate must be in (0, 1]");
   auto build = [&](Stage stage, auto& models, int count, const char* kind) {
     using LaneT = typename std::decay_t<decltype(models)>::value_type::element_type;
     if (!is_rtl(stage)) return;
@@ -415,16 +418,24 @@ RtlKernels::RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& p
   build(Stage::kShader, shaders_, pes, "shader");
   build(Stage::kCompositor, compositors_, pes, "compositor");
   build(Stage::kResampler, resamplers_, pes, "resampler");
+  if (pin_rate < 1) {
+    for (Lane* l : all_lanes()) l->pace(pacer_.get());
+  }
+}
+
+std::vector<Lane*> RtlKernels::all_lanes() const {
+  std::vector<Lane*> lanes;
+  auto add = [&](const auto& models) {
+    for (const auto& m : models) lanes.push_back(m.get());
+  };
+  add(steppers_), add(samplers_), add(shaders_), add(compositors_), add(resamplers_);
+  return lanes;
 }
 
 RtlKernels::~RtlKernels() = default;
 
 void RtlKernels::trace(sc_core::sc_trace_file* f) {
-  for (const auto& l : steppers_) l->trace(f);
-  for (const auto& l : samplers_) l->trace(f);
-  for (const auto& l : shaders_) l->trace(f);
-  for (const auto& l : compositors_) l->trace(f);
-  for (const auto& l : resamplers_) l->trace(f);
+  for (Lane* l : all_lanes()) l->trace(f);
 }
 
 template <typename LaneT, typename Burst>

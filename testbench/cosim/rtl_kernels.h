@@ -18,6 +18,8 @@ using StageSet = std::array<bool, tlm_model::kStageCount>;
 // "all" or a comma-separated list of stage names; throws InputError naming a bad one.
 StageSet parse_stage_set(const std::string& text);
 
+class Lane;
+class Pacer;
 class StepperLane;
 class SamplerLane;
 class ShaderLane;
@@ -26,8 +28,11 @@ class ResamplerLane;
 
 class RtlKernels : public tlm_model::StageKernels {
  public:
-  // Builds the models; call before sc_start (SystemC elaborates them then).
-  RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& params);
+  // Builds the models; call before sc_start (SystemC elaborates them then). `pin_rate` < 1 puts
+  // random back-pressure on every stream port: each cycle a transactor offers a beat or is
+  // ready with that probability (seeded by `seed`).
+  RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& params, double pin_rate = 1,
+             std::uint64_t seed = 1);
   ~RtlKernels() override;
 
   bool is_rtl(tlm_model::Stage stage) const override { return rtl_[static_cast<int>(stage)]; }
@@ -59,6 +64,8 @@ class RtlKernels : public tlm_model::StageKernels {
   long long run_rtl(tlm_model::Stage stage, std::vector<std::unique_ptr<LaneT>>& models,
                     std::vector<Burst>& bursts, tlm_utils::tlm_quantumkeeper& qk);
 
+  std::vector<Lane*> all_lanes() const;
+
   StageSet rtl_;
   hw::PipelineParams params_;
   sc_core::sc_time period_;
@@ -68,6 +75,7 @@ class RtlKernels : public tlm_model::StageKernels {
   std::vector<std::unique_ptr<ShaderLane>> shaders_;
   std::vector<std::unique_ptr<CompositorLane>> compositors_;
   std::vector<std::unique_ptr<ResamplerLane>> resamplers_;
+  std::unique_ptr<Pacer> pacer_;
   std::array<Speed, tlm_model::kStageCount> speed_{};
   Speed tables_;
 };
