@@ -158,9 +158,7 @@ long long Pipeline::account_row(const hw::SliceWork& work, int row) {
   const int ky = work.y_first + row;
   std::vector<long long> per_pe(P, 0);
   for (int kx = work.x_first; kx <= work.x_last; ++kx) {
-    // Cube-4 interleaving: the PE holding voxel column x mod P owns the rays sampling there.
-    const int column = std::min(work.x[kx].weighted >> f.weight_bits, regs_.dims[0] - 2);
-    const int pe = column % P;
+    const int pe = owning_pe(work.x[kx], regs_.dims[0], P, f);
     ++per_pe[pe];
     signed char& owner = owner_[static_cast<std::size_t>(ky) * r.x.count + kx];
     if (owner >= 0 && owner != pe) {

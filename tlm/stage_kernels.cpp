@@ -16,6 +16,17 @@ long long beats_cycles(const hw::PipelineParams& k, std::size_t beats, double la
          static_cast<long long>(latency);
 }
 
+// One beat out per beat in through a Vitis top `top(in, out, count)`.
+template <typename In, typename Out, typename Top>
+void stream_through(const std::vector<In>& beats, std::vector<Out>& results, Top top) {
+  hls::stream<In> in("in");
+  hls::stream<Out> out("out");
+  for (const In& b : beats) in.write(b);
+  top(in, out, static_cast<int>(beats.size()));
+  results.resize(beats.size());
+  for (Out& r : results) r = out.read();
+}
+
 }  // namespace
 
 const char* stage_name(Stage stage) { return kStageNames[static_cast<int>(stage)]; }
@@ -54,22 +65,24 @@ long long estimate_table_cycles(const hw::Formats& f) {
 GoldenKernels::GoldenKernels(const hw::PipelineParams& params, double clock_period_ns)
     : params_(params), period_ns_(clock_period_ns) {}
 
+long long GoldenKernels::spend(long long cycles, tlm_utils::tlm_quantumkeeper& qk) const {
+  qk.inc(sc_core::sc_time(static_cast<double>(cycles) * period_ns_, sc_core::SC_NS));
+  return cycles;
+}
+
 template <typename Burst>
 long long GoldenKernels::charge(const std::vector<Burst>& lanes,
                                 tlm_utils::tlm_quantumkeeper& qk) const {
   long long longest = 0;
   for (const Burst& b : lanes) longest = std::max(longest, estimate_cycles(params_, b));
-  qk.inc(sc_core::sc_time(static_cast<double>(longest) * period_ns_, sc_core::SC_NS));
-  return longest;
+  return spend(longest, qk);
 }
 
 long long GoldenKernels::load_tables(const hw::ShaderTables& tables,
                                      const hw::ShaderRegisters& regs,
                                      tlm_utils::tlm_quantumkeeper& qk) {
   set_tables(tables, regs);
-  const long long c = estimate_table_cycles(hw::kDefaultFormats);
-  qk.inc(sc_core::sc_time(static_cast<double>(c) * period_ns_, sc_core::SC_NS));
-  return c;
+  return spend(estimate_table_cycles(hw::kDefaultFormats), qk);
 }
 
 long long GoldenKernels::run(std::vector<StepperBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {
@@ -85,53 +98,33 @@ long long GoldenKernels::run(std::vector<StepperBurst>& lanes, tlm_utils::tlm_qu
 long long GoldenKernels::run(std::vector<SamplerBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {
   for (SamplerBurst& b : lanes) {
     if (b.requests.empty()) continue;
-    hls::stream<std::uint16_t> voxels("voxels"), samples("samples");
-    hls::stream<hw::SamplerRequest> requests("requests");
+    hls::stream<std::uint16_t> voxels("voxels");
     for (std::size_t i = 0; i < static_cast<std::size_t>(b.nx) * b.ny; ++i) {
       voxels.write(b.slice[i]);
     }
-    for (const auto& q : b.requests) requests.write(q);
-    hw::sampler(voxels, b.nx, b.ny, requests, samples, static_cast<int>(b.requests.size()));
-    b.samples.resize(b.requests.size());
-    for (auto& s : b.samples) s = samples.read();
+    stream_through(b.requests, b.samples, [&](auto& in, auto& out, int n) {
+      hw::sampler(voxels, b.nx, b.ny, in, out, n);
+    });
   }
   return charge(lanes, qk);
 }
 
 long long GoldenKernels::run(std::vector<ShaderBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {
   for (ShaderBurst& b : lanes) {
-    hls::stream<hw::ShaderRequest> requests("requests");
-    hls::stream<hw::Rgba16> colours("colours");
-    for (const auto& q : b.requests) requests.write(q);
-    hw::shader(*tables_, shader_, requests, colours, static_cast<int>(b.requests.size()));
-    b.colours.resize(b.requests.size());
-    for (auto& c : b.colours) c = colours.read();
+    stream_through(b.requests, b.colours,
+                   [&](auto& in, auto& out, int n) { hw::shader(*tables_, shader_, in, out, n); });
   }
   return charge(lanes, qk);
 }
 
 long long GoldenKernels::run(std::vector<CompositorBurst>& lanes,
                              tlm_utils::tlm_quantumkeeper& qk) {
-  for (CompositorBurst& b : lanes) {
-    hls::stream<hw::CompositorBeat> beats("beats");
-    hls::stream<hw::Rgba16> rays("rays");
-    for (const auto& beat : b.beats) beats.write(beat);
-    hw::compositor(beats, rays, static_cast<int>(b.beats.size()));
-    b.rays.resize(b.beats.size());
-    for (auto& r : b.rays) r = rays.read();
-  }
+  for (CompositorBurst& b : lanes) stream_through(b.beats, b.rays, hw::compositor);
   return charge(lanes, qk);
 }
 
 long long GoldenKernels::run(std::vector<ResamplerBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {
-  for (ResamplerBurst& b : lanes) {
-    hls::stream<hw::MergeWindow> windows("windows");
-    hls::stream<hw::Rgba16> rays("rays");
-    for (const auto& w : b.windows) windows.write(w);
-    hw::resampler(windows, rays, static_cast<int>(b.windows.size()));
-    b.rays.resize(b.windows.size());
-    for (auto& r : b.rays) r = rays.read();
-  }
+  for (ResamplerBurst& b : lanes) stream_through(b.windows, b.rays, hw::resampler);
   return charge(lanes, qk);
 }
 

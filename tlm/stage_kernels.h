@@ -96,6 +96,8 @@ class GoldenKernels : public StageKernels {
   long long run(std::vector<ResamplerBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) override;
 
  private:
+  // Annotates `cycles` of the pipeline clock; returns them.
+  long long spend(long long cycles, tlm_utils::tlm_quantumkeeper& qk) const;
   template <typename Burst>
   long long charge(const std::vector<Burst>& lanes, tlm_utils::tlm_quantumkeeper& qk) const;
 

@@ -66,22 +66,34 @@ class Pacer {
   std::uniform_real_distribution<double> coin_{0, 1};
 };
 
+// The handshake pins of one AXI4-Stream port (TDATA is typed, in the subclasses).
+class StreamPins {
+ public:
+  explicit StreamPins(const std::string& name)
+      : valid((name + "_TVALID").c_str()), ready((name + "_TREADY").c_str()) {}
+  virtual ~StreamPins() = default;
+  void trace(sc_core::sc_trace_file* f) const {
+    sc_core::sc_trace(f, valid, valid.name());
+    sc_core::sc_trace(f, ready, ready.name());
+    trace_data(f);
+  }
+  sc_core::sc_signal<bool> valid, ready;
+  Pacer* pacer = nullptr;
+
+ protected:
+  virtual void trace_data(sc_core::sc_trace_file* f) const = 0;
+};
+
 // Feeds beats into a kernel's slave stream port. A beat once offered stays offered until it is
 // taken, as AXI4-Stream requires.
-class Source {
+class Source : public StreamPins {
  public:
-  explicit Source(const std::string& name)
-      : valid((name + "_TVALID").c_str()), ready((name + "_TREADY").c_str()) {}
-  virtual ~Source() = default;
+  using StreamPins::StreamPins;
   void load(std::vector<Words> beats) {
     beats_ = std::move(beats);
     next_ = 0;
   }
   bool drained() const { return next_ == beats_.size(); }
-  virtual void trace(sc_core::sc_trace_file* f) const {
-    sc_core::sc_trace(f, valid, valid.name());
-    sc_core::sc_trace(f, ready, ready.name());
-  }
   void drive() {
     if (!offering_) offering_ = next_ < beats_.size() && (!pacer || pacer->go());
     valid.write(offering_);
@@ -93,8 +105,6 @@ class Source {
       offering_ = false;
     }
   }
-  sc_core::sc_signal<bool> valid, ready;
-  Pacer* pacer = nullptr;
 
  protected:
   virtual void write_data(const Words& w) = 0;
@@ -110,21 +120,18 @@ class TypedSource : public Source {
  public:
   explicit TypedSource(const std::string& name) : Source(name), data((name + "_TDATA").c_str()) {}
   sc_core::sc_signal<Data> data;
-  void trace(sc_core::sc_trace_file* f) const override {
-    Source::trace(f);
-    sc_core::sc_trace(f, data, data.name());
-  }
 
  private:
+  void trace_data(sc_core::sc_trace_file* f) const override {
+    sc_core::sc_trace(f, data, data.name());
+  }
   void write_data(const Words& w) override { data.write(PortValue<Data>::from(w)); }
 };
 
 // Takes beats off a kernel's master stream port.
-class Sink {
+class Sink : public StreamPins {
  public:
-  explicit Sink(const std::string& name)
-      : valid((name + "_TVALID").c_str()), ready((name + "_TREADY").c_str()) {}
-  virtual ~Sink() = default;
+  using StreamPins::StreamPins;
   void expect(std::size_t count) {
     beats.clear();
     beats.reserve(count);
@@ -132,10 +139,6 @@ class Sink {
   }
   bool complete() const { return beats.size() >= expected_; }
   std::size_t expected() const { return expected_; }
-  virtual void trace(sc_core::sc_trace_file* f) const {
-    sc_core::sc_trace(f, valid, valid.name());
-    sc_core::sc_trace(f, ready, ready.name());
-  }
   void drive() {
     accepting_ = !pacer || pacer->go();
     ready.write(accepting_);
@@ -149,9 +152,7 @@ class Sink {
       beats.push_back(read_data());
     }
   }
-  sc_core::sc_signal<bool> valid, ready;
   std::vector<Words> beats;
-  Pacer* pacer = nullptr;
 
  protected:
   virtual Words read_data() const = 0;
@@ -166,12 +167,11 @@ class TypedSink : public Sink {
  public:
   explicit TypedSink(const std::string& name) : Sink(name), data((name + "_TDATA").c_str()) {}
   sc_core::sc_signal<Data> data;
-  void trace(sc_core::sc_trace_file* f) const override {
-    Sink::trace(f);
-    sc_core::sc_trace(f, data, data.name());
-  }
 
  private:
+  void trace_data(sc_core::sc_trace_file* f) const override {
+    sc_core::sc_trace(f, data, data.name());
+  }
   Words read_data() const override { return PortValue<Data>::to(data.read()); }
 };
 

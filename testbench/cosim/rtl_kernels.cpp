@@ -58,15 +58,39 @@ StageSet parse_stage_set(const std::string& text) {
   return set;
 }
 
+// The ap_ctrl_hs block handshake: ap_start for the first clock of a burst, then wait for
+// ap_done (not in the start cycle, which may still show the last burst's).
+struct BlockControl {
+  explicit BlockControl(const std::string& lane)
+      : start(signal<bool>(lane, "ap_start")),
+        done(signal<bool>(lane, "ap_done")),
+        idle(signal<bool>(lane, "ap_idle")),
+        ready(signal<bool>(lane, "ap_ready")) {}
+  template <typename Model>
+  void bind(Model& model) {
+    model.ap_start(start), model.ap_done(done), model.ap_idle(idle), model.ap_ready(ready);
+  }
+  void begin() { started = finished = false; }
+  void drive() { start.write(!started); }
+  void edge() {
+    if (started && done.read()) finished = true;
+    started = true;
+  }
+  void trace(sc_core::sc_trace_file* f) const {
+    sc_core::sc_trace(f, start, start.name());
+    sc_core::sc_trace(f, done, done.name());
+  }
+
+  sc_core::sc_signal<bool> start, done, idle, ready;
+  bool started = false, finished = false;
+};
+
 // The ray stepper: registers and ap_start, then rays * slices positions.
 class StepperLane : public Lane {
  public:
   explicit StepperLane(const std::string& name)
       : Lane(name),
-        start(signal<bool>(name, "ap_start")),
-        done(signal<bool>(name, "ap_done")),
-        idle(signal<bool>(name, "ap_idle")),
-        ready(signal<bool>(name, "ap_ready")),
+        control(name),
         first_position(signal<std::uint64_t>(name, "first_position")),
         first_spacing(signal<std::uint64_t>(name, "first_spacing")),
         position_step(signal<std::uint64_t>(name, "position_step")),
@@ -76,8 +100,9 @@ class StepperLane : public Lane {
         slices(signal<std::uint32_t>(name, "slices")),
         positions(name + "_positions"),
         model((name + "_rtl").c_str()) {
-    model.ap_clk(clock), model.ap_rst_n(reset_n), model.ap_start(start), model.ap_done(done);
-    model.ap_idle(idle), model.ap_ready(ready), model.first_position(first_position);
+    model.ap_clk(clock), model.ap_rst_n(reset_n);
+    control.bind(model);
+    model.first_position(first_position);
     model.first_spacing(first_spacing), model.position_step(position_step);
     model.spacing_step(spacing_step), model.rays(rays), model.voxels(voxels), model.slices(slices);
     model.positions_TDATA(positions.data), model.positions_TVALID(positions.valid);
@@ -92,43 +117,38 @@ class StepperLane : public Lane {
     voxels.write(static_cast<std::uint32_t>(b.regs.voxels));
     slices.write(static_cast<std::uint32_t>(b.slices));
     positions.expect(static_cast<std::size_t>(b.regs.rays) * b.slices);
-    started_ = done_ = false;
+    control.begin();
   }
   void collect(tlm_model::StepperBurst& b) const {
     b.positions.clear();
     for (const Words& w : positions.beats) b.positions.push_back(rtl::unpack_position(w));
   }
   void drive() override {
-    start.write(!started_);
+    control.drive();
     positions.drive();
   }
   void edge() override {
-    if (started_ && done.read()) done_ = true;
-    started_ = true;
+    control.edge();
     positions.edge();
   }
-  bool finished() const override { return positions.complete() && done_; }
+  bool finished() const override { return positions.complete() && control.finished; }
   void trace(sc_core::sc_trace_file* f) const override {
     Lane::trace(f);
-    sc_core::sc_trace(f, start, start.name());
-    sc_core::sc_trace(f, done, done.name());
+    control.trace(f);
     positions.trace(f);
   }
   std::size_t burst_beats() const override { return positions.expected(); }
   void drive_idle() override {
-    start.write(false);
+    control.start.write(false);
     positions.ready.write(false);
   }
   void pace(Pacer* p) override { positions.pacer = p; }
 
-  sc_core::sc_signal<bool> start, done, idle, ready;
+  BlockControl control;
   sc_core::sc_signal<std::uint64_t> first_position, first_spacing, position_step, spacing_step;
   sc_core::sc_signal<std::uint32_t> rays, voxels, slices;
   TypedSink<std::uint64_t> positions;
   Vsc_ray_stepper model;
-
- private:
-  bool started_ = false, done_ = false;
 };
 
 // The sampler: nx, ny, count and ap_start; the slice's voxels, then the requests.
@@ -136,10 +156,7 @@ class SamplerLane : public Lane {
  public:
   explicit SamplerLane(const std::string& name)
       : Lane(name),
-        start(signal<bool>(name, "ap_start")),
-        done(signal<bool>(name, "ap_done")),
-        idle(signal<bool>(name, "ap_idle")),
-        ready(signal<bool>(name, "ap_ready")),
+        control(name),
         nx(signal<std::uint32_t>(name, "nx")),
         ny(signal<std::uint32_t>(name, "ny")),
         count(signal<std::uint32_t>(name, "count")),
@@ -147,8 +164,9 @@ class SamplerLane : public Lane {
         requests(name + "_requests"),
         samples(name + "_samples"),
         model((name + "_rtl").c_str()) {
-    model.ap_clk(clock), model.ap_rst_n(reset_n), model.ap_start(start), model.ap_done(done);
-    model.ap_idle(idle), model.ap_ready(ready), model.nx(nx), model.ny(ny), model.count(count);
+    model.ap_clk(clock), model.ap_rst_n(reset_n);
+    control.bind(model);
+    model.nx(nx), model.ny(ny), model.count(count);
     model.voxels_TDATA(voxels.data), model.voxels_TVALID(voxels.valid);
     model.voxels_TREADY(voxels.ready);
     model.requests_TDATA(requests.data), model.requests_TVALID(requests.valid);
@@ -169,44 +187,42 @@ class SamplerLane : public Lane {
     for (const auto& q : b.requests) reqs.push_back(rtl::pack_sampler_request(q));
     requests.load(std::move(reqs));
     samples.expect(b.requests.size());
-    started_ = done_ = false;
+    control.begin();
   }
   void collect(tlm_model::SamplerBurst& b) const {
     b.samples.clear();
     for (const Words& w : samples.beats) b.samples.push_back(static_cast<std::uint16_t>(w[0]));
   }
   void drive() override {
-    start.write(!started_);
+    control.drive();
     voxels.drive();
     requests.drive();
     samples.drive();
   }
   void edge() override {
-    if (started_ && done.read()) done_ = true;
-    started_ = true;
+    control.edge();
     voxels.edge();
     requests.edge();
     samples.edge();
   }
-  bool finished() const override { return samples.complete() && done_; }
+  bool finished() const override { return samples.complete() && control.finished; }
   void trace(sc_core::sc_trace_file* f) const override {
     Lane::trace(f);
-    sc_core::sc_trace(f, start, start.name());
-    sc_core::sc_trace(f, done, done.name());
+    control.trace(f);
     voxels.trace(f);
     requests.trace(f);
     samples.trace(f);
   }
   std::size_t burst_beats() const override { return samples.expected() + load_words_; }
   void drive_idle() override {
-    start.write(false);
+    control.start.write(false);
     voxels.valid.write(false);
     requests.valid.write(false);
     samples.ready.write(false);
   }
   void pace(Pacer* p) override { voxels.pacer = requests.pacer = samples.pacer = p; }
 
-  sc_core::sc_signal<bool> start, done, idle, ready;
+  BlockControl control;
   sc_core::sc_signal<std::uint32_t> nx, ny, count;
   TypedSource<std::uint32_t> voxels;
   TypedSource<std::uint64_t> requests;
@@ -214,7 +230,6 @@ class SamplerLane : public Lane {
   Vsc_sampler model;
 
  private:
-  bool started_ = false, done_ = false;
   std::size_t load_words_ = 0;  // the signals show what begin() wrote only a delta later
 };
 
