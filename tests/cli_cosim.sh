@@ -2,14 +2,13 @@
 # `erp cosim` against the golden model: with every kernel as Verilated RTL, and with each one
 # alone, the frame is the golden frame byte for byte (checker 32^3 and a 32^3 crop of the
 # Colin27 MRI, 1 and 2 PEs), also under random back-pressure on every RTL stream pin; each RTL
-# stage's cycles agree with the TLM estimate within 5%; bad options are refused.
+# stage's cycles equal the TLM estimate; bad options are refused.
 set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
 
-hash_of() { grep -o '"baseplane_fnv1a64": "[0-9a-f]*"' "$1" | head -1; }
-
-# Every stage the report marks "rtl" within 5% of its TLM estimate, and there is at least one.
+# Every stage the report marks "rtl" takes exactly the cycles of its TLM estimate (the README
+# says "to the cycle"), and there is at least one.
 calibrated() {
   python3 - "$1" "$2" <<'PY'
 import json, sys
@@ -21,9 +20,8 @@ ok = sorted(stages) == sorted(wanted) and report["rtl"]["total"]["cycles"] > 0
 for name, s in stages.items():
     if s["tlm_estimate_cycles"] == 0 and s["cycles"] == 0:
         continue
-    ratio = s["cycles_over_estimate"]
-    print(f"    {name}: RTL {s['cycles']} cycles, TLM {s['tlm_estimate_cycles']} ({ratio - 1:+.2%})")
-    ok = ok and s["bursts"] > 0 and abs(ratio - 1) <= 0.05
+    print(f"    {name}: RTL {s['cycles']} cycles, TLM {s['tlm_estimate_cycles']}")
+    ok = ok and s["bursts"] > 0 and s["cycles"] == s["tlm_estimate_cycles"]
 sys.exit(0 if ok else 1)
 PY
 }
@@ -37,17 +35,18 @@ for entry in "${scenes[@]}"; do
   name=${entry%%|*}
   args=${entry#*|}
   # shellcheck disable=SC2086
-  "$erp" render $args --precision fixed --stats "$work/$name.golden.json" --out "$work/$name.golden.png" 2>>"$work/log"
+  run_ok "$name: golden frame" "$erp" render $args --precision fixed --stats "$work/$name.golden.json" \
+    --out "$work/$name.golden.png"
   golden=$(hash_of "$work/$name.golden.json")
-  check "$name: golden frame rendered" test -n "$golden"
   for pes in 1 2; do
     for rtl in all stepper sampler shader compositor resampler; do
       run="$name.$pes.$rtl"
       # shellcheck disable=SC2086
-      "$erp" cosim --rtl $rtl $args --pes $pes --report "$work/$run.json" --out "$work/$run.png" 2>>"$work/log"
-      check "$name, $pes PE(s), RTL $rtl: baseplane equals golden" test "$(hash_of "$work/$run.json")" = "$golden"
+      run_ok "$name, $pes PE(s), RTL $rtl: erp cosim" "$erp" cosim --rtl $rtl $args --pes $pes \
+        --report "$work/$run.json" --out "$work/$run.png"
+      same "$name, $pes PE(s), RTL $rtl: baseplane equals golden" "$(hash_of "$work/$run.json")" "$golden"
       check "$name, $pes PE(s), RTL $rtl: image bytes equal golden" cmp -s "$work/$run.png" "$work/$name.golden.png"
-      check "$name, $pes PE(s), RTL $rtl: cycles within 5% of the TLM estimate" calibrated "$work/$run.json" $rtl
+      check "$name, $pes PE(s), RTL $rtl: cycles equal the TLM estimate" calibrated "$work/$run.json" $rtl
     done
   done
 done
@@ -57,9 +56,9 @@ for entry in "${scenes[@]}"; do
   name=${entry%%|*}
   args=${entry#*|}
   # shellcheck disable=SC2086
-  "$erp" cosim --rtl all $args --pes 2 --pin-rate 0.3 --seed 5 --report "$work/$name.paced.json" \
-    --out "$work/$name.paced.png" 2>>"$work/log"
-  check "$name, pins at 30%: baseplane equals golden" test "$(hash_of "$work/$name.paced.json")" = "$(hash_of "$work/$name.golden.json")"
+  run_ok "$name, pins at 30%: erp cosim" "$erp" cosim --rtl all $args --pes 2 --pin-rate 0.3 --seed 5 \
+    --report "$work/$name.paced.json" --out "$work/$name.paced.png"
+  same "$name, pins at 30%: baseplane equals golden" "$(hash_of "$work/$name.paced.json")" "$(hash_of "$work/$name.golden.json")"
   check "$name, pins at 30%: image bytes equal golden" cmp -s "$work/$name.paced.png" "$work/$name.golden.png"
   check "$name, pins at 30%: the stalls cost cycles" python3 -c "
 import json, sys
@@ -71,14 +70,15 @@ done
 # an odd PE count.
 args="--phantom checker:32 --size 64x64 --order f2b --shading none"
 # shellcheck disable=SC2086
-"$erp" render $args --precision fixed --stats "$work/f2b.golden.json" --out "$work/f2b.golden.png" 2>>"$work/log"
+run_ok "f2b, unshaded: golden frame" "$erp" render $args --precision fixed --stats "$work/f2b.golden.json" \
+  --out "$work/f2b.golden.png"
 # shellcheck disable=SC2086
-"$erp" cosim --rtl all $args --pes 3 --report "$work/f2b.json" --out "$work/f2b.png" 2>>"$work/log"
-check "f2b, unshaded, 3 PEs: baseplane equals golden" test "$(hash_of "$work/f2b.json")" = "$(hash_of "$work/f2b.golden.json")"
-check "f2b, unshaded, 3 PEs: cycles within 5%" calibrated "$work/f2b.json" all
+run_ok "f2b, unshaded, 3 PEs: erp cosim" "$erp" cosim --rtl all $args --pes 3 --report "$work/f2b.json" --out "$work/f2b.png"
+same "f2b, unshaded, 3 PEs: baseplane equals golden" "$(hash_of "$work/f2b.json")" "$(hash_of "$work/f2b.golden.json")"
+check "f2b, unshaded, 3 PEs: cycles equal the TLM estimate" calibrated "$work/f2b.json" all
 
-"$erp" cosim --rtl compositor --phantom checker:16 --size 32x32 --pes 2 --trace "$work/w.vcd" \
-  --out "$work/w.png" 2>>"$work/log"
+run_ok "--trace: erp cosim" "$erp" cosim --rtl compositor --phantom checker:16 --size 32x32 --pes 2 \
+  --trace "$work/w.vcd" --out "$work/w.png"
 check "--trace: the RTL compositors' pins in the VCD" grep -q "compositor1_beats_TVALID" "$work/w.vcd"
 
 O="$work/out/image.png"

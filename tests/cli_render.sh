@@ -1,72 +1,108 @@
 #!/usr/bin/env bash
-# `erp render` end to end: formats in and out, stats content, thread invariance, the Debian MRI.
+# `erp render` end to end: formats in and out, what each image and stats file holds, thread
+# invariance, the Debian MRI. Every render must exit 0 and write a real image: the size asked
+# for and not one constant colour.
 set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
 
+# render NAME W H OUT ARGS...: `erp render ARGS --size WxH --out OUT` succeeds and OUT is a
+# non-blank W x H image.
+render() {
+  local name=$1 w=$2 h=$3 out=$4
+  shift 4
+  run_ok "$name" "$erp" render "$@" --size "${w}x${h}" --out "$out" &&
+    check "$name: ${w}x${h} image, not blank" image_is "$w" "$h" "$out"
+}
 
-render() { "$erp" render "$@" 2>>"$work/log"; }
+# stats_hold NAME FILE PYTHON-EXPRESSION: the expression over the stats JSON `s` holds.
+stats_hold() {
+  check "$1" python3 -c "import json, sys; s = json.load(open(sys.argv[1])); sys.exit(0 if ($3) else 1)" "$2"
+}
 
-check "phantom to PNG, baseplane and stats" render --phantom checker:64 --size 128x128 \
-  --out "$work/a.png" --baseplane "$work/base.png" --stats "$work/a.json"
-check "PNG written" test -s "$work/a.png"
-check "baseplane written" test -s "$work/base.png"
-for key in '"major_axis": "+z"' '"regions"' '"per_slice"' '"samples"' '"time_s"' '"window"' '"e": 16.0'; do
-  check "stats hold $key" grep -qF "$key" "$work/a.json"
-done
-check "baseplane is 2N+1 rays wide" bash -c "oiiotool --info '$work/base.png' | grep -qE '129 x +129'"
-check "EXR output" render --phantom checker:32 --size 64x64 --out "$work/a.exr"
+render "phantom to PNG with baseplane and stats" 128 96 "$work/a.png" --phantom checker:64 \
+  --baseplane "$work/base.png" --stats "$work/a.json"
+check "baseplane is 2N+1 rays wide, not blank" image_is 129 129 "$work/base.png"
+stats_hold "stats: plan of the paper view" "$work/a.json" \
+  "s['plan']['major_axis'] == '+z' and s['plan']['e'] == 16.0 and len(s['plan']['regions']) == 3"
+stats_hold "stats: per-slice counts add up to the total" "$work/a.json" \
+  "len(s['samples']['per_slice']) == 64 and sum(p['samples'] for p in s['samples']['per_slice']) == s['samples']['total'] > 0"
+stats_hold "stats: every slice between N^2 and 4 N^2 samples" "$work/a.json" \
+  "all(64 * 64 <= p['samples'] <= 4 * 64 * 64 for p in s['samples']['per_slice'])"
+stats_hold "stats: view, volume and times" "$work/a.json" \
+  "s['view']['size'] == [128, 96] and s['volume']['dims'] == [64, 64, 64] and s['time_s']['total'] > 0"
+stats_hold "stats: method, order, precision" "$work/a.json" \
+  "(s['method'], s['order'], s['precision'], s['shading']) == ('er', 'b2f', 'float', 'phong')"
+
+render "EXR output" 64 64 "$work/a.exr" --phantom checker:32
 check "EXR is float" bash -c "oiiotool --info '$work/a.exr' | grep -q float"
-check "TIFF output" render --phantom checker:32 --size 64x64 --out "$work/a.tif"
-check "TIFF written" test -s "$work/a.tif"
+render "TIFF output" 64 48 "$work/a.tif" --phantom checker:32
 
-render --phantom checker:64 --size 128x128 --threads 1 --out "$work/t1.png"
-render --phantom checker:64 --size 128x128 --threads 2 --out "$work/t2.png"
+render "1 thread" 128 128 "$work/t1.png" --phantom checker:64 --threads 1
+render "2 threads" 128 128 "$work/t2.png" --phantom checker:64 --threads 2
 check "same bytes for 1 and 2 threads" cmp -s "$work/t1.png" "$work/t2.png"
 
-"$erp" phantom checker:32 --out "$work/c.raw"
-"$erp" phantom checker:32 --out "$work/c.nrrd"
-"$erp" phantom checker:32 --out "$work/c.nii.gz"
-render --volume "$work/c.raw" --dims 32,32,32 --type uint8 --tf checker --size 64x64 --out "$work/raw.png"
-render --volume "$work/c.nrrd" --tf checker --size 64x64 --out "$work/nrrd.png"
-render --volume "$work/c.nii.gz" --tf checker --size 64x64 --out "$work/nii.png"
+run_ok "phantom as raw" "$erp" phantom checker:32 --out "$work/c.raw"
+run_ok "phantom as NRRD" "$erp" phantom checker:32 --out "$work/c.nrrd"
+run_ok "phantom as NIfTI" "$erp" phantom checker:32 --out "$work/c.nii.gz"
+check "raw phantom is 32^3 bytes" test "$(stat -c %s "$work/c.raw")" -eq $((32 * 32 * 32))
+render "raw input" 64 64 "$work/raw.png" --volume "$work/c.raw" --dims 32,32,32 --type uint8 --tf checker
+render "NRRD input" 64 64 "$work/nrrd.png" --volume "$work/c.nrrd" --tf checker
+render "NIfTI input" 64 64 "$work/nii.png" --volume "$work/c.nii.gz" --tf checker
 check "raw, NRRD and NIfTI render the same" bash -c "cmp -s '$work/raw.png' '$work/nrrd.png' && cmp -s '$work/raw.png' '$work/nii.png'"
 
 for m in er under over; do
-  check "method $m" render --phantom grid:32 --method $m --size 64x64 --out "$work/$m.png"
+  render "method $m" 64 64 "$work/$m.png" --phantom grid:32 --method $m --stats "$work/$m.json"
+  stats_hold "method $m: stats name it" "$work/$m.json" "s['method'] == '$m' and s['samples']['total'] > 0"
 done
-check "front to back" render --phantom checker:32 --order f2b --size 64x64 --out "$work/f2b.png"
-check "no shading" render --phantom checker:32 --shading none --size 64x64 --out "$work/flat.png"
+stats_hold "under takes fewer samples than ER, over more" "$work/er.json" \
+  "json.load(open('$work/under.json'))['samples']['total'] < s['samples']['total'] < json.load(open('$work/over.json'))['samples']['total']"
+render "front to back" 64 64 "$work/f2b.png" --phantom checker:32 --order f2b --stats "$work/f2b.json"
+stats_hold "front to back: stats name it" "$work/f2b.json" "s['order'] == 'f2b'"
+render "Phong shading" 64 64 "$work/phong.png" --phantom checker:32
+render "no shading" 64 64 "$work/flat.png" --phantom checker:32 --shading none
+check "shading changes the image" test -s "$work/phong.png" -a -s "$work/flat.png" -a \
+  "$(cmp -s "$work/flat.png" "$work/phong.png"; echo $?)" = 1
 echo '{"points": [{"value": 0, "rgba": [0,0,0,0]}, {"value": 1, "rgba": [1,0.5,0.2,0.5]}]}' >"$work/tf.json"
-check "transfer function from JSON" render --phantom checker:32 --tf "$work/tf.json" --size 64x64 --out "$work/tf.png"
-check "eye on the +x side" render --phantom checker:32 --eye 60,16,16 --look-at 16,16,16 --size 64x64 \
-  --out "$work/side.png" --stats "$work/side.json"
-check "major axis -x" grep -qF '"major_axis": "-x"' "$work/side.json"
-check "anisotropic raw spacing" render --volume "$work/c.raw" --dims 32,32,32 --spacing 1,1,2.5 \
-  --tf checker --size 64x64 --out "$work/aniso.png"
+render "transfer function from JSON" 64 64 "$work/tf.png" --phantom checker:32 --tf "$work/tf.json" --stats "$work/tf.json.stats"
+stats_hold "transfer function file named in stats" "$work/tf.json.stats" "s['tf'].endswith('tf.json')"
+render "eye on the +x side" 64 64 "$work/side.png" --phantom checker:32 --eye 60,16,16 --look-at 16,16,16 \
+  --stats "$work/side.json"
+stats_hold "major axis -x" "$work/side.json" "s['plan']['major_axis'] == '-x'"
+render "anisotropic raw spacing" 64 64 "$work/aniso.png" --volume "$work/c.raw" --dims 32,32,32 \
+  --spacing 1,1,2.5 --tf checker --stats "$work/aniso.json"
+stats_hold "anisotropic spacing in stats" "$work/aniso.json" "s['volume']['spacing'] == [1.0, 1.0, 2.5]"
 
 # The golden model takes every input the float model takes, and its bytes are reproducible.
-render --phantom checker:64 --size 128x128 --precision fixed --threads 1 --out "$work/g1.png" --stats "$work/g1.json"
-render --phantom checker:64 --size 128x128 --precision fixed --threads 2 --out "$work/g2.png" --stats "$work/g2.json"
+render "fixed, 1 thread" 128 128 "$work/g1.png" --phantom checker:64 --precision fixed --threads 1 --stats "$work/g1.json"
+render "fixed, 2 threads" 128 128 "$work/g2.png" --phantom checker:64 --precision fixed --threads 2 --stats "$work/g2.json"
 check "fixed: same bytes for 1 and 2 threads" cmp -s "$work/g1.png" "$work/g2.png"
-check "fixed: stats hold the content hash" grep -qF '"baseplane_fnv1a64"' "$work/g1.json"
-check "fixed: stats hold the formats" grep -qF '"alpha_bits": 12' "$work/g1.json"
-check "fixed: same hash for 1 and 2 threads" bash -c "diff <(grep fnv1a64 '$work/g1.json') <(grep fnv1a64 '$work/g2.json')"
-check "fixed: raw input" render --volume "$work/c.raw" --dims 32,32,32 --spacing 1,1,2.5 --tf checker --size 64x64 --precision fixed --out "$work/graw.png"
-check "fixed: NRRD input, f2b, no shading" render --volume "$work/c.nrrd" --tf checker --order f2b --shading none --size 64x64 --precision fixed --out "$work/gnrrd.png"
-check "fixed: oversampling from the +y side" render --phantom grid:32 --method over --eye 16,60,16 --look-at 16,16,16 --up 0,0,1 --size 64x64 --precision fixed --out "$work/gover.exr"
-check "fixed: width overrides" render --phantom checker:32 --size 64x64 --precision fixed --bits alpha_bits=8,weight_bits=6 --out "$work/gbits.png" --stats "$work/gbits.json"
-check "fixed: overrides in stats" grep -qF '"alpha_bits": 8' "$work/gbits.json"
+same "fixed: same baseplane hash for 1 and 2 threads" "$(hash_of "$work/g1.json")" "$(hash_of "$work/g2.json")"
+same "fixed: same image hash for 1 and 2 threads" "$(json "$work/g1.json" content_hash.image_rgb8_fnv1a64)" \
+  "$(json "$work/g2.json" content_hash.image_rgb8_fnv1a64)"
+check "fixed: hash is 16 hex digits" bash -c "[[ '$(hash_of "$work/g1.json")' =~ ^[0-9a-f]{16}$ ]]"
+same "fixed: stats hold the formats" "$(json "$work/g1.json" formats.alpha_bits)" 12
+check "fixed differs from float in its bytes, not its picture" bash -c "! cmp -s '$work/g1.png' '$work/t1.png'"
+render "fixed: raw input" 64 64 "$work/graw.png" --volume "$work/c.raw" --dims 32,32,32 --spacing 1,1,2.5 \
+  --tf checker --precision fixed
+render "fixed: NRRD input, f2b, no shading" 64 64 "$work/gnrrd.png" --volume "$work/c.nrrd" --tf checker \
+  --order f2b --shading none --precision fixed
+render "fixed: oversampling from the +y side" 64 64 "$work/gover.exr" --phantom grid:32 --method over \
+  --eye 16,60,16 --look-at 16,16,16 --up 0,0,1 --precision fixed
+render "fixed: width overrides" 64 64 "$work/gbits.png" --phantom checker:32 --precision fixed \
+  --bits alpha_bits=8,weight_bits=6 --stats "$work/gbits.json"
+same "fixed: overrides in stats" "$(json "$work/gbits.json" formats.alpha_bits),$(json "$work/gbits.json" formats.weight_bits)" "8,6"
 
-check "precision sweep" bash -c "'$erp' precision --phantom checker:32 --size 64x64 --formats alpha_bits,colour_bits --out '$work/prec' >'$work/prec.txt' 2>>'$work/log'"
-check "precision JSON, CSV and plot" bash -c "test -s '$work/prec.json' && test -s '$work/prec.png' && grep -q '^alpha_bits,4,' '$work/prec.csv'"
+run_ok "precision sweep" bash -c "'$erp' precision --phantom checker:32 --size 64x64 --formats alpha_bits,colour_bits --out '$work/prec' >'$work/prec.txt'"
+check "precision JSON, CSV and plot" bash -c "test -s '$work/prec.json' && grep -q '^alpha_bits,4,' '$work/prec.csv'"
+check "precision plot is an image" bash -c "oiiotool --info '$work/prec.png' | grep -q png"
 check "precision table printed" grep -q "narrowest alone" "$work/prec.txt"
 
 ch2=/usr/share/mricron/templates/ch2.nii.gz
 if [ -f "$ch2" ]; then
-  check "Colin27 MRI renders" render --volume "$ch2" --size 256x256 --out "$work/ch2.png" --stats "$work/ch2.json"
-  check "MRI dims in stats" grep -qE '"dims": \[' "$work/ch2.json"
-  check "Colin27 MRI renders in fixed point" render --volume "$ch2" --size 256x256 --precision fixed --out "$work/ch2_fixed.png"
+  render "Colin27 MRI" 256 256 "$work/ch2.png" --volume "$ch2" --stats "$work/ch2.json"
+  stats_hold "MRI dims in stats" "$work/ch2.json" "s['volume']['dims'] == [181, 217, 181]"
+  render "Colin27 MRI in fixed point" 256 256 "$work/ch2_fixed.png" --volume "$ch2" --precision fixed
 else
   echo "FAIL Colin27 MRI missing: install Debian's mricron-data (scripts/setup.sh does)"
   failures=$((failures + 1))

@@ -5,9 +5,6 @@ set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
 
-hash_of() { grep -o '"baseplane_fnv1a64": "[0-9a-f]*"' "$1" | head -1; }
-number() { grep -oE "\"$1\": [0-9]+" "$2" | head -1 | grep -oE '[0-9]+$'; }
-
 ch2=/usr/share/mricron/templates/ch2.nii.gz
 scenes=(
   "paper|--phantom checker:64 --size 128x128"
@@ -21,41 +18,43 @@ for entry in "${scenes[@]}"; do
   name=${entry%%|*}
   args=${entry#*|}
   # shellcheck disable=SC2086
-  "$erp" render $args --precision fixed --stats "$work/$name.golden.json" --out "$work/$name.golden.png" 2>>"$work/log"
+  run_ok "$name: golden frame" "$erp" render $args --precision fixed --stats "$work/$name.golden.json" \
+    --out "$work/$name.golden.png"
   golden=$(hash_of "$work/$name.golden.json")
-  total=$(number total "$work/$name.golden.json")
+  total=$(json "$work/$name.golden.json" samples.total)
   for pes in 1 2 4 8; do
     # shellcheck disable=SC2086
-    "$erp" sim $args --pes $pes --report "$work/$name.$pes.json" --out "$work/$name.$pes.png" 2>>"$work/log"
-    check "$name, $pes PE(s): baseplane equals golden" test "$(hash_of "$work/$name.$pes.json")" = "$golden"
+    run_ok "$name, $pes PE(s): erp sim" "$erp" sim $args --pes $pes --report "$work/$name.$pes.json" \
+      --out "$work/$name.$pes.png"
+    same "$name, $pes PE(s): baseplane equals golden" "$(hash_of "$work/$name.$pes.json")" "$golden"
     check "$name, $pes PE(s): image bytes equal golden" cmp -s "$work/$name.$pes.png" "$work/$name.golden.png"
-    check "$name, $pes PE(s): PE samples equal golden total" test "$(number samples "$work/$name.$pes.json")" = "$total"
+    same "$name, $pes PE(s): PE samples equal golden total" "$(json "$work/$name.$pes.json" samples)" "$total"
   done
 done
 
 # Every slice of the plan is read from volume memory at least once (64^3 16-bit words).
-check "volume memory reads cover every slice" test "$(number volume_memory_read "$work/paper.4.json")" -ge $((64 * 64 * 64 * 2))
-check "more PEs, fewer cycles" test "$(number cycles "$work/paper.8.json")" -lt "$(number cycles "$work/paper.1.json")"
+check "volume memory reads cover every slice" test "$(json "$work/paper.4.json" bytes.volume_memory_read)" -ge $((64 * 64 * 64 * 2))
+check "more PEs, fewer cycles" test "$(json "$work/paper.8.json" cycles)" -lt "$(json "$work/paper.1.json" cycles)"
 
 # Random back-pressure: shallow FIFOs and stalls change the timing, never the bytes.
 for depth in 1 2; do
-  "$erp" sim --phantom checker:64 --size 128x128 --pes 4 --fifo-depth $depth --stall 0.4 --seed $depth \
-    --report "$work/bp$depth.json" --out "$work/bp$depth.png" 2>>"$work/log"
-  check "FIFO depth $depth with stalls: same baseplane" test "$(hash_of "$work/bp$depth.json")" = "$(hash_of "$work/paper.golden.json")"
-  check "FIFO depth $depth with stalls: stalls happened" test "$(number injected_stall_cycles "$work/bp$depth.json")" -gt 0
-  check "FIFO depth $depth with stalls: fetcher was held back" test "$(number fetcher_blocked_cycles "$work/bp$depth.json")" -gt 0
+  run_ok "FIFO depth $depth with stalls: erp sim" "$erp" sim --phantom checker:64 --size 128x128 --pes 4 \
+    --fifo-depth $depth --stall 0.4 --seed $depth --report "$work/bp$depth.json" --out "$work/bp$depth.png"
+  same "FIFO depth $depth with stalls: same baseplane" "$(hash_of "$work/bp$depth.json")" "$(hash_of "$work/paper.golden.json")"
+  check "FIFO depth $depth with stalls: stalls happened" test "$(json "$work/bp$depth.json" pe.injected_stall_cycles)" -gt 0
+  check "FIFO depth $depth with stalls: fetcher was held back" test "$(json "$work/bp$depth.json" pe.fetcher_blocked_cycles)" -gt 0
 done
-check "stalls cost cycles" test "$(number cycles "$work/bp1.json")" -gt "$(number cycles "$work/paper.4.json")"
+check "stalls cost cycles" test "$(json "$work/bp1.json" cycles)" -gt "$(json "$work/paper.4.json" cycles)"
 
 # Single-buffered sampler banks: each slice's load is in series with its samples.
-"$erp" sim --phantom checker:64 --size 128x128 --pes 4 --slice-load serial --report "$work/serial.json" \
-  --out "$work/serial.png" 2>>"$work/log"
-check "serial slice load: same baseplane" test "$(hash_of "$work/serial.json")" = "$(hash_of "$work/paper.golden.json")"
-slices=$(grep -o '"slice_fetches": [0-9]*' "$work/paper.4.json" | grep -oE '[0-9]+$')
+run_ok "serial slice load: erp sim" "$erp" sim --phantom checker:64 --size 128x128 --pes 4 --slice-load serial \
+  --report "$work/serial.json" --out "$work/serial.png"
+same "serial slice load: same baseplane" "$(hash_of "$work/serial.json")" "$(hash_of "$work/paper.golden.json")"
+slices=$(json "$work/paper.4.json" buffers.slice_fetches)
 check "serial slice load: at least a slice's voxels more per slice" \
-  test "$(number cycles "$work/serial.json")" -ge $(($(number cycles "$work/paper.4.json") + 64 * 64 * (slices / 2)))
+  test "$(json "$work/serial.json" cycles)" -ge $(($(json "$work/paper.4.json" cycles) + 64 * 64 * (slices / 2)))
 
-"$erp" sim --phantom checker:32 --size 64x64 --trace "$work/t.vcd" --out "$work/t.png" 2>>"$work/log"
+run_ok "VCD trace: erp sim" "$erp" sim --phantom checker:32 --size 64x64 --trace "$work/t.vcd" --out "$work/t.png"
 check "VCD trace written" grep -q fifo_level "$work/t.vcd"
 
 O="$work/out/image.png"

@@ -1,10 +1,12 @@
 # Shared by the CLI test scripts: a scratch folder removed on exit, `check NAME COMMAND...`
-# counting passes and failures, `expect_error` for refused input, and the closing
-# "N passed, N failed" line.
+# counting passes and failures, `run_ok` for commands that must succeed, `same` for values
+# that must be present and equal, image and JSON checks, `expect_error` for refused input,
+# and the closing "N passed, N failed" line.
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 cases=0
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
 check() {
   local name=$1
@@ -16,6 +18,53 @@ check() {
     echo "FAIL $name"
     failures=$((failures + 1))
   fi
+}
+
+# run_ok NAME COMMAND...: the command must exit 0; its stderr goes to $work/log and, on a
+# failure, its last lines are shown. Returns the command's status, so a caller can skip the
+# checks of a run that did not happen (they would fail anyway).
+run_ok() {
+  local name=$1
+  shift
+  cases=$((cases + 1))
+  local err="$work/run.stderr"
+  "$@" 2>"$err"
+  local status=$?
+  cat "$err" >>"$work/log"
+  if [ "$status" -ne 0 ]; then
+    echo "FAIL $name: exit status $status"
+    tail -n 3 "$err" | sed 's/^/    | /'
+    failures=$((failures + 1))
+  else
+    echo "ok   $name"
+  fi
+  return "$status"
+}
+
+# same NAME A B: A and B are both non-empty and equal (a missing value never matches).
+same() {
+  local name=$1 a=$2 b=$3
+  cases=$((cases + 1))
+  if [ -n "$a" ] && [ -n "$b" ] && [ "$a" = "$b" ]; then
+    echo "ok   $name"
+  else
+    echo "FAIL $name: '${a}' vs '${b}'"
+    failures=$((failures + 1))
+  fi
+}
+
+# json FILE PATH: the value at a dotted PATH (list indices as numbers) of a JSON file, printed
+# as JSON for objects and lists, as text otherwise; nothing (and status 1) when missing.
+json() { python3 "$here/json_get.py" "$@"; }
+
+# The content hash of a golden, sim or cosim frame ("" when the file or key is missing).
+hash_of() { json "$1" content_hash.baseplane_fnv1a64 2>/dev/null; }
+
+# image_is W H FILE: the image has that size and is not one constant colour.
+image_is() {
+  local w=$1 h=$2 file=$3
+  oiiotool --info "$file" 2>/dev/null | grep -qE ":[[:space:]]+$w x[[:space:]]+$h," &&
+    oiiotool "$file" --printstats 2>/dev/null | grep -q "Constant: No"
 }
 
 # expect_error NAME PATTERN ARGS...: `erp ARGS` must exit 2 with one stderr line matching the
@@ -44,5 +93,5 @@ expect_error() {
 
 finish() {
   echo "$((cases - failures)) passed, $failures failed"
-  [ "$failures" -eq 0 ]
+  [ "$failures" -eq 0 ] && [ "$cases" -gt 0 ]
 }
