@@ -11,18 +11,15 @@ add_library(erp_hls
 )
 target_include_directories(erp_hls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ERP_GENERATED_DIR}
                                           ${PROJECT_SOURCE_DIR})
-# The HLS pragmas mean nothing to g++; Vitis reads them.
-# Loop labels name loops for Vitis directives and reports; g++ sees them as unused labels.
-target_compile_options(erp_hls PUBLIC -Wno-unknown-pragmas -Wno-unused-label)
 target_link_libraries(erp_hls PRIVATE erp_warnings)
 
-# C-simulation testbenches, one per kernel (CTest label "golden").
+# C-simulation testbenches, one per kernel (CTest label "golden"): the exit status is the
+# verdict. Each runs again under a fresh seed with the label "random" (not part of the default
+# run, so CI is reproducible; the seed is printed to replay a failure).
 if(ERP_BUILD_TESTS)
   foreach(kernel ray_stepper sampler shader compositor resampler)
     add_executable(${kernel}_tb ${kernel}/${kernel}_tb.cpp)
     target_link_libraries(${kernel}_tb PRIVATE erp_hls erp_warnings)
-    add_test(NAME ${kernel}_tb COMMAND ${kernel}_tb)
-    set_tests_properties(${kernel}_tb PROPERTIES LABELS "golden;unit" PASS_REGULAR_EXPRESSION "PASS"
-                                                   FAIL_REGULAR_EXPRESSION "FAIL")
+    erp_bench_test(${kernel}_tb "golden;unit" ${kernel}_tb)
   endforeach()
 endif()

@@ -39,9 +39,7 @@ function(erp_rtl_bench kernel variant top sources extra_args)
   # The Verilated C++ is generated; our warnings flags stay on our own sources only.
   verilate(${bench} SOURCES ${sources} TOP_MODULE ${top} PREFIX V${top} TRACE
            VERILATOR_ARGS --no-timing -O3 ${extra_args})
-  add_test(NAME ${bench} COMMAND ${bench})
-  set_tests_properties(${bench} PROPERTIES LABELS "rtl" PASS_REGULAR_EXPRESSION "PASS"
-                                           FAIL_REGULAR_EXPRESSION "FAIL")
+  erp_bench_test(${bench} rtl ${bench})
 endfunction()
 
 # Runs a Yosys script template for one kernel at configure time (verilate() reads netlists

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "axis_words.h"
+#include "erp_tb.h"
 
 namespace erp::rtl {
 
@@ -56,17 +57,16 @@ struct BenchOptions {
   std::string trace_path;
 };
 
-// Seed from ERP_SEED or random; +trace for waves; the stall pattern changes every 5000 beats
-// (bursts, full throughput, heavy back-pressure).
+// The seed as every bench takes it (erp_tb.h: fixed, ERP_SEED replays or draws one); +trace
+// for waves; the stall pattern changes every 5000 beats (bursts, full throughput, heavy
+// back-pressure).
 inline BenchOptions bench_options(int argc, char** argv, const char* name) {
   BenchOptions o;
-  const char* env = std::getenv("ERP_SEED");
-  o.seed = env ? std::strtoull(env, nullptr, 10) : std::random_device{}();
+  o.seed = tb::bench_seed(name);
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "+trace") == 0) o.trace = true;
   }
   o.trace_path = std::string(name) + ".vcd";
-  std::printf("%s: seed %" PRIu64 " (replay with ERP_SEED=%" PRIu64 ")\n", name, o.seed, o.seed);
   return o;
 }
 

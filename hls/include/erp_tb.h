@@ -1,6 +1,8 @@
 #pragma once
-// Shared by the kernel C-simulation testbenches: a seeded generator (seed printed, or taken from
-// ERP_SEED to replay), mismatch counting that prints the first differing beat, and the verdict.
+// Shared by the kernel C-simulation testbenches and the Verilator benches: the seed (fixed by
+// default so every run is the same; ERP_SEED=<n> replays one, ERP_SEED=random draws a fresh one;
+// always printed), a seeded generator, mismatch counting that prints the first differing beat,
+// and the verdict.
 
 #include <cinttypes>
 #include <cstdio>
@@ -10,14 +12,26 @@
 
 namespace erp::tb {
 
+constexpr std::uint64_t kDefaultSeed = 1;
+
+// The bench's seed from ERP_SEED (a number, or "random"), else kDefaultSeed; printed with the
+// line that replays it.
+inline std::uint64_t bench_seed(const char* name) {
+  const char* env = std::getenv("ERP_SEED");
+  std::uint64_t seed = kDefaultSeed;
+  if (env && std::string(env) == "random") {
+    std::random_device device;
+    seed = (std::uint64_t{device()} << 32) | device();
+  } else if (env && *env) {
+    seed = std::strtoull(env, nullptr, 10);
+  }
+  std::printf("%s: seed %" PRIu64 " (replay with ERP_SEED=%" PRIu64 ")\n", name, seed, seed);
+  return seed;
+}
+
 class Bench {
  public:
-  explicit Bench(const char* name) : name_(name) {
-    const char* env = std::getenv("ERP_SEED");
-    seed_ = env ? std::strtoull(env, nullptr, 10) : std::random_device{}();
-    rng_.seed(seed_);
-    std::printf("%s: seed %" PRIu64 " (replay with ERP_SEED=%" PRIu64 ")\n", name_, seed_, seed_);
-  }
+  explicit Bench(const char* name) : name_(name), seed_(bench_seed(name)) { rng_.seed(seed_); }
 
   std::mt19937_64& rng() { return rng_; }
   std::int64_t uniform(std::int64_t lo, std::int64_t hi) {
