@@ -98,21 +98,33 @@ ImageDifference compare_rgb8(const Image& a, const Image& b) {
     throw std::invalid_argument("compare_rgb8: image sizes differ");
   }
   const auto qa = to_rgb8(a), qb = to_rgb8(b);
-  double sum_sq = 0, sum_abs = 0;
+  double sum_sq = 0, sum_abs = 0, covered_sq = 0;
   int max_abs = 0;
-  for (std::size_t i = 0; i < qa.size(); ++i) {
-    const int d = std::abs(static_cast<int>(qa[i]) - static_cast<int>(qb[i]));
-    sum_sq += static_cast<double>(d) * d;
-    sum_abs += d;
-    max_abs = std::max(max_abs, d);
+  long long covered = 0;
+  const std::size_t pixels = qa.size() / 3;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const bool is_covered = a.rgba[p * 4 + 3] > 0 || b.rgba[p * 4 + 3] > 0;
+    covered += is_covered ? 1 : 0;
+    for (std::size_t i = p * 3; i < p * 3 + 3; ++i) {
+      const int d = std::abs(static_cast<int>(qa[i]) - static_cast<int>(qb[i]));
+      sum_sq += static_cast<double>(d) * d;
+      if (is_covered) covered_sq += static_cast<double>(d) * d;
+      sum_abs += d;
+      max_abs = std::max(max_abs, d);
+    }
   }
   ImageDifference r;
-  const double mse = sum_sq / static_cast<double>(qa.size());
-  r.psnr_db =
-      mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
+  r.psnr_db = psnr_db(sum_sq, static_cast<double>(qa.size()));
   r.max_abs = max_abs;
   r.mean_abs = sum_abs / static_cast<double>(qa.size());
+  r.covered_pixels = covered;
+  r.covered_psnr_db = psnr_db(covered_sq, 3.0 * static_cast<double>(covered));
   return r;
+}
+
+double psnr_db(double sum_squared, double count) {
+  if (sum_squared == 0 || count == 0) return std::numeric_limits<double>::infinity();
+  return 10.0 * std::log10(255.0 * 255.0 * count / sum_squared);
 }
 
 }  // namespace erp

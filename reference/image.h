@@ -33,7 +33,14 @@ struct ImageDifference {
   double psnr_db = 0;   // over the RGB 8-bit images, peak 255; infinity when identical
   int max_abs = 0;      // largest 8-bit channel difference
   double mean_abs = 0;  // in 8-bit levels
+  // The same PSNR over covered pixels only (alpha > 0 in either image), so an empty background
+  // does not dilute the error; and how many pixels that is.
+  double covered_psnr_db = 0;
+  long long covered_pixels = 0;
 };
 ImageDifference compare_rgb8(const Image& a, const Image& b);
+
+// PSNR of a mean squared error of 8-bit levels over `count` values (infinity for 0 error).
+double psnr_db(double sum_squared, double count);
 
 }  // namespace erp

@@ -1,5 +1,11 @@
 #include "reference/ray_buffer.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "reference/image.h"
+
 namespace erp {
 namespace {
 
@@ -77,6 +83,27 @@ RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region) {
     }
   }
   return out;
+}
+
+BaseplaneDifference compare_baseplanes(const RayBuffer& a, const RayBuffer& b) {
+  if (a.x.lo != b.x.lo || a.x.hi != b.x.hi || a.y.lo != b.y.lo || a.y.hi != b.y.hi ||
+      a.rays.size() != b.rays.size()) {
+    throw std::invalid_argument("compare_baseplanes: the windows differ");
+  }
+  BaseplaneDifference d;
+  double sum_sq = 0;
+  for (std::size_t k = 0; k < a.rays.size(); ++k) {
+    const Rgba &p = a.rays[k], &q = b.rays[k];
+    if (!(p.a > 0 || q.a > 0)) continue;
+    ++d.covered_rays;
+    for (double diff : {p.r - q.r, p.g - q.g, p.b - q.b, p.a - q.a}) {
+      const double levels = std::fabs(diff) * 255.0;
+      sum_sq += levels * levels;
+      d.max_abs = std::max(d.max_abs, levels);
+    }
+  }
+  d.psnr_db = psnr_db(sum_sq, 4.0 * static_cast<double>(d.covered_rays));
+  return d;
 }
 
 }  // namespace erp

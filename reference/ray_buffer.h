@@ -24,6 +24,16 @@ struct RayBuffer {
   }
 };
 
+// Two baseplanes of the same window (say fixed against float) before the warp: RGBA channels
+// scaled to 8-bit levels (x 255, not rounded), over covered rays (alpha > 0 in either).
+struct BaseplaneDifference {
+  double psnr_db = 0;  // peak 255
+  double max_abs = 0;  // largest channel difference, in 8-bit levels
+  long long covered_rays = 0;
+};
+// Throws std::invalid_argument when the windows differ.
+BaseplaneDifference compare_baseplanes(const RayBuffer& a, const RayBuffer& b);
+
 // Region boundary, back to front: ray j of `front` becomes the 3x3 Bartlett filter (1/4, 1/2,
 // 1/4 per axis) of the rays around its centre 2j - shift of `back`; rays outside `back`'s window
 // count as empty. `back` is region i's buffer, `front` the lattices of region i-1.

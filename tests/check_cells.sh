@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The Yosys statistics of every kernel (<dir>/<kernel>_cells.txt, written at configure time):
-# each netlist has logic cells and flip-flops, and the sampler and shader keep their memories
-# as $mem cells (1 slice-bank memory; the RGBA and two reflectance tables).
+# the cell and flip-flop counts the testbench README lists, each within 2% (Yosys 0.23, Debian
+# 12), and the sampler and shader keep their memories as $mem cells (1 slice-bank memory; the
+# RGBA and two reflectance tables). A change of the RTL that moves a count past 2% must update
+# the table here and in testbench/README.md together.
 set -u
 dir=$1
 source "$(dirname "$0")/lib.sh"
@@ -9,13 +11,23 @@ source "$(dirname "$0")/lib.sh"
 cells() { grep -oE "Number of cells: +[0-9]+" "$dir/$1_cells.txt" | tail -1 | grep -oE '[0-9]+$'; }
 flops() { grep -E '\$_S?DFF' "$dir/$1_cells.txt" | awk '{ n += $2 } END { print n + 0 }'; }
 mems() { grep -E '\$mem' "$dir/$1_cells.txt" | awk '{ n += $2 } END { print n + 0 }'; }
+# near NAME GOT WANT: GOT within 2% of WANT.
+near() { check "$1: $2 within 2% of $3" awk -v g="$2" -v w="$3" 'BEGIN { d = g - w; if (d < 0) d = -d; exit !(g != "" && d <= 0.02 * w) }'; }
 
-for kernel in ray_stepper sampler shader compositor resampler; do
+expected=(
+  "ray_stepper 3662 292"
+  "sampler 13135 313"
+  "shader 173578 14078"
+  "compositor 7534 202"
+  "resampler 2957 134"
+)
+for row in "${expected[@]}"; do
+  read -r kernel want_cells want_flops <<<"$row"
   check "$kernel: statistics written" test -s "$dir/${kernel}_cells.txt"
-  echo "     $kernel: $(cells $kernel) cells, $(flops $kernel) flip-flops, $(mems $kernel) memories"
-  check "$kernel: over 500 cells" test "$(cells $kernel)" -gt 500
-  check "$kernel: has flip-flops" test "$(flops $kernel)" -gt 0
+  echo "     $kernel: $(cells "$kernel") cells, $(flops "$kernel") flip-flops, $(mems "$kernel") memories"
+  near "$kernel cells" "$(cells "$kernel")" "$want_cells"
+  near "$kernel flip-flops" "$(flops "$kernel")" "$want_flops"
 done
-check "sampler: one slice-bank memory" test "$(mems sampler)" -eq 1
-check "shader: three table memories" test "$(mems shader)" -eq 3
+same "sampler: one slice-bank memory" "$(mems sampler)" 1
+same "shader: three table memories" "$(mems shader)" 3
 finish

@@ -28,54 +28,84 @@ Scene scene_of(const std::string& phantom_or_file, int size) {
 struct Pair {
   Frame reference;
   host::GoldenFrame golden;
-  ImageDifference diff;
+  ImageDifference image;          // the warped 8-bit images
+  BaseplaneDifference baseplane;  // before the shared warp
 };
 
 Pair both(const Scene& s, const RenderOptions& opt = {}, int threads = 2) {
   ThreadPool pool(threads);
-  Pair p{
-      render_frame(s, opt, pool), host::render_golden_frame(s, opt, hw::kDefaultFormats, pool), {}};
-  p.diff = compare_rgb8(p.golden.frame.image, p.reference.image);
+  Pair p{render_frame(s, opt, pool),
+         host::render_golden_frame(s, opt, hw::kDefaultFormats, pool),
+         {},
+         {}};
+  p.image = compare_rgb8(p.golden.frame.image, p.reference.image);
+  p.baseplane = compare_baseplanes(p.golden.frame.result.baseplane, p.reference.result.baseplane);
   return p;
 }
 
-void expect_within_budget(const Pair& p, const std::string& what) {
-  std::printf("%-40s fixed vs float: PSNR %6.2f dB, max %d/255, mean %.4f; samples %lld\n",
-              what.c_str(), p.diff.psnr_db, p.diff.max_abs, p.diff.mean_abs,
-              p.golden.frame.result.samples);
-  EXPECT_GE(p.diff.psnr_db, 45.0) << what;
-  EXPECT_LE(p.diff.max_abs, 3) << what;
+// What this build measured, less a margin, so drift shows long before the error budget (the
+// contract: 45 dB and 3/255 on the image) is at risk. Margins: 1 dB on each PSNR; the largest
+// image error as measured; the largest baseplane error 0.5 levels above the measurement.
+struct Regression {
+  double image_db, covered_db, baseplane_db, baseplane_max;
+  int image_max;
+};
+
+void expect_within_budget(const Pair& p, const std::string& what, const Regression& floor) {
+  std::printf(
+      "%-34s fixed vs float: image %6.2f dB (covered %6.2f dB, %lld px), max %d/255 | "
+      "baseplane %6.2f dB, max %.3f levels (%lld rays) | samples %lld\n",
+      what.c_str(), p.image.psnr_db, p.image.covered_psnr_db, p.image.covered_pixels,
+      p.image.max_abs, p.baseplane.psnr_db, p.baseplane.max_abs, p.baseplane.covered_rays,
+      p.golden.frame.result.samples);
+  EXPECT_GE(p.image.psnr_db, 45.0) << what << ": the error budget";
+  EXPECT_LE(p.image.max_abs, 3) << what << ": the error budget";
+  EXPECT_GT(p.image.covered_pixels, 0) << what;
+  EXPECT_GE(p.image.psnr_db, floor.image_db - 1.0) << what;
+  EXPECT_GE(p.image.covered_psnr_db, floor.covered_db - 1.0) << what;
+  EXPECT_LE(p.image.max_abs, floor.image_max) << what;
+  EXPECT_GE(p.baseplane.psnr_db, floor.baseplane_db - 1.0) << what;
+  EXPECT_LE(p.baseplane.max_abs, floor.baseplane_max + 0.5) << what;
 }
 
 TEST(Golden, CheckerPaperViewsWithinBudget) {
   Scene s = scene_of("checker", 512);
-  expect_within_budget(both(s), "checker:256 eye -64, 127 deg");
+  expect_within_budget(both(s), "checker:256 eye -64, 127 deg", {66.0, 62.7, 70.9, 1.02, 1});
   s.view.eye = {128, 128, -128};
   s.view.fov_deg = 90;
-  expect_within_budget(both(s), "checker:256 eye -128, 90 deg");
+  expect_within_budget(both(s), "checker:256 eye -128, 90 deg", {64.9, 62.1, 70.7, 0.97, 1});
 }
 
 TEST(Golden, Colin27MriWithinBudget) {
   const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
   ASSERT_TRUE(std::filesystem::exists(ch2)) << "install Debian's mricron-data";
   Scene s = scene_of(ch2, 512);
-  expect_within_budget(both(s), "ch2 default view");
+  expect_within_budget(both(s), "ch2 default view", {63.8, 60.4, 68.8, 1.35, 2});
   s.view.eye = {-150, 108, 90};  // from the side, close: several regions
   s.view.look_at = {90, 108, 90};
   s.view.up = {0, 0, -1};
   s.view.fov_deg = 70;
-  expect_within_budget(both(s), "ch2 from the -x side");
+  expect_within_budget(both(s), "ch2 from the -x side", {66.1, 62.1, 72.1, 0.6, 1});
 }
 
 TEST(Golden, EveryMethodOrderAndShadingWithinBudget) {
   const Scene s = scene_of("checker:96", 256);
+  // Measured, in the loop's order: method, then order, then Phong before none.
+  const Regression measured[12] = {
+      {66.2, 62.8, 70.5, 0.79, 1}, {61.2, 57.9, 72.4, 0.58, 1}, {65.9, 62.5, 69.8, 0.79, 1},
+      {60.7, 57.4, 70.0, 0.57, 1}, {65.7, 62.6, 69.6, 0.79, 1}, {61.0, 57.9, 72.1, 0.54, 1},
+      {65.4, 62.3, 68.9, 0.79, 1}, {60.5, 57.5, 69.8, 0.47, 1}, {65.9, 62.6, 69.5, 0.86, 1},
+      {60.6, 57.3, 69.7, 0.69, 1}, {66.1, 62.8, 68.9, 2.31, 1}, {60.3, 57.0, 68.2, 2.52, 1}};
+  int n = 0;
   for (Method m : {Method::kEr, Method::kUnder, Method::kOver}) {
     for (Order o : {Order::kBackToFront, Order::kFrontToBack}) {
       for (Shading sh : {Shading::kPhong, Shading::kNone}) {
         RenderOptions opt;
         opt.method = m, opt.order = o, opt.shading = sh;
-        expect_within_budget(both(s, opt), method_name(m) + " " + order_name(o) +
-                                               (sh == Shading::kPhong ? " phong" : " none"));
+        expect_within_budget(
+            both(s, opt),
+            method_name(m) + " " + order_name(o) + (sh == Shading::kPhong ? " phong" : " none"),
+            measured[n++]);
       }
     }
   }
@@ -83,11 +113,17 @@ TEST(Golden, EveryMethodOrderAndShadingWithinBudget) {
 
 TEST(Golden, EyesVeryNearAndVeryFarWithinBudget) {
   Scene s = scene_of("grid:64", 256);
-  for (double e : {0.25, 1.0, 3.5, 1000.0}) {
+  const double distances[4] = {0.25, 1.0, 3.5, 1000.0};
+  const Regression measured[4] = {{69.2, 69.2, 64.9, 0.81, 1},
+                                  {67.8, 67.0, 71.7, 0.36, 1},
+                                  {68.3, 66.4, 67.1, 0.81, 1},
+                                  {62.3, 60.9, 68.5, 0.77, 1}};
+  for (int i = 0; i < 4; ++i) {
+    const double e = distances[i];
     s.view.eye = {31.3, 30.6, -e};
     s.view.look_at = {31.5, 31.5, 31.5};
     s.view.fov_deg = e > 100 ? 4 : 120;
-    expect_within_budget(both(s), "grid:64 eye distance " + std::to_string(e));
+    expect_within_budget(both(s), "grid:64 eye distance " + std::to_string(e), measured[i]);
   }
 }
 

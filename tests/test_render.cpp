@@ -100,12 +100,24 @@ TEST(Render, OutputIdenticalForAnyThreadCount) {
   }
 }
 
-// The paper's claim on its test scene: ER is close to oversampling, undersampling is not.
+// The paper's claim on its test scene: ER is close to oversampling, undersampling is not. The
+// README's quality table is these figures: each is held to its measurement (PSNR within 0.3 dB,
+// largest difference within 3 levels), and ER must beat undersampling by 6 dB on the checkers.
 TEST(Render, ErIsMuchCloserToOversamplingThanUndersamplingIs) {
-  for (const char* spec : {"checker:128", "checker:128:3", "grid:128"}) {
+  struct Row {
+    const char* spec;
+    double er_db;
+    int er_max;
+    double under_db;
+    int under_max;
+  };
+  const Row rows[] = {{"checker:128", 26.03, 131, 19.27, 222},
+                      {"checker:128:3", 25.27, 177, 18.57, 214},
+                      {"grid:128", 25.52, 162, 20.75, 192}};
+  for (const Row& row : rows) {
     // Image plane on the front face at the ER baseplane's resolution (2 pixels per voxel), as in
     // the paper's figures.
-    const Scene s = phantom_scene(spec, 256);
+    const Scene s = phantom_scene(row.spec, 256);
     const Frame over = render(s, Method::kOver);
     const Frame er = render(s, Method::kEr);
     const Frame under = render(s, Method::kUnder);
@@ -114,12 +126,17 @@ TEST(Render, ErIsMuchCloserToOversamplingThanUndersamplingIs) {
     std::printf(
         "%-14s ER vs over: PSNR %.2f dB, max %d/255 | under vs over: PSNR %.2f dB, max "
         "%d/255 | samples er %lld under %lld over %lld\n",
-        spec, d_er.psnr_db, d_er.max_abs, d_under.psnr_db, d_under.max_abs, er.result.samples,
+        row.spec, d_er.psnr_db, d_er.max_abs, d_under.psnr_db, d_under.max_abs, er.result.samples,
         under.result.samples, over.result.samples);
-    // The paper's claim is about its checkerboard scene; the line grid is printed for reference.
-    if (std::string(spec).rfind("checker", 0) == 0) {
-      EXPECT_GE(d_er.psnr_db, d_under.psnr_db + 6.0) << spec;
+    EXPECT_NEAR(d_er.psnr_db, row.er_db, 0.3) << row.spec;
+    EXPECT_NEAR(d_er.max_abs, row.er_max, 3) << row.spec;
+    EXPECT_NEAR(d_under.psnr_db, row.under_db, 0.3) << row.spec;
+    EXPECT_NEAR(d_under.max_abs, row.under_max, 3) << row.spec;
+    if (std::string(row.spec).rfind("checker", 0) == 0) {
+      EXPECT_GE(d_er.psnr_db, d_under.psnr_db + 6.0) << row.spec;
     }
+    // ER's work against oversampling's (the README's 46%).
+    EXPECT_NEAR(static_cast<double>(er.result.samples) / over.result.samples, 0.46, 0.005);
   }
 }
 
@@ -130,7 +147,9 @@ TEST(Render, FrontToBackAgreesWithBackToFront) {
   const ImageDifference d = compare_rgb8(b2f.image, f2b.image);
   std::printf("ER f2b vs b2f: PSNR %.2f dB, max %d/255, samples %lld vs %lld (early termination)\n",
               d.psnr_db, d.max_abs, f2b.result.samples, b2f.result.samples);
-  EXPECT_GE(d.psnr_db, 30.0);
+  // The README's "90 dB between the two orders": the measured 90.28 dB less 1 dB.
+  EXPECT_GE(d.psnr_db, 89.3);
+  EXPECT_LE(d.max_abs, 1);
   EXPECT_LT(f2b.result.samples, b2f.result.samples);
 }
 
