@@ -1,19 +1,35 @@
 // Compositor C simulation: random, transparent, opaque and saturating beats, back to front
-// (the streamed kernel) and front to back, against "over" written out in long double.
-#include <cmath>
+// (the streamed kernel) and front to back. The reference is "over" from its definition: a
+// channel word v stands for v / 2^accum_bits, out = front + (1 - front.a) * back exactly in
+// rationals, saturated to the largest word; the kernel promises the nearest word (within 1/2
+// LSB, either way at a tie), and its Vitis top must stream exactly composite_b2f().
 #include <vector>
 
 #include "compositor.h"
+#include "erp_exact.h"
 #include "erp_tb.h"
 
 using namespace erp::hw;
+using erp::tb::Exact;
 
 namespace {
 
-long double one(const Formats& f) { return std::ldexp(1.0L, f.accum_bits); }
-std::uint32_t rounded_clamped(long double x, const Formats& f) {
-  const long double r = std::floor(x + 0.5L);
-  return static_cast<std::uint32_t>(r > one(f) - 1 ? one(f) - 1 : r);
+// front + (1 - front_alpha) * back, in words, saturated to [0, 2^F - 1].
+Exact over(std::uint32_t front, std::uint32_t front_alpha, std::uint32_t back, const Formats& f) {
+  const erp::tb::i128 one = static_cast<erp::tb::i128>(1) << f.accum_bits;
+  const Exact exact = Exact::of(front) + Exact::ratio((one - front_alpha) * back, one);
+  return erp::tb::clamp(exact, Exact::of(0), Exact::of(one - 1));
+}
+
+bool nearest(std::uint32_t got, Exact exact) {
+  return erp::tb::within(got, exact, Exact::ratio(1, 2));
+}
+
+bool nearest_over(const Rgba16& got, const Rgba16& front, const Rgba16& back, const Formats& f) {
+  return nearest(got.r, over(front.r, front.a, back.r, f)) &&
+         nearest(got.g, over(front.g, front.a, back.g, f)) &&
+         nearest(got.b, over(front.b, front.a, back.b, f)) &&
+         nearest(got.a, over(front.a, front.a, back.a, f));
 }
 
 }  // namespace
@@ -41,31 +57,21 @@ int main() {
   }
   compositor(beats, rays, count);
   for (const CompositorBeat& b : sent) {
-    const long double through = one(f) - b.sample.a;
-    auto over = [&](std::uint32_t s, std::uint32_t p) {
-      return rounded_clamped(s + std::floor(through * p / one(f) + 0.5L), f);
-    };
-    const Rgba16 want{over(b.sample.r, b.partial.r), over(b.sample.g, b.partial.g),
-                      over(b.sample.b, b.partial.b), over(b.sample.a, b.partial.a)};
     const Rgba16 got = rays.read();
-    bench.check(
-        got.r == want.r && got.g == want.g && got.b == want.b && got.a == want.a,
-        "b2f sample a=" + std::to_string(b.sample.a) + " partial r=" + std::to_string(b.partial.r));
+    const Rgba16 want = composite_b2f(b.partial, b.sample, f);
+    const std::string what =
+        "sample a=" + std::to_string(b.sample.a) + " partial r=" + std::to_string(b.partial.r);
+    bench.check(got.r == want.r && got.g == want.g && got.b == want.b && got.a == want.a,
+                "b2f top differs from composite_b2f(): " + what);
+    bench.check(nearest_over(got, b.sample, b.partial, f), "b2f not the nearest word: " + what);
   }
   for (int i = 0; i < count; ++i) {
     const Rgba16 acc = random_rgba(), s = random_rgba();
     const std::uint32_t front = value(static_cast<int>(bench.uniform(0, 2)));
-    auto add = [&](std::uint32_t a, std::uint32_t v, long double through) {
-      return rounded_clamped(a + std::floor(through * v / one(f) + 0.5L), f);
-    };
-    const long double through = one(f) - acc.a;
-    const Rgba16 want{add(acc.r, s.r, through), add(acc.g, s.g, through), add(acc.b, s.b, through),
-                      add(acc.a, s.a, through)};
     const Rgba16 got = composite_f2b(acc, s, f);
-    const std::uint32_t want_opacity = add(front, acc.a, one(f) - front);
-    bench.check(got.r == want.r && got.g == want.g && got.b == want.b && got.a == want.a &&
-                    opacity_through(front, acc.a, f) == want_opacity,
-                "f2b acc a=" + std::to_string(acc.a) + " front " + std::to_string(front));
+    bench.check(nearest_over(got, acc, s, f), "f2b acc a=" + std::to_string(acc.a));
+    bench.check(nearest(opacity_through(front, acc.a, f), over(front, front, acc.a, f)),
+                "opacity through front " + std::to_string(front));
   }
   return bench.finish();
 }

@@ -35,24 +35,30 @@ struct ShaderRegisters {
   bool phong = true;
 };
 
-// |N.L| and the shading strength of a gradient with gradient_frac_bits of fraction, both as
-// normal_bits fractions: |N.L| in [0, 2^n - 1] (the reflectance-table index), strength in
-// [0, 2^n]. The gradient is normalised exactly: shifted up by an even amount so its squared
-// length fills 62 bits, square-rooted, then divided.
+// The gradient scaled by the per-axis anisotropy, still in gradient_frac_bits units: g * a
+// rounded to the nearest unit.
+inline void scaled_gradient(const std::int32_t gradient[3], const ShaderRegisters& regs,
+                            std::int64_t g[3]) {
+  for (int i = 0; i < 3; ++i) {
+    g[i] = round_shift(static_cast<std::int64_t>(gradient[i]) * regs.anisotropy[i],
+                       kAnisotropyFracBits);
+  }
+}
+
+// |N.L| and the shading strength of a scaled gradient, both as normal_bits fractions: |N.L| in
+// [0, 2^n - 1] (the reflectance-table index), strength in [0, 2^n]. The gradient is normalised
+// exactly: shifted up by an even amount so its squared length fills 62 bits, square-rooted,
+// then divided; each result is the nearest integer to its exact value but for the square
+// root's 2^-30 relative error.
 struct NormalTerms {
   std::uint32_t ndotl = 0;
   std::uint32_t strength = 0;
 };
 
-inline NormalTerms normal_terms(const std::int32_t gradient[3], const ShaderRegisters& regs,
+inline NormalTerms normal_terms(const std::int64_t g[3], const ShaderRegisters& regs,
                                 const Formats& f) {
-  std::int64_t g[3];
   std::uint64_t length2 = 0;
-  for (int i = 0; i < 3; ++i) {
-    g[i] = round_shift(static_cast<std::int64_t>(gradient[i]) * regs.anisotropy[i],
-                       kAnisotropyFracBits);
-    length2 += static_cast<std::uint64_t>(g[i] * g[i]);
-  }
+  for (int i = 0; i < 3; ++i) length2 += static_cast<std::uint64_t>(g[i] * g[i]);
   NormalTerms t;
   if (length2 == 0) return t;
   const int top = highest_bit(length2);
@@ -73,6 +79,26 @@ inline NormalTerms normal_terms(const std::int32_t gradient[3], const ShaderRegi
   return t;
 }
 
+// What Phong shading reads its two tables with: the normal terms, and the shade-table index
+// facing = ndotl + (1 - ndotl) * (1 - strength), rounded to the nearest entry.
+struct ShadingTerms {
+  NormalTerms normal;
+  std::uint32_t facing = 0;
+};
+
+inline ShadingTerms shading_terms(const std::int32_t gradient[3], const ShaderRegisters& regs,
+                                  const Formats& f) {
+  std::int64_t g[3];
+  scaled_gradient(gradient, regs, g);
+  ShadingTerms t;
+  t.normal = normal_terms(g, regs, f);
+  const std::int64_t max = full_scale(f.normal_bits);
+  const std::int64_t weak = (std::int64_t{1} << f.normal_bits) - t.normal.strength;
+  t.facing = static_cast<std::uint32_t>(t.normal.ndotl +
+                                        round_shift((max - t.normal.ndotl) * weak, f.normal_bits));
+  return t;
+}
+
 // One sample: classify, shade, premultiply. Transparent samples leave as zero at once (the
 // gradient is not needed for them).
 inline Rgba16 shade_sample(std::uint32_t sample, const std::int32_t gradient[3],
@@ -82,13 +108,10 @@ inline Rgba16 shade_sample(std::uint32_t sample, const std::int32_t gradient[3],
   if (alpha == 0) return {};
   std::int64_t shade = 0, highlight = 0;
   if (regs.phong) {
-    const NormalTerms n = normal_terms(gradient, regs, f);
-    // facing = ndotl + (1 - ndotl) * (1 - strength)
-    const std::int64_t max = full_scale(f.normal_bits);
-    const std::int64_t weak = (std::int64_t{1} << f.normal_bits) - n.strength;
-    const std::int64_t facing = n.ndotl + round_shift((max - n.ndotl) * weak, f.normal_bits);
-    shade = t.reflectance[facing][0];
-    highlight = round_shift(std::int64_t{t.reflectance[n.ndotl][1]} * n.strength, f.normal_bits);
+    const ShadingTerms n = shading_terms(gradient, regs, f);
+    shade = t.reflectance[n.facing][0];
+    highlight = round_shift(std::int64_t{t.reflectance[n.normal.ndotl][1]} * n.normal.strength,
+                            f.normal_bits);
   }
   const int to_accum = f.colour_bits + f.alpha_bits - f.accum_bits;
   std::int64_t c[3];

@@ -1,88 +1,137 @@
-// Shader C simulation: random tables, samples and gradients (zero, tiny, huge, axis-aligned)
-// against the shading specification written out independently: 128-bit integers, a Newton
-// square root, and long-double round-half-up.
+// Shader C simulation: random tables, samples and gradients (zero, tiny, huge, axis-aligned).
+// Two checks per request:
+// - the Vitis top streams exactly what shade_sample() computes (bit for bit);
+// - every quantity the kernel rounds is within the bound it promises of the exact value of its
+//   definition, computed in rationals from that stage's own inputs: the scaled gradient, the
+//   table index and strength of the normal terms (nearest integer but for the square root's
+//   2^-30 error: 1/2 + 2^-12 LSB), the shade-table index (1/2), and the premultiplied colour
+//   (1/2 LSB, plus the lit colour's two roundings scaled by alpha) and alpha (1/2).
 #include <cmath>
 #include <memory>
 #include <vector>
 
+#include "erp_exact.h"
 #include "erp_tb.h"
 #include "shader.h"
 
 using namespace erp::hw;
+using erp::tb::Exact;
+using erp::tb::i128;
 
 namespace {
 
-using i128 = __int128;
+const Exact kHalf = Exact::ratio(1, 2);
+// Nearest integer but for a relative error far below 2^-12 of the integer's size.
+const Exact kNormalBound = Exact::ratio((1 << 11) + 1, 1 << 12);
 
-long double round_half_up(long double x) { return std::floor(x + 0.5L); }
-
-std::uint64_t floor_sqrt(std::uint64_t m) {
-  std::uint64_t r = static_cast<std::uint64_t>(std::sqrt(static_cast<long double>(m)));
-  while (static_cast<i128>(r) * r > m) --r;
-  while (static_cast<i128>(r + 1) * (r + 1) <= m) ++r;
-  return r;
+// q is within kNormalBound of x / (y * sqrt(m)) for x >= 0 and y, m > 0 (an upper clamp
+// waives the upper side). Scaled by 2^13 so each side is an integer; compared squared.
+bool ratio_near(i128 q, bool clamped_high, i128 x, i128 y, i128 m) {
+  const i128 hi = 8192 * q + 4096 + 2, lo = 8192 * q - 4096 - 2;
+  const i128 x2 = (8192 * x) * (8192 * x);
+  const bool below = clamped_high || x2 <= (hi * y) * (hi * y) * m;
+  const bool above = lo <= 0 || x2 >= (lo * y) * (lo * y) * m;
+  return below && above;
 }
 
-Rgba16 reference(std::uint32_t sample, const std::int32_t g[3], const ShaderTables& t,
-                 const ShaderRegisters& regs, const Formats& f) {
-  const std::uint16_t* e = t.rgba[sample];
-  if (e[3] == 0) return {};
-  long double shade = 0, highlight = 0;
-  const bool unit = !regs.phong;
-  if (regs.phong) {
-    i128 gs[3], m = 0;
+// q is within kNormalBound of c * sqrt(m) for c = num / den, num, den > 0.
+bool root_near(i128 q, bool clamped_high, i128 num, i128 den, i128 m) {
+  const i128 hi = 8192 * q + 4096 + 2, lo = 8192 * q - 4096 - 2;
+  // (num/den) sqrt m <= hi / 8192  <=>  8192 num sqrt m <= hi den
+  const bool below = clamped_high || (8192 * num) * (8192 * num) * m <= (hi * den) * (hi * den);
+  const bool above = lo <= 0 || (8192 * num) * (8192 * num) * m >= (lo * den) * (lo * den);
+  return below && above;
+}
+
+struct Tally {
+  erp::tb::Bench& bench;
+  void check(bool ok, const std::string& what, const ShaderRequest& r) {
+    bench.check(ok, what + " for sample " + std::to_string(r.sample) + ", gradient (" +
+                        std::to_string(r.gradient[0]) + "," + std::to_string(r.gradient[1]) + "," +
+                        std::to_string(r.gradient[2]) + ")");
+  }
+};
+
+// Every rounded quantity of one request against its exact definition.
+void check_bounds(const ShaderRequest& q, const Rgba16& got, const ShaderTables& t,
+                  const ShaderRegisters& regs, const Formats& f, Tally& tally) {
+  const std::uint16_t* e = t.rgba[q.sample];
+  const i128 alpha = e[3];
+  const int n = f.normal_bits;
+  const i128 one_n = static_cast<i128>(1) << n, max_n = one_n - 1;
+  std::uint32_t shade = 0, highlight_entry = 0, strength = 0;
+  if (regs.phong && alpha != 0) {
+    // The scaled gradient: g * anisotropy / 2^15, to the nearest unit.
+    std::int64_t g[3];
+    scaled_gradient(q.gradient, regs, g);
     for (int i = 0; i < 3; ++i) {
-      gs[i] = static_cast<i128>(round_half_up(static_cast<long double>(g[i]) * regs.anisotropy[i] /
-                                              std::ldexp(1.0L, kAnisotropyFracBits)));
-      m += gs[i] * gs[i];
+      const Exact exact =
+          Exact::scaled(static_cast<i128>(q.gradient[i]) * regs.anisotropy[i], kAnisotropyFracBits);
+      tally.check(erp::tb::within(g[i], exact, kHalf), "scaled gradient", q);
     }
-    const i128 full = (static_cast<i128>(1) << f.normal_bits) - 1;
-    i128 ndotl = 0, strength = 0;
-    if (m != 0) {
-      int s = 0;
-      while ((m << (s + 2)) < (static_cast<i128>(1) << 62)) s += 2;
-      const std::uint64_t root = floor_sqrt(static_cast<std::uint64_t>(m << s));
-      i128 dot = 0;
-      for (int i = 0; i < 3; ++i) dot += gs[i] * regs.light[i];
-      if (dot < 0) dot = -dot;
-      const i128 num = (dot << (s / 2)) * full;
-      const i128 den = static_cast<i128>(root) << kLightFracBits;
-      ndotl = std::min((2 * num + den) / (2 * den), full);
-      const i128 ref = static_cast<i128>(regs.fade_length) << (s / 2);
-      strength =
-          std::min((2 * (static_cast<i128>(root) << f.normal_bits) + ref) / (2 * ref), full + 1);
+    // |N.L| = |g.L| / (|g| |L|) as an n-bit fraction of 2^n - 1, |L| = 2^14; the strength
+    // |g| / fade_length as a fraction of 2^n.
+    const ShadingTerms terms = shading_terms(q.gradient, regs, f);
+    i128 m = 0, dot = 0;
+    for (int i = 0; i < 3; ++i) m += static_cast<i128>(g[i]) * g[i], dot += g[i] * regs.light[i];
+    if (dot < 0) dot = -dot;
+    if (m == 0) {
+      tally.check(terms.normal.ndotl == 0 && terms.normal.strength == 0, "no gradient: no terms",
+                  q);
+    } else {
+      tally.check(ratio_near(terms.normal.ndotl, terms.normal.ndotl == max_n, dot * max_n,
+                             static_cast<i128>(1) << kLightFracBits, m),
+                  "|N.L| index " + std::to_string(terms.normal.ndotl), q);
+      tally.check(root_near(terms.normal.strength, terms.normal.strength == one_n, one_n,
+                            regs.fade_length, m),
+                  "strength " + std::to_string(terms.normal.strength), q);
     }
-    const i128 facing =
-        ndotl + static_cast<i128>(
-                    round_half_up(static_cast<long double>((full - ndotl) * (full + 1 - strength)) /
-                                  std::ldexp(1.0L, f.normal_bits)));
-    shade = t.reflectance[static_cast<int>(facing)][0];
-    highlight = round_half_up(static_cast<long double>(t.reflectance[static_cast<int>(ndotl)][1]) *
-                              static_cast<long double>(strength) / std::ldexp(1.0L, f.normal_bits));
+    // facing = ndotl + (1 - ndotl)(1 - strength), from the kernel's terms, to the nearest entry.
+    const Exact facing =
+        Exact::of(terms.normal.ndotl) +
+        Exact::of(max_n - terms.normal.ndotl) * Exact::ratio(one_n - terms.normal.strength, one_n);
+    tally.check(erp::tb::within(terms.facing, facing, kHalf), "facing index", q);
+    shade = t.reflectance[terms.facing][0];
+    highlight_entry = t.reflectance[terms.normal.ndotl][1];
+    strength = terms.normal.strength;
   }
-  const long double cmax = std::ldexp(1.0L, f.colour_bits) - 1;
-  const long double amax = std::ldexp(1.0L, f.accum_bits) - 1;
-  auto clamp = [](long double x, long double hi) { return x < 0 ? 0 : (x > hi ? hi : x); };
-  std::uint32_t out[4];
+  // Colour: lit = entry * shade + highlight * strength (fractions of 2^r and 2^n), saturated to
+  // colour_bits, then premultiplied by alpha into accum_bits, saturated.
+  const int c = f.colour_bits, r = f.reflectance_bits;
+  const Exact colour_max = Exact::of((static_cast<i128>(1) << c) - 1);
+  const Exact accum_max = Exact::of((static_cast<i128>(1) << f.accum_bits) - 1);
+  const Exact to_accum = Exact::scaled(alpha, c + f.alpha_bits - f.accum_bits);
+  // Phong rounds the highlight, then the lit colour: 2^(c-r)/2 + 1/2 colour LSB, times alpha.
+  const Exact colour_bound =
+      regs.phong
+          ? kHalf + (Exact::ratio(static_cast<i128>(1) << c, static_cast<i128>(2) << r) + kHalf) *
+                        to_accum
+          : kHalf;
+  const std::uint32_t channels[3] = {got.r, got.g, got.b};
   for (int i = 0; i < 3; ++i) {
-    const long double lit =
-        unit ? e[i]
-             : clamp(round_half_up((e[i] * shade + highlight * std::ldexp(1.0L, f.colour_bits)) /
-                                   std::ldexp(1.0L, f.reflectance_bits)),
-                     cmax);
-    out[i] = static_cast<std::uint32_t>(clamp(
-        round_half_up(lit * e[3] / std::ldexp(1.0L, f.colour_bits + f.alpha_bits - f.accum_bits)),
-        amax));
+    Exact lit = Exact::of(e[i]);
+    if (regs.phong) {
+      lit = Exact::scaled(static_cast<i128>(e[i]) * shade, r) +
+            Exact::scaled(static_cast<i128>(highlight_entry) * strength, r + n - c);
+      lit = erp::tb::clamp(lit, Exact::of(0), colour_max);
+    }
+    const Exact exact =
+        alpha == 0 ? Exact::of(0) : erp::tb::clamp(lit * to_accum, Exact::of(0), accum_max);
+    tally.check(erp::tb::within(channels[i], exact, colour_bound),
+                "colour " + std::to_string(channels[i]) + " vs exact " +
+                    std::to_string(erp::tb::approx(exact)),
+                q);
   }
-  out[3] = static_cast<std::uint32_t>(
-      clamp(round_half_up(e[3] / std::ldexp(1.0L, f.alpha_bits - f.accum_bits)), amax));
-  return {out[0], out[1], out[2], out[3]};
+  const Exact exact_alpha =
+      erp::tb::clamp(Exact::scaled(alpha << f.accum_bits, f.alpha_bits), Exact::of(0), accum_max);
+  tally.check(erp::tb::within(got.a, exact_alpha, kHalf), "alpha", q);
 }
 
 }  // namespace
 
 int main() {
   erp::tb::Bench bench("shader");
+  Tally tally{bench};
   const Formats& f = kDefaultFormats;
   auto tables = std::make_unique<ShaderTables>();
   for (int i = 0; i < (1 << f.voxel_bits); ++i) {
@@ -135,15 +184,10 @@ int main() {
     shader(*tables, regs, requests, colours, count);
     for (const ShaderRequest& r : sent) {
       const Rgba16 got = colours.read();
-      const Rgba16 want = reference(r.sample, r.gradient, *tables, regs, f);
-      bench.check(got.r == want.r && got.g == want.g && got.b == want.b && got.a == want.a,
-                  "sample " + std::to_string(r.sample) + " gradient (" +
-                      std::to_string(r.gradient[0]) + "," + std::to_string(r.gradient[1]) + "," +
-                      std::to_string(r.gradient[2]) + "): got " + std::to_string(got.r) + "," +
-                      std::to_string(got.g) + "," + std::to_string(got.b) + "," +
-                      std::to_string(got.a) + " expected " + std::to_string(want.r) + "," +
-                      std::to_string(want.g) + "," + std::to_string(want.b) + "," +
-                      std::to_string(want.a));
+      const Rgba16 want = shade_sample(r.sample, r.gradient, *tables, regs, f);
+      tally.check(got.r == want.r && got.g == want.g && got.b == want.b && got.a == want.a,
+                  "top differs from shade_sample()", r);
+      check_bounds(r, got, *tables, regs, f, tally);
     }
   }
   return bench.finish();
