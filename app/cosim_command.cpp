@@ -25,9 +25,10 @@ struct CosimArgs {
 void check_rtl_frame(const hw::FrameRegisters& regs, const cosim::StageSet& stages) {
   for (const hw::FormatField& field : hw::kFormatFields) {
     if (regs.formats.*field.member != hw::kDefaultFormats.*field.member) {
-      throw InputError(std::string("--bits: the RTL is built for ") + field.name + " = " +
-                       std::to_string(hw::kDefaultFormats.*field.member) +
-                       " (constraints/formats.json); cosim cannot change it");
+      throw InputError(
+          std::string("--bits: the RTL is built for ") + field.name + " = " +
+          std::to_string(hw::kDefaultFormats.*field.member) +
+          " (constraints/formats.json); cosim cannot change it with --bits or --constraints");
     }
   }
   const bool sampler = stages[static_cast<int>(tlm_model::Stage::kSampler)];

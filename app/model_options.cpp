@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "host/constraints.h"
 #include "host/formats_text.h"
 #include "reference/stats.h"
 #include "reference/warp.h"
@@ -15,6 +16,9 @@ void ModelOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--shading", shading, "phong or none")->capture_default_str();
   cmd.add_option("--bits", bits,
                  "Fixed-point widths NAME=BITS[,...] over constraints/formats.json");
+  cmd.add_option("--constraints", constraints,
+                 "A folder with formats.json and pipeline.json to use instead of the built-in "
+                 "constraints/ (same layout and ranges)");
 }
 
 RenderOptions ModelOptions::render_options() const {
@@ -26,7 +30,13 @@ RenderOptions ModelOptions::render_options() const {
 }
 
 hw::Formats ModelOptions::formats() const {
-  return host::parse_format_overrides(bits, hw::kDefaultFormats);
+  const hw::Formats base =
+      constraints.empty() ? hw::kDefaultFormats : host::read_constraints(constraints).formats;
+  return host::parse_format_overrides(bits, base);
+}
+
+hw::PipelineParams ModelOptions::pipeline() const {
+  return constraints.empty() ? hw::kDefaultPipeline : host::read_constraints(constraints).pipeline;
 }
 
 void write_frame_outputs(const Frame& frame, const std::string& image, const std::string& baseplane,

@@ -5,17 +5,22 @@
 #include <string>
 
 #include "erp/formats.h"
+#include "erp/pipeline.h"
 #include "reference/frame.h"
 
 namespace erp::app {
 
-// The options every model takes: method, order, shading and fixed-point width overrides.
+// The options every model takes: method, order, shading, a constraints folder read at run time
+// and fixed-point width overrides.
 struct ModelOptions {
-  std::string method = "er", order = "b2f", shading = "phong", bits;
+  std::string method = "er", order = "b2f", shading = "phong", bits, constraints;
 
   void add_to(CLI::App& command);
   RenderOptions render_options() const;  // throws InputError for a bad value
+  // The widths: constraints/formats.json as built, or --constraints DIR's, then --bits.
   hw::Formats formats() const;
+  // The design point: constraints/pipeline.json as built, or --constraints DIR's.
+  hw::PipelineParams pipeline() const;
 };
 
 // Writes the image, the optional baseplane image and the optional JSON, each complete or not

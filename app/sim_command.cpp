@@ -30,6 +30,7 @@ void run_sim(const SimArgs& args, const char* command, const SimExtension& exten
   const Scene scene = load_scene(args.scene.request());
 
   tlm_model::SimOptions sim;
+  sim.pipeline.params = args.model.pipeline();
   sim.pipeline.pes = args.pes;
   if (args.fifo_depth != 0)
     sim.pipeline.fifo_depth = args.fifo_depth;

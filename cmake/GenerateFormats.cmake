@@ -60,19 +60,30 @@ endpackage
   file(REMOVE "${dir}/erp_formats_pkg.sv.tmp")
 endfunction()
 
-# Writes a header of numeric design-point constants from a {"parameters": {name: {"value": v}}}
-# JSON file. Usage: erp_generate_parameters(<json> <header> <struct name> <constant name>)
+# Writes a header of numeric design-point constants from a {"parameters": {name: {"value": v,
+# "min": lo, "max": hi[, "integer": true]}}} JSON file, with a table of the names and ranges for
+# the run-time reader. Usage: erp_generate_parameters(<json> <header> <struct name> <constant>)
 function(erp_generate_parameters json header struct constant)
   file(READ "${json}" text)
   string(JSON count LENGTH "${text}" parameters)
   math(EXPR last "${count} - 1")
   set(fields "")
   set(values "")
+  set(limits "")
   foreach(i RANGE ${last})
     string(JSON name MEMBER "${text}" parameters ${i})
     string(JSON value GET "${text}" parameters ${name} value)
+    string(JSON lo GET "${text}" parameters ${name} min)
+    string(JSON hi GET "${text}" parameters ${name} max)
+    string(JSON integer ERROR_VARIABLE no_integer GET "${text}" parameters ${name} integer)
+    if(no_integer OR NOT integer)
+      set(integer false)
+    else()
+      set(integer true)
+    endif()
     string(APPEND fields "  double ${name};\n")
     string(APPEND values "    ${value},  // ${name}\n")
+    string(APPEND limits "    {\"${name}\", &${struct}::${name}, ${lo}, ${hi}, ${integer}},\n")
   endforeach()
   set(content "// Generated from ${json} by cmake/GenerateFormats.cmake; do not edit.
 #pragma once
@@ -84,6 +95,16 @@ ${fields}};
 
 inline constexpr ${struct} ${constant} = {
 ${values}};
+
+struct ${struct}Field {
+  const char* name;
+  double ${struct}::*member;
+  double min, max;
+  bool integer;
+};
+
+inline constexpr ${struct}Field k${struct}Fields[] = {
+${limits}};
 
 }  // namespace erp::hw
 ")

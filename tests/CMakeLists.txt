@@ -38,3 +38,13 @@ endif()
 add_executable(test_register_map test_register_map.cpp)
 target_link_libraries(test_register_map PRIVATE erp_tlm erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_register_map PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+# The AXI4-Stream TDATA layouts against beats packed by hand.
+add_executable(test_axis_words test_axis_words.cpp)
+target_link_libraries(test_axis_words PRIVATE erp_hls erp_warnings GTest::gtest_main)
+gtest_discover_tests(test_axis_words PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+add_executable(test_constraints test_constraints.cpp)
+target_link_libraries(test_constraints PRIVATE erp_host erp_warnings GTest::gtest_main)
+target_compile_definitions(test_constraints PRIVATE ERP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_constraints PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
