@@ -13,6 +13,7 @@ endif()
 option(ERP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ERP_BUILD_TESTS "Build the CTest suite" ON)
 option(ERP_BUILD_RTL "Verilate the kernels' RTL and Yosys netlists (needs verilator, yosys)" ON)
+option(ERP_FUZZ "Build only the loaders' libFuzzer harnesses (clang; the fuzz preset)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -21,6 +22,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
@@ -36,8 +38,11 @@ find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
 
 # Warnings are errors on our own code only; imported targets stay as their packagers built them.
 add_library(erp_warnings INTERFACE)
-target_compile_options(erp_warnings INTERFACE -Wall -Wextra -Werror)
-if(ERP_SANITIZE)
+# The kernels' HLS pragmas mean nothing to g++ or clang (Vitis reads them), and their loop labels
+# name loops for Vitis directives and reports: after -Wall, as clang applies flags in order.
+target_compile_options(erp_warnings INTERFACE -Wall -Wextra -Werror -Wno-unknown-pragmas
+                                              -Wno-unused-label)
+if(ERP_SANITIZE OR ERP_FUZZ)
   target_compile_options(erp_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                 -fno-sanitize-recover=all)
   target_link_options(erp_warnings INTERFACE -fsanitize=address,undefined)
@@ -46,6 +51,15 @@ endif()
 if(ERP_BUILD_TESTS)
   enable_testing()
 endif()
+
+# A bench's exit status is its verdict. It runs under its fixed default seed with `labels`, and
+# again as <name>_fresh_seed with the label "random" under a seed drawn at run time (printed).
+function(erp_bench_test name labels)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  add_test(NAME ${name}_fresh_seed COMMAND ${ARGN})
+  set_tests_properties(${name}_fresh_seed PROPERTIES LABELS random ENVIRONMENT ERP_SEED=random)
+endfunction()
 
 # Every bit width comes from constraints/formats.json through one generated header.
 include(cmake/GenerateFormats.cmake)
@@ -57,9 +71,19 @@ erp_generate_parameters(${PROJECT_SOURCE_DIR}/constraints/pipeline.json
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS constraints/formats.json
                                                                constraints/pipeline.json)
 
+if(ERP_FUZZ)
+  # Everything the harnesses reach is instrumented for coverage; libFuzzer's main links into
+  # the harnesses only.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(ERP_BUILD_TESTS OFF)
+endif()
 add_subdirectory(reference)
 add_subdirectory(hls)
 add_subdirectory(host)
+if(ERP_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(tlm)
 add_subdirectory(app)
 

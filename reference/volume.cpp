@@ -23,7 +23,8 @@ std::string voxel_type_name(VoxelType type) {
   return "unknown";
 }
 
-void check_dims(const std::array<long long, 3>& dims, const std::string& what) {
+void check_dims(const std::array<long long, 3>& dims, const std::string& what,
+                std::size_t max_voxels) {
   long double count = 1;
   for (int a = 0; a < 3; ++a) {
     if (dims[a] < 2 || dims[a] > kMaxAxisVoxels) {
@@ -33,10 +34,10 @@ void check_dims(const std::array<long long, 3>& dims, const std::string& what) {
     }
     count *= static_cast<long double>(dims[a]);
   }
-  if (count > static_cast<long double>(kMaxVoxels)) {
+  if (count > static_cast<long double>(max_voxels)) {
     throw InputError(what + ": " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
                      std::to_string(dims[2]) + " voxels exceeds the limit of " +
-                     std::to_string(kMaxVoxels));
+                     std::to_string(max_voxels));
   }
 }
 

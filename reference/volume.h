@@ -19,7 +19,8 @@ constexpr int kMaxAxisVoxels = 8192;
 constexpr std::size_t kMaxVoxels = std::size_t{1} << 30;
 
 // Checks dimensions against the sane limits above; throws InputError naming the problem.
-void check_dims(const std::array<long long, 3>& dims, const std::string& what);
+void check_dims(const std::array<long long, 3>& dims, const std::string& what,
+                std::size_t max_voxels = kMaxVoxels);
 
 // A scalar volume in index space: voxel (x, y, z) sits at physical position index * spacing.
 // Values are the stored (calibrated) numbers as float; `natural_range` is what --window defaults

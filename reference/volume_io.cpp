@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "reference/error.h"
+#include "reference/nrrd_data.h"
 
 namespace erp {
 namespace {
@@ -87,9 +88,9 @@ void check_spacing(const std::array<double, 3>& spacing, const std::string& what
 }
 
 // ---------------------------------------------------------------- raw
-Volume load_raw(const std::string& path, const RawLayout& raw) {
+Volume load_raw(const std::string& path, const RawLayout& raw, std::size_t max_voxels) {
   const auto& dims = *raw.dims;
-  check_dims(dims, "--dims");
+  check_dims(dims, "--dims", max_voxels);
   check_spacing(raw.spacing, "--spacing");
   std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) throw InputError("cannot open raw volume '" + path + "'");
@@ -144,31 +145,72 @@ struct NrrdIoDeleter {
   void operator()(NrrdIoState* n) const { nrrdIoStateNix(n); }
 };
 
-Volume load_nrrd(const std::string& path) {
-  // The header first, so absurd sizes are refused before teem tries to allocate them.
+// A header line's field name and value ("name: value"), or an empty name.
+std::pair<std::string, std::string> nrrd_field(const std::string& line) {
+  const auto colon = line.find(": ");
+  if (colon == std::string::npos || line.compare(0, 1, "#") == 0) return {};
+  std::string value = line.substr(colon + 2);
+  while (!value.empty() && (value.back() == '\r' || value.back() == ' ')) value.pop_back();
+  return {line.substr(0, colon), value};
+}
+
+// teem parses the header (from its text, without data); erp reads the data (nrrd_data.h).
+// Encodings raw and gzip, data attached or in one detached file.
+Volume load_nrrd(const std::string& path, std::size_t max_voxels) {
+  const std::string what = "NRRD '" + path + "'";
+  // The header's text: read in steps until its empty line (or a MiB of text) has arrived.
+  std::string text;
   {
-    std::unique_ptr<Nrrd, NrrdDeleter> header(nrrdNew());
-    std::unique_ptr<NrrdIoState, NrrdIoDeleter> nio(nrrdIoStateNew());
-    nio->skipData = 1;
-    if (nrrdLoad(header.get(), path.c_str(), nio.get())) {
-      throw InputError("cannot read NRRD '" + path + "': " + teem_error());
-    }
-    if (header->dim == 3) {
-      check_dims({static_cast<long long>(header->axis[0].size),
-                  static_cast<long long>(header->axis[1].size),
-                  static_cast<long long>(header->axis[2].size)},
-                 "NRRD '" + path + "'");
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError("cannot read " + what + ": missing or unreadable file");
+    constexpr std::size_t kStep = 16 << 10, kMaxHeader = 1 << 20;
+    while (file && text.size() < kMaxHeader && text.find("\n\n") == std::string::npos &&
+           text.find("\n\r\n") == std::string::npos) {
+      const std::size_t at = text.size();
+      text.resize(at + kStep);
+      file.read(text.data() + at, kStep);
+      text.resize(at + static_cast<std::size_t>(file.gcount()));
     }
   }
+  // Header lines up to the first empty one; the data file's line is erp's to follow.
+  std::string header, data_file;
+  std::size_t at = 0;
+  bool ended = false;
+  while (at < text.size()) {
+    std::size_t eol = text.find('\n', at);
+    if (eol == std::string::npos) eol = text.size();
+    std::string line = text.substr(at, eol - at);
+    at = std::min(text.size(), eol + 1);
+    if (line.empty() || line == "\r") {
+      ended = true;
+      break;
+    }
+    if (line.find('\0') != std::string::npos) break;
+    const auto [name, value] = nrrd_field(line);
+    if (name == "data file" || name == "datafile") {
+      data_file = value;
+      continue;
+    }
+    header += line + "\n";
+  }
+  if (!ended && data_file.empty()) {
+    throw InputError("cannot read " + what + ": no end of header (an empty line) in its first MiB");
+  }
+  if (header.rfind("NRRD", 0) != 0) throw InputError("cannot read " + what + ": not a NRRD file");
   std::unique_ptr<Nrrd, NrrdDeleter> nrrd(nrrdNew());
-  if (nrrdLoad(nrrd.get(), path.c_str(), nullptr)) {
-    throw InputError("cannot read NRRD '" + path + "': " + teem_error());
+  std::unique_ptr<NrrdIoState, NrrdIoDeleter> nio(nrrdIoStateNew());
+  nio->skipData = 1;
+  header += "\n";
+  if (nrrdStringRead(nrrd.get(), header.c_str(), nio.get())) {
+    throw InputError("cannot read " + what + ": " + teem_error());
   }
   const Nrrd* n = nrrd.get();
   if (n->dim != 3) {
-    throw InputError("NRRD '" + path + "' has " + std::to_string(n->dim) +
-                     " axes; a scalar volume needs 3");
+    throw InputError(what + " has " + std::to_string(n->dim) + " axes; a scalar volume needs 3");
   }
+  std::array<long long, 3> dims{};
+  for (unsigned a = 0; a < 3; ++a) dims[a] = static_cast<long long>(n->axis[a].size);
+  check_dims(dims, what, max_voxels);
   VoxelType type;
   switch (n->type) {
     case nrrdTypeUChar:
@@ -181,14 +223,18 @@ Volume load_nrrd(const std::string& path) {
       type = VoxelType::kInt16;
       break;
     default:
-      throw InputError("NRRD '" + path + "' has voxel type '" +
-                       std::string(airEnumStr(nrrdType, n->type)) +
+      throw InputError(what + " has voxel type '" + std::string(airEnumStr(nrrdType, n->type)) +
                        "'; erp reads uint8, uint16 and int16");
   }
-  std::array<long long, 3> dims{};
+  if (nio->encoding != nrrdEncodingRaw && nio->encoding != nrrdEncodingGzip) {
+    throw InputError(what + " has encoding '" + std::string(nio->encoding->name) +
+                     "'; erp reads raw and gzip");
+  }
+  if (type_bytes(type) > 1 && nio->endian != airEndianLittle && nio->endian != airEndianBig) {
+    throw InputError(what + " has 16-bit voxels but no \"endian\" field");
+  }
   std::array<double, 3> spacing{1, 1, 1};
   for (unsigned a = 0; a < 3; ++a) {
-    dims[a] = static_cast<long long>(n->axis[a].size);
     double s = 1;
     double direction[NRRD_SPACE_DIM_MAX];
     const int status = nrrdSpacingCalculate(n, a, &s, direction);
@@ -199,16 +245,32 @@ Volume load_nrrd(const std::string& path) {
       spacing[a] = std::fabs(s);
     }
   }
-  check_dims(dims, "NRRD '" + path + "'");
-  check_spacing(spacing, "NRRD '" + path + "'");
+  check_spacing(spacing, what);
+
+  NrrdDataSource source;
+  source.gzip = nio->encoding == nrrdEncodingGzip;
+  source.line_skip = nio->lineSkip;
+  source.byte_skip = nio->byteSkip;
+  if (data_file.empty()) {
+    source.path = path;
+    source.offset = at;
+  } else {
+    if (data_file == "LIST" || data_file.find(' ') != std::string::npos) {
+      throw InputError(what + " names several data files; erp reads one");
+    }
+    const auto slash = path.find_last_of('/');
+    source.path = data_file[0] == '/' || slash == std::string::npos
+                      ? data_file
+                      : path.substr(0, slash + 1) + data_file;
+  }
   Volume v;
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = spacing;
   v.natural_range = type_range(type);
+  const auto bytes = read_nrrd_data(source, v.voxel_count() * type_bytes(type), what);
   v.values.resize(v.voxel_count());
-  // teem has already converted the data to this machine's byte order.
-  const auto* bytes = static_cast<const unsigned char*>(n->data);
-  decode(bytes, v.voxel_count(), type, Endian::kLittle, v.values.data());
+  decode(bytes.data(), v.voxel_count(), type,
+         nio->endian == airEndianBig ? Endian::kBig : Endian::kLittle, v.values.data());
   return v;
 }
 
@@ -251,7 +313,7 @@ nifti_image* read_nifti_header(const std::string& path) {
   return nifti_image_read(path.c_str(), 0);
 }
 
-Volume load_nifti(const std::string& path) {
+Volume load_nifti(const std::string& path, std::size_t max_voxels) {
   std::unique_ptr<nifti_image, NiftiDeleter> nim(read_nifti_header(path));
   if (!nim) throw InputError("cannot read NIfTI '" + path + "': missing file or corrupt header");
   const int ndim = nim->dim[0];
@@ -267,7 +329,7 @@ Volume load_nifti(const std::string& path) {
     }
   }
   const std::array<long long, 3> dims{nim->nx, nim->ny, nim->nz};
-  check_dims(dims, "NIfTI '" + path + "'");
+  check_dims(dims, "NIfTI '" + path + "'", max_voxels);
   const std::array<double, 3> spacing{std::fabs(nim->dx), std::fabs(nim->dy), std::fabs(nim->dz)};
   check_spacing(spacing, "NIfTI '" + path + "'");
   VoxelType type;
@@ -289,18 +351,29 @@ Volume load_nifti(const std::string& path) {
   Volume v;
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = spacing;
-  v.values.resize(v.voxel_count());
-  // nifticlib accepts a short data section silently, so the data is read and counted here.
-  std::vector<unsigned char> bytes(v.voxel_count() * type_bytes(type));
+  // nifticlib accepts a short data section silently, so the data is read and counted here, in
+  // steps, so a header claiming a huge volume over a short file allocates no more than it holds.
+  const std::size_t needed = v.voxel_count() * type_bytes(type);
+  std::vector<unsigned char> bytes;
   znzFile file = znzopen(nim->iname, "rb", nifti_is_gzfile(nim->iname));
   if (znz_isnull(file)) throw InputError("NIfTI '" + path + "': cannot open its voxel data");
-  const bool positioned = znzseek(file, static_cast<long>(nim->iname_offset), SEEK_SET) >= 0;
-  const std::size_t got = positioned ? znzread(bytes.data(), 1, bytes.size(), file) : 0;
-  znzclose(file);
-  if (got != bytes.size()) {
-    throw InputError("NIfTI '" + path + "': voxel data is truncated (" + std::to_string(got) +
-                     " of " + std::to_string(bytes.size()) + " bytes)");
+  if (nim->iname_offset >= 0 &&
+      znzseek(file, static_cast<long>(nim->iname_offset), SEEK_SET) >= 0) {
+    constexpr std::size_t kStep = std::size_t{64} << 20;
+    while (bytes.size() < needed) {
+      const std::size_t at = bytes.size();
+      bytes.resize(std::min(needed, at + kStep));
+      const std::size_t got = znzread(bytes.data() + at, 1, bytes.size() - at, file);
+      bytes.resize(at + got);
+      if (got == 0) break;
+    }
   }
+  znzclose(file);
+  if (bytes.size() != needed) {
+    throw InputError("NIfTI '" + path + "': voxel data is truncated (" +
+                     std::to_string(bytes.size()) + " of " + std::to_string(needed) + " bytes)");
+  }
+  v.values.resize(v.voxel_count());
   decode(bytes.data(), v.voxel_count(), type,
          nim->byteorder == kNiftiMsbFirst ? Endian::kBig : Endian::kLittle, v.values.data());
   auto range = type_range(type);
@@ -319,10 +392,10 @@ Volume load_nifti(const std::string& path) {
 
 }  // namespace
 
-Volume load_volume(const std::string& path, const RawLayout& raw) {
-  if (raw.dims) return load_raw(path, raw);
-  if (ends_with(path, ".nrrd") || ends_with(path, ".nhdr")) return load_nrrd(path);
-  if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return load_nifti(path);
+Volume load_volume(const std::string& path, const RawLayout& raw, std::size_t max_voxels) {
+  if (raw.dims) return load_raw(path, raw, max_voxels);
+  if (ends_with(path, ".nrrd") || ends_with(path, ".nhdr")) return load_nrrd(path, max_voxels);
+  if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return load_nifti(path, max_voxels);
   throw InputError("cannot tell the format of '" + path +
                    "': use .nrrd, .nhdr, .nii or .nii.gz, or give --dims and --type for raw");
 }

@@ -20,8 +20,10 @@ struct RawLayout {
 };
 
 // Loads NRRD (.nrrd/.nhdr, through teem), NIfTI-1 (.nii/.nii.gz, through nifticlib) or raw.
-// Throws InputError with a one-line message naming the file and the problem.
-Volume load_volume(const std::string& path, const RawLayout& raw = {});
+// Throws InputError with a one-line message naming the file and the problem. A header that
+// declares more than `max_voxels` is refused before any voxel memory is allocated.
+Volume load_volume(const std::string& path, const RawLayout& raw = {},
+                   std::size_t max_voxels = kMaxVoxels);
 
 // Writers for fixtures, phantoms and round trips; values are rounded and clamped to `type`.
 void save_nrrd(const Volume& volume, const std::string& path, VoxelType type, bool gzip);

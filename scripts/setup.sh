@@ -8,6 +8,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev libsystemc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   verilator yosys
+  clang libfuzzer-14-dev python3
   mricron-data fonts-dejavu-core
 )
 
