@@ -8,6 +8,7 @@ add_executable(erp
   render_command.cpp
   sim_command.cpp
   scene_options.cpp
+  frame_progress.cpp
 )
 target_link_libraries(erp PRIVATE erp_tlm erp_host erp_reference erp_warnings CLI11::CLI11)
 if(ERP_BUILD_RTL)

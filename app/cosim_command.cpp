@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <memory>
 
-#include "app/sim_command.h"
+#include "app/model_options.h"
+#include "app/scene_options.h"
 #include "reference/error.h"
-
+#include "reference/image.h"
+#include "tlm/staged_frame.h"
 #ifdef ERP_HAVE_RTL
 #include "testbench/cosim/rtl_kernels.h"
 #endif
@@ -14,9 +16,12 @@ namespace erp::app {
 namespace {
 
 struct CosimArgs {
-  SimArgs sim;
-  std::string rtl;
-  double pin_rate = 1;
+  SceneOptions scene;
+  ModelOptions model;
+  std::string out = "erp_cosim.png", baseplane, report, trace, rtl;
+  int pes = 1, threads = 0;
+  double clock_mhz = 0, pin_rate = 1;
+  unsigned long long seed = 1;
 };
 
 #ifdef ERP_HAVE_RTL
@@ -25,10 +30,10 @@ struct CosimArgs {
 void check_rtl_frame(const hw::FrameRegisters& regs, const cosim::StageSet& stages) {
   for (const hw::FormatField& field : hw::kFormatFields) {
     if (regs.formats.*field.member != hw::kDefaultFormats.*field.member) {
-      throw InputError(
-          std::string("--bits: the RTL is built for ") + field.name + " = " +
-          std::to_string(hw::kDefaultFormats.*field.member) +
-          " (constraints/formats.json); cosim cannot change it with --bits or --constraints");
+      throw InputError(std::string("--bits: the RTL is built for ") + field.name + " = " +
+                       std::to_string(hw::kDefaultFormats.*field.member) +
+                       " (constraints/formats.json); cosim cannot change it with --bits or "
+                       "--constraints");
     }
   }
   const bool sampler = stages[static_cast<int>(tlm_model::Stage::kSampler)];
@@ -42,35 +47,63 @@ void check_rtl_frame(const hw::FrameRegisters& regs, const cosim::StageSet& stag
 void run_cosim(const CosimArgs& args) {
   const cosim::StageSet stages = cosim::parse_stage_set(args.rtl);
   if (!(args.pin_rate > 0 && args.pin_rate <= 1)) throw InputError("--pin-rate must be in (0, 1]");
+  if (args.pes < 1 || args.pes > 32) throw InputError("--pes must be in [1, 32]");
+  if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
+  const RenderOptions options = args.model.render_options();
+  const hw::Formats formats = args.model.formats();
+  check_image_writable(args.out);
+  if (!args.baseplane.empty()) check_image_writable(args.baseplane);
+  if (!args.trace.empty() &&
+      (args.trace.size() < 5 || args.trace.substr(args.trace.size() - 4) != ".vcd")) {
+    throw InputError("--trace '" + args.trace + "' must name a .vcd file");
+  }
+  tlm_model::StagedOptions staged;
+  staged.params = args.model.pipeline();
+  if (args.clock_mhz != 0) {
+    if (!(args.clock_mhz > 0 && args.clock_mhz <= 10000)) {
+      throw InputError("--clock-mhz must be in (0, 10000]");
+    }
+    staged.params.clock_mhz = args.clock_mhz;
+  }
+  staged.pes = args.pes;
+  staged.trace_path = args.trace;
   cosim::RtlKernels* rtl = nullptr;
-  SimExtension extension;
-  extension.make_kernels = [&](const hw::FrameRegisters& regs,
-                               const tlm_model::PipelineConfig& config) {
+  staged.make_kernels = [&](const hw::FrameRegisters& regs) {
     check_rtl_frame(regs, stages);
-    auto kernels = std::make_unique<cosim::RtlKernels>(stages, config.pes, config.params,
-                                                       args.pin_rate, args.sim.seed);
+    auto kernels = std::make_unique<cosim::RtlKernels>(stages, args.pes, staged.params,
+                                                       args.pin_rate, args.seed);
     rtl = kernels.get();
     return std::unique_ptr<tlm_model::StageKernels>(std::move(kernels));
   };
-  extension.finish = [&](const tlm_model::SimResult& r, nlohmann::json& report) {
-    report["rtl"] = rtl->report();
-    report["rtl"]["stages_requested"] = args.rtl;
-    report["rtl"]["pin_rate"] = args.pin_rate;
-    const nlohmann::json& s = r.report["stages"];
-    for (auto it = s.begin(); it != s.end(); ++it) {
-      if (!it->is_object() || it->value("model", "") != "rtl") continue;
-      if ((*it)["bursts"].get<long long>() == 0) continue;  // nothing to do in this frame
-      std::fprintf(stderr, "erp cosim: %-10s RTL %lld cycles, TLM estimate %lld (%+.2f%%)\n",
-                   it.key().c_str(), (*it)["cycles"].get<long long>(),
-                   (*it)["tlm_estimate_cycles"].get<long long>(),
-                   100 * ((*it)["cycles_over_estimate"].get<double>() - 1));
-    }
-    const nlohmann::json& total = report["rtl"]["total"];
-    std::fprintf(stderr, "erp cosim: RTL simulated %lld cycles in %.2f s (%.2f M cycles/s)\n",
-                 total["cycles"].get<long long>(), total["wall_seconds"].get<double>(),
-                 total["cycles_per_second"].get<double>() / 1e6);
-  };
-  run_sim(args.sim, "cosim", extension);
+  const Scene scene = load_scene(args.scene.request());
+  ThreadPool pool(args.threads);
+  const tlm_model::StagedResult r =
+      tlm_model::run_staged_frame(scene, options, formats, staged, pool);
+  nlohmann::json report = r.report;
+  report["source"] = scene.source;
+  report["method"] = args.model.method;
+  report["order"] = args.model.order;
+  report["shading"] = args.model.shading;
+  report["rtl"] = rtl->report();
+  report["rtl"]["stages_requested"] = args.rtl;
+  report["rtl"]["pin_rate"] = args.pin_rate;
+  write_frame_outputs(r.frame.frame, args.out, args.baseplane, args.report, report);
+  const nlohmann::json& s = report["stages"];
+  for (auto it = s.begin(); it != s.end(); ++it) {
+    if (!it->is_object() || it->value("model", "") != "rtl") continue;
+    if ((*it)["bursts"].get<long long>() == 0) continue;  // nothing to do in this frame
+    std::fprintf(stderr, "erp cosim: %-10s RTL %lld cycles, TLM estimate %lld (%+.2f%%)\n",
+                 it.key().c_str(), (*it)["cycles"].get<long long>(),
+                 (*it)["tlm_estimate_cycles"].get<long long>(),
+                 100 * ((*it)["cycles_over_estimate"].get<double>() - 1));
+  }
+  const nlohmann::json& total = report["rtl"]["total"];
+  std::fprintf(stderr,
+               "erp cosim: %d PE(s), %lld cycles, %lld samples; RTL simulated %lld cycles in "
+               "%.2f s (%.2f M cycles/s) -> %s\n",
+               args.pes, r.cycles, r.samples, total["cycles"].get<long long>(),
+               total["wall_seconds"].get<double>(), total["cycles_per_second"].get<double>() / 1e6,
+               args.out.c_str());
 }
 #else
 void run_cosim(const CosimArgs&) {
@@ -82,9 +115,8 @@ void run_cosim(const CosimArgs&) {
 
 void add_cosim_command(CLI::App& app) {
   auto args = std::make_shared<CosimArgs>();
-  args->sim.out = "erp_cosim.png";
   CLI::App* cmd = app.add_subcommand(
-      "cosim", "Run a frame through the SystemC pipeline with kernels as Verilated RTL");
+      "cosim", "Run a frame through the kernels burst by burst, chosen ones as Verilated RTL");
   cmd->add_option("--rtl", args->rtl,
                   "Kernels to run as RTL: stepper, sampler, shader, compositor, resampler "
                   "(comma-separated) or all")
@@ -93,7 +125,17 @@ void add_cosim_command(CLI::App& app) {
                   "Random back-pressure on the RTL's stream pins: each cycle a transactor offers a "
                   "beat or is ready with this probability, seeded by --seed (1: full rate)")
       ->capture_default_str();
-  add_sim_options(*cmd, args->sim);
+  args->scene.add_to(*cmd);
+  args->model.add_to(*cmd);
+  cmd->add_option("--pes", args->pes, "Kernel instances per stage (PEs)")->capture_default_str();
+  cmd->add_option("--clock-mhz", args->clock_mhz, "Clock (default constraints/pipeline.json)");
+  cmd->add_option("--seed", args->seed, "Seed of the pin back-pressure")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output image")->capture_default_str();
+  cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
+  cmd->add_option("--report", args->report, "Cycles per stage, RTL speed and hashes as JSON");
+  cmd->add_option("--trace", args->trace, "VCD of every RTL instance's pins");
+  cmd->add_option("--threads", args->threads, "Threads for the host side (warp)")
+      ->capture_default_str();
   cmd->callback([args] { run_cosim(*args); });
 }
 

@@ -4,7 +4,8 @@
 
 namespace erp::app {
 
-// `erp cosim --rtl STAGE[,STAGE...]|all`: `erp sim` with those kernels run as Verilated RTL.
+// `erp cosim --rtl STAGE[,STAGE...]|all`: a frame through the kernels burst by burst
+// (tlm/staged_frame.h), those stages as Verilated RTL.
 void add_cosim_command(CLI::App& app);
 
 }  // namespace erp::app

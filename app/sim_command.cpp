@@ -1,25 +1,74 @@
 #include "app/sim_command.h"
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 
+#include "app/frame_progress.h"
 #include "app/model_options.h"
 #include "app/scene_options.h"
-#include "host/formats_text.h"
 #include "reference/error.h"
-#include "reference/stats.h"
-#include "reference/warp.h"
+#include "reference/image.h"
 #include "tlm/simulation.h"
 
 namespace erp::app {
+namespace {
 
-void run_sim(const SimArgs& args, const char* command, const SimExtension& extension) {
+struct SimArgs {
+  SceneOptions scene;
+  ModelOptions model;
+  std::string out = "erp_sim.png", baseplane, report, trace, dram_layout, banks, fault, capacity;
+  int pes = -1, fifo_depth = 0, slice_path = -1, orbit = 1, threads = 0;
+  double clock_mhz = 0, stall = 0, fps = 0;
+  unsigned long long seed = 1;
+};
+
+// "name=bits[,name=bits...]" for --capacity.
+std::map<std::string, long long> parse_capacities(const std::string& text) {
+  std::map<std::string, long long> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto eq = item.find('=');
+    long long bits = -1;
+    std::size_t used = 0;
+    try {
+      if (eq != std::string::npos) bits = std::stoll(item.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (eq == std::string::npos || used == 0 || used != item.size() - eq - 1 || bits < 0) {
+      throw InputError("--capacity '" + item + "': expected STRUCTURE=BITS");
+    }
+    out[item.substr(0, eq)] = bits;
+  }
+  return out;
+}
+
+tlm_model::FaultPlan::Kind parse_fault(const std::string& name) {
+  using Kind = tlm_model::FaultPlan::Kind;
+  if (name.empty()) return Kind::kNone;
+  if (name == "link") return Kind::kLink;
+  if (name == "bank") return Kind::kBank;
+  if (name == "owner") return Kind::kOwner;
+  throw InputError("--inject-fault '" + name + "' must be link, bank or owner");
+}
+
+// With an orbit, frame n's file: the name with _NNN before its extension.
+std::string frame_file(const std::string& path, int n, int frames) {
+  if (frames <= 1 || path.empty()) return path;
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  const std::size_t at =
+      dot == std::string::npos || (slash != std::string::npos && dot < slash) ? path.size() : dot;
+  char number[16];
+  std::snprintf(number, sizeof number, "_%03d", n);
+  return path.substr(0, at) + number + path.substr(at);
+}
+
+void run_sim(const SimArgs& args) {
   const RenderOptions options = args.model.render_options();
   const hw::Formats formats = args.model.formats();
-  if (!(args.stall >= 0 && args.stall <= 1)) throw InputError("--stall must be in [0, 1]");
   if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
   check_image_writable(args.out);
   if (!args.baseplane.empty()) check_image_writable(args.baseplane);
@@ -27,95 +76,127 @@ void run_sim(const SimArgs& args, const char* command, const SimExtension& exten
       (args.trace.size() < 5 || args.trace.substr(args.trace.size() - 4) != ".vcd")) {
     throw InputError("--trace '" + args.trace + "' must name a .vcd file");
   }
-  const Scene scene = load_scene(args.scene.request());
-
   tlm_model::SimOptions sim;
-  sim.pipeline.params = args.model.pipeline();
-  sim.pipeline.pes = args.pes;
-  if (args.fifo_depth != 0)
-    sim.pipeline.fifo_depth = args.fifo_depth;
-  else
-    sim.pipeline.fifo_depth = static_cast<int>(sim.pipeline.params.fifo_depth_rows);
-  if (args.clock_mhz != 0) sim.pipeline.params.clock_mhz = args.clock_mhz;
-  if (!args.slice_load.empty()) {
-    if (args.slice_load != "overlapped" && args.slice_load != "serial") {
-      throw InputError("--slice-load '" + args.slice_load + "' must be overlapped or serial");
+  hw::PipelineParams& p = sim.params;
+  p = args.model.pipeline();
+  if (args.pes != -1) {
+    if (args.pes < 1 || args.pes > p.max_pes) {
+      throw InputError("--pes must be in [1, " + std::to_string(static_cast<int>(p.max_pes)) + "]");
     }
-    sim.pipeline.params.slice_load_overlapped = args.slice_load == "overlapped" ? 1 : 0;
+    p.pes = args.pes;
   }
-  sim.pipeline.stall_probability = args.stall;
-  sim.pipeline.seed = args.seed;
-  sim.trace_path = args.trace;
-  sim.make_kernels = extension.make_kernels;
-  const auto start = std::chrono::steady_clock::now();
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  int last_decile = -1;
-  sim.pipeline.progress = [&](int done, int total) {
-    const double elapsed = seconds_since(start);
-    if (elapsed < 3 || total <= 0) return;  // short runs stay quiet
-    const int percent = std::min(100, 100 * done / total);
-    if (tty) {
-      const int bar = percent / 4;
-      std::fprintf(stderr, "\rerp %s: [%-25.*s] %3d%% slice %d/%d, %.0f s", command, bar,
-                   "#########################", percent, done, total, elapsed);
-    } else if (percent / 10 != last_decile) {
-      std::fprintf(stderr, "erp %s: %d%% (slice %d/%d, %.0f s)\n", command, percent, done, total,
-                   elapsed);
+  if (args.clock_mhz != 0) {
+    if (!(args.clock_mhz > 0 && args.clock_mhz <= 10000)) {
+      throw InputError("--clock-mhz must be in (0, 10000]");
     }
-    last_decile = percent / 10;
+    p.clock_mhz = args.clock_mhz;
+  }
+  if (args.fifo_depth != 0) {
+    if (args.fifo_depth < 1 || args.fifo_depth > 4096)
+      throw InputError("--fifo-depth must be in [1, 4096]");
+    p.fifo_depth_rows = args.fifo_depth;
+  }
+  if (args.slice_path >= 0) {
+    if (args.slice_path < 1 || args.slice_path > 1024)
+      throw InputError("--slice-path must be in [1, 1024]");
+    p.slice_path_voxels_per_clock = args.slice_path;
+  }
+  if (!args.dram_layout.empty()) {
+    p.dram_layout = tlm_model::parse_layout(args.dram_layout) == tlm_model::DramLayout::kBricked;
+  }
+  if (!args.banks.empty()) {
+    if (args.banks != "single" && args.banks != "double") {
+      throw InputError("--banks '" + args.banks + "' must be single or double");
+    }
+    p.banks_double = args.banks == "double";
+  }
+  sim.orbit = args.orbit;
+  sim.target_fps = args.fps;
+  sim.stall_probability = args.stall;
+  sim.seed = args.seed;
+  sim.fault = parse_fault(args.fault);
+  sim.capacity_bits = parse_capacities(args.capacity);
+  sim.trace_path = args.trace;
+  const Scene scene = load_scene(args.scene.request());
+  FrameProgress progress("sim");
+  sim.progress = [&](int frame, int frames, int slice, int slices) {
+    progress.update(static_cast<long long>(frame) * slices + slice,
+                    static_cast<long long>(frames) * slices,
+                    "frame " + std::to_string(frame + 1) + "/" + std::to_string(frames));
   };
   ThreadPool pool(args.threads);
   const tlm_model::SimResult r = tlm_model::run_simulation(scene, options, formats, sim, pool);
-  if (tty && last_decile >= 0) std::fprintf(stderr, "\n");
 
   nlohmann::json report = r.report;
   report["source"] = scene.source;
   report["method"] = args.model.method;
   report["order"] = args.model.order;
   report["shading"] = args.model.shading;
-  if (extension.finish) extension.finish(r, report);
-  write_frame_outputs(r.frame.frame, args.out, args.baseplane, args.report, report);
+  const int frames = static_cast<int>(r.frames.size());
+  std::vector<std::string> written;
+  try {
+    for (int n = 0; n < frames; ++n) {
+      const bool last = n + 1 == frames;
+      const std::string image = frame_file(args.out, n, frames);
+      const std::string base = frame_file(args.baseplane, n, frames);
+      write_frame_outputs(r.frames[n].frame.frame, image, base, last ? args.report : "", report);
+      written.push_back(image);
+      if (!base.empty()) written.push_back(base);
+    }
+  } catch (...) {
+    for (const std::string& w : written) std::remove(w.c_str());  // all frames or none
+    throw;
+  }
+  const nlohmann::json& f = report["frame"];
   std::fprintf(stderr,
-               "erp %s: %d PE(s) at %.0f MHz: %lld cycles, %.2f frames/s, %lld samples "
-               "(%.2f per cycle); %.2f s wall -> %s\n",
-               command, args.pes, sim.pipeline.params.clock_mhz,
-               r.report["cycles"].get<long long>(), r.report["frames_per_second"].get<double>(),
-               r.counters.samples, r.report["samples_per_cycle"].get<double>(), r.wall_seconds,
-               args.out.c_str());
+               "erp sim: %d PE(s) at %.0f MHz, W %d, %s banks, %s DRAM: %lld cycles, %.2f frames/s "
+               "(%s bound), %lld samples (%.2f per cycle); %.2f s wall -> %s\n",
+               r.design.pes, r.design.clock_mhz, r.design.slice_path,
+               r.design.double_banks ? "double" : "single", tlm_model::layout_name(r.design.layout),
+               f["cycles"].get<long long>(), f["fps"].get<double>(),
+               f["bound"].get<std::string>().c_str(), f["samples"].get<long long>(),
+               f["samples_per_cycle"].get<double>(), r.wall_seconds, args.out.c_str());
 }
 
-void add_sim_options(CLI::App& cmd_ref, SimArgs& args_ref) {
-  CLI::App* cmd = &cmd_ref;
-  SimArgs* args = &args_ref;
-  args->scene.add_to(*cmd);
-  cmd->add_option("--pes", args->pes, "Processing elements (pipelines), 1 to 16")
-      ->capture_default_str();
-  cmd->add_option("--clock-mhz", args->clock_mhz,
-                  "Pipeline clock (default constraints/pipeline.json)");
-  cmd->add_option("--fifo-depth", args->fifo_depth,
-                  "Scanline FIFO depth (default constraints/pipeline.json)");
-  cmd->add_option("--slice-load", args->slice_load,
-                  "overlapped (double-buffered sampler banks) or serial (each slice loaded before "
-                  "it is sampled); default constraints/pipeline.json");
-  cmd->add_option("--stall", args->stall, "Probability of a random PE-array stall per scanline")
-      ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the stall generator")->capture_default_str();
-  args->model.add_to(*cmd);
-  cmd->add_option("--out", args->out, "Output image")->capture_default_str();
-  cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
-  cmd->add_option("--report", args->report, "Cycles, traffic, buffers and hashes as JSON");
-  cmd->add_option(
-      "--trace", args->trace,
-      "VCD of the FIFO level, fetched slice and samples (cosim: and every RTL kernel's pins)");
-  cmd->add_option("--threads", args->threads, "Threads for the host side (warp)")
-      ->capture_default_str();
-}
+}  // namespace
 
 void add_sim_command(CLI::App& app) {
   auto args = std::make_shared<SimArgs>();
-  CLI::App* cmd = app.add_subcommand("sim", "Run a frame through the SystemC TLM pipeline");
-  add_sim_options(*cmd, *args);
-  cmd->callback([args] { run_sim(*args, "sim"); });
+  CLI::App* cmd = app.add_subcommand("sim", "Run frames through the structural SystemC model");
+  args->scene.add_to(*cmd);
+  args->model.add_to(*cmd);
+  cmd->add_option("--pes", args->pes, "Processing elements P (default constraints/pipeline.json)");
+  cmd->add_option("--clock-mhz", args->clock_mhz, "Clock (default constraints/pipeline.json)");
+  cmd->add_option("--slice-path", args->slice_path,
+                  "W, voxels per clock from the slice fetcher into the distributor (default P)");
+  cmd->add_option("--dram-layout", args->dram_layout,
+                  "linear or bricked (default constraints/pipeline.json)");
+  cmd->add_option("--banks", args->banks,
+                  "double (loading the next slice overlaps compute) or single column banks");
+  cmd->add_option("--fifo-depth", args->fifo_depth,
+                  "Scanline bursts each FIFO between a PE's stages holds");
+  cmd->add_option("--fps", args->fps, "A target frame rate: the DRAM bandwidth it needs");
+  cmd->add_option("--orbit", args->orbit,
+                  "Frames with the eye turning a full circle about the look-at point, round the "
+                  "up axis; images get _NNN before their extension")
+      ->capture_default_str();
+  cmd->add_option("--stall", args->stall,
+                  "Probability that a compositor stalls on a scanline burst (back-pressure)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the stalls")->capture_default_str();
+  cmd->add_option("--inject-fault", args->fault,
+                  "Verification aid: link (one word altered on a link), bank (one column-bank bit "
+                  "flips) or owner (one migration goes to the wrong neighbour)");
+  cmd->add_option("--capacity", args->capacity,
+                  "STRUCTURE=BITS[,...]: override a structure's capacity per instance (a design "
+                  "exploration and a test of the capacity check)");
+  cmd->add_option("--out", args->out, "Output image")->capture_default_str();
+  cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
+  cmd->add_option("--report", args->report, "The report (ARCHITECTURE.md's schema) as JSON");
+  cmd->add_option("--trace", args->trace, "VCD of the slice and samples over time");
+  cmd->add_option("--threads", args->threads, "Threads for the host side (warp)")
+      ->capture_default_str();
+  cmd->callback([args] { run_sim(*args); });
 }
 
 }  // namespace erp::app

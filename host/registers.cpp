@@ -53,7 +53,11 @@ hw::FrameRegisters make_registers(const RenderPlan& plan, const Camera& camera,
   check_formats(f);
   hw::FrameRegisters regs;
   regs.formats = f;
-  for (int a = 0; a < 3; ++a) regs.dims[a] = plan.dims[a];
+  for (int a = 0; a < 3; ++a) {
+    regs.dims[a] = plan.dims[a];
+    regs.axis[a] = plan.frame.axis[a];
+    regs.flip[a] = plan.frame.flip[a];
+  }
   regs.front_to_back = options.order == Order::kFrontToBack;
   regs.termination_opacity =
       static_cast<std::uint32_t>(to_fraction(options.termination_opacity, f.accum_bits));
@@ -112,13 +116,31 @@ std::unique_ptr<hw::ShaderTables> make_tables(const TransferFunction& tf, const 
   return t;
 }
 
+namespace {
+
+std::uint16_t voxel_word(float windowed_value, const hw::Formats& f) {
+  return static_cast<std::uint16_t>(
+      std::lround(windowed_value * static_cast<double>((1 << f.voxel_bits) - 1)));
+}
+
+}  // namespace
+
+hw::VoxelMemory quantise_index_volume(const Volume& volume, Window window, const hw::Formats& f) {
+  check_window(window);
+  hw::VoxelMemory m;
+  for (int a = 0; a < 3; ++a) m.dims[a] = volume.dims[a];
+  m.words.resize(volume.values.size());
+  std::transform(volume.values.begin(), volume.values.end(), m.words.begin(),
+                 [&](float v) { return voxel_word(windowed(v, window), f); });
+  return m;
+}
+
 hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& f) {
   hw::VoxelMemory m;
   for (int a = 0; a < 3; ++a) m.dims[a] = volume.dims[a];
-  const double scale = static_cast<double>((1 << f.voxel_bits) - 1);
   m.words.resize(volume.values.size());
   std::transform(volume.values.begin(), volume.values.end(), m.words.begin(),
-                 [&](float v) { return static_cast<std::uint16_t>(std::lround(v * scale)); });
+                 [&](float v) { return voxel_word(v, f); });
   return m;
 }
 

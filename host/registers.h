@@ -34,5 +34,9 @@ std::unique_ptr<hw::ShaderTables> make_tables(const TransferFunction& tf, const 
 
 // Windowed intensities [0,1] in the render frame -> voxel_bits words.
 hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& formats);
+// The same words for the volume as stored, in index space (x fastest): what the host uploads
+// once, for every view.
+hw::VoxelMemory quantise_index_volume(const Volume& volume, Window window,
+                                      const hw::Formats& formats);
 
 }  // namespace erp::host

@@ -1,18 +1,35 @@
 #!/usr/bin/env bash
-# The TLM pipeline on the 256^3 paper view: modelled frames/s at 200 MHz for 1, 4 and 8 PEs and
-# the simulator's own speed (simulated samples per wall second, loosely timed). SLICE_LOAD=serial
-# models single-buffered sampler banks (default: constraints/pipeline.json).
+# The structural model on the 256^3 paper scene at 200 MHz, double banks, W = P: for each P
+# and DRAM layout, the paper view and an orbit of 8 frames (its worst frame), with cycles,
+# frames/s, what bounds the frame, samples per cycle, DRAM and link traffic, and the
+# simulator's own speed (simulated samples per wall second). A measurement: it prints, it
+# asserts nothing. PES="1 2 4 8 16", LAYOUTS="linear bricked" and ORBIT=8 override.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/release/app/erp ] || bash scripts/build.sh release
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-printf "%-4s %12s %10s %12s %14s %12s %18s\n" PEs cycles "frames/s" "samples/cyc" "PE utilisation" "wall s" "sim samples/s"
-for pes in ${PES:-1 4 8}; do
-  ./build/release/app/erp sim --phantom checker --pes "$pes" --clock-mhz 200 ${SLICE_LOAD:+--slice-load "$SLICE_LOAD"} --report "$work/r.json" \
-    --out "$work/r.png" 2>/dev/null
-  get() { grep -oE "\"$1\": [0-9.e+-]+" "$work/r.json" | head -1 | sed -E 's/.*: //'; }
-  printf "%-4s %12s %10.2f %12.2f %14.3f %12.2f %18.3g\n" "$pes" "$(get cycles)" "$(get frames_per_second)" \
-    "$(get samples_per_cycle)" "$(get mean_utilisation)" "$(get wall_seconds)" \
-    "$(get simulated_samples_per_wall_second)"
+printf "%-5s %-8s %-6s %11s %9s %-10s %11s %10s %11s %12s %8s %12s\n" P layout view cycles "frames/s" \
+  bound "samples/cyc" "PE util" "DRAM MB/fr" "link MB/fr" "wall s" "sim samp/s"
+for pes in ${PES:-1 2 4 8 16}; do
+  for layout in ${LAYOUTS:-linear bricked}; do
+    for view in paper orbit; do
+      extra=""
+      [ "$view" = orbit ] && extra="--orbit ${ORBIT:-8}"
+      # shellcheck disable=SC2086
+      ./build/release/app/erp sim --phantom checker --pes "$pes" --slice-path "$pes" --clock-mhz 200 \
+        --banks double --dram-layout "$layout" $extra --report "$work/r.json" --out "$work/r.png" 2>/dev/null
+      python3 - "$work/r.json" "$pes" "$layout" "$view" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+f, pes = r["frame"], r["pes"]
+util = sum(pes["utilisation"]) / len(pes["utilisation"])
+link_bytes = sum(r["links"]["bits_per_frame"]) / 8e6
+view = sys.argv[4] if sys.argv[4] == "paper" else f"orbit ({r['summary']['worst_frame']})"
+print(f"{sys.argv[2]:<5} {sys.argv[3]:<8} {view:<6} {f['cycles']:>11,} {f['fps']:>9.2f} {f['bound']:<10} "
+      f"{f['samples_per_cycle']:>11.2f} {util:>10.2f} {r['dram']['bytes_per_frame'] / 1e6:>11.1f} "
+      f"{link_bytes:>12.1f} {r['wall_seconds']:>8.1f} {r['simulated_samples_per_wall_second']:>12.3g}")
+PY
+    done
+  done
 done

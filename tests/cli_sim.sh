@@ -1,68 +1,184 @@
 #!/usr/bin/env bash
-# `erp sim` against the golden model: the same bytes for every PE count, view and input, under
-# random back-pressure too; counters consistent with the golden statistics; bad options refused.
+# `erp sim`, the structural model, against the golden model and against bounds it cannot beat:
+# - bit-exact: the frame equals `erp render --precision fixed` byte for byte for every P in
+#   {1, 2, 3, 4, 8} with the eye beyond each of the six faces, the other factors (FIFO depth 1
+#   and 2 under random stalls, both DRAM layouts, both bank modes, b2f and f2b, shading on and
+#   off, the checker phantom and a crop of Colin27) spread over those runs;
+# - each --inject-fault kind changes the frame (so the comparisons above can fail);
+# - frame cycles at least the slice-load and compute bounds computed here from the golden
+#   model's per-slice sample counts;
+# - every high-water mark within its capacity, the worst view filling the compositing buffer
+#   and the column banks at least half, a capacity set too small refused;
+# - links: no word between PEs but over the ring; an orbit uploads the volume once and an
+#   x-major frame moves different DRAM bytes in the two layouts.
 set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
 
 ch2=/usr/share/mricron/templates/ch2.nii.gz
-scenes=(
-  "paper|--phantom checker:64 --size 128x128"
-  "near|--phantom checker:64 --size 128x128 --eye 31.5,30.25,-1.5 --fov 120"
-  "far|--phantom checker:64 --size 128x128 --eye 40,20,-300 --look-at 31.5,31.5,31.5 --fov 15"
-  "side|--phantom checker:64 --size 128x128 --eye 100,31,35 --look-at 31.5,31.5,31.5 --fov 70"
-  "f2b|--phantom grid:64 --size 128x128 --order f2b --eye 20.3,41.7,-12.2 --look-at 31.5,31.5,31.5 --fov 90"
-  "mri|--volume $ch2 --size 128x128"
+# Eyes beyond each face of a 32^3 volume (major axis +z, -z, +x, -x, +y, -y).
+eyes=(
+  "+z|--eye 15.5,14,-12"
+  "-z|--eye 15.5,17,44"
+  "+x|--eye -12,15.5,17"
+  "-x|--eye 44,14,15.5"
+  "+y|--eye 15,-12,17 --up 0,0,1"
+  "-y|--eye 16,44,15 --up 0,0,1"
 )
-for entry in "${scenes[@]}"; do
-  name=${entry%%|*}
-  args=${entry#*|}
+checker="--phantom checker:32 --size 64x64 --look-at 15.5,15.5,15.5 --fov 70"
+mri="--volume $ch2 --crop 74,92,74,32,32,32 --size 64x64 --look-at 15.5,15.5,15.5 --fov 70"
+
+# golden NAME SCENE-ARGS: the golden frame's stats and image (once per scene).
+golden() {
+  [ -f "$work/$1.golden.json" ] && return 0
   # shellcheck disable=SC2086
-  run_ok "$name: golden frame" "$erp" render $args --precision fixed --stats "$work/$name.golden.json" \
-    --out "$work/$name.golden.png"
-  golden=$(hash_of "$work/$name.golden.json")
-  total=$(json "$work/$name.golden.json" samples.total)
-  for pes in 1 2 4 8; do
-    # shellcheck disable=SC2086
-    run_ok "$name, $pes PE(s): erp sim" "$erp" sim $args --pes $pes --report "$work/$name.$pes.json" \
-      --out "$work/$name.$pes.png"
-    same "$name, $pes PE(s): baseplane equals golden" "$(hash_of "$work/$name.$pes.json")" "$golden"
-    check "$name, $pes PE(s): image bytes equal golden" cmp -s "$work/$name.$pes.png" "$work/$name.golden.png"
-    same "$name, $pes PE(s): PE samples equal golden total" "$(json "$work/$name.$pes.json" samples)" "$total"
+  run_ok "$1: golden frame" "$erp" render $2 --precision fixed --stats "$work/$1.golden.json" \
+    --out "$work/$1.golden.png"
+}
+
+# simulate NAME GOLDEN SCENE-ARGS SIM-ARGS: erp sim equals the golden frame, hash and bytes.
+simulate() {
+  local name=$1 g=$2 scene=$3 sim=$4
+  # shellcheck disable=SC2086
+  run_ok "$name: erp sim" "$erp" sim $scene $sim --report "$work/$name.json" --out "$work/$name.png" ||
+    return 1
+  same "$name: baseplane equals golden" "$(hash_of "$work/$name.json")" "$(hash_of "$work/$g.golden.json")"
+  check "$name: image bytes equal golden" cmp -s "$work/$name.png" "$work/$g.golden.png"
+  same "$name: samples equal golden" "$(json "$work/$name.json" frame.samples)" \
+    "$(json "$work/$g.golden.json" samples.total)"
+}
+
+fifos=(1 2)
+layouts=(linear bricked)
+banks=(double single)
+orders=(b2f f2b)
+shadings=(phong none)
+i=0
+for pes in 1 2 3 4 8; do
+  for entry in "${eyes[@]}"; do
+    axis=${entry%%|*}
+    eye=${entry#*|}
+    order=${orders[$((i % 2))]}
+    shading=${shadings[$(((i / 2) % 2))]}
+    scene_name=checker
+    scene=$checker
+    # Colin27's crop on every fifth run, so it meets several P and axes.
+    if [ $((i % 5)) -eq 4 ]; then scene_name=mri scene=$mri; fi
+    g="$scene_name.$axis.$order.$shading"
+    golden "$g" "$scene $eye --order $order --shading $shading"
+    stall=""
+    [ $((i % 3)) -ne 2 ] && stall="--stall 0.3 --seed $i"
+    sim="--pes $pes --fifo-depth ${fifos[$((i % 2))]} $stall --dram-layout ${layouts[$(((i / 3) % 2))]}"
+    sim="$sim --banks ${banks[$(((i / 5) % 2))]}"
+    simulate "P=$pes $axis $scene_name $order $shading [$sim]" "$g" "$scene $eye --order $order --shading $shading" "$sim"
+    [ "$(json "$work/P=$pes $axis $scene_name $order $shading [$sim].json" frames.0.major_axis)" = "$axis" ] ||
+      { echo "FAIL P=$pes $axis: the view is not $axis-major"; failures=$((failures + 1)); }
+    i=$((i + 1))
   done
 done
 
-# Every slice of the plan is read from volume memory at least once (64^3 16-bit words).
-check "volume memory reads cover every slice" test "$(json "$work/paper.4.json" bytes.volume_memory_read)" -ge $((64 * 64 * 64 * 2))
-check "more PEs, fewer cycles" test "$(json "$work/paper.8.json" cycles)" -lt "$(json "$work/paper.1.json" cycles)"
-
-# Random back-pressure: shallow FIFOs and stalls change the timing, never the bytes.
-for depth in 1 2; do
-  run_ok "FIFO depth $depth with stalls: erp sim" "$erp" sim --phantom checker:64 --size 128x128 --pes 4 \
-    --fifo-depth $depth --stall 0.4 --seed $depth --report "$work/bp$depth.json" --out "$work/bp$depth.png"
-  same "FIFO depth $depth with stalls: same baseplane" "$(hash_of "$work/bp$depth.json")" "$(hash_of "$work/paper.golden.json")"
-  check "FIFO depth $depth with stalls: stalls happened" test "$(json "$work/bp$depth.json" pe.injected_stall_cycles)" -gt 0
-  check "FIFO depth $depth with stalls: fetcher was held back" test "$(json "$work/bp$depth.json" pe.fetcher_blocked_cycles)" -gt 0
+# Each fault kind changes the frame; the same run without it is the golden frame (above).
+paper="--phantom checker:64 --size 128x128"
+golden paper "$paper"
+for order in b2f f2b; do
+  golden "paper.$order" "$paper --order $order"
+  for fault in link bank owner; do
+    run_ok "$fault fault, $order: erp sim" "$erp" sim $paper --order $order --pes 4 --inject-fault $fault \
+      --report "$work/fault.$fault.$order.json" --out "$work/fault.png" || continue
+    same "$fault fault, $order: it fired" "$(json "$work/fault.$fault.$order.json" fault.fired)" true
+    check "$fault fault, $order: the frame changed" test -n "$(hash_of "$work/fault.$fault.$order.json")" -a \
+      "$(hash_of "$work/fault.$fault.$order.json")" != "$(hash_of "$work/paper.$order.golden.json")"
+  done
 done
-check "stalls cost cycles" test "$(json "$work/bp1.json" cycles)" -gt "$(json "$work/paper.4.json" cycles)"
 
-# Single-buffered sampler banks: each slice's load is in series with its samples.
-run_ok "serial slice load: erp sim" "$erp" sim --phantom checker:64 --size 128x128 --pes 4 --slice-load serial \
-  --report "$work/serial.json" --out "$work/serial.png"
-same "serial slice load: same baseplane" "$(hash_of "$work/serial.json")" "$(hash_of "$work/paper.golden.json")"
-slices=$(json "$work/paper.4.json" buffers.slice_fetches)
-check "serial slice load: at least a slice's voxels more per slice" \
-  test "$(json "$work/serial.json" cycles)" -ge $(($(json "$work/paper.4.json" cycles) + 64 * 64 * (slices / 2)))
+# Lower bounds from the golden per-slice sample counts: a slice costs at least its load
+# (Nx*Ny/W clocks) and its busiest PE's rays (at least ceil(samples/P) at II 1); double banks
+# overlap the two, single banks cannot.
+bounds() {
+  python3 - "$1" "$2" "$3" <<'PY'
+import json, math, sys
+golden, report, banks = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3]
+P = report["design"]["pes"]; W = report["design"]["slice_path_voxels_per_clock"]
+nx, ny = golden["plan"]["render_dims"][:2]
+load = math.ceil(nx * ny / W)
+total = 0
+for s in golden["samples"]["per_slice"]:
+    compute = math.ceil(s["samples"] / P)
+    total += max(load, compute) if banks == "double" else load + compute
+cycles = report["frame"]["cycles"]
+print(f"    {banks} banks, P={P}, W={W}: {cycles} cycles >= bound {total}")
+sys.exit(0 if cycles >= total > 0 else 1)
+PY
+}
+for spec in "8 8 double" "8 2 double" "4 4 single" "2 16 single"; do
+  read -r pes w b <<<"$spec"
+  run_ok "bound P=$pes W=$w $b: erp sim" "$erp" sim $paper --pes $pes --slice-path $w --banks $b \
+    --report "$work/bound.json" --out "$work/bound.png" &&
+    check "bound P=$pes W=$w $b: cycles >= the slice-load and compute bound" bounds \
+      "$work/paper.golden.json" "$work/bound.json" $b
+done
 
-run_ok "VCD trace: erp sim" "$erp" sim --phantom checker:32 --size 64x64 --trace "$work/t.vcd" --out "$work/t.png"
-check "VCD trace written" grep -q fifo_level "$work/t.vcd"
-
+# Capacities: within them everywhere above; the worst view (the eye off a corner, front to
+# back) fills the compositing buffer and the column banks at least half.
+for f in "$work"/P=*.json; do
+  check "$(basename "$f" .json): every high-water mark within its capacity" python3 -c "
+import json, sys
+m = json.load(open(sys.argv[1]))['memory']
+sys.exit(0 if m and all(0 <= s['high_water_bits'] <= s['bits_each'] for s in m.values()) else 1)" "$f"
+done
+run_ok "worst view: erp sim" "$erp" sim --phantom checker:64 --size 64x64 --eye -10,-10,-2 --order f2b \
+  --pes 4 --report "$work/worst.json" --out "$work/worst.png"
+for s in compositing_buffer column_banks; do
+  check "worst view: $s at least half full" python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))['memory'][sys.argv[2]]
+print('    ', sys.argv[2], s['high_water_bits'], 'of', s['bits_each'], 'bits')
+sys.exit(0 if 2 * s['high_water_bits'] >= s['bits_each'] > 0 else 1)" "$work/worst.json" $s
+done
 O="$work/out/image.png"
+expect_error "a compositing buffer set too small" "compositing_buffer needs [0-9]+ bits; its capacity is 1000" \
+  sim --phantom checker:32 --pes 2 --capacity compositing_buffer=1000 --out "$O" --report "$work/out/r.json"
+expect_error "a window beyond the buffer's envelope" "ray window of" \
+  sim --phantom checker:64 --method over --eye 31.5,31.5,-8 --out "$O"
+
+# Links: nothing moves between PEs but over the ring.
+for f in "$work"/P=*.json; do
+  same "$(basename "$f" .json): no word off the ring" "$(json "$f" links.non_neighbour_words)" 0
+done
+check "a 127-degree view moves rays two PEs in a slice" test "$(json "$work/bound.json" links.max_hop)" -ge 1
+
+# Orbit: 8 frames, one upload; the x-major frames move different DRAM bytes per layout.
+orbit="--phantom checker:32 --size 64x64 --look-at 15.5,15.5,15.5 --eye 15.5,15.5,-20 --orbit 8 --pes 4"
+for layout in linear bricked; do
+  run_ok "orbit, $layout: erp sim" "$erp" sim $orbit --dram-layout $layout --report "$work/orbit.$layout.json" \
+    --out "$work/orbit.png"
+  same "orbit, $layout: 8 frames" "$(json "$work/orbit.$layout.json" summary.frames)" 8
+  same "orbit, $layout: the volume uploaded once" "$(json "$work/orbit.$layout.json" summary.volume_uploads)" 1
+  check "orbit, $layout: an image per frame" test -s "$work/orbit_007.png"
+done
+same "orbit: frame 2 is x-major" "$(json "$work/orbit.linear.json" frames.2.major_axis)" "-x"
+check "orbit: an x-major frame's DRAM bytes differ between the layouts" test \
+  "$(json "$work/orbit.linear.json" frames.2.dram_bytes)" -gt "$(json "$work/orbit.bricked.json" frames.2.dram_bytes)"
+golden orbit0 "--phantom checker:32 --size 64x64 --look-at 15.5,15.5,15.5 --eye 15.5,15.5,-20"
+same "orbit: frame 0 equals the golden frame of its view" "$(json "$work/orbit.linear.json" frames.0.content_hash.baseplane_fnv1a64)" \
+  "$(hash_of "$work/orbit0.golden.json")"
+
+run_ok "VCD trace: erp sim" "$erp" sim --phantom checker:32 --size 64x64 --pes 2 --trace "$work/t.vcd" --out "$work/t.png"
+check "VCD trace holds the slice and samples" bash -c "grep -q ' slice ' '$work/t.vcd' && grep -q ' samples ' '$work/t.vcd'"
+
 expect_error "no PEs" "--pes" sim --phantom checker:32 --pes 0 --out "$O"
-expect_error "too many PEs" "--pes" sim --phantom checker:32 --pes 17 --out "$O"
+expect_error "too many PEs" "--pes" sim --phantom checker:32 --pes 33 --out "$O"
 expect_error "bad trace name" "--trace" sim --phantom checker:32 --trace "$work/out/t.txt" --out "$O"
 expect_error "bad stall probability" "--stall" sim --phantom checker:32 --stall 2 --out "$O"
-expect_error "bad slice load" "--slice-load" sim --phantom checker:32 --slice-load twice --out "$O"
+expect_error "bad layout" "--dram-layout" sim --phantom checker:32 --dram-layout spiral --out "$O"
+expect_error "bad banks" "--banks" sim --phantom checker:32 --banks triple --out "$O"
+expect_error "bad slice path" "--slice-path" sim --phantom checker:32 --slice-path 0 --out "$O"
+expect_error "bad fault" "--inject-fault" sim --phantom checker:32 --inject-fault gremlin --out "$O"
+expect_error "link fault on one PE" "needs at least 2 PEs" sim --phantom checker:32 --pes 1 --inject-fault link --out "$O"
+expect_error "owner fault on two PEs" "needs at least 3 PEs" sim --phantom checker:32 --pes 2 --inject-fault owner --out "$O"
+expect_error "bad orbit" "--orbit" sim --phantom checker:32 --orbit 0 --out "$O"
+expect_error "bad capacity" "--capacity" sim --phantom checker:32 --capacity banks --out "$O"
+expect_error "unknown structure" "no structure" sim --phantom checker:32 --capacity bogus=5 --out "$O"
 expect_error "eye inside" "inside the volume" sim --phantom checker:32 --eye 16,16,10 --out "$O"
 
 finish

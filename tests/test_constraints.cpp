@@ -63,7 +63,7 @@ TEST(Constraints, BadFilesAreRefusedByName) {
   expect_refused(edited(formats, "\"default\": 12", "\"default\": \"12\""), true, "numeric");
   expect_refused(edited(pipeline, "\"value\": 200", "\"value\": -5"), false, "clock_mhz = -5");
   expect_refused(edited(pipeline, "\"value\": 8,", "\"value\": 8.5,"), false,
-                 "dram_bus_bytes = 8.5 is not a whole number");
+                 "pes = 8.5 is not a whole number");
   expect_refused("{\"parameters\": {}}", false, "is missing");
 }
 

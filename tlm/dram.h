@@ -1,29 +1,63 @@
 #pragma once
-// Volume memory timing: a first-word latency per transaction, then whole bursts at the channel's
-// sustained bandwidth.
+// DRAM as a TLM-2.0 target: the uploaded volume, the front-to-back region parts and the
+// baseplane. A transaction moves a list of byte runs (a Gather extension; without one, the
+// payload's own address range): whole bursts move, so a run shorter than a burst over-fetches
+// the rest of it. The channels are one resource: a transaction waits for the ones before it,
+// then takes the first-word latency and its bursts at the sustained bandwidth.
 
+#include <tlm_utils/multi_passthrough_target_socket.h>
+
+#include <cstdint>
 #include <systemc>
+#include <tlm>
+#include <vector>
 
-#include "erp/pipeline.h"
+#include "tlm/design_point.h"
 
 namespace erp::tlm_model {
 
-struct DramModel {
-  double bus_bytes = 8, transfers_per_us = 3200, efficiency = 0.75, latency_ns = 60,
-         burst_bytes = 64;
+// Byte runs a transaction reads or writes, concatenated in the data pointer.
+struct Gather : tlm::tlm_extension<Gather> {
+  struct Run {
+    std::uint64_t address;
+    std::uint32_t bytes;
+  };
+  std::vector<Run> runs;
+  tlm::tlm_extension_base* clone() const override { return new Gather(*this); }
+  void copy_from(const tlm::tlm_extension_base& other) override {
+    runs = static_cast<const Gather&>(other).runs;
+  }
+};
 
-  static DramModel from(const hw::PipelineParams& p) {
-    return {p.dram_bus_bytes, p.dram_transfers_per_us, p.dram_efficiency, p.dram_latency_ns,
-            p.dram_burst_bytes};
-  }
-  double sustained_bytes_per_second() const {
-    return bus_bytes * transfers_per_us * 1e6 * efficiency;
-  }
-  sc_core::sc_time transfer_time(double bytes) const {
-    const double bursts = std::ceil(bytes / burst_bytes);
-    const double seconds = latency_ns * 1e-9 + bursts * burst_bytes / sustained_bytes_per_second();
-    return sc_core::sc_time(seconds * 1e9, sc_core::SC_NS);
-  }
+struct DramCounters {
+  long long read_bytes = 0, write_bytes = 0;    // moved: whole bursts
+  long long needed_read = 0, needed_write = 0;  // what the runs asked for
+  long long read_bursts = 0, write_bursts = 0, transactions = 0;
+  double busy_ns = 0;  // channel time spent
+};
+
+class Dram : public sc_core::sc_module {
+ public:
+  // The fetcher, every PE (baseplane, parts) and the host bind here.
+  tlm_utils::multi_passthrough_target_socket<Dram> socket;
+
+  Dram(sc_core::sc_module_name name, std::uint64_t bytes, const DramTiming& timing);
+
+  const DramCounters& counters() const { return counters_; }
+  void reset_counters() { counters_ = {}; }
+  std::uint64_t size() const { return storage_.size(); }
+  // Bursts touched by runs (each counted once), for a what-if without moving data.
+  long long bursts_of(const std::vector<Gather::Run>& runs);
+
+ private:
+  void b_transport(int initiator, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+
+  std::vector<unsigned char> storage_;
+  DramTiming timing_;
+  sc_core::sc_time busy_until_;
+  std::vector<std::uint64_t> touched_bits_;  // a bit per burst, cleared after each count
+  std::vector<std::uint64_t> touched_;
+  DramCounters counters_;
 };
 
 }  // namespace erp::tlm_model

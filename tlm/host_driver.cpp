@@ -1,21 +1,21 @@
 #include "tlm/host_driver.h"
 
+#include "tlm/ray_words.h"
 #include "tlm/register_map.h"
 
 namespace erp::tlm_model {
 
 HostDriver::HostDriver(sc_core::sc_module_name name, const hw::VoxelMemory& volume,
-                       std::vector<std::uint32_t> frame_words,
-                       std::vector<std::uint32_t> table_words, std::size_t baseplane_rays,
-                       ControlBlock& block)
+                       const VolumeLayout& layout, std::vector<HostFrame> frames, int accum_bits,
+                       int ray_bytes, ControlBlock& block)
     : sc_core::sc_module(name),
-      memory("memory"),
+      dram("dram"),
       control("control"),
-      baseplane("baseplane"),
       volume_(volume),
-      frame_words_(std::move(frame_words)),
-      table_words_(std::move(table_words)),
-      baseplane_words_(baseplane_rays),
+      layout_(layout),
+      frames_(std::move(frames)),
+      accum_bits_(accum_bits),
+      ray_bytes_(ray_bytes),
       block_(block) {
   SC_THREAD(run);
 }
@@ -36,27 +36,57 @@ void HostDriver::transfer(tlm_utils::simple_initiator_socket<HostDriver>& socket
 
 void HostDriver::run() {
   sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-  // Volume upload, a slice per transaction (before the frame: not part of its time).
-  const std::size_t slice_words = static_cast<std::size_t>(volume_.dims[0]) * volume_.dims[1];
-  for (int z = 0; z < volume_.dims[2]; ++z) {
-    transfer(memory, tlm::TLM_WRITE_COMMAND, z * slice_words * 2,
-             const_cast<std::uint16_t*>(volume_.slice(z)), slice_words * 2, delay);
+  // The upload, once: the layout's bytes (bricks padded with zeros), in 1 MiB writes.
+  {
+    std::vector<unsigned char> image(layout_.bytes(), 0);
+    const int vb = layout_.voxel_bytes();
+    const auto& d = layout_.dims();
+    std::size_t i = 0;
+    for (int k = 0; k < d[2]; ++k) {
+      for (int j = 0; j < d[1]; ++j) {
+        for (int x = 0; x < d[0]; ++x, ++i) {
+          const std::uint64_t a = layout_.address(x, j, k);
+          image[a] = static_cast<unsigned char>(volume_.words[i] & 0xff);
+          if (vb > 1) image[a + 1] = static_cast<unsigned char>(volume_.words[i] >> 8);
+        }
+      }
+    }
+    constexpr std::size_t kChunk = 1 << 20;
+    for (std::size_t at = 0; at < image.size(); at += kChunk) {
+      const std::size_t n = std::min(kChunk, image.size() - at);
+      transfer(dram, tlm::TLM_WRITE_COMMAND, at, &image[at], n, delay);
+    }
+    ++counters_.uploads;
+    counters_.upload_bytes = static_cast<long long>(image.size());
   }
-  transfer(control, tlm::TLM_WRITE_COMMAND, kRegFrame, frame_words_.data(), frame_words_.size() * 4,
-           delay);
-  transfer(control, tlm::TLM_WRITE_COMMAND, kRegTables, table_words_.data(),
-           table_words_.size() * 4, delay);
-  wait(delay);
-  delay = sc_core::SC_ZERO_TIME;
-  std::uint32_t go = 1;
-  transfer(control, tlm::TLM_WRITE_COMMAND, kRegStart, &go, 4, delay);
-  wait(block_.done);
-  std::uint32_t status = 0;
-  transfer(control, tlm::TLM_READ_COMMAND, kRegStatus, &status, 4, delay);
-  if (status != 2) SC_REPORT_FATAL("erp/host", "pipeline did not report DONE");
-  transfer(baseplane, tlm::TLM_READ_COMMAND, 0, baseplane_words_.data(),
-           baseplane_words_.size() * sizeof(hw::Rgba16), delay);
-  wait(delay);
+  for (HostFrame& f : frames_) {
+    transfer(control, tlm::TLM_WRITE_COMMAND, kRegFrame, f.frame_words.data(),
+             f.frame_words.size() * 4, delay);
+    transfer(control, tlm::TLM_WRITE_COMMAND, kRegTables, f.table_words.data(),
+             f.table_words.size() * 4, delay);
+    wait(delay);
+    delay = sc_core::SC_ZERO_TIME;
+    std::uint32_t go = 1;
+    transfer(control, tlm::TLM_WRITE_COMMAND, kRegStart, &go, 4, delay);
+    wait(block_.done);
+    std::uint32_t status = 0;
+    transfer(control, tlm::TLM_READ_COMMAND, kRegStatus, &status, 4, delay);
+    if (status != 2) SC_REPORT_FATAL("erp/host", "the array did not report DONE");
+    // The baseplane, column by column in DRAM, into rows.
+    const std::size_t rays = static_cast<std::size_t>(f.columns) * f.rows;
+    std::vector<unsigned char> bytes(rays * ray_bytes_);
+    transfer(dram, tlm::TLM_READ_COMMAND, f.baseplane_address, bytes.data(), bytes.size(), delay);
+    std::vector<hw::Rgba16> baseplane(rays);
+    for (int kx = 0; kx < f.columns; ++kx) {
+      for (int ky = 0; ky < f.rows; ++ky) {
+        baseplane[static_cast<std::size_t>(ky) * f.columns + kx] = unpack_ray(
+            &bytes[(static_cast<std::size_t>(kx) * f.rows + ky) * ray_bytes_], accum_bits_);
+      }
+    }
+    baseplanes_.push_back(std::move(baseplane));
+    wait(delay);
+    delay = sc_core::SC_ZERO_TIME;
+  }
   sc_core::sc_stop();
 }
 

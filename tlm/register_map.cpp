@@ -53,6 +53,7 @@ std::vector<std::uint32_t> encode_frame(const hw::FrameRegisters& r) {
   w.u32(kMagic);
   for (const hw::FormatField& f : hw::kFormatFields) w.i32(r.formats.*(f.member));
   for (int a = 0; a < 3; ++a) w.i32(r.dims[a]);
+  for (int a = 0; a < 3; ++a) w.u32(static_cast<std::uint32_t>(r.axis[a]) | (r.flip[a] ? 4u : 0u));
   w.u32(r.front_to_back ? 1 : 0);
   w.u32(r.termination_opacity);
   for (int a = 0; a < 3; ++a) w.i32(r.shader.light[a]);
@@ -75,6 +76,12 @@ hw::FrameRegisters decode_frame(const std::vector<std::uint32_t>& words) {
   hw::FrameRegisters r;
   for (const hw::FormatField& f : hw::kFormatFields) r.formats.*(f.member) = in.i32();
   for (int a = 0; a < 3; ++a) r.dims[a] = in.i32();
+  for (int a = 0; a < 3; ++a) {
+    const std::uint32_t word = in.u32();
+    r.axis[a] = static_cast<std::int32_t>(word & 3u);
+    r.flip[a] = (word & 4u) != 0;
+    if (r.axis[a] > 2) throw std::runtime_error("frame registers: bad axis");
+  }
   r.front_to_back = in.u32() != 0;
   r.termination_opacity = in.u32();
   for (int a = 0; a < 3; ++a) r.shader.light[a] = in.i32();

@@ -1,181 +1,197 @@
 #include "tlm/simulation.h"
 
 #include <chrono>
-#include <cstdio>
+#include <cmath>
 
-#include "host/formats_text.h"
 #include "host/registers.h"
 #include "reference/error.h"
-#include "reference/stats.h"
 #include "reference/warp.h"
 #include "tlm/host_driver.h"
 #include "tlm/register_map.h"
-#include "tlm/volume_memory.h"
+#include "tlm/report.h"
+#include "tlm/volume_layout.h"
 
 namespace erp::tlm_model {
 namespace {
 
-nlohmann::json make_report(const SimOptions& sim, const PipelineCounters& c,
-                           const hw::FrameRegisters& regs, const VolumeMemory& memory,
-                           const ControlBlock& control, const host::GoldenFrame& frame,
-                           double wall) {
-  const hw::PipelineParams& k = sim.pipeline.params;
-  const int P = sim.pipeline.pes;
-  const double period_s = 1e-6 / k.clock_mhz;
-  const double frame_cycles = (c.end_time - c.start_time).to_seconds() / period_s;
-  const double frame_s = frame_cycles * period_s;
-  const double fps = frame_s > 0 ? 1 / frame_s : 0;
-  nlohmann::json utilisation = nlohmann::json::array();
-  double busy_total = 0;
-  for (long long b : c.pe_busy) {
-    utilisation.push_back(frame_cycles > 0 ? b / frame_cycles : 0);
-    busy_total += b;
+std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + to - 1) / to * to; }
+
+// Each region's part (and the baseplane, region 0's) after the volume, column by column.
+std::vector<std::uint64_t> part_bases(const hw::FrameRegisters& regs, std::uint64_t first,
+                                      const DesignPoint& d) {
+  std::vector<std::uint64_t> bases;
+  std::uint64_t at = first;
+  for (const hw::RegionRegisters& r : regs.regions) {
+    bases.push_back(at);
+    at = aligned(at + static_cast<std::uint64_t>(r.x.count) * r.y.count * d.ray_bytes(),
+                 static_cast<std::uint64_t>(d.dram.burst_bytes));
   }
-  const long long slice_bytes = static_cast<long long>(regs.dims[0]) * regs.dims[1] *
-                                static_cast<long long>(k.voxel_word_bytes);
-  const DramModel dram = DramModel::from(k);
-  const double frame_dram = static_cast<double>(memory.bytes_read()) * k.voxel_word_bytes / 2;
-  return {{"pes", P},
-          {"clock_mhz", k.clock_mhz},
-          {"slice_load", k.slice_load_overlapped ? "overlapped" : "serial"},
-          {"cycles", static_cast<long long>(frame_cycles + 0.5)},
-          {"frame_time_s", frame_s},
-          {"frames_per_second", fps},
-          {"samples", c.samples},
-          {"samples_per_cycle", frame_cycles > 0 ? c.samples / frame_cycles : 0},
-          {"pe",
-           {{"utilisation", utilisation},
-            {"mean_utilisation", frame_cycles > 0 ? busy_total / (P * frame_cycles) : 0},
-            {"slot_cycles", c.slot_cycles},
-            {"compute_cycles", c.compute_cycles},
-            {"resample_cycles", c.resample_cycles},
-            {"starved_cycles", c.starved_cycles},
-            {"injected_stall_cycles", c.stall_cycles},
-            {"fetcher_blocked_cycles", c.blocked_cycles}}},
-          {"bytes",
-           {{"volume_memory_read", static_cast<long long>(frame_dram)},
-            {"volume_memory_read_transactions", memory.read_transactions()},
-            {"volume_upload", memory.bytes_written()},
-            {"control_registers", control.bytes_written()},
-            {"baseplane_readback", c.baseplane_bytes},
-            {"links", c.link_words},
-            {"link_bytes_total",
-             static_cast<long long>((c.migration_words + c.merge_words) * k.ray_word_bytes)},
-            {"ray_migration_words", c.migration_words},
-            {"merge_neighbour_words", c.merge_words},
-            {"max_hop", c.max_hop}}},
-          {"buffers",
-           {{"slice_buffer_bytes", static_cast<long long>(k.slice_buffer_slices) * slice_bytes},
-            {"slice_buffer_high_water_slices", c.slices_resident_max},
-            {"slice_fetches", c.slice_fetches},
-            {"fifo_depth", sim.pipeline.fifo_depth},
-            {"fifo_high_water", c.fifo_max},
-            {"compositing_window_rays_max", c.window_rays_max},
-            {"compositing_bank_rays_high_water", c.bank_rays_max},
-            {"compositing_buffer_bytes",
-             static_cast<long long>((c.window_rays_max + P - 1) / P * P * k.ray_word_bytes)}}},
-          {"dram",
-           {{"sustained_bytes_per_second", dram.sustained_bytes_per_second()},
-            {"needed_bytes_per_second_at_modelled_rate", frame_dram * fps},
-            {"needed_bytes_per_second_at_30hz", frame_dram * 30}}},
-          {"content_hash", host::content_hash_json(frame)},
-          {"wall_seconds", wall},
-          {"simulated_samples_per_wall_second", wall > 0 ? c.samples / wall : 0}};
+  bases.push_back(at);  // the end
+  return bases;
 }
 
-nlohmann::json stages_json(const PipelineCounters& c) {
-  nlohmann::json stages = nlohmann::json::object();
-  for (int s = 0; s < kStageCount; ++s) {
-    const StageTally& t = c.stages[s];
-    stages[stage_name(static_cast<Stage>(s))] = {
-        {"model", t.rtl ? "rtl" : "golden"},
-        {"bursts", t.bursts},
-        {"beats", t.beats},
-        {"cycles", t.cycles},
-        {"tlm_estimate_cycles", t.estimated_cycles},
-        {"cycles_over_estimate",
-         t.estimated_cycles > 0 ? static_cast<double>(t.cycles) / t.estimated_cycles : 0.0}};
+struct HostSide {
+  FrameSetup setup;
+  hw::FrameRegisters regs;
+};
+
+void check_design(const DesignPoint& d, const hw::PipelineParams& p, const SimOptions& sim) {
+  if (d.pes < 1 || d.pes > static_cast<int>(p.max_pes)) {
+    throw InputError("--pes must be in [1, " + std::to_string(static_cast<int>(p.max_pes)) + "]");
   }
-  stages["shader_table_load_cycles"] = c.table_cycles;
-  return stages;
+  if (sim.orbit < 1 || sim.orbit > 360) throw InputError("--orbit must be in [1, 360]");
+  if (sim.fault == FaultPlan::Kind::kLink && d.pes < 2) {
+    throw InputError("--inject-fault link needs at least 2 PEs (one PE has no links)");
+  }
+  if (sim.fault == FaultPlan::Kind::kOwner && d.pes < 3) {
+    throw InputError("--inject-fault owner needs at least 3 PEs (a wrong neighbour to send to)");
+  }
+  if (!(sim.stall_probability >= 0 && sim.stall_probability <= 1)) {
+    throw InputError("--stall must be in [0, 1]");
+  }
+  if (sim.target_fps < 0 || sim.target_fps > 100000)
+    throw InputError("--fps must be in [0, 100000]");
+}
+
+// A window the compositing buffer cannot hold is refused up front, naming the structure.
+void check_windows(const hw::FrameRegisters& regs, const DesignPoint& d) {
+  for (const hw::RegionRegisters& r : regs.regions) {
+    const int cx = window_capacity(d, regs.dims[0]), cy = window_capacity(d, regs.dims[1]);
+    if (r.x.count > cx || r.y.count > cy) {
+      throw InputError("this view needs a ray window of " + std::to_string(r.x.count) + "x" +
+                       std::to_string(r.y.count) + " rays; the compositing buffer holds " +
+                       std::to_string(cx) + "x" + std::to_string(cy) +
+                       " (window_rays_per_axis in constraints/pipeline.json)");
+    }
+  }
 }
 
 }  // namespace
 
-void check_sim_options(const SimOptions& sim) {
-  if (sim.pipeline.pes < 1 || sim.pipeline.pes > static_cast<int>(sim.pipeline.params.max_pes)) {
-    throw InputError("--pes must be in [1, " + std::to_string(int(sim.pipeline.params.max_pes)) +
-                     "]");
-  }
-  if (sim.pipeline.fifo_depth < 1 || sim.pipeline.fifo_depth > 4096) {
-    throw InputError("--fifo-depth must be in [1, 4096]");
-  }
-  if (!(sim.pipeline.params.clock_mhz > 0 && sim.pipeline.params.clock_mhz <= 10000)) {
-    throw InputError("--clock-mhz must be in (0, 10000]");
-  }
+ViewSpec orbit_view(const ViewSpec& view, int n, int frames) {
+  if (frames <= 1 || n == 0) return view;
+  const double angle = 2 * M_PI * n / frames;
+  const Vec3 axis = normalized(view.up);
+  const Vec3 r = view.eye - view.look_at;
+  // Rodrigues' rotation of the eye about the up axis through the look-at point.
+  const Vec3 turned = std::cos(angle) * r + std::sin(angle) * cross(axis, r) +
+                      (dot(axis, r) * (1 - std::cos(angle))) * axis;
+  ViewSpec v = view;
+  v.eye = view.look_at + turned;
+  return v;
 }
 
 SimResult run_simulation(const Scene& scene, const RenderOptions& options,
                          const hw::Formats& formats, const SimOptions& sim, ThreadPool& pool) {
   static bool elaborated = false;
   if (elaborated) throw std::logic_error("run_simulation: one SystemC simulation per process");
-  elaborated = true;
-  check_sim_options(sim);
   const auto wall_start = std::chrono::steady_clock::now();
   SimResult result;
-  host::GoldenFrame& g = result.frame;
-  const FrameSetup setup = prepare_frame(scene, options, pool);
-  const hw::FrameRegisters regs = host::make_registers(setup.plan, setup.camera, options, formats);
-  const auto tables = host::make_tables(setup.tf, options.phong, formats);
-  const hw::VoxelMemory volume = host::quantise_volume(setup.volume, formats);
-  const std::size_t baseplane_rays =
-      static_cast<std::size_t>(regs.regions[0].x.count) * regs.regions[0].y.count;
+  DesignPoint& design = result.design;
+  design = make_design_point(sim.params, formats, scene.volume.dims);
+  check_design(design, sim.params, sim);
+  std::map<std::string, Capacity> caps = capacities(design);
+  for (const auto& [name, bits] : sim.capacity_bits) {
+    auto it = caps.find(name);
+    if (it == caps.end()) throw InputError("--capacity: no structure '" + name + "'");
+    it->second.bits_each = bits;
+  }
+
+  // The host side of every frame: plan, registers, tables.
+  const TransferFunction tf = TransferFunction::from_spec(scene.tf);
+  const auto tables = host::make_tables(tf, options.phong, formats);
+  const std::vector<std::uint32_t> table_words = encode_tables(*tables, formats);
+  std::vector<HostSide> host_side;
+  VolumeLayout layout(scene.volume.dims, design.layout, design.brick, design.dram_voxel_bytes());
+  const std::uint64_t parts_start =
+      aligned(layout.bytes(), static_cast<std::uint64_t>(design.dram.burst_bytes));
+  std::uint64_t dram_bytes = parts_start;
+  std::vector<HostFrame> frames;
+  for (int f = 0; f < sim.orbit; ++f) {
+    const Camera camera = make_camera(orbit_view(scene.view, f, sim.orbit));
+    HostSide h{
+        {camera, tf, make_plan(scene.volume.dims, scene.volume.spacing, camera, options.method),
+         RenderVolume{}, 0.0},
+        {}};
+    h.regs = host::make_registers(h.setup.plan, h.setup.camera, options, formats);
+    check_windows(h.regs, design);
+    const std::vector<std::uint64_t> bases = part_bases(h.regs, parts_start, design);
+    dram_bytes = std::max(dram_bytes, bases.back());
+    HostFrame hf;
+    hf.frame_words = encode_frame(h.regs);
+    hf.table_words = table_words;
+    hf.columns = h.regs.regions[0].x.count;
+    hf.rows = h.regs.regions[0].y.count;
+    hf.baseplane_address = bases[0];
+    frames.push_back(std::move(hf));
+    host_side.push_back(std::move(h));
+  }
+  const hw::VoxelMemory volume = host::quantise_index_volume(scene.volume, scene.window, formats);
+  elaborated = true;
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(1, sc_core::SC_US));
-  VolumeMemory memory("volume_memory", volume.words.size() * 2,
-                      DramModel::from(sim.pipeline.params));
+  tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(100, sc_core::SC_US));
+  Dram dram("dram", dram_bytes, design.dram);
   ControlBlock control("control");
-  PipelineConfig config = sim.pipeline;
-  if (sim.make_kernels) {
-    result.kernels = sim.make_kernels(regs, config);
-    config.kernels = result.kernels.get();
-  }
-  Pipeline pipeline("pipeline", control, config);
-  HostDriver host_driver("host", volume, encode_frame(regs), encode_tables(*tables, formats),
-                         baseplane_rays, control);
-  host_driver.memory.bind(memory.upload);
+  PeArray array("array", design, layout, control, dram);
+  HostDriver host_driver("host", volume, layout, std::move(frames), formats.accum_bits,
+                         design.ray_bytes(), control);
+  host_driver.dram.bind(dram.socket);
   host_driver.control.bind(control.socket);
-  host_driver.baseplane.bind(pipeline.baseplane_port);
-  pipeline.memory.bind(memory.socket);
+  array.fault.kind = sim.fault;
+  array.stall_probability = sim.stall_probability;
+  array.seed = sim.seed;
+  array.part_bases = [&](const hw::FrameRegisters& regs) {
+    return part_bases(regs, parts_start, design);
+  };
+  std::vector<FrameCounters> counters;
+  array.on_done = [&](int, const FrameCounters& c) { counters.push_back(c); };
+  if (sim.progress) {
+    array.progress = [&](int slice, int slices) {
+      sim.progress(static_cast<int>(counters.size()), sim.orbit, slice, slices);
+    };
+  }
+  // The faults fire near the eye (back to front: a few slices before the last; front to back: a
+  // few after the first), where nothing lies in front to hide them.
   sc_core::sc_trace_file* trace = nullptr;
   if (!sim.trace_path.empty()) {
     std::string base = sim.trace_path;
     if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0)
       base.resize(base.size() - 4);
     trace = sc_core::sc_create_vcd_trace_file(base.c_str());
-    sc_core::sc_trace(trace, pipeline.fifo_level, "fifo_level");
-    sc_core::sc_trace(trace, pipeline.current_slice, "fetched_slice");
-    sc_core::sc_trace(trace, pipeline.samples_done, "samples");
-    if (config.kernels) config.kernels->trace(trace);
+    array.trace(trace);
   }
+  array.fault.slice = options.order == Order::kBackToFront ? host_side.front().regs.dims[2] - 3 : 2;
   sc_core::sc_start();
   if (trace) sc_core::sc_close_vcd_trace_file(trace);
-  if (!sc_core::sc_end_of_simulation_invoked() && sc_core::sc_get_status() != sc_core::SC_STOPPED) {
-    throw std::runtime_error("simulation ended before the frame was done");
+  if (counters.size() != host_side.size()) {
+    throw std::runtime_error("simulation ended before every frame was done");
   }
 
-  g.baseplane_words = host_driver.baseplane_words();
-  finish_golden_frame(g, setup, formats, pool);
-  g.frame.result.samples = pipeline.counters().samples;
-  result.counters = pipeline.counters();
+  result.uploads = host_driver.counters().uploads;
+  result.upload_bytes = host_driver.counters().upload_bytes;
+  for (std::size_t f = 0; f < host_side.size(); ++f) {
+    SimFrame sf;
+    sf.view = orbit_view(scene.view, static_cast<int>(f), sim.orbit);
+    sf.frame.baseplane_words = host_driver.baseplanes()[f];
+    finish_golden_frame(sf.frame, host_side[f].setup, formats, pool);
+    sf.frame.frame.result.samples = counters[f].samples;
+    sf.counters = counters[f];
+    result.frames.push_back(std::move(sf));
+  }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.report = make_report(sim, result.counters, regs, memory, control, g, result.wall_seconds);
-  result.report["formats"] = host::formats_json(formats);
-  result.report["plan"] = plan_json(setup.plan);
-  if (config.kernels) result.report["stages"] = stages_json(result.counters);
+  result.report = make_report(result, caps, sim);
+  // Rule 5: a structure past its declared capacity is a model error, never a silent resize.
+  for (const auto& [name, cap] : caps) {
+    const long long used = result.report["memory"][name]["high_water_bits"].get<long long>();
+    if (used > cap.bits_each) {
+      throw InputError("the " + name + " needs " + std::to_string(used) +
+                       " bits; its capacity is " + std::to_string(cap.bits_each) +
+                       " (a design-point limit; see --capacity)");
+    }
+  }
   return result;
 }
 

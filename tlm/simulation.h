@@ -1,42 +1,58 @@
 #pragma once
-// One frame through the SystemC pipeline: host-side quantisation as for the golden model, the
-// modules built and run, the baseplane warped with the reference warp, and the report.
-// SystemC elaborates once per process, so one simulation per process.
+// erp sim: the structural model of the array (pe_array.h) over one frame or an orbit of frames
+// in one elaboration. The host quantises each frame's plan into registers and tables as for the
+// golden model, uploads the volume once, and warps each baseplane the array returns with the
+// reference warp. The report follows the schema of ARCHITECTURE.md (report.h).
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "host/golden_frame.h"
-#include "tlm/pipeline.h"
+#include "tlm/design_point.h"
+#include "tlm/frame_job.h"
+#include "tlm/pe_array.h"
 
 namespace erp::tlm_model {
 
 struct SimOptions {
-  PipelineConfig pipeline;
-  // Co-simulation: builds the kernels the pipeline runs burst by burst, once the frame's
-  // registers are known (may throw InputError on a frame the kernels cannot take).
-  std::function<std::unique_ptr<StageKernels>(const hw::FrameRegisters&, const PipelineConfig&)>
-      make_kernels;
-  std::string trace_path;  // VCD of FIFO level, slice and samples, or empty
-  bool progress = true;    // a progress line on stderr for runs longer than a few seconds
+  hw::PipelineParams params = hw::kDefaultPipeline;  // the design point, options applied
+  int orbit = 1;          // frames, the eye turning about the look-at point round the up axis
+  double target_fps = 0;  // for the bandwidth needed at a target rate (0: none)
+  double stall_probability = 0;  // per scanline burst, a compositor stalls (back-pressure)
+  unsigned long long seed = 1;
+  FaultPlan::Kind fault = FaultPlan::Kind::kNone;
+  std::map<std::string, long long> capacity_bits;  // overrides of a structure's bits_each
+  std::string trace_path;                          // VCD, or empty
+  std::function<void(int frame, int frames, int slice, int slices)> progress;
+};
+
+struct SimFrame {
+  ViewSpec view;
+  host::GoldenFrame frame;  // image, baseplane words and hashes, as the golden model's
+  FrameCounters counters;
 };
 
 struct SimResult {
-  host::GoldenFrame frame;  // image, baseplane words and hashes, as the golden model's
-  PipelineCounters counters;
+  DesignPoint design;
+  std::vector<SimFrame> frames;
+  int uploads = 0;
+  long long upload_bytes = 0;
   nlohmann::json report;
   double wall_seconds = 0;
-  std::unique_ptr<StageKernels> kernels;  // what make_kernels built, after the run
 };
 
-// Throws InputError on options out of range (PEs, FIFO depth, clock).
-void check_sim_options(const SimOptions& sim);
-
-// With make_kernels set, the report gains "stages": each kernel's cycles next to the
-// TLM model's estimate of the same bursts.
+// Throws InputError on a design point or view the model cannot take (a ray window beyond the
+// compositing buffer's capacity, a fault that needs more PEs), and on a high-water mark past a
+// capacity after the run.
 SimResult run_simulation(const Scene& scene, const RenderOptions& options,
                          const hw::Formats& formats, const SimOptions& sim, ThreadPool& pool);
+
+// The orbit's n-th view: `view`'s eye turned by 360 n / frames degrees about the look-at point,
+// round the up axis.
+ViewSpec orbit_view(const ViewSpec& view, int n, int frames);
 
 }  // namespace erp::tlm_model

@@ -1,5 +1,7 @@
 #include "tlm/staged_slice.h"
 
+// <tlm.h> first: the quantum keeper needs SystemC declared.
+#include <tlm.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 
 namespace erp::tlm_model {

@@ -39,22 +39,21 @@ void gradient_rows(const VoxelMemory& v, int z, int row_begin, int row_end, Slic
   const std::uint16_t* here = v.slice(z);
   const std::uint16_t* before = v.slice(z > 0 ? z - 1 : z);
   const std::uint16_t* after = v.slice(z < nz - 1 ? z + 1 : z);
-  const int z_scale = (z > 0 && z < nz - 1) ? 1 : 2;
+  const bool z_border = z == 0 || z == nz - 1;
 gradient_y:
   for (int y = row_begin; y < row_end; ++y) {
     const int y0 = y > 0 ? y - 1 : y, y1 = y < ny - 1 ? y + 1 : y;
-    const int y_scale = (y > 0 && y < ny - 1) ? 1 : 2;
+    const bool y_border = y == 0 || y == ny - 1;
   gradient_x:
     for (int x = 0; x < nx; ++x) {
 #pragma HLS PIPELINE II = 1
       const int x0 = x > 0 ? x - 1 : x, x1 = x < nx - 1 ? x + 1 : x;
-      const int x_scale = (x > 0 && x < nx - 1) ? 1 : 2;
       const std::size_t i = static_cast<std::size_t>(y) * nx + x;
-      work.gx[i] = x_scale * (here[static_cast<std::size_t>(y) * nx + x1] -
-                              here[static_cast<std::size_t>(y) * nx + x0]);
-      work.gy[i] = y_scale * (here[static_cast<std::size_t>(y1) * nx + x] -
-                              here[static_cast<std::size_t>(y0) * nx + x]);
-      work.gz[i] = z_scale * (after[i] - before[i]);
+      const std::size_t row = static_cast<std::size_t>(y) * nx;
+      work.gx[i] = gradient_component(here[row + x0], here[row + x1], x == 0 || x == nx - 1);
+      work.gy[i] = gradient_component(here[static_cast<std::size_t>(y0) * nx + x],
+                                      here[static_cast<std::size_t>(y1) * nx + x], y_border);
+      work.gz[i] = gradient_component(before[i], after[i], z_border);
     }
   }
 }

@@ -24,6 +24,10 @@ struct RegionRegisters {
 struct FrameRegisters {
   Formats formats = kDefaultFormats;
   std::int32_t dims[3] = {0, 0, 0};  // render frame
+  // The slice fetcher's address generator: render axis a is volume index axis axis[a],
+  // mirrored when flip[a] (the volume stays in DRAM as uploaded, whatever the view).
+  std::int32_t axis[3] = {0, 1, 2};
+  bool flip[3] = {false, false, false};
   bool front_to_back = false;
   std::uint32_t termination_opacity = 0;  // accum_bits; front to back only
   ShaderRegisters shader;
@@ -80,9 +84,15 @@ void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const A
 // The in-volume window of a slice whose positions (work.x, work.y) are already stepped.
 void find_in_volume_window(SliceWork& work);
 
-// Central differences times two (one-sided differences times two at the borders), so every
-// gradient of voxel_bits data is an exact integer. work.gx/gy/gz must already hold a slice;
-// row bands may run concurrently.
+// One gradient component at a voxel: the central difference times two, or at a border the
+// one-sided difference times two, so every gradient of voxel_bits data is an exact integer.
+// `before` and `after` are the neighbours (the voxel itself at a border).
+inline std::int32_t gradient_component(std::int32_t before, std::int32_t after, bool border) {
+  return (border ? 2 : 1) * (after - before);
+}
+
+// Every gradient of a slice from gradient_component(). work.gx/gy/gz must already hold a
+// slice; row bands may run concurrently.
 void gradient_rows(const VoxelMemory& volume, int z, int row_begin, int row_end, SliceWork& work);
 
 // Samples rows [row_begin, row_end) of the in-volume window into the region's compositing

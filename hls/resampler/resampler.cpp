@@ -3,22 +3,7 @@
 namespace erp::hw {
 namespace {
 
-struct Sum {
-  std::int64_t r = 0, g = 0, b = 0, a = 0;
-  void add(const Rgba16& v, std::int64_t w) {
-    r += w * v.r, g += w * v.g, b += w * v.b, a += w * v.a;
-  }
-  Rgba16 rounded(int shift, const Formats& f) const {
-    auto q = [&](std::int64_t x) {
-      return static_cast<std::uint32_t>(saturate_unsigned(round_shift(x, shift), f.accum_bits));
-    };
-    return {q(r), q(g), q(b), q(a)};
-  }
-};
-
 bool inside(WindowAxis w, int k) { return k >= w.first && k < w.first + w.count; }
-
-int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
 
 }  // namespace
 
@@ -80,32 +65,26 @@ merge_windows:
 
 void bilinear_split(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
                     Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f) {
-  // Parents of child k along an axis: (k + shift)/2 twice, or floor and floor + 1 once each.
-  auto parents = [](int k, int shift, int out[2]) {
-    const int twice = k + shift;
-    out[0] = floor_half(twice);
-    out[1] = (twice & 1) ? out[0] + 1 : out[0];
-  };
 split_rows:
   for (int ky = 0; ky < dst_y.count; ++ky) {
     int py[2];
-    parents(dst_y.first + ky, shift_y, py);
+    split_parents(dst_y.first + ky, shift_y, py);
   split_rays:
     for (int kx = 0; kx < dst_x.count; ++kx) {
 #pragma HLS PIPELINE II = 1
       int px[2];
-      parents(dst_x.first + kx, shift_x, px);
-      Sum sum;
+      split_parents(dst_x.first + kx, shift_x, px);
+      SplitWindow w;
       for (int iy = 0; iy < 2; ++iy) {
-        if (!inside(src_y, py[iy])) continue;
         for (int ix = 0; ix < 2; ++ix) {
-          if (!inside(src_x, px[ix])) continue;
-          const std::size_t at =
-              static_cast<std::size_t>(py[iy] - src_y.first) * src_x.count + (px[ix] - src_x.first);
-          sum.add(src[at], 1);
+          Rgba16& tap = w.tap[iy * 2 + ix];
+          tap = {};
+          if (!inside(src_y, py[iy]) || !inside(src_x, px[ix])) continue;
+          tap = src[static_cast<std::size_t>(py[iy] - src_y.first) * src_x.count +
+                    (px[ix] - src_x.first)];
         }
       }
-      dst[static_cast<std::size_t>(ky) * dst_x.count + kx] = sum.rounded(2, f);
+      dst[static_cast<std::size_t>(ky) * dst_x.count + kx] = split_filter(w, f);
     }
   }
 }

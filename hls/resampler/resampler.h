@@ -40,6 +40,29 @@ inline Rgba16 bartlett_filter(const MergeWindow& w, const Formats& f) {
   return {q(sum[0]), q(sum[1]), q(sum[2]), q(sum[3])};
 }
 
+// The four parents of a split ray (y-major: (x0,y0), (x1,y0), (x0,y1), (x1,y1)); a ray that
+// continues one parent along an axis names it twice there. Missing parents are empty.
+struct SplitWindow {
+  Rgba16 tap[4];
+};
+
+// The bilinear split of a window: (sum of the four taps + 2) >> 2.
+inline Rgba16 split_filter(const SplitWindow& w, const Formats& f) {
+  std::int64_t sum[4] = {0, 0, 0, 0};
+  for (const Rgba16& t : w.tap) sum[0] += t.r, sum[1] += t.g, sum[2] += t.b, sum[3] += t.a;
+  auto q = [&](std::int64_t x) {
+    return static_cast<std::uint32_t>(saturate_unsigned(round_shift(x, 2), f.accum_bits));
+  };
+  return {q(sum[0]), q(sum[1]), q(sum[2]), q(sum[3])};
+}
+
+// The parents along one axis of split child k: (k + shift) / 2 twice, or floor and floor + 1.
+inline void split_parents(int k, int shift, int out[2]) {
+  const int twice = k + shift;
+  out[0] = twice >= 0 ? twice / 2 : -((1 - twice) / 2);
+  out[1] = (twice & 1) ? out[0] + 1 : out[0];
+}
+
 // Vitis top: one merged ray per window (the streaming form the RTL implements).
 void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int count);
 

@@ -1,0 +1,39 @@
+#pragma once
+// What the control block hands every unit when a frame starts: the decoded registers, where
+// in DRAM the region parts and the baseplane go, and the run's verification aids.
+
+#include <cstdint>
+#include <functional>
+#include <systemc>
+#include <vector>
+
+#include "hls/golden/golden.h"
+
+namespace erp::tlm_model {
+
+// Verification aids (erp sim --inject-fault): each breaks one thing the model carries, so a
+// test can show the frame depends on it.
+struct FaultPlan {
+  enum class Kind { kNone, kLink, kBank, kOwner } kind = Kind::kNone;
+  int slice = -1;  // the fault fires at this processing index or later
+};
+
+struct FrameJob {
+  int frame = 0;
+  const hw::FrameRegisters* regs = nullptr;
+  const hw::ShaderTables* tables = nullptr;  // as decoded from the control block's table words
+  sc_core::sc_time start;
+  int slices = 0;                        // the render frame's nz, in processing order
+  long long slice_base = 0;              // slices of the frames before: the slice path's count
+  std::vector<int> region_of;            // per processing index
+  std::vector<std::uint64_t> part_base;  // DRAM: each region's part (part 0: the baseplane)
+  FaultPlan fault;
+  double stall_probability = 0;
+  int max_stall_cycles = 64;
+  unsigned long long seed = 1;
+  // PE 0's compositor after each slice: for progress and the trace.
+  std::function<void(int slice, long long samples)> on_slice;
+  int z_of(int index) const { return regs->front_to_back ? index : slices - 1 - index; }
+};
+
+}  // namespace erp::tlm_model

@@ -1,0 +1,243 @@
+#include "tlm/pe.h"
+
+#include <algorithm>
+
+namespace erp::tlm_model {
+
+Pe::Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ring,
+       SliceSequencer& sequencer, Barrier& combine_barrier)
+    : sc_core::sc_module(name),
+      dram("dram"),
+      shares("shares", 1),
+      id_(id),
+      design_(design),
+      ring_(ring),
+      sequencer_(sequencer),
+      combine_barrier_(combine_barrier),
+      period_(design.period_ns(), sc_core::SC_NS),
+      // A scanline beat: the ray's two positions; a sample and its gradient; a colour and the
+      // transparency flag.
+      rows_("rows", design.fifo_depth,
+            [this](const RowBurst& b) {
+              return b.end ? 0 : static_cast<long long>(b.plan->own.size()) * 64;
+            }),
+      samples_("samples", design.fifo_depth,
+               [this](const SampleBurst& b) {
+                 return static_cast<long long>(b.samples.size()) *
+                        (design_.voxel_bits() + (b.gradients.empty()
+                                                     ? 0
+                                                     : 3LL * (design_.gradient_bits() +
+                                                              design_.formats.gradient_frac_bits)));
+               }),
+      colours_("colours", design.fifo_depth,
+               [this](const ColourBurst& b) {
+                 return static_cast<long long>(b.colours.size()) * (design_.ray_bits() + 1);
+               }),
+      plans_("plans", 4) {
+  SC_THREAD(load_thread);
+  SC_THREAD(stepper_thread);
+  SC_THREAD(sampler_thread);
+  SC_THREAD(shader_thread);
+  SC_THREAD(compositor_thread);
+}
+
+void Pe::begin_frame(const FrameJob* job) {
+  job_ = job;
+  frame_seen_ = job->frame;
+  counters_ = {};
+  ready_.clear();
+  sampled_.clear();
+  done_.clear();
+  rng_.seed(job->seed * 1000003ull + static_cast<unsigned long long>(id_));
+  rows_.reset_high_water();
+  samples_.reset_high_water();
+  colours_.reset_high_water();
+  frame_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void Pe::await_frame(int& done_frames, tlm_utils::tlm_quantumkeeper& qk) {
+  while (frame_seen_ < done_frames) sc_core::wait(frame_event_);
+  ++done_frames;
+  qk.reset();
+  advance_to(qk, job_->start);
+}
+
+sc_time Pe::await_done(tlm_utils::tlm_quantumkeeper& qk) { return done_.await(0, qk); }
+
+void Pe::note_high_water(const char* structure, long long bits) {
+  long long& h = counters_.high_water_bits[structure];
+  h = std::max(h, bits);
+}
+
+sc_time Pe::dram_access(tlm::tlm_command command, std::vector<Gather::Run> runs,
+                        std::vector<unsigned char>& bytes, tlm_utils::tlm_quantumkeeper& qk) {
+  std::uint64_t total = 0;
+  for (const Gather::Run& r : runs) total += r.bytes;
+  bytes.resize(total);
+  if (runs.empty()) return clock_of(qk);
+  Gather gather;
+  gather.runs = std::move(runs);
+  tlm::tlm_generic_payload trans;
+  trans.set_command(command);
+  trans.set_address(gather.runs.front().address);
+  trans.set_data_ptr(bytes.data());
+  trans.set_data_length(static_cast<unsigned>(total));
+  trans.set_streaming_width(static_cast<unsigned>(total));
+  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  trans.set_extension(&gather);
+  sc_time delay = qk.get_local_time();
+  dram->b_transport(trans, delay);
+  trans.clear_extension(&gather);
+  if (trans.is_response_error()) SC_REPORT_FATAL("erp/pe", "DRAM access failed");
+  return sc_core::sc_time_stamp() + delay;
+}
+
+// ---------------------------------------------------------------------------- load
+void Pe::load_thread() {
+  tlm_utils::tlm_quantumkeeper qk;
+  int frames = 0;
+  while (true) {
+    await_frame(frames, qk);
+    const FrameJob& job = *job_;
+    const hw::FrameRegisters& regs = *job.regs;
+    const int P = design_.pes, n = job.slices;
+    const bool shading = regs.shader.phong;
+    const int planes = design_.double_banks ? 2 : 1;
+    const int used_own = shading ? 3 : (design_.double_banks ? 2 : 1);
+    const int nx = regs.dims[0];
+    columns_ = (nx - id_ + P - 1) / P;
+    rows_count_ = regs.dims[1];
+    const std::size_t voxels = static_cast<std::size_t>(columns_) * rows_count_;
+    for (auto& s : own_) s.index = -1;
+    gradient_done_.assign(static_cast<std::size_t>(n), sc_core::SC_ZERO_TIME);
+    std::vector<Stamp> halo(static_cast<std::size_t>(n));  // both neighbours' columns in
+    sc_time gradient_free = job.start;
+    const int right_from = (id_ + 1) % P, left_from = (id_ - 1 + P) % P;
+    const int right_shift = id_ == P - 1 ? 1 : 0, left_shift = id_ == 0 ? 1 : 0;
+    // Neighbour columns lined up with this PE's: x + 1 and x - 1 of each own column x.
+    auto line_up = [&](const std::vector<std::uint16_t>& sent, int shift, bool right,
+                       std::vector<std::uint16_t>& into) {
+      into.assign(voxels, 0);
+      const int sender_columns = static_cast<int>(sent.size()) / std::max(1, rows_count_);
+      for (int lx = 0; lx < columns_; ++lx) {
+        const int c = right ? lx + shift : lx - shift;
+        if (c < 0 || c >= sender_columns) continue;
+        std::copy_n(&sent[static_cast<std::size_t>(c) * rows_count_], rows_count_,
+                    &into[static_cast<std::size_t>(lx) * rows_count_]);
+      }
+    };
+    // The gradient unit over slice `index`, as the next slice streams in (or alone).
+    auto gradients = [&](int index, Stamp with) {
+      sc_time start = std::max({gradient_free, with.first, halo[index].first});
+      if (index >= planes) start = std::max(start, sampled_.await(index - planes, qk));
+      const sc_time end =
+          std::max({start + cycles(static_cast<long long>(voxels) * design_.timing.ii), with.last,
+                    halo[index].last}) +
+          cycles(design_.timing.gradient);
+      gradient_free = end;
+      gradient_done_[index] = end;
+      std::vector<Gradient>& plane = gradient_[index % planes];
+      plane.resize(voxels);
+      const int z = job.z_of(index), nz = regs.dims[2];
+      auto slot_of = [&](int zz) -> const std::vector<std::uint16_t>& {
+        for (const VoxelSlot& s : own_) {
+          if (s.z == zz && s.index >= 0) return s.v;
+        }
+        SC_REPORT_FATAL("erp/pe", "gradient: a slice of the stencil is not in the column banks");
+        return own_[0].v;
+      };
+      const std::vector<std::uint16_t>& here = slot_of(z);
+      const std::vector<std::uint16_t>& before = slot_of(z > 0 ? z - 1 : z);
+      const std::vector<std::uint16_t>& after = slot_of(z < nz - 1 ? z + 1 : z);
+      const std::vector<std::uint16_t>& left = left_[index % 2].v;
+      const std::vector<std::uint16_t>& right = right_[index % planes].v;
+      const bool z_border = z == 0 || z == nz - 1;
+      const int ny = rows_count_;
+      for (int lx = 0; lx < columns_; ++lx) {
+        const int x = lx * P + id_;
+        const bool x_border = x == 0 || x == nx - 1;
+        const std::size_t c = static_cast<std::size_t>(lx) * ny;
+        for (int y = 0; y < ny; ++y) {
+          const std::size_t i = c + y;
+          const std::int32_t v_before = x > 0 ? left[i] : here[i];
+          const std::int32_t v_after = x < nx - 1 ? right[i] : here[i];
+          const int y0 = y > 0 ? y - 1 : y, y1 = y < ny - 1 ? y + 1 : y;
+          plane[i] = {hw::gradient_component(v_before, v_after, x_border),
+                      hw::gradient_component(here[c + y0], here[c + y1], y == 0 || y == ny - 1),
+                      hw::gradient_component(before[i], after[i], z_border)};
+        }
+      }
+      note_high_water("gradient_planes", static_cast<long long>(std::min(index + 1, planes)) *
+                                             static_cast<long long>(voxels) * 3 *
+                                             design_.gradient_bits());
+      // The right neighbour needs this plane for its footprints' x + 1 column.
+      Message m;
+      m.kind = MessageKind::kGradients;
+      m.slice = index;
+      m.gradients = plane;
+      ring_.send(id_, -1, std::move(m), {start + cycles(design_.timing.gradient), end});
+      Stamp gs;
+      Message g = mailbox.take(message_key(index, MessageKind::kGradients), right_from, gs, qk);
+      std::vector<Gradient>& into = right_gradient_[index % planes];
+      into.assign(voxels, {0, 0, 0});
+      const int sender_columns = static_cast<int>(g.gradients.size()) / std::max(1, ny);
+      for (int lx = 0; lx < columns_; ++lx) {
+        const int src = lx + right_shift;
+        if (src >= sender_columns) continue;
+        std::copy_n(&g.gradients[static_cast<std::size_t>(src) * ny], ny,
+                    &into[static_cast<std::size_t>(lx) * ny]);
+      }
+      note_high_water("neighbour_gradients", static_cast<long long>(std::min(index + 1, planes)) *
+                                                 static_cast<long long>(voxels) * 3 *
+                                                 design_.gradient_bits());
+      ready_.publish(index, std::max({end, gs.last, halo[index].last}));
+    };
+
+    for (int k = 0; k < n; ++k) {
+      // A bank slot for slice k: the slice `used_own` back must be sampled and, with shading,
+      // out of the gradient stencil.
+      sc_time free = clock_of(qk);
+      if (k >= used_own) {
+        free = std::max(free, sampled_.await(k - used_own, qk));
+        if (shading) free = std::max(free, gradient_done_[k - used_own + 1]);
+      }
+      advance_to(qk, free);
+      // The distributor writes straight into the bank: it streams the slice once every PE's is
+      // free.
+      bank_free.publish(job.slice_base + k, free);
+      Stamp stamp;
+      ColumnShare share = shares.get(stamp, qk);
+      VoxelSlot& slot = own_[k % 3];
+      slot.index = k, slot.z = share.z;
+      slot.v = std::move(share.voxels);
+      note_high_water("column_banks", static_cast<long long>(std::min(k + 1, used_own)) *
+                                          static_cast<long long>(voxels) * design_.voxel_bits());
+      for (int to : {+1, -1}) {
+        Message m;
+        m.kind = to > 0 ? MessageKind::kLeftColumns : MessageKind::kRightColumns;
+        m.slice = k;
+        m.voxels = slot.v;
+        ring_.send(id_, to, std::move(m), stamp);
+      }
+      // The slice before, streamed with this one through the gradient unit.
+      if (shading && k >= 1) gradients(k - 1, stamp);
+      // Neighbour columns of slice k: x + 1 needs the sampler done with the slot's last slice.
+      if (k >= planes) advance_to(qk, sampled_.await(k - planes, qk));
+      Stamp rs, ls;
+      Message r = mailbox.take(message_key(k, MessageKind::kRightColumns), right_from, rs, qk);
+      line_up(r.voxels, right_shift, true, right_[k % planes].v);
+      Message l = mailbox.take(message_key(k, MessageKind::kLeftColumns), left_from, ls, qk);
+      line_up(l.voxels, left_shift, false, left_[k % 2].v);
+      halo[k] = {std::max({stamp.first, rs.first, ls.first}),
+                 std::max({stamp.last, rs.last, ls.last})};
+      note_high_water("neighbour_columns",
+                      static_cast<long long>(std::min(k + 1, 2) + std::min(k + 1, planes)) *
+                          static_cast<long long>(voxels) * design_.voxel_bits());
+      advance_to(qk, stamp.last);
+      if (!shading) ready_.publish(k, halo[k].last + cycles(1));
+    }
+    if (shading) gradients(n - 1, {clock_of(qk), clock_of(qk)});
+  }
+}
+
+}  // namespace erp::tlm_model

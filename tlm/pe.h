@@ -1,0 +1,176 @@
+#pragma once
+// One processing element, instantiated P times. Its units are processes joined by FIFOs:
+//   load      column banks <- distributor; neighbour columns over the ring; the gradient unit
+//             (central differences of the slice before, streamed as the next slice arrives)
+//   stepper   every window ray's position on each slice (the region registers); which ray
+//             columns this PE owns (rule 3: the footprint's base voxel column mod P)
+//   sampler   bilinear samples and gradients from its own columns and the neighbour's
+//   shader    classification, Phong, the transparency test
+//   compositor  the termination test and "over" into its compositing-buffer bank; between
+//             slices the ray columns that change owner move over the ring; between regions
+//             its resampler lane merges (b2f) or splits (f2b)
+// The arithmetic is the hls/ kernels'; the timing is each unit's II and latency over the
+// stamps its inputs carry.
+
+#include <tlm_utils/simple_initiator_socket.h>
+// <tlm.h> first: the quantum keeper needs SystemC declared.
+#include <tlm.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <systemc>
+#include <vector>
+
+#include "hls/golden/golden.h"
+#include "tlm/design_point.h"
+#include "tlm/dram.h"
+#include "tlm/frame_job.h"
+#include "tlm/pe_messages.h"
+#include "tlm/ray_bank.h"
+#include "tlm/ring.h"
+#include "tlm/slice_sequencer.h"
+#include "tlm/slice_stream.h"
+#include "tlm/timed_channel.h"
+
+namespace erp::tlm_model {
+
+// One slice as the stepper sees it: every window ray's position along each axis, the
+// in-volume run, and which PE holds each window column.
+struct SlicePlan {
+  int index = 0, z = 0, region = 0;
+  bool first_of_region = false;
+  std::vector<hw::AxisPosition> x, y;
+  int x_first = 0, x_last = -1, y_first = 0, y_last = -1;
+  std::vector<std::int8_t> owner;  // per window column
+  std::vector<int> own;            // this PE's in-volume columns, in order
+};
+using PlanPtr = std::shared_ptr<const SlicePlan>;
+
+// A scanline of a PE's rays through its stages; `end` closes a slice.
+struct RowBurst {
+  PlanPtr plan;
+  int ky = 0;
+  bool end = false;
+};
+struct SampleBurst {
+  PlanPtr plan;
+  int ky = 0;
+  bool end = false;
+  std::vector<std::uint16_t> samples;
+  std::vector<Gradient> gradients;
+};
+struct ColourBurst {
+  PlanPtr plan;
+  int ky = 0;
+  bool end = false;
+  std::vector<hw::Rgba16> colours;
+  std::vector<std::uint8_t> transparent;
+};
+
+struct PeCounters {
+  long long samples = 0, rays_issued = 0, injected_stall_cycles = 0;
+  sc_time busy;  // the sampler issuing rays
+  // What the PE waited on: the sampler for its banks (the slice path), for the other PEs (the
+  // slice barrier) and for room downstream; the compositor for rays arriving over the ring.
+  sc_time wait_banks, wait_barrier, wait_downstream, wait_links;
+  sc_time waiting() const { return wait_banks + wait_barrier + wait_downstream; }
+  sc_time done;  // the PE's last write of the frame
+  std::map<std::string, long long> high_water_bits;
+  sc_time resample;  // the resampler lane at region boundaries and the final combine
+  bool bank_fault_fired = false, owner_fault_fired = false;
+  long long missing_columns = 0, stray_columns = 0;  // only after an injected fault
+};
+
+class Pe : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_initiator_socket<Pe> dram;
+  TimedFifo<ColumnShare> shares;  // the distributor's port into the column banks
+  TimedSignal bank_free;          // per slice (slice-path count): its column bank is free
+  Mailbox<Message> mailbox;       // what the ring delivers here
+
+  SC_HAS_PROCESS(Pe);
+  Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ring,
+     SliceSequencer& sequencer, Barrier& combine_barrier);
+
+  void begin_frame(const FrameJob* job);
+  const PeCounters& counters() const { return counters_; }
+  // Blocks until the PE has finished the frame; its finishing time.
+  sc_time await_done(tlm_utils::tlm_quantumkeeper& qk);
+
+ private:
+  // Units (one SC_THREAD each).
+  void load_thread();
+  void stepper_thread();
+  void sampler_thread();
+  void shader_thread();
+  void compositor_thread();
+  // Waits for the next frame's job (each unit counts the frames it has done).
+  void await_frame(int& done_frames, tlm_utils::tlm_quantumkeeper& qk);
+
+  // stepper
+  PlanPtr make_plan(int index, std::unique_ptr<hw::AxisStepper>& sx,
+                    std::unique_ptr<hw::AxisStepper>& sy);
+  int owner_of(const hw::AxisPosition& x) const;
+  // compositor
+  void begin_window(const SlicePlan& plan);
+  // Between two slices of a region: the columns that change owner, out and in; the stamp of
+  // what came in.
+  Stamp migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
+                tlm_utils::tlm_quantumkeeper& qk);
+  // Between regions: the resampler lane's merge (b2f) or split (f2b) into the other bank;
+  // when the new window is ready.
+  sc_time resample(const SlicePlan& before, const SlicePlan& after,
+                   tlm_utils::tlm_quantumkeeper& qk);
+  // Front to back, leaving a region: the opacity in front absorbs the region's part, and the
+  // part goes to DRAM.
+  sc_time end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk);
+  sc_time write_columns(int region, tlm_utils::tlm_quantumkeeper& qk);
+  sc_time combine(tlm_utils::tlm_quantumkeeper& qk);
+  sc_time dram_access(tlm::tlm_command command, std::vector<Gather::Run> runs,
+                      std::vector<unsigned char>& bytes, tlm_utils::tlm_quantumkeeper& qk);
+  void note_high_water(const char* structure, long long bits);
+  sc_time cycles(long long n) const { return n * period_; }
+
+  const int id_;
+  const DesignPoint& design_;
+  Ring& ring_;
+  SliceSequencer& sequencer_;
+  Barrier& combine_barrier_;
+  const sc_time period_;
+  const FrameJob* job_ = nullptr;
+  int frame_seen_ = -1;
+  sc_core::sc_event frame_event_;
+
+  // Between the units.
+  TimedFifo<RowBurst> rows_;
+  TimedFifo<SampleBurst> samples_;
+  TimedFifo<ColourBurst> colours_;
+  TimedFifo<PlanPtr> plans_;  // stepper -> compositor
+  TimedSignal ready_;         // per slice: its banks, neighbours and gradients are in
+  TimedSignal sampled_;       // per slice: the sampler is done with its banks
+  TimedSignal done_;          // the frame's end
+
+  // Column banks (own voxel columns of up to three slices), neighbour columns, gradient planes
+  // and the right neighbour's gradients; indexed by slot.
+  struct VoxelSlot {
+    int index = -1, z = -1;
+    std::vector<std::uint16_t> v;  // column-major, this PE's columns
+  };
+  std::array<VoxelSlot, 3> own_;
+  std::array<VoxelSlot, 2> left_, right_;  // x - 1 and x + 1 of each own column
+  std::array<std::vector<Gradient>, 2> gradient_, right_gradient_;
+  int columns_ = 0, rows_count_ = 0;  // this PE's voxel columns of a slice, and its rows
+  std::vector<sc_time> gradient_done_;
+
+  hw::ShaderTables tables_;
+  RayBank banks_[2];
+  int bank_ = 0;  // the current region's bank
+  std::mt19937_64 rng_;
+  PeCounters counters_;
+};
+
+}  // namespace erp::tlm_model

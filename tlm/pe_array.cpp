@@ -1,0 +1,116 @@
+#include "tlm/pe_array.h"
+
+#include <string>
+
+#include "tlm/register_map.h"
+
+namespace erp::tlm_model {
+
+PeArray::PeArray(sc_core::sc_module_name name, const DesignPoint& design,
+                 const VolumeLayout& layout, ControlBlock& control, Dram& dram)
+    : sc_core::sc_module(name),
+      design_(design),
+      control_(control),
+      dram_(dram),
+      stream_("slice_stream", 1),
+      fetcher_("fetcher", design, layout, stream_) {
+  ring_ =
+      std::make_unique<Ring>(design, [this](int to, long long key, int from, Message&& m, Stamp s) {
+        pes_[static_cast<std::size_t>(to)]->mailbox.deliver(key, from, std::move(m), s);
+      });
+  std::vector<TimedFifo<ColumnShare>*> ports;
+  std::vector<TimedSignal*> banks_free;
+  for (int p = 0; p < design.pes; ++p) {
+    pes_.push_back(std::make_unique<Pe>(("pe" + std::to_string(p)).c_str(), p, design, *ring_,
+                                        sequencer_, combine_barrier_));
+    pes_.back()->dram.bind(dram.socket);
+    ports.push_back(&pes_.back()->shares);
+    banks_free.push_back(&pes_.back()->bank_free);
+  }
+  fetcher_.dram.bind(dram.socket);
+  distributor_ = std::make_unique<Distributor>("distributor", design, stream_, ports, banks_free);
+  fetcher_.set_path(&distributor_->ready_for);
+  SC_THREAD(control_thread);
+}
+
+void PeArray::trace(sc_core::sc_trace_file* file) {
+  sc_core::sc_trace(file, slice_, "slice");
+  sc_core::sc_trace(file, samples_, "samples");
+}
+
+void PeArray::control_thread() {
+  tlm_utils::tlm_quantumkeeper qk;
+  const sc_time period(design_.period_ns(), sc_core::SC_NS);
+  while (true) {
+    sc_core::wait(control_.start);
+    qk.reset();
+    regs_ = std::make_unique<hw::FrameRegisters>(decode_frame(control_.frame_words()));
+    tables_ = std::make_unique<hw::ShaderTables>();
+    decode_tables(control_.table_words(), regs_->formats, *tables_);
+    auto job = std::make_unique<FrameJob>();
+    job->frame = frame_;
+    job->regs = regs_.get();
+    job->tables = tables_.get();
+    job->start = clock_of(qk);
+    job->slices = regs_->dims[2];
+    job->slice_base = slices_done_;
+    job->region_of.resize(static_cast<std::size_t>(job->slices));
+    for (int i = 0; i < static_cast<int>(regs_->regions.size()); ++i) {
+      const hw::RegionRegisters& r = regs_->regions[static_cast<std::size_t>(i)];
+      for (int z = r.slice_first; z <= r.slice_last; ++z) {
+        const int index = regs_->front_to_back ? z : job->slices - 1 - z;
+        job->region_of[static_cast<std::size_t>(index)] = i;
+      }
+    }
+    job->part_base = part_bases(*regs_);
+    job->fault = fault;
+    job->stall_probability = stall_probability;
+    job->seed = seed + static_cast<unsigned long long>(frame_);
+    job->on_slice = [this, slices = job->slices](int slice, long long samples) {
+      slice_.write(slice);
+      samples_.write(static_cast<double>(samples));
+      if (progress) progress(slice + 1, slices);
+    };
+    if (fault.kind == FaultPlan::Kind::kLink) ring_->arm_link_fault(fault.slice);
+    dram_.reset_counters();
+    ring_->reset_counters();
+    distributor_->reset_counters();
+    sequencer_.begin_frame(design_.pes, job->slices, job->start, design_.timing.sequencer * period);
+    combine_barrier_.begin_frame(design_.pes, design_.timing.sequencer * period);
+    job_ = std::move(job);
+    fetcher_.begin_frame(regs_.get(), job_->start, job_->slice_base);
+    for (auto& pe : pes_) pe->begin_frame(job_.get());
+    sc_time end = job_->start;
+    for (auto& pe : pes_) end = std::max(end, pe->await_done(qk));
+    advance_to(qk, end);
+    qk.sync();
+    FrameCounters c;
+    c.start = job_->start;
+    c.end = end;
+    c.dram = dram_.counters();
+    c.fetcher = fetcher_.counters();
+    c.distributor = distributor_->counters();
+    c.links = ring_->links();
+    c.max_hop = ring_->max_hop();
+    c.non_neighbour_words = ring_->non_neighbour_words();
+    c.fault_fired = ring_->fault_fired();
+    for (auto& pe : pes_) {
+      const PeCounters& pc = pe->counters();
+      c.pes.push_back(pc);
+      c.samples += pc.samples;
+      for (const auto& [name, bits] : pc.high_water_bits) {
+        long long& h = c.high_water_bits[name];
+        h = std::max(h, bits);
+      }
+      c.fault_fired = c.fault_fired || pc.bank_fault_fired || pc.owner_fault_fired;
+      c.missing_columns += pc.missing_columns;
+      c.stray_columns += pc.stray_columns;
+    }
+    if (on_done) on_done(frame_, c);
+    ++frame_;
+    slices_done_ += job_->slices;
+    control_.set_done();
+  }
+}
+
+}  // namespace erp::tlm_model

@@ -1,0 +1,427 @@
+// The PE's compositor: its compositing-buffer banks, the ray columns that move between PEs,
+// its resampler lane between regions, and the frame's end (baseplane or region parts to DRAM,
+// the front-to-back combine).
+#include <algorithm>
+#include <set>
+
+#include "tlm/pe.h"
+#include "tlm/ray_words.h"
+
+namespace erp::tlm_model {
+namespace {
+
+// The window-local centre of new column j of a merge from `src` into `dst`.
+int merge_centre(const hw::RegionRegisters& src, const hw::RegionRegisters& dst, int j) {
+  return 2 * (dst.x.first + j) - src.shift_x - src.x.first;
+}
+
+}  // namespace
+
+void Pe::begin_window(const SlicePlan& plan) {
+  const hw::FrameRegisters& regs = *job_->regs;
+  const hw::RegionRegisters& r = regs.regions[plan.region];
+  bank_ = 0;
+  banks_[0].reset(r.x.count, r.y.count, regs.front_to_back);
+  banks_[1].reset(0, 0, regs.front_to_back);
+  for (int kx = 0; kx < r.x.count; ++kx) {
+    if (plan.owner[static_cast<std::size_t>(kx)] == id_) banks_[0].create(kx);
+  }
+}
+
+Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
+                  tlm_utils::tlm_quantumkeeper& qk) {
+  const FrameJob& job = *job_;
+  RayBank& bank = banks_[bank_];
+  const int columns = bank.columns();
+  const bool faults = job.fault.kind != FaultPlan::Kind::kNone;
+  std::map<int, Message> out;
+  std::set<int> from;
+  for (int kx = 0; kx < columns; ++kx) {
+    const int was = before.owner[static_cast<std::size_t>(kx)];
+    const int will = after.owner[static_cast<std::size_t>(kx)];
+    if (was != id_ && will == id_) from.insert(was);
+    if (was == id_ && will != id_) {
+      Message& m = out[will];
+      m.kind = MessageKind::kMigration;
+      m.slice = after.index;
+      std::unique_ptr<RayColumn> c = bank.take(kx);
+      if (!c) {
+        if (!faults) SC_REPORT_FATAL("erp/pe", "migration: a column this PE owns is not here");
+        ++counters_.missing_columns;
+        continue;
+      }
+      int to = will;
+      if (job.fault.kind == FaultPlan::Kind::kOwner && id_ == 0 && !counters_.owner_fault_fired &&
+          after.index >= job.fault.slice && !c->empty()) {
+        // The wrong neighbour: the adjacent PE on the other side.
+        const int away = ring_.steps_between(id_, will) > 0 ? -1 : 1;
+        to = (id_ + away + design_.pes) % design_.pes;
+        counters_.owner_fault_fired = true;
+      }
+      if (to == will) {
+        m.columns.push_back(std::move(*c));
+      } else {
+        Message& wrong = out[to];
+        wrong.kind = MessageKind::kMigration;
+        wrong.slice = after.index;
+        wrong.columns.push_back(std::move(*c));
+      }
+    }
+  }
+  for (auto& [to, m] : out) ring_.send(id_, ring_.steps_between(id_, to), std::move(m), sent);
+  Stamp in{clock_of(qk), clock_of(qk)};
+  for (int q : from) {
+    Stamp s;
+    Message m = mailbox.take(message_key(after.index, MessageKind::kMigration), q, s, qk);
+    in.first = std::max(in.first, s.first);
+    in.last = std::max(in.last, s.last);
+    for (RayColumn& c : m.columns) {
+      if (after.owner[static_cast<std::size_t>(c.column)] != id_) {
+        ++counters_.stray_columns;  // misrouted: not this PE's to keep
+        continue;
+      }
+      bank.put(std::make_unique<RayColumn>(std::move(c)));
+    }
+  }
+  for (int kx = 0; kx < columns; ++kx) {
+    if (after.owner[static_cast<std::size_t>(kx)] == id_ && !bank.find(kx)) {
+      if (!faults) SC_REPORT_FATAL("erp/pe", "migration: a column did not arrive");
+      ++counters_.missing_columns;
+      bank.create(kx);
+    }
+  }
+  return in;
+}
+
+sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after,
+                     tlm_utils::tlm_quantumkeeper& qk) {
+  const FrameJob& job = *job_;
+  const hw::FrameRegisters& regs = *job.regs;
+  const hw::Formats& f = regs.formats;
+  const bool f2b = regs.front_to_back;
+  const hw::RegionRegisters& src = regs.regions[before.region];
+  const hw::RegionRegisters& dst = regs.regions[after.region];
+  RayBank& old_bank = banks_[bank_];
+  RayBank& new_bank = banks_[1 - bank_];
+  new_bank.reset(dst.x.count, dst.y.count, f2b);
+  // The source columns each new column reads: a merge's 3 around its centre, a split's 2
+  // parents (the same twice when the child continues one).
+  auto taps = [&](int j, int out[3]) {
+    if (!f2b) {
+      const int c = merge_centre(src, dst, j);
+      out[0] = c - 1, out[1] = c, out[2] = c + 1;
+      return 3;
+    }
+    int p[2];
+    hw::split_parents(dst.x.first + j, dst.shift_x, p);
+    out[0] = p[0] - src.x.first, out[1] = p[1] - src.x.first;
+    return 2;
+  };
+  const MessageKind kind = f2b ? MessageKind::kSplitTaps : MessageKind::kMergeTaps;
+  std::map<int, std::set<int>> send;  // destination -> source columns
+  std::set<int> from, read;
+  for (int j = 0; j < dst.x.count; ++j) {
+    const int o = after.owner[static_cast<std::size_t>(j)];
+    int t[3];
+    const int n = taps(j, t);
+    for (int i = 0; i < n; ++i) {
+      if (t[i] < 0 || t[i] >= src.x.count) continue;
+      const int holder = before.owner[static_cast<std::size_t>(t[i])];
+      if (holder == id_ && o != id_) send[o].insert(t[i]);
+      if (o == id_ && holder != id_) from.insert(holder);
+      if (o == id_) read.insert(t[i]);
+    }
+  }
+  const sc_time now = clock_of(qk);
+  for (auto& [to, columns] : send) {
+    Message m;
+    m.kind = kind;
+    m.slice = after.index;
+    for (int c : columns) {
+      const RayColumn* col = old_bank.find(c);
+      if (!col) continue;  // lost to an injected fault
+      // A merge reads the rays, a split only the opacity in front.
+      m.columns.push_back(*col);
+      if (f2b) {
+        m.columns.back().rays.clear();
+      } else {
+        m.columns.back().front.clear();
+      }
+    }
+    ring_.send(id_, ring_.steps_between(id_, to), std::move(m), {now, now});
+  }
+  // The neighbours' columns, streamed into the lane's line buffers.
+  std::map<int, RayColumn> received;
+  Stamp in{now, now};
+  for (int q : from) {
+    Stamp s;
+    Message m = mailbox.take(message_key(after.index, kind), q, s, qk);
+    in.first = std::max(in.first, s.first), in.last = std::max(in.last, s.last);
+    for (RayColumn& c : m.columns) received[c.column] = std::move(c);
+  }
+  auto source = [&](int c) -> const RayColumn* {
+    if (c < 0 || c >= src.x.count) return nullptr;
+    if (const RayColumn* own = old_bank.find(c)) return own;
+    auto it = received.find(c);
+    return it == received.end() ? nullptr : &it->second;
+  };
+  long long rays = 0;
+  for (int j = 0; j < dst.x.count; ++j) {
+    if (after.owner[static_cast<std::size_t>(j)] != id_) continue;
+    RayColumn& out = new_bank.create(j);
+    int t[3];
+    taps(j, t);
+    if (!f2b) {
+      const RayColumn* cols[3] = {source(t[0]), source(t[1]), source(t[2])};
+      for (int jy = 0; jy < dst.y.count; ++jy) {
+        const int cy = 2 * (dst.y.first + jy) - src.shift_y - src.y.first;
+        hw::MergeWindow w;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = 0; dx < 3; ++dx) {
+            const int row = cy + dy;
+            hw::Rgba16& tap = w.tap[(dy + 1) * 3 + dx];
+            tap = {};
+            if (cols[dx] && row >= 0 && row < src.y.count)
+              tap = cols[dx]->rays[static_cast<std::size_t>(row)];
+          }
+        }
+        out.rays[static_cast<std::size_t>(jy)] = hw::bartlett_filter(w, f);
+      }
+    } else {
+      const RayColumn* cols[2] = {source(t[0]), source(t[1])};
+      for (int jy = 0; jy < dst.y.count; ++jy) {
+        int py[2];
+        hw::split_parents(dst.y.first + jy, dst.shift_y, py);
+        hw::SplitWindow w;
+        for (int iy = 0; iy < 2; ++iy) {
+          const int row = py[iy] - src.y.first;
+          for (int ix = 0; ix < 2; ++ix) {
+            hw::Rgba16& tap = w.tap[iy * 2 + ix];
+            tap = {};
+            if (cols[ix] && row >= 0 && row < src.y.count)
+              tap.a = cols[ix]->front[static_cast<std::size_t>(row)];
+          }
+        }
+        out.front[static_cast<std::size_t>(jy)] = hw::split_filter(w, f).a;
+      }
+    }
+    rays += dst.y.count;
+  }
+  const long long slot_bits = design_.ray_bits() + (f2b ? design_.opacity_bits() : 0);
+  note_high_water("resampler_line_buffers", 3 * static_cast<long long>(read.size()) * slot_bits);
+  note_high_water("compositing_buffer", (old_bank.rays_held() + new_bank.rays_held()) * slot_bits);
+  old_bank.reset(0, 0, f2b);
+  bank_ = 1 - bank_;
+  const sc_time start = std::max(now, in.first);
+  const sc_time end = std::max(start + cycles(rays * design_.timing.ii), in.last) +
+                      cycles(design_.timing.resampler);
+  counters_.resample += end - now;
+  return end;
+}
+
+sc_time Pe::write_columns(int region, tlm_utils::tlm_quantumkeeper& qk) {
+  RayBank& bank = banks_[bank_];
+  const int bits = job_->regs->formats.accum_bits, bytes = design_.ray_bytes();
+  std::vector<Gather::Run> runs;
+  std::vector<unsigned char> data;
+  std::vector<const RayColumn*> held;
+  for (int kx = 0; kx < bank.columns(); ++kx) {
+    if (const RayColumn* c = bank.find(kx)) held.push_back(c);
+  }
+  data.resize(held.size() * static_cast<std::size_t>(bank.rows()) * bytes);
+  std::size_t at = 0;
+  for (const RayColumn* c : held) {
+    runs.push_back({job_->part_base[static_cast<std::size_t>(region)] +
+                        static_cast<std::uint64_t>(c->column) * bank.rows() * bytes,
+                    static_cast<std::uint32_t>(bank.rows() * bytes)});
+    for (const hw::Rgba16& r : c->rays) pack_ray(r, bits, &data[at], bytes), at += bytes;
+  }
+  return dram_access(tlm::TLM_WRITE_COMMAND, std::move(runs), data, qk);
+}
+
+sc_time Pe::end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk) {
+  RayBank& bank = banks_[bank_];
+  const hw::Formats& f = job_->regs->formats;
+  for (int kx = 0; kx < bank.columns(); ++kx) {
+    RayColumn* c = bank.find(kx);
+    if (!c) continue;
+    for (std::size_t k = 0; k < c->rays.size(); ++k) {
+      c->front[k] = hw::opacity_through(c->front[k], c->rays[k].a, f);
+    }
+  }
+  return write_columns(region, qk);
+}
+
+sc_time Pe::combine(tlm_utils::tlm_quantumkeeper& qk) {
+  // Front to back, from the back: region i-1's part under the merge of region i's, lane by lane
+  // (new column j on lane j mod P), reading and writing the parts in DRAM.
+  const FrameJob& job = *job_;
+  const hw::FrameRegisters& regs = *job.regs;
+  const hw::Formats& f = regs.formats;
+  const int bits = f.accum_bits, bytes = design_.ray_bytes(), P = design_.pes;
+  sc_time t = clock_of(qk);
+  const int regions = static_cast<int>(regs.regions.size());
+  for (int i = regions - 1; i >= 1; --i) {
+    advance_to(qk, combine_barrier_.await(i + 1, qk));
+    const hw::RegionRegisters &src = regs.regions[i], &dst = regs.regions[i - 1];
+    std::vector<int> mine;
+    for (int j = id_; j < dst.x.count; j += P) mine.push_back(j);
+    std::vector<Gather::Run> runs;
+    for (int j : mine) {
+      const int c = merge_centre(src, dst, j);
+      for (int t3 = std::max(0, c - 1); t3 <= std::min(src.x.count - 1, c + 1); ++t3) {
+        runs.push_back({job.part_base[i] + static_cast<std::uint64_t>(t3) * src.y.count * bytes,
+                        static_cast<std::uint32_t>(src.y.count * bytes)});
+      }
+      runs.push_back({job.part_base[i - 1] + static_cast<std::uint64_t>(j) * dst.y.count * bytes,
+                      static_cast<std::uint32_t>(dst.y.count * bytes)});
+    }
+    std::vector<unsigned char> in;
+    const sc_time read_done = dram_access(tlm::TLM_READ_COMMAND, runs, in, qk);
+    std::vector<Gather::Run> write_runs;
+    std::vector<unsigned char> out;
+    std::size_t at = 0;
+    long long rays = 0;
+    for (int j : mine) {
+      const int c = merge_centre(src, dst, j);
+      const unsigned char* cols[3] = {nullptr, nullptr, nullptr};
+      for (int t3 = std::max(0, c - 1); t3 <= std::min(src.x.count - 1, c + 1); ++t3) {
+        cols[t3 - (c - 1)] = &in[at];
+        at += static_cast<std::size_t>(src.y.count) * bytes;
+      }
+      const unsigned char* front = &in[at];
+      at += static_cast<std::size_t>(dst.y.count) * bytes;
+      write_runs.push_back(
+          {job.part_base[i - 1] + static_cast<std::uint64_t>(j) * dst.y.count * bytes,
+           static_cast<std::uint32_t>(dst.y.count * bytes)});
+      const std::size_t base = out.size();
+      out.resize(base + static_cast<std::size_t>(dst.y.count) * bytes);
+      for (int jy = 0; jy < dst.y.count; ++jy) {
+        const int cy = 2 * (dst.y.first + jy) - src.shift_y - src.y.first;
+        hw::MergeWindow w;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = 0; dx < 3; ++dx) {
+            const int row = cy + dy;
+            hw::Rgba16& tap = w.tap[(dy + 1) * 3 + dx];
+            tap = {};
+            if (cols[dx] && row >= 0 && row < src.y.count) {
+              tap = unpack_ray(cols[dx] + static_cast<std::size_t>(row) * bytes, bits);
+            }
+          }
+        }
+        const hw::Rgba16 behind = hw::bartlett_filter(w, f);
+        const hw::Rgba16 part = unpack_ray(front + static_cast<std::size_t>(jy) * bytes, bits);
+        pack_ray(hw::composite_b2f(behind, part, f), bits,
+                 &out[base + static_cast<std::size_t>(jy) * bytes], bytes);
+      }
+      rays += dst.y.count;
+    }
+    const sc_time lane_start = clock_of(qk);
+    advance_to(qk, read_done);
+    advance_to(qk, clock_of(qk) + cycles(rays * design_.timing.ii + design_.timing.resampler));
+    counters_.resample += clock_of(qk) - lane_start;
+    t = dram_access(tlm::TLM_WRITE_COMMAND, std::move(write_runs), out, qk);
+    combine_barrier_.arrive(i, t);
+  }
+  return t;
+}
+
+void Pe::compositor_thread() {
+  tlm_utils::tlm_quantumkeeper qk;
+  int frames = 0;
+  while (true) {
+    await_frame(frames, qk);
+    const FrameJob& job = *job_;
+    const hw::FrameRegisters& regs = *job.regs;
+    const hw::Formats& f = regs.formats;
+    const bool f2b = regs.front_to_back;
+    const int ii = design_.timing.ii;
+    const sc_time latency = cycles(design_.timing.compositor);
+    const long long slot_bits = design_.ray_bits() + (f2b ? design_.opacity_bits() : 0);
+    std::bernoulli_distribution stall(job.stall_probability);
+    std::uniform_int_distribution<int> stall_length(1, job.max_stall_cycles);
+    Stamp ps;
+    PlanPtr plan = plans_.get(ps, qk);
+    begin_window(*plan);
+    Stamp incoming{clock_of(qk), clock_of(qk)};  // what this slice's rays wait for
+    for (int k = 0; k < job.slices; ++k) {
+      RayBank& bank = banks_[bank_];
+      note_high_water("compositing_buffer", bank.rays_held() * slot_bits);
+      sc_time slice_start = clock_of(qk);
+      bool first = true;
+      while (true) {
+        Stamp s;
+        ColourBurst b = colours_.get(s, qk);
+        if (b.end) break;
+        if (first) {
+          if (incoming.first > clock_of(qk)) counters_.wait_links += incoming.first - clock_of(qk);
+          advance_to(qk, incoming.first);
+          slice_start = clock_of(qk);
+          first = false;
+        }
+        const std::size_t n = b.colours.size();
+        const int ky = b.ky;
+        for (std::size_t i = 0; i < n; ++i) {
+          RayColumn* col = bank.find(b.plan->own[i]);
+          if (!col) SC_REPORT_FATAL("erp/pe", "compositor: a ray column is not in this PE's bank");
+          hw::Rgba16& ray = col->rays[static_cast<std::size_t>(ky)];
+          // The termination test: a ray opaque enough stops sampling (no sample is taken).
+          if (f2b && hw::opacity_through(col->front[static_cast<std::size_t>(ky)], ray.a, f) >=
+                         regs.termination_opacity) {
+            continue;
+          }
+          ++counters_.samples;
+          if (b.transparent[i]) continue;
+          ray = f2b ? hw::composite_f2b(ray, b.colours[i], f)
+                    : hw::composite_b2f(ray, b.colours[i], f);
+        }
+        const sc_time start = clock_of(qk);
+        sc_time end = std::max(start + cycles(static_cast<long long>(n) * ii), s.last);
+        if (job.stall_probability > 0 && stall(rng_)) {
+          const int c = stall_length(rng_);
+          counters_.injected_stall_cycles += c;
+          end += cycles(c);
+        }
+        advance_to(qk, end);
+      }
+      if (incoming.last > clock_of(qk)) counters_.wait_links += incoming.last - clock_of(qk);
+      advance_to(qk, incoming.last);
+      const sc_time done = clock_of(qk) + latency;
+      if (id_ == 0 && job.on_slice) {
+        qk.sync();
+        job.on_slice(k, counters_.samples);
+      }
+      if (k + 1 == job.slices) {
+        advance_to(qk, done);
+        break;
+      }
+      PlanPtr next = plans_.get(ps, qk);
+      if (next->region == plan->region) {
+        incoming = migrate(*plan, *next, {slice_start, done}, qk);
+      } else {
+        advance_to(qk, done);
+        if (f2b) end_region_f2b(plan->region, qk);
+        const sc_time ready = resample(*plan, *next, qk);
+        incoming = {ready, ready};
+      }
+      plan = next;
+    }
+    sc_time end;
+    if (!f2b) {
+      end = write_columns(0, qk);
+    } else {
+      const sc_time written = end_region_f2b(plan->region, qk);
+      combine_barrier_.arrive(static_cast<int>(regs.regions.size()),
+                              std::max(written, clock_of(qk)));
+      end = combine(qk);
+    }
+    advance_to(qk, end);
+    counters_.done = end;
+    note_high_water("stage_fifos", std::max({rows_.high_water_bits(), samples_.high_water_bits(),
+                                             colours_.high_water_bits()}));
+    done_.publish(0, end);
+    qk.sync();
+  }
+}
+
+}  // namespace erp::tlm_model

@@ -1,0 +1,110 @@
+#include "tlm/ring.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace erp::tlm_model {
+
+bool RayColumn::empty() const {
+  for (const hw::Rgba16& r : rays) {
+    if (r.r || r.g || r.b || r.a) return false;
+  }
+  for (std::uint32_t f : front) {
+    if (f) return false;
+  }
+  return true;
+}
+
+Ring::Ring(const DesignPoint& design, Deliver deliver)
+    : design_(design),
+      deliver_(std::move(deliver)),
+      P_(design.pes),
+      right_(design.pes),
+      left_(design.pes),
+      right_free_(design.pes),
+      left_free_(design.pes) {}
+
+int Ring::steps_between(int from, int to) const {
+  int steps = ((to - from) % P_ + P_) % P_;
+  if (steps > P_ / 2) steps -= P_;
+  if (P_ % 2 == 0 && steps == -P_ / 2) steps = P_ / 2;
+  return steps;
+}
+
+long long Ring::bits_of(const Message& m) const {
+  long long rays = 0, fronts = 0;
+  for (const RayColumn& c : m.columns) {
+    rays += static_cast<long long>(c.rays.size());
+    fronts += static_cast<long long>(c.front.size());
+  }
+  return static_cast<long long>(m.voxels.size()) * design_.voxel_bits() +
+         static_cast<long long>(m.gradients.size()) * 3 * design_.gradient_bits() +
+         rays * design_.ray_bits() + fronts * design_.opacity_bits();
+}
+
+void Ring::send(int from, int steps, Message message, Stamp sent) {
+  const int to = ((from + steps) % P_ + P_) % P_;
+  const long long key = message_key(message.slice, message.kind);
+  if (steps == 0 || P_ == 1) {
+    deliver_(to, key, from, std::move(message), sent);
+    return;
+  }
+  if (fault_slice_ >= 0 && !fault_fired_ && message.kind == MessageKind::kMigration &&
+      message.slice >= fault_slice_) {
+    for (RayColumn& c : message.columns) {
+      for (hw::Rgba16& r : c.rays) {
+        if (r.a == 0 || fault_fired_) continue;
+        r.r ^= 1u << (design_.formats.accum_bits - 2);
+        fault_fired_ = true;
+      }
+    }
+  }
+  long long words = static_cast<long long>(message.voxels.size() + message.gradients.size());
+  for (const RayColumn& c : message.columns) {
+    words += static_cast<long long>(std::max(c.rays.size(), c.front.size()));
+  }
+  const long long bits = bits_of(message);
+  const sc_time period(design_.period_ns(), sc_core::SC_NS);
+  const sc_time duration = ((bits + design_.link_bits - 1) / design_.link_bits) * period;
+  const sc_time latency = design_.link_latency * period;
+  Stamp at = sent;
+  int p = from;
+  const int dir = steps > 0 ? 1 : -1;
+  for (int hop = 0; hop < std::abs(steps); ++hop) {
+    const int link = dir > 0 ? p : (p - 1 + P_) % P_;
+    LinkCounters& c = dir > 0 ? right_[link] : left_[link];
+    sc_time& free = dir > 0 ? right_free_[link] : left_free_[link];
+    const sc_time start = std::max(at.first, free);
+    free = start + duration;
+    c.words += words, c.bits += bits, c.busy += duration;
+    at = {start + latency, std::max(at.last, start + duration) + latency};
+    p = (p + dir + P_) % P_;
+  }
+  max_hop_ = std::max(max_hop_, std::abs(steps));
+  deliver_(to, key, from, std::move(message), at);
+}
+
+std::vector<LinkCounters> Ring::links() const {
+  std::vector<LinkCounters> out(P_ > 1 ? P_ : 0);
+  for (std::size_t l = 0; l < out.size(); ++l) {
+    out[l].words = right_[l].words + left_[l].words;
+    out[l].bits = right_[l].bits + left_[l].bits;
+    out[l].busy = std::max(right_[l].busy, left_[l].busy);
+  }
+  return out;
+}
+
+long long Ring::words() const {
+  long long w = 0;
+  for (const LinkCounters& c : links()) w += c.words;
+  return w;
+}
+
+void Ring::reset_counters() {
+  for (auto& c : right_) c = {};
+  for (auto& c : left_) c = {};
+  max_hop_ = 0;
+  fault_fired_ = false;
+}
+
+}  // namespace erp::tlm_model

@@ -1,0 +1,59 @@
+#pragma once
+// The ring of nearest-neighbour links (rule 1): link p joins PE p and PE p+1 (mod P), one
+// channel each way, link_bits per clock. A message to a PE further away goes hop by hop, each
+// hop occupying its link for the message's length and counted in its words and cycles. A
+// message to the sender itself (P = 1, or a tap a PE already holds) is a local copy.
+
+#include <functional>
+#include <systemc>
+#include <vector>
+
+#include "tlm/design_point.h"
+#include "tlm/pe_messages.h"
+#include "tlm/timed_channel.h"
+
+namespace erp::tlm_model {
+
+struct LinkCounters {
+  long long words = 0, bits = 0;
+  sc_time busy;
+};
+
+class Ring {
+ public:
+  using Deliver = std::function<void(int to, long long key, int from, Message&&, Stamp)>;
+
+  Ring(const DesignPoint& design, Deliver deliver);
+
+  // Sends `message` from PE `from` `steps` hops round the ring (positive: towards higher PE
+  // numbers). `sent` is when its first and last word leave the sender. Words: voxels,
+  // gradients or rays; their bits come from the formats.
+  void send(int from, int steps, Message message, Stamp sent);
+  // The shorter way round from `from` to `to` (to the right on a tie).
+  int steps_between(int from, int to) const;
+
+  // Link fault: the first migrated ray with non-zero opacity in a message of slice `slice` or
+  // later has one bit of its red channel flipped in transit.
+  void arm_link_fault(int slice) { fault_slice_ = slice; }
+  bool fault_fired() const { return fault_fired_; }
+
+  // Per link, both directions together.
+  std::vector<LinkCounters> links() const;
+  long long words() const;
+  int max_hop() const { return max_hop_; }
+  long long non_neighbour_words() const { return 0; }  // nothing moves between PEs but here
+  void reset_counters();
+  long long bits_of(const Message& m) const;
+
+ private:
+  const DesignPoint& design_;
+  Deliver deliver_;
+  int P_;
+  std::vector<LinkCounters> right_, left_;  // link p, rightwards (p -> p+1) and leftwards
+  std::vector<sc_time> right_free_, left_free_;
+  int max_hop_ = 0;
+  int fault_slice_ = -1;
+  bool fault_fired_ = false;
+};
+
+}  // namespace erp::tlm_model

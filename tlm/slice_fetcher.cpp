@@ -1,0 +1,148 @@
+#include "tlm/slice_fetcher.h"
+
+namespace erp::tlm_model {
+
+SliceFetcher::SliceFetcher(sc_core::sc_module_name name, const DesignPoint& design,
+                           const VolumeLayout& layout, TimedFifo<SliceStream>& out)
+    : sc_core::sc_module(name), dram("dram"), design_(design), layout_(layout), out_(out) {
+  SC_THREAD(run);
+}
+
+void SliceFetcher::begin_frame(const hw::FrameRegisters* regs, const sc_time& start,
+                               long long slice_base) {
+  regs_ = regs;
+  start_ = start;
+  slice_base_ = slice_base;
+  counters_ = {};
+  slab_id_ = -1;
+  go_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void SliceFetcher::index_of(int x, int y, int z, int out[3]) const {
+  const int r[3] = {x, y, z};
+  for (int a = 0; a < 3; ++a) {
+    const int axis = regs_->axis[a];
+    out[axis] = regs_->flip[a] ? layout_.dims()[axis] - 1 - r[a] : r[a];
+  }
+}
+
+sc_time SliceFetcher::read(std::vector<Gather::Run> runs, std::uint64_t bytes,
+                           std::vector<unsigned char>& data, tlm_utils::tlm_quantumkeeper& qk) {
+  data.resize(bytes);
+  Gather gather;
+  gather.runs = std::move(runs);
+  tlm::tlm_generic_payload trans;
+  trans.set_command(tlm::TLM_READ_COMMAND);
+  trans.set_address(gather.runs.empty() ? 0 : gather.runs.front().address);
+  trans.set_data_ptr(data.data());
+  trans.set_data_length(static_cast<unsigned>(bytes));
+  trans.set_streaming_width(static_cast<unsigned>(bytes));
+  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  trans.set_extension(&gather);
+  sc_time delay = qk.get_local_time();
+  dram->b_transport(trans, delay);
+  trans.clear_extension(&gather);
+  if (trans.is_response_error()) SC_REPORT_FATAL("erp/fetcher", "DRAM read failed");
+  return sc_core::sc_time_stamp() + delay;
+}
+
+void SliceFetcher::run() {
+  tlm_utils::tlm_quantumkeeper qk;
+  const int vb = layout_.voxel_bytes();
+  const sc_time latency(design_.dram.latency_ns, sc_core::SC_NS);
+  std::vector<unsigned char> bytes;
+  while (true) {
+    sc_core::wait(go_);
+    qk.reset();
+    advance_to(qk, start_);
+    const sc_time first_request = clock_of(qk);
+    const int nx = regs_->dims[0], ny = regs_->dims[1], nz = regs_->dims[2];
+    const bool b2f = !regs_->front_to_back;
+    for (int k = 0; k < nz; ++k) {
+      const int z = b2f ? nz - 1 - k : k;
+      SliceStream s;
+      s.seq = slice_base_ + k;
+      s.index = k, s.z = z, s.nx = nx, s.ny = ny;
+      s.voxels.resize(static_cast<std::size_t>(nx) * ny);
+      // No slice buffer on the path: the read goes out when the distributor can stream the
+      // slice, a first-word latency early (a few bursts of FIFO hide it).
+      const sc_time ready = ready_for_->await(s.seq, qk);
+      const sc_time issue = ready > clock_of(qk) + latency ? ready - latency : clock_of(qk);
+      advance_to(qk, issue);
+      Stamp stamp;
+      int idx[3];
+      if (layout_.layout() == DramLayout::kLinear) {
+        std::vector<Gather::Run> runs;
+        runs.reserve(static_cast<std::size_t>(ny));
+        for (int y = 0; y < ny; ++y) {
+          for (int x = 0; x < nx; ++x) {
+            index_of(x, y, z, idx);
+            const std::uint64_t a = layout_.address(idx[0], idx[1], idx[2]);
+            if (!runs.empty() && runs.back().address + runs.back().bytes == a) {
+              runs.back().bytes += vb;
+            } else {
+              runs.push_back({a, static_cast<std::uint32_t>(vb)});
+            }
+          }
+        }
+        const sc_time done = read(std::move(runs), s.voxels.size() * vb, bytes, qk);
+        for (std::size_t i = 0; i < s.voxels.size(); ++i) {
+          s.voxels[i] = vb == 1
+                            ? bytes[i]
+                            : static_cast<std::uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
+        }
+        stamp = {issue + latency, done};
+      } else {
+        const int B = layout_.brick();
+        const int major = regs_->axis[2];
+        index_of(0, 0, z, idx);
+        const int slab = idx[major] / B;
+        if (slab != slab_id_) {
+          // The slab buffer is free once its last slice has gone on (the slot just waited for).
+          const auto& nb = layout_.bricks();
+          std::vector<Gather::Run> runs;
+          slab_offset_.assign(static_cast<std::size_t>(nb[0]) * nb[1] * nb[2], -1);
+          const std::uint64_t brick_bytes = layout_.brick_voxels() * vb;
+          long long offset = 0;
+          for (int bk = 0; bk < nb[2]; ++bk) {
+            for (int bj = 0; bj < nb[1]; ++bj) {
+              for (int bi = 0; bi < nb[0]; ++bi) {
+                const int b[3] = {bi, bj, bk};
+                if (b[major] != slab) continue;
+                const std::uint64_t id = layout_.brick_index(bi, bj, bk);
+                runs.push_back({id * brick_bytes, static_cast<std::uint32_t>(brick_bytes)});
+                slab_offset_[id] = offset;
+                offset += static_cast<long long>(brick_bytes);
+              }
+            }
+          }
+          const sc_time done = read(std::move(runs), static_cast<std::uint64_t>(offset), slab_, qk);
+          advance_to(qk, done);
+          slab_id_ = slab;
+          ++counters_.slabs;
+          counters_.slab_high_water_bits =
+              std::max(counters_.slab_high_water_bits, offset / vb * design_.voxel_bits());
+        }
+        for (int y = 0; y < ny; ++y) {
+          for (int x = 0; x < nx; ++x) {
+            index_of(x, y, z, idx);
+            const std::uint64_t id = layout_.brick_index(idx[0] / B, idx[1] / B, idx[2] / B);
+            const std::uint64_t inside =
+                (static_cast<std::uint64_t>(idx[2] % B) * B + idx[1] % B) * B + idx[0] % B;
+            const unsigned char* v = &slab_[slab_offset_[id] + inside * vb];
+            s.voxels[static_cast<std::size_t>(y) * nx + x] =
+                vb == 1 ? v[0] : static_cast<std::uint16_t>(v[0] | (v[1] << 8));
+          }
+        }
+        stamp = {clock_of(qk), clock_of(qk)};
+      }
+      counters_.voxels += static_cast<long long>(s.voxels.size());
+      ++counters_.slices;
+      out_.put(std::move(s), stamp, qk);
+    }
+    counters_.busy = clock_of(qk) - first_request;
+    qk.sync();
+  }
+}
+
+}  // namespace erp::tlm_model

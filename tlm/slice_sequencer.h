@@ -1,0 +1,80 @@
+#pragma once
+// The control block's slice sequencer: every PE reports when its sampler has issued the last
+// ray of a slice; the next slice starts on every PE once all have (Cube-4 lockstep), so a
+// slice's compute costs its busiest PE.
+
+// <tlm.h> first: the quantum keeper needs SystemC declared.
+#include <tlm.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include <algorithm>
+#include <map>
+#include <systemc>
+#include <utility>
+#include <vector>
+
+#include "tlm/timed_channel.h"
+
+namespace erp::tlm_model {
+
+class SliceSequencer {
+ public:
+  void begin_frame(int pes, int slices, const sc_time& start, const sc_time& latency) {
+    pes_ = pes, start_ = start, latency_ = latency;
+    reported_.assign(slices, 0);
+    latest_.assign(slices, sc_core::SC_ZERO_TIME);
+  }
+  void issued(int slice, const sc_time& t) {
+    ++reported_[slice];
+    latest_[slice] = std::max(latest_[slice], t);
+    if (reported_[slice] == pes_) all_.notify(sc_core::SC_ZERO_TIME);
+  }
+  // When slice `slice` may start: the frame's start for the first, else once every PE has
+  // issued the one before.
+  sc_time go(int slice, tlm_utils::tlm_quantumkeeper& qk) {
+    if (slice == 0) return start_;
+    while (reported_[slice - 1] < pes_) {
+      if (sync_first(qk)) continue;
+      sc_core::wait(all_);
+    }
+    return latest_[slice - 1] + latency_;
+  }
+
+ private:
+  int pes_ = 1;
+  sc_time start_, latency_;
+  std::vector<int> reported_;
+  std::vector<sc_time> latest_;
+  sc_core::sc_event all_;
+};
+
+// A barrier keyed by step: every PE arrives with its time; all leave at the latest plus a
+// latency (the front-to-back combine's region boundaries).
+class Barrier {
+ public:
+  void begin_frame(int pes, const sc_time& latency) {
+    pes_ = pes, latency_ = latency;
+    arrived_.clear();
+  }
+  void arrive(int step, const sc_time& t) {
+    auto& a = arrived_[step];
+    ++a.first;
+    a.second = std::max(a.second, t);
+    if (a.first == pes_) all_.notify(sc_core::SC_ZERO_TIME);
+  }
+  sc_time await(int step, tlm_utils::tlm_quantumkeeper& qk) {
+    while (arrived_[step].first < pes_) {
+      if (sync_first(qk)) continue;
+      sc_core::wait(all_);
+    }
+    return arrived_[step].second + latency_;
+  }
+
+ private:
+  int pes_ = 1;
+  sc_time latency_;
+  std::map<int, std::pair<int, sc_time>> arrived_;
+  sc_core::sc_event all_;
+};
+
+}  // namespace erp::tlm_model
