@@ -110,13 +110,31 @@ print(f"    {banks} banks, P={P}, W={W}: {cycles} cycles >= bound {total}")
 sys.exit(0 if cycles >= total > 0 else 1)
 PY
 }
-for spec in "8 8 double" "8 2 double" "4 4 single" "2 16 single"; do
+# One PE and one voxel per clock: no links, load and compute alike, so the bounds are tight
+# (a single-bank frame that overlapped the two would fall below its bound).
+for spec in "1 1 single" "1 1 double" "8 8 double" "8 2 double" "4 4 single" "2 16 single"; do
   read -r pes w b <<<"$spec"
   run_ok "bound P=$pes W=$w $b: erp sim" "$erp" sim $paper --pes $pes --slice-path $w --banks $b \
     --report "$work/bound.json" --out "$work/bound.png" &&
     check "bound P=$pes W=$w $b: cycles >= the slice-load and compute bound" bounds \
       "$work/paper.golden.json" "$work/bound.json" $b
 done
+
+# The timing model's figures do not drift unnoticed: the 64^3 paper view at P = 4 as measured
+# when this was written (a deliberate change of the model updates it), and more PEs take fewer
+# cycles.
+run_ok "timing: erp sim P=4" "$erp" sim $paper --pes 4 --report "$work/timing.4.json" --out "$work/timing.png"
+check "timing: P=4 within 1% of 263,717 cycles" python3 -c "
+import json, sys
+c = json.load(open(sys.argv[1]))['frame']['cycles']
+print('    ', c, 'cycles')
+sys.exit(0 if abs(c - 263717) <= 0.01 * 263717 else 1)" "$work/timing.4.json"
+for pes in 1 2; do
+  run_ok "timing: erp sim P=$pes" "$erp" sim $paper --pes $pes --report "$work/timing.$pes.json" --out "$work/timing.png"
+done
+check "timing: P=1 > P=2 > P=4 cycles" test "$(json "$work/timing.1.json" frame.cycles)" -gt \
+  "$(json "$work/timing.2.json" frame.cycles)" -a "$(json "$work/timing.2.json" frame.cycles)" -gt \
+  "$(json "$work/timing.4.json" frame.cycles)"
 
 # Capacities: within them everywhere above; the worst view (the eye off a corner, front to
 # back) fills the compositing buffer and the column banks at least half.
