@@ -14,8 +14,8 @@ PeArray::PeArray(sc_core::sc_module_name name, const DesignPoint& design,
       dram_(dram),
       stream_("slice_stream", 1),
       fetcher_("fetcher", design, layout, stream_) {
-  ring_ =
-      std::make_unique<Ring>(design, [this](int to, long long key, int from, Message&& m, Stamp s) {
+  ring_ = std::make_unique<Ring>(
+      "ring", design, [this](int to, long long key, int from, Message&& m, Stamp s) {
         pes_[static_cast<std::size_t>(to)]->mailbox.deliver(key, from, std::move(m), s);
       });
   std::vector<TimedFifo<ColumnShare>*> ports;

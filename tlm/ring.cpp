@@ -15,8 +15,9 @@ bool RayColumn::empty() const {
   return true;
 }
 
-Ring::Ring(const DesignPoint& design, Deliver deliver)
-    : design_(design),
+Ring::Ring(sc_core::sc_module_name name, const DesignPoint& design, Deliver deliver)
+    : sc_core::sc_module(name),
+      design_(design),
       deliver_(std::move(deliver)),
       P_(design.pes),
       right_(design.pes),

@@ -19,11 +19,13 @@ struct LinkCounters {
   sc_time busy;
 };
 
-class Ring {
+class Ring : public sc_core::sc_module {
  public:
   using Deliver = std::function<void(int to, long long key, int from, Message&&, Stamp)>;
 
-  Ring(const DesignPoint& design, Deliver deliver);
+  // The links are called into by the PEs' processes (an interface-method call on a channel);
+  // `deliver` puts what arrives into the destination PE's mailbox.
+  Ring(sc_core::sc_module_name name, const DesignPoint& design, Deliver deliver);
 
   // Sends `message` from PE `from` `steps` hops round the ring (positive: towards higher PE
   // numbers). `sent` is when its first and last word leave the sender. Words: voxels,
