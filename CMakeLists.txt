@@ -23,6 +23,7 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
@@ -34,6 +35,7 @@ find_path(NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
 find_library(TEEM_LIBRARY teem REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
 
 # Warnings are errors on our own code only; imported targets stay as their packagers built them.

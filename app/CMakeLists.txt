@@ -1,17 +1,18 @@
-add_executable(erp
-  bench_command.cpp
-  cosim_command.cpp
-  main.cpp
-  model_options.cpp
-  phantom_command.cpp
-  precision_command.cpp
-  render_command.cpp
-  sim_command.cpp
-  scene_options.cpp
-  frame_progress.cpp
-)
-target_link_libraries(erp PRIVATE erp_tlm erp_host erp_reference erp_warnings CLI11::CLI11)
+# Two executables, one command line: erp (render, bench, phantom) starts erp-sim in its place for
+# sim, cosim and precision (main.cpp says why).
+add_library(erp_app_common STATIC cli_main.cpp frame_progress.cpp model_options.cpp
+                                  scene_options.cpp)
+target_include_directories(erp_app_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(erp_app_common PUBLIC erp_host erp_reference CLI11::CLI11 PRIVATE erp_warnings)
+
+add_executable(erp main.cpp bench_command.cpp phantom_command.cpp render_command.cpp)
+target_link_libraries(erp PRIVATE erp_app_common erp_warnings)
+
+add_executable(erp-sim sim_main.cpp cosim_command.cpp precision_command.cpp sim_command.cpp)
+target_link_libraries(erp-sim PRIVATE erp_app_common erp_plot erp_tlm erp_warnings)
 if(ERP_BUILD_RTL)
-  target_link_libraries(erp PRIVATE erp_cosim)
-  target_compile_definitions(erp PRIVATE ERP_HAVE_RTL=1)
+  target_link_libraries(erp-sim PRIVATE erp_cosim)
+  target_compile_definitions(erp-sim PRIVATE ERP_HAVE_RTL=1)
 endif()
+# `erp sim` needs erp-sim beside it.
+add_dependencies(erp erp-sim)

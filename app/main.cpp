@@ -1,54 +1,52 @@
+// erp: rendering, the golden model, phantoms and benchmarks here; the commands that simulate
+// (sim, cosim) and the width search (precision) live in erp-sim beside this executable, which
+// is started in this process's place, so a render does not load SystemC, Verilator or
+// OpenImageIO's libraries at start-up.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
-#include <exception>
-#include <iostream>
+#include <cstdio>
+#include <cstring>
+#include <string>
 
 #include "app/bench_command.h"
-#include "app/cosim_command.h"
+#include "app/cli_main.h"
 #include "app/phantom_command.h"
-#include "app/precision_command.h"
 #include "app/render_command.h"
-#include "app/sim_command.h"
-#include "reference/error.h"
 
 namespace {
 
-std::string one_line(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
+constexpr const char* kElsewhere[][2] = {
+    {"sim", "Run frames through the structural SystemC model of the array"},
+    {"cosim", "Run a frame through the kernels burst by burst, chosen ones as Verilated RTL"},
+    {"precision", "Find the narrowest widths that keep the image within an error budget"}};
+
+std::string sibling(const char* name) {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return name;
+  std::string path(self, static_cast<std::size_t>(n));
+  return path.substr(0, path.find_last_of('/') + 1) + name;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (const auto& command : kElsewhere) {
+    if (argc > 1 && std::strcmp(argv[1], command[0]) == 0) {
+      const std::string helper = sibling("erp-sim");
+      execv(helper.c_str(), argv);
+      std::fprintf(stderr, "erp: error: cannot start %s for 'erp %s': %s\n", helper.c_str(),
+                   command[0], std::strerror(errno));
+      return 2;
+    }
+  }
   CLI::App app{"erp: ER-Perspective volume rendering, modelled for hardware"};
   app.require_subcommand(1);
   erp::app::add_render_command(app);
   erp::app::add_bench_command(app);
   erp::app::add_phantom_command(app);
-  erp::app::add_precision_command(app);
-  erp::app::add_sim_command(app);
-  erp::app::add_cosim_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "erp: error: " << one_line(e.what()) << "\n";
-    return 2;
-  } catch (const erp::InputError& e) {
-    std::cerr << "erp: error: " << one_line(e.what()) << "\n";
-    return 2;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "erp: error: out of memory\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "erp: internal error: " << one_line(e.what()) << "\n";
-    return 1;
-  }
-  return 0;
+  // Listed for --help; run by erp-sim (above).
+  for (const auto& command : kElsewhere) app.add_subcommand(command[0], command[1]);
+  return erp::app::run_cli(app, argc, argv);
 }

@@ -125,22 +125,56 @@ std::uint16_t voxel_word(float windowed_value, const hw::Formats& f) {
 
 }  // namespace
 
+namespace {
+
+// The word of every code: windowed, then rounded to voxel_bits.
+std::vector<std::uint16_t> word_table(const std::vector<float>& intensity, const hw::Formats& f) {
+  std::vector<std::uint16_t> words(intensity.size());
+  std::transform(intensity.begin(), intensity.end(), words.begin(),
+                 [&](float v) { return voxel_word(v, f); });
+  return words;
+}
+
+template <typename T>
+void map_codes(const std::uint8_t* bytes, std::size_t n, const std::uint16_t* words,
+               std::uint16_t* out) {
+  const T* codes = reinterpret_cast<const T*>(bytes);
+  for (std::size_t i = 0; i < n; ++i) out[i] = words[codes[i]];
+}
+
+void map_codes(VoxelType type, const std::uint8_t* bytes, std::size_t n,
+               const std::vector<std::uint16_t>& words, std::uint16_t* out) {
+  const std::uint16_t* w = words.data() - code_min(type);
+  if (type == VoxelType::kUint8) {
+    map_codes<std::uint8_t>(bytes, n, w, out);
+  } else if (type == VoxelType::kUint16) {
+    map_codes<std::uint16_t>(bytes, n, w, out);
+  } else {
+    map_codes<std::int16_t>(bytes, n, w, out);
+  }
+}
+
+}  // namespace
+
 hw::VoxelMemory quantise_index_volume(const Volume& volume, Window window, const hw::Formats& f) {
   check_window(window);
   hw::VoxelMemory m;
   for (int a = 0; a < 3; ++a) m.dims[a] = volume.dims[a];
-  m.words.resize(volume.values.size());
-  std::transform(volume.values.begin(), volume.values.end(), m.words.begin(),
-                 [&](float v) { return voxel_word(windowed(v, window), f); });
+  m.words.resize(volume.voxel_count());
+  map_codes(volume.type, volume.bytes.data(), volume.voxel_count(),
+            word_table(window_table(volume, window), f), m.words.data());
   return m;
 }
 
 hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& f) {
   hw::VoxelMemory m;
   for (int a = 0; a < 3; ++a) m.dims[a] = volume.dims[a];
-  m.words.resize(volume.values.size());
-  std::transform(volume.values.begin(), volume.values.end(), m.words.begin(),
-                 [&](float v) { return voxel_word(v, f); });
+  const std::size_t n = static_cast<std::size_t>(volume.dims[0]) * volume.dims[1];
+  m.words.resize(n * volume.dims[2]);
+  const std::vector<std::uint16_t> words = word_table(volume.table(), f);
+  for (int z = 0; z < volume.dims[2]; ++z) {
+    map_codes(volume.type(), volume.slice_bytes(z), n, words, &m.words[z * n]);
+  }
   return m;
 }
 

@@ -16,7 +16,7 @@ FrameSetup prepare_frame(const Scene& scene, const RenderOptions& options, Threa
   TransferFunction tf = TransferFunction::from_spec(scene.tf);
   const Volume& v = scene.volume;
   RenderPlan plan = make_plan(v.dims, v.spacing, camera, options.method);
-  RenderVolume volume = to_render_frame(v, scene.window, plan.frame, pool);
+  RenderVolume volume(v, scene.window, plan.frame, pool);
   return {camera, std::move(tf), std::move(plan), std::move(volume), seconds_since(start)};
 }
 

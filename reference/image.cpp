@@ -1,6 +1,8 @@
 #include "reference/image.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <png.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +10,7 @@
 #include <limits>
 
 #include "reference/error.h"
+#include "reference/oiio_plugin.h"
 
 namespace erp {
 namespace {
@@ -36,14 +39,85 @@ std::string partial_name(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// liberp_oiio.so, opened on first use: beside the executable, else where the build put it.
+struct OiioPlugin {
+  decltype(&erp_oiio_can_write) can_write = nullptr;
+  decltype(&erp_oiio_write) write = nullptr;
+  std::string error;
+};
+
+const OiioPlugin& oiio() {
+  static const OiioPlugin plugin = [] {
+    OiioPlugin p;
+    std::string here;
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n > 0) {
+      here.assign(self, static_cast<std::size_t>(n));
+      here = here.substr(0, here.find_last_of('/') + 1);
+    }
+    void* handle = nullptr;
+    for (const std::string& candidate : {here + "liberp_oiio.so", std::string(ERP_OIIO_PLUGIN)}) {
+      handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle) break;
+    }
+    if (!handle) {
+      p.error = "the OpenImageIO plugin liberp_oiio.so is missing (" + std::string(dlerror()) + ")";
+      return p;
+    }
+    p.can_write = reinterpret_cast<decltype(p.can_write)>(dlsym(handle, "erp_oiio_can_write"));
+    p.write = reinterpret_cast<decltype(p.write)>(dlsym(handle, "erp_oiio_write"));
+    if (!p.can_write || !p.write) p.error = "liberp_oiio.so lacks its entry points";
+    return p;
+  }();
+  return plugin;
+}
+
+bool is_png(const std::string& ext) { return ext == ".png"; }
+
+// 8-bit RGB through libpng, the file written at `path`; a message on failure.
+std::string write_png(const std::string& path, const std::vector<unsigned char>& rgb, int w,
+                      int h) {
+  FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) return "cannot create the file";
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  std::string why;
+  if (!png || !info) {
+    why = "libpng cannot start";
+  } else if (setjmp(png_jmpbuf(png))) {
+    why = "libpng failed to write";
+  } else {
+    png_init_io(png, file);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    for (int y = 0; y < h; ++y) {
+      png_write_row(png, &rgb[static_cast<std::size_t>(y) * w * 3]);
+    }
+    png_write_end(png, nullptr);
+  }
+  png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
+  if (std::fclose(file) != 0 && why.empty()) why = "cannot finish the file";
+  return why;
+}
+
+}  // namespace
+
 void check_image_writable(const std::string& path) {
-  if (extension_of(path).empty()) {
+  const std::string ext = extension_of(path);
+  if (ext.empty()) {
     throw InputError("output image '" + path + "' has no extension to choose a format by");
   }
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) {
-    throw InputError("OpenImageIO cannot write '" + path + "' (unknown image format '" +
-                     extension_of(path) + "')");
+  if (is_png(ext)) return;
+  const OiioPlugin& plugin = oiio();
+  if (!plugin.error.empty()) throw InputError("cannot write '" + path + "': " + plugin.error);
+  if (!plugin.can_write(path.c_str())) {
+    throw InputError("OpenImageIO cannot write '" + path + "' (unknown image format '" + ext +
+                     "')");
   }
 }
 
@@ -63,26 +137,27 @@ void write_image(const std::string& path, const Image& image) {
   check_image_writable(path);
   const std::string ext = extension_of(path);
   const std::string temp = partial_name(path);
-  auto out = OIIO::ImageOutput::create(path);
-  const bool floats = is_float_format(ext);
-  OIIO::ImageSpec spec(image.width, image.height, 3,
-                       floats ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-  bool ok = out->open(temp, spec);
-  if (ok) {
-    if (floats) {
+  std::string why;
+  if (is_png(ext)) {
+    why = write_png(temp, to_rgb8(image), image.width, image.height);
+  } else {
+    char error[512] = {0};
+    int failed = 0;
+    if (is_float_format(ext)) {
       std::vector<float> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
       for (std::size_t i = 0; i < rgb.size() / 3; ++i) {
         for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = image.rgba[i * 4 + c];
       }
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, rgb.data());
+      failed = oiio().write(temp.c_str(), image.width, image.height, 3, 1, rgb.data(), error,
+                            sizeof error);
     } else {
       const auto rgb = to_rgb8(image);
-      ok = out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+      failed = oiio().write(temp.c_str(), image.width, image.height, 3, 0, rgb.data(), error,
+                            sizeof error);
     }
-    ok = out->close() && ok;
+    if (failed) why = error[0] ? error : "OpenImageIO failed";
   }
-  if (!ok) {
-    std::string why = out->geterror();
+  if (!why.empty()) {
     std::replace(why.begin(), why.end(), '\n', ' ');
     std::remove(temp.c_str());
     throw InputError("cannot write image '" + path + "': " + why);

@@ -34,18 +34,32 @@ int parse_int(const std::string& text, const std::string& what, int lo, int hi) 
   return value;
 }
 
-// Fills the floor, left wall and rear wall; `solid(u, v)` decides per in-plane coordinate.
+// Fills the floor, left wall and rear wall (uint8 codes; everything else stays empty);
+// `solid(u, v)` decides per in-plane coordinate.
 template <typename Solid>
 void fill_planes(Volume& v, int thickness, Solid solid) {
   const int n = v.dims[0];
-  for (int z = 0; z < n; ++z) {
+  const auto wall = static_cast<std::uint8_t>(kPhantomWallValue);
+  const auto floor = static_cast<std::uint8_t>(kPhantomFloorValue);
+  std::uint8_t* data = v.bytes.data();
+  for (int z = n - thickness; z < n; ++z) {  // rear wall
     for (int y = 0; y < n; ++y) {
       for (int x = 0; x < n; ++x) {
-        float value = 0;
-        if (z >= n - thickness && solid(x, y)) value = kPhantomWallValue;   // rear wall
-        if (x < thickness && solid(y, z)) value = kPhantomWallValue;        // left wall
-        if (y >= n - thickness && solid(x, z)) value = kPhantomFloorValue;  // floor
-        v.values[v.index(x, y, z)] = value;
+        if (solid(x, y)) data[v.index(x, y, z)] = wall;
+      }
+    }
+  }
+  for (int z = 0; z < n; ++z) {  // left wall
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < thickness; ++x) {
+        if (solid(y, z)) data[v.index(x, y, z)] = wall;
+      }
+    }
+  }
+  for (int z = 0; z < n; ++z) {  // the floor, over both walls
+    for (int y = n - thickness; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        if (solid(x, z)) data[v.index(x, y, z)] = floor;
       }
     }
   }
@@ -65,7 +79,7 @@ Volume make_phantom(const std::string& spec) {
   Volume v;
   v.dims = {n, n, n};
   v.natural_range = {0, 255};
-  v.values.assign(v.voxel_count(), 0.0f);
+  v.allocate(VoxelType::kUint8);
   if (name == "checker") {
     const int cube = parts.size() > 2 ? parse_int(parts[2], "cube size", 1, n / 2) : 5;
     fill_planes(v, cube, [cube](int u, int w) { return ((u / cube) + (w / cube)) % 2 == 0; });

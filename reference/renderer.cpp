@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "reference/error.h"
+#include "reference/sample_kernels.h"
 
 namespace erp {
 
@@ -13,14 +14,22 @@ Shading parse_shading(const std::string& name) {
   throw InputError("unknown shading '" + name + "' (expected phong or none)");
 }
 
-RenderVolume to_render_frame(const Volume& volume, Window window, const AxisFrame& frame,
-                             ThreadPool& pool) {
+RenderVolume::RenderVolume(const Volume& volume, Window window, const AxisFrame& frame,
+                           ThreadPool& pool) {
   check_window(window);
-  RenderVolume v;
+  type_ = volume.type;
+  dims = frame.dims_to_render(volume.dims);
+  table_ = window_table(volume, window);
+  const bool z_major =
+      frame.axis == std::array<int, 3>{0, 1, 2} && !frame.flip[0] && !frame.flip[1];
+  if (z_major) {
+    source_ = volume.bytes.data();
+    reversed_ = frame.flip[2];
+    return;
+  }
+  // One transposed copy in the stored type, tile by tile so each tile's source lines stay in
+  // cache: render (x, y, z) reads index offset origin + x*stride[0] + y*stride[1] + z*stride[2].
   const std::array<int, 3>& index_dims = volume.dims;
-  v.dims = frame.dims_to_render(index_dims);
-  v.values.resize(volume.values.size());
-  // Stride of each render axis in the index-space array, and where render index 0 starts.
   const std::array<long long, 3> index_stride{
       1, index_dims[0], static_cast<long long>(index_dims[0]) * index_dims[1]};
   std::array<long long, 3> stride{};
@@ -30,19 +39,82 @@ RenderVolume to_render_frame(const Volume& volume, Window window, const AxisFram
     stride[p] = frame.flip[p] ? -index_stride[a] : index_stride[a];
     if (frame.flip[p]) origin += (index_dims[a] - 1) * index_stride[a];
   }
-  const float* in = volume.values.data();
-  pool.parallel_for(v.dims[2], [&](long long z0, long long z1, int) {
-    for (long long z = z0; z < z1; ++z) {
-      std::size_t out = static_cast<std::size_t>(z) * v.dims[1] * v.dims[0];
-      for (int y = 0; y < v.dims[1]; ++y) {
-        long long src = origin + z * stride[2] + y * stride[1];
-        for (int x = 0; x < v.dims[0]; ++x, src += stride[0]) {
-          v.values[out++] = windowed(in[src], window);
+  const std::size_t b = voxel_bytes(type_);
+  transposed_.resize(volume.bytes.size());
+  const int nx = dims[0], ny = dims[1], nz = dims[2];
+  constexpr int kTile = 16;
+  const int tiles_z = (nz + kTile - 1) / kTile;
+  auto copy_tiles = [&](auto voxel) {
+    using T = decltype(voxel);
+    const T* in = reinterpret_cast<const T*>(volume.bytes.data());
+    T* out = reinterpret_cast<T*>(transposed_.data());
+    pool.parallel_for(tiles_z, [&](long long t0, long long t1, int) {
+      for (int tz = static_cast<int>(t0) * kTile; tz < t1 * kTile && tz < nz; tz += kTile) {
+        for (int ty = 0; ty < ny; ty += kTile) {
+          for (int tx = 0; tx < nx; tx += kTile) {
+            for (int z = tz; z < std::min(nz, tz + kTile); ++z) {
+              for (int y = ty; y < std::min(ny, ty + kTile); ++y) {
+                long long src = origin + z * stride[2] + y * stride[1] + tx * stride[0];
+                T* dst = out + (static_cast<std::size_t>(z) * ny + y) * nx + tx;
+                for (int x = tx; x < std::min(nx, tx + kTile); ++x, src += stride[0])
+                  *dst++ = in[src];
+              }
+            }
+          }
         }
       }
+    });
+  };
+  if (b == 1) {
+    copy_tiles(std::uint8_t{});
+  } else {
+    copy_tiles(std::uint16_t{});
+  }
+}
+
+const std::uint8_t* RenderVolume::slice_bytes(int z) const {
+  const int k = reversed_ ? dims[2] - 1 - z : z;
+  const std::uint8_t* data = transposed_.empty() ? source_ : transposed_.data();
+  return data + static_cast<std::size_t>(k) * dims[0] * dims[1] * voxel_bytes(type_);
+}
+
+void RenderVolume::slice(int z, float* out) const {
+  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1];
+  const float* table = table_.data() - code_min(type_);
+  const std::uint8_t* bytes = slice_bytes(z);
+  switch (type_) {
+    case VoxelType::kUint8:
+      for (std::size_t i = 0; i < n; ++i) out[i] = table[bytes[i]];
+      break;
+    case VoxelType::kUint16: {
+      const auto* codes = reinterpret_cast<const std::uint16_t*>(bytes);
+      for (std::size_t i = 0; i < n; ++i) out[i] = table[codes[i]];
+      break;
     }
-  });
-  return v;
+    case VoxelType::kInt16: {
+      const auto* codes = reinterpret_cast<const std::int16_t*>(bytes);
+      for (std::size_t i = 0; i < n; ++i) out[i] = table[codes[i]];
+      break;
+    }
+  }
+}
+
+float RenderVolume::at(int x, int y, int z) const {
+  const std::size_t i = static_cast<std::size_t>(y) * dims[0] + x;
+  const std::uint8_t* bytes = slice_bytes(z);
+  int code = 0;
+  switch (type_) {
+    case VoxelType::kUint8:
+      code = bytes[i];
+      break;
+    case VoxelType::kUint16:
+      code = reinterpret_cast<const std::uint16_t*>(bytes)[i];
+      break;
+    case VoxelType::kInt16:
+      code = reinterpret_cast<const std::int16_t*>(bytes)[i];
+      break;
+  }
+  return table_[static_cast<std::size_t>(code - code_min(type_))];
 }
 
 namespace {
@@ -65,39 +137,48 @@ AxisTaps axis_taps(double eye_c, const Lattice& lat, int lo, int hi, double scal
   return t;
 }
 
-// Central-difference gradient of slice z, in physical units per render axis.
-struct GradientSlice {
-  std::vector<float> gx, gy, gz;
-};
-
-void compute_gradients(const RenderVolume& v, const std::array<double, 3>& spacing, int z,
-                       GradientSlice& g, ThreadPool& pool) {
-  const int nx = v.dims[0], ny = v.dims[1], nz = v.dims[2];
-  const std::size_t n = static_cast<std::size_t>(nx) * ny;
-  g.gx.resize(n), g.gy.resize(n), g.gz.resize(n);
-  const int z0 = std::max(z - 1, 0), z1 = std::min(z + 1, nz - 1);
-  const float sz = static_cast<float>(1.0 / ((z1 - z0) * spacing[2]));
-  pool.parallel_for(ny, [&](long long y_begin, long long y_end, int) {
-    for (int y = static_cast<int>(y_begin); y < y_end; ++y) {
-      const int y0 = std::max(y - 1, 0), y1 = std::min(y + 1, ny - 1);
-      const float sy = static_cast<float>(1.0 / ((y1 - y0) * spacing[1]));
-      for (int x = 0; x < nx; ++x) {
-        const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, nx - 1);
-        const std::size_t i = static_cast<std::size_t>(y) * nx + x;
-        g.gx[i] =
-            (v.at(x1, y, z) - v.at(x0, y, z)) * static_cast<float>(1.0 / ((x1 - x0) * spacing[0]));
-        g.gy[i] = (v.at(x, y1, z) - v.at(x, y0, z)) * sy;
-        g.gz[i] = (v.at(x, y, z1) - v.at(x, y, z0)) * sz;
-      }
+// Central-difference gradients of a slice, in physical units per render axis, from its
+// intensities and its neighbours' (`before` and `after`: slices z-1 and z+1, or the slice itself
+// at a border, `dz` voxels apart), computed where a sample needs them.
+class GradientStencil {
+ public:
+  GradientStencil(const float* before, const float* here, const float* after, int nx, int ny,
+                  int dz, const std::array<double, 3>& spacing)
+      : before_(before), here_(here), after_(after), nx_(nx), ny_(ny) {
+    for (int steps = 1; steps <= 2; ++steps) {
+      scale_x_[steps] = static_cast<float>(1.0 / (steps * spacing[0]));
+      scale_y_[steps] = static_cast<float>(1.0 / (steps * spacing[1]));
     }
-  });
-}
+    scale_z_ = static_cast<float>(1.0 / (dz * spacing[2]));
+  }
+  // The gradient at voxel (x, y): g[0..2].
+  void at(int x, int y, float g[3]) const {
+    const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, nx_ - 1);
+    const int y0 = std::max(y - 1, 0), y1 = std::min(y + 1, ny_ - 1);
+    const std::size_t i = static_cast<std::size_t>(y) * nx_ + x;
+    const float* row = here_ + static_cast<std::size_t>(y) * nx_;
+    g[0] = (row[x1] - row[x0]) * scale_x_[x1 - x0];
+    g[1] = (here_[static_cast<std::size_t>(y1) * nx_ + x] -
+            here_[static_cast<std::size_t>(y0) * nx_ + x]) *
+           scale_y_[y1 - y0];
+    g[2] = (after_[i] - before_[i]) * scale_z_;
+  }
+  // Bilinear in each component at a footprint (voxel x, y and weights fx, fy), as the sample.
+  void interpolate(int x, int y, float fx, float fy, float g[3]) const {
+    float g00[3], g10[3], g01[3], g11[3];
+    at(x, y, g00), at(x + 1, y, g10), at(x, y + 1, g01), at(x + 1, y + 1, g11);
+    for (int c = 0; c < 3; ++c) {
+      const float top = g00[c] + fx * (g10[c] - g00[c]);
+      const float bottom = g01[c] + fx * (g11[c] - g01[c]);
+      g[c] = top + fy * (bottom - top);
+    }
+  }
 
-inline float bilerp(const float* s, std::size_t stride, float fx, float fy) {
-  const float top = s[0] + fx * (s[1] - s[0]);
-  const float bottom = s[stride] + fx * (s[stride + 1] - s[stride]);
-  return top + fy * (bottom - top);
-}
+ private:
+  const float *before_, *here_, *after_;
+  int nx_, ny_;
+  float scale_x_[3] = {0, 0, 0}, scale_y_[3] = {0, 0, 0}, scale_z_ = 0;
+};
 
 class SliceRenderer {
  public:
@@ -106,6 +187,9 @@ class SliceRenderer {
       : v_(v), plan_(plan), tf_(tf), options_(options), pool_(pool) {
     light_ = normalized(plan.frame.direction_to_render(-1.0 * camera.forward));
     per_thread_samples_.resize(pool.size());
+    per_thread_values_.resize(pool.size());
+    per_thread_opacity_.resize(pool.size());
+    per_thread_visible_.resize(pool.size());
   }
 
   // Samples slice z into `buffer` (region's window). Back to front composites each sample in
@@ -121,8 +205,10 @@ class SliceRenderer {
     const AxisTaps tx = axis_taps(plan_.eye.x, r.x, s.kx_lo, s.kx_hi, s.scale, nx);
     const AxisTaps ty = axis_taps(plan_.eye.y, r.y, s.ky_lo, s.ky_hi, s.scale, ny);
     const bool phong = options_.shading == Shading::kPhong;
-    if (phong) compute_gradients(v_, plan_.spacing, z, gradients_, pool_);
-    const float* slice = &v_.values[static_cast<std::size_t>(z) * nx * ny];
+    const float* slice = intensities(z);
+    const int z0 = std::max(z - 1, 0), z1 = std::min(z + 1, v_.dims[2] - 1);
+    const GradientStencil gradient(phong ? intensities(z0) : slice, slice,
+                                   phong ? intensities(z1) : slice, nx, ny, z1 - z0, plan_.spacing);
     const std::size_t stride = static_cast<std::size_t>(nx);
     const PhongParams& ph = options_.phong;
     const float lx = static_cast<float>(light_.x), ly = static_cast<float>(light_.y),
@@ -131,27 +217,49 @@ class SliceRenderer {
     const float stop = options_.termination_opacity;
     std::fill(per_thread_samples_.begin(), per_thread_samples_.end(), 0);
 
+    // The first half of every bilinear sample: each voxel row the rays fall between,
+    // interpolated along x at every ray column (the ray rows between the same two voxel rows
+    // share it). Rows of it: ty.index[0] .. ty.index[last] + 1.
+    const int first_row = ty.index.front(), last_row = ty.index.back() + 1;
+    const std::size_t columns = tx.index.size();
+    across_.resize(static_cast<std::size_t>(last_row - first_row + 1) * columns);
+    pool_.parallel_for(last_row - first_row + 1, [&](long long b, long long e, int) {
+      for (long long r = b; r < e; ++r) {
+        const float* in = slice + static_cast<std::size_t>(first_row + r) * stride;
+        float* out = &across_[static_cast<std::size_t>(r) * columns];
+        interpolate_row(in, tx.index.data(), tx.frac.data(), out, columns);
+      }
+    });
+    const float* alpha = tf_.alpha_table().data();
+    constexpr int kLast = TransferFunction::kTableSize - 1;
+
     pool_.parallel_for(s.rows(), [&](long long row_begin, long long row_end, int worker) {
       long long taken = 0;
+      std::vector<float>& value = per_thread_values_[worker];
+      std::vector<float>& opacity = per_thread_opacity_[worker];
+      std::vector<int>& visible = per_thread_visible_[worker];
+      value.resize(columns);
+      opacity.resize(columns);
+      visible.resize(columns);
       for (long long row = row_begin; row < row_end; ++row) {
         const int ky = s.ky_lo + static_cast<int>(row);
-        const std::size_t yoff = static_cast<std::size_t>(ty.index[row]) * stride;
         const float fy = ty.frac[row];
+        const float* top = &across_[static_cast<std::size_t>(ty.index[row] - first_row) * columns];
+        const float* bottom = top + columns;
         Rgba* out = &buffer.at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo);
         const Rgba* front =
             f2b ? &inherited->at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo) : nullptr;
-        for (std::size_t c = 0; c < tx.index.size(); ++c) {
-          if (f2b && front[c].a + (1 - front[c].a) * out[c].a >= stop) continue;
-          ++taken;
-          const std::size_t base = yoff + static_cast<std::size_t>(tx.index[c]);
-          const float fx = tx.frac[c];
-          const Rgba sample = tf_.lookup(bilerp(slice + base, stride, fx, fy));
-          if (sample.a <= 0) continue;
+        // Every sample's value and the transfer function's opacity at it, and which are not
+        // empty (most samples of a scene are); those are classified, shaded and composited.
+        const std::size_t opaque = sample_row(top, bottom, fy, alpha, kLast, value.data(),
+                                              opacity.data(), visible.data(), columns);
+        auto composite = [&](std::size_t c) {
+          const Rgba sample = tf_.lookup(value[c]);
           float shade = 1, highlight = 0;
           if (phong) {
-            const float gx = bilerp(&gradients_.gx[base], stride, fx, fy);
-            const float gy = bilerp(&gradients_.gy[base], stride, fx, fy);
-            const float gz = bilerp(&gradients_.gz[base], stride, fx, fy);
+            float g[3];
+            gradient.interpolate(tx.index[c], ty.index[row], tx.frac[c], fy, g);
+            const float gx = g[0], gy = g[1], gz = g[2];
             // Shading fades in with the gradient's length: where it is too small to have a
             // direction (flat interiors, quantisation noise) the sample is lit as facing the
             // light, and the blend keeps the result continuous in the gradient.
@@ -168,11 +276,22 @@ class SliceRenderer {
           const float cb = std::min(1.0f, sample.b * shade + highlight) * a;
           Rgba& acc = out[c];
           if (!f2b) {
-            const float t = 1 - a;
-            acc = {cr + t * acc.r, cg + t * acc.g, cb + t * acc.b, a + t * acc.a};
+            const float t1 = 1 - a;
+            acc = {cr + t1 * acc.r, cg + t1 * acc.g, cb + t1 * acc.b, a + t1 * acc.a};
           } else {
-            const float t = 1 - acc.a;
-            acc.r += t * cr, acc.g += t * cg, acc.b += t * cb, acc.a += t * a;
+            const float t1 = 1 - acc.a;
+            acc.r += t1 * cr, acc.g += t1 * cg, acc.b += t1 * cb, acc.a += t1 * a;
+          }
+        };
+        if (!f2b) {
+          taken += static_cast<long long>(columns);
+          for (std::size_t k = 0; k < opaque; ++k) composite(static_cast<std::size_t>(visible[k]));
+        } else {
+          // Front to back a ray past the termination opacity takes no sample.
+          for (std::size_t c = 0; c < columns; ++c) {
+            if (front[c].a + (1 - front[c].a) * out[c].a >= stop) continue;
+            ++taken;
+            if (opacity[c] > 0) composite(c);
           }
         }
       }
@@ -183,14 +302,42 @@ class SliceRenderer {
   }
 
  private:
+  // Slice z's intensities, converted once: the renderer walks the slices in order and the
+  // gradient stencil needs z-1, z and z+1, so three are kept.
+  const float* intensities(int z) {
+    for (Cached& c : cache_) {
+      if (c.z == z) return c.values.data();
+    }
+    Cached* victim = &cache_[0];
+    for (Cached& c : cache_) {
+      if (c.z < 0) {
+        victim = &c;
+        break;
+      }
+      if (std::abs(c.z - z) > std::abs(victim->z - z)) victim = &c;
+    }
+    const int nx = v_.dims[0], ny = v_.dims[1];
+    victim->values.resize(static_cast<std::size_t>(nx) * ny);
+    victim->z = z;
+    v_.slice(z, victim->values.data());
+    return victim->values.data();
+  }
+
+  struct Cached {
+    int z = -1;
+    std::vector<float> values;
+  };
+  std::array<Cached, 3> cache_;
   const RenderVolume& v_;
   const RenderPlan& plan_;
   const TransferFunction& tf_;
   const RenderOptions& options_;
   ThreadPool& pool_;
   Vec3 light_;
-  GradientSlice gradients_;
+  std::vector<float> across_;  // the slice's rows interpolated at the ray columns
   std::vector<long long> per_thread_samples_;
+  std::vector<std::vector<float>> per_thread_values_, per_thread_opacity_;
+  std::vector<std::vector<int>> per_thread_visible_;
 };
 
 }  // namespace

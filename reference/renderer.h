@@ -46,17 +46,32 @@ struct RenderResult {
   long long samples = 0;
 };
 
-// The volume as the renderer reads it: normalised intensities in the render frame.
-struct RenderVolume {
-  std::array<int, 3> dims{0, 0, 0};
-  std::vector<float> values;  // x fastest
-  float at(int x, int y, int z) const {
-    return values[(static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + x];
-  }
+// The volume as the renderer reads it, in the render frame: the stored codes, and the window as
+// a table from code to normalised intensity. A z-major view reads the volume's own bytes (the
+// render frame is its layout, the slice order perhaps reversed); an x- or y-major view takes
+// one cache-blocked transposed copy, in the stored type.
+class RenderVolume {
+ public:
+  RenderVolume() = default;
+  // The volume must outlive this (a z-major view reads its bytes in place).
+  RenderVolume(const Volume& volume, Window window, const AxisFrame& frame, ThreadPool& pool);
+
+  std::array<int, 3> dims{0, 0, 0};  // render frame
+  // Slice z's intensities, dims[0] * dims[1] floats, x fastest.
+  void slice(int z, float* out) const;
+  float at(int x, int y, int z) const;
+  // Slice z's stored codes, x fastest, for the golden model's words.
+  const std::uint8_t* slice_bytes(int z) const;
+  VoxelType type() const { return type_; }
+  const std::vector<float>& table() const { return table_; }  // intensity per code - code_min
+
+ private:
+  VoxelType type_ = VoxelType::kUint8;
+  const std::uint8_t* source_ = nullptr;  // the volume's own bytes (a z-major view)
+  bool reversed_ = false;                 // slice z is the volume's nz - 1 - z
+  std::vector<std::uint8_t> transposed_;  // or the render frame's copy
+  std::vector<float> table_;
 };
-// Windows and reorients the volume in one pass (per frame: the orientation depends on the eye).
-RenderVolume to_render_frame(const Volume& volume, Window window, const AxisFrame& frame,
-                             ThreadPool& pool);
 
 // The floating-point ER-Perspective reference (and its under/over sampling comparators).
 RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan,

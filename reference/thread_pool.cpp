@@ -1,8 +1,25 @@
 #include "reference/thread_pool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace erp {
+namespace {
+
+// How long a thread spins for the next call before it sleeps.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+template <typename Ready>
+bool spin_until(Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -18,13 +35,13 @@ ThreadPool::~ThreadPool() {
   for (auto& t : workers_) t.join();
 }
 
-namespace {
-void run_chunk(const std::function<void(long long, long long, int)>& body, long long n, int parts,
-               int id) {
-  const long long begin = n * id / parts, end = n * (id + 1) / parts;
-  if (begin < end) body(begin, end, id);
+void ThreadPool::run_chunks(const std::function<void(long long, long long, int)>& body, int id) {
+  while (true) {
+    const long long begin = next_.fetch_add(chunk_);
+    if (begin >= n_) return;
+    body(begin, std::min(n_, begin + chunk_), id);
+  }
 }
-}  // namespace
 
 void ThreadPool::parallel_for(long long n,
                               const std::function<void(long long, long long, int)>& body) {
@@ -33,39 +50,42 @@ void ThreadPool::parallel_for(long long n,
     body(0, n, 0);
     return;
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    body_ = &body;
-    n_ = n;
-    pending_ = static_cast<int>(workers_.size());
-    ++generation_;
+  body_ = &body;
+  n_ = n;
+  // Eight chunks a thread: small enough to even out, large enough to stay cheap.
+  chunk_ = std::max(1LL, n / (8LL * size()));
+  next_.store(0);
+  pending_.store(static_cast<int>(workers_.size()));
+  generation_.fetch_add(1);
+  if (sleeping_.load() > 0) {
+    { std::lock_guard<std::mutex> lock(mutex_); }  // a thread between its check and its wait
+    start_.notify_all();
   }
-  start_.notify_all();
-  run_chunk(body, n, size(), 0);
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return pending_ == 0; });
+  run_chunks(body, 0);
+  if (!spin_until([this] { return pending_.load() == 0; })) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return pending_.load() == 0; });
+  }
   body_ = nullptr;
 }
 
 void ThreadPool::worker_loop(int id) {
   long long seen = 0;
   while (true) {
-    const std::function<void(long long, long long, int)>* body;
-    long long n;
-    {
+    auto ready = [&] { return stop_.load() || generation_.load() != seen; };
+    if (!spin_until(ready)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      body = body_;
-      n = n_;
+      ++sleeping_;
+      start_.wait(lock, ready);
+      --sleeping_;
     }
-    run_chunk(*body, n, size(), id);
-    {
+    if (stop_.load()) return;
+    seen = generation_.load();
+    run_chunks(*body_, id);
+    if (pending_.fetch_sub(1) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
-      --pending_;
+      done_.notify_one();
     }
-    done_.notify_one();
   }
 }
 

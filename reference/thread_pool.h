@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -8,9 +9,12 @@
 
 namespace erp {
 
-// A fixed set of worker threads for data-parallel loops. parallel_for splits [0, n) into one
-// contiguous chunk per thread; callers only ever write disjoint outputs per index, so results do
-// not depend on the thread count.
+// A fixed set of worker threads for data-parallel loops. parallel_for hands out [0, n) in small
+// contiguous chunks to whichever thread is free (rows of a slice cost unevenly: the floor of a
+// scene is at its bottom); callers only ever write disjoint outputs per index, so results do
+// not depend on the thread count. A renderer calls it a few times per slice, so between calls
+// the threads spin a little before they sleep: waking a sleeping thread costs tens of
+// microseconds on a virtual machine.
 class ThreadPool {
  public:
   explicit ThreadPool(int threads);  // threads <= 0: all hardware threads
@@ -24,15 +28,18 @@ class ThreadPool {
 
  private:
   void worker_loop(int id);
+  // Runs chunks until none is left.
+  void run_chunks(const std::function<void(long long, long long, int)>& body, int id);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(long long, long long, int)>* body_ = nullptr;
-  long long n_ = 0;
-  long long generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  long long n_ = 0, chunk_ = 1;
+  std::atomic<long long> next_{0};
+  std::atomic<long long> generation_{0};
+  std::atomic<int> pending_{0}, sleeping_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace erp

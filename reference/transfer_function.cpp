@@ -45,6 +45,8 @@ TransferFunction::TransferFunction(std::vector<Point> points) : points_(std::mov
                    mix(a.rgba.a, b.rgba.a)};
     }
   }
+  alpha_.resize(kTableSize);
+  for (int i = 0; i < kTableSize; ++i) alpha_[i] = table_[i].a;
 }
 
 TransferFunction TransferFunction::from_spec(const std::string& spec) {

@@ -40,10 +40,13 @@ class TransferFunction {
   }
   const std::vector<Point>& points() const { return points_; }
   const std::vector<Rgba>& table() const { return table_; }
+  // The table's opacities alone, for a transparency test that reads one channel.
+  const std::vector<float>& alpha_table() const { return alpha_; }
 
  private:
   std::vector<Point> points_;
   std::vector<Rgba> table_;
+  std::vector<float> alpha_;
 };
 
 }  // namespace erp

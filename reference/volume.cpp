@@ -1,5 +1,7 @@
 #include "reference/volume.h"
 
+#include <algorithm>
+
 #include "reference/error.h"
 
 namespace erp {
@@ -21,6 +23,41 @@ std::string voxel_type_name(VoxelType type) {
       return "int16";
   }
   return "unknown";
+}
+
+std::size_t voxel_bytes(VoxelType type) { return type == VoxelType::kUint8 ? 1 : 2; }
+int code_min(VoxelType type) { return type == VoxelType::kInt16 ? -32768 : 0; }
+int code_max(VoxelType type) {
+  return type == VoxelType::kUint8 ? 255 : (type == VoxelType::kUint16 ? 65535 : 32767);
+}
+
+void Volume::allocate(VoxelType t) {
+  type = t;
+  bytes.assign(voxel_count() * voxel_bytes(t), 0);
+}
+
+void Volume::set_code(std::size_t i, int c) {
+  switch (type) {
+    case VoxelType::kUint8:
+      bytes[i] = static_cast<std::uint8_t>(c);
+      break;
+    case VoxelType::kUint16:
+      reinterpret_cast<std::uint16_t*>(bytes.data())[i] = static_cast<std::uint16_t>(c);
+      break;
+    case VoxelType::kInt16:
+      reinterpret_cast<std::int16_t*>(bytes.data())[i] = static_cast<std::int16_t>(c);
+      break;
+  }
+}
+
+std::vector<float> window_table(const Volume& volume, Window window) {
+  const int lo = code_min(volume.type), hi = code_max(volume.type);
+  std::vector<float> table(static_cast<std::size_t>(hi - lo + 1));
+  for (int c = lo; c <= hi; ++c) {
+    table[static_cast<std::size_t>(c - lo)] =
+        windowed(static_cast<float>(c) * volume.slope + volume.intercept, window);
+  }
+  return table;
 }
 
 void check_dims(const std::array<long long, 3>& dims, const std::string& what,
@@ -62,11 +99,13 @@ Volume crop_volume(const Volume& v, const std::array<int, 3>& first,
   c.dims = size;
   c.spacing = v.spacing;
   c.natural_range = v.natural_range;
-  c.values.resize(c.voxel_count());
+  c.slope = v.slope, c.intercept = v.intercept;
+  c.allocate(v.type);
+  const std::size_t b = voxel_bytes(v.type), row = static_cast<std::size_t>(size[0]) * b;
   for (int z = 0; z < size[2]; ++z) {
     for (int y = 0; y < size[1]; ++y) {
-      for (int x = 0; x < size[0]; ++x)
-        c.values[c.index(x, y, z)] = v.at(first[0] + x, first[1] + y, first[2] + z);
+      std::copy_n(&v.bytes[v.index(first[0], first[1] + y, first[2] + z) * b], row,
+                  &c.bytes[c.index(0, y, z) * b]);
     }
   }
   return c;

@@ -38,22 +38,19 @@ std::array<double, 2> type_range(VoxelType type) {
   return {0, 1};
 }
 
-std::size_t type_bytes(VoxelType type) { return type == VoxelType::kUint8 ? 1 : 2; }
-
-// Converts `count` stored values of `type` to float, swapping bytes when the file's byte order
-// differs from this machine's (little-endian x86/ARM is all erp targets).
+// Takes `count` stored values of `type` into the volume's codes (allocated here), swapping bytes
+// when the file's byte order differs from this machine's (little-endian x86/ARM is all erp
+// targets).
 void decode(const unsigned char* bytes, std::size_t count, VoxelType type, Endian endian,
-            float* out) {
+            Volume& v) {
+  v.allocate(type);
+  if (type == VoxelType::kUint8 || endian == Endian::kLittle) {
+    std::copy_n(bytes, count * voxel_bytes(type), v.bytes.data());
+    return;
+  }
   for (std::size_t i = 0; i < count; ++i) {
-    if (type == VoxelType::kUint8) {
-      out[i] = bytes[i];
-      continue;
-    }
-    const unsigned char b0 = bytes[2 * i], b1 = bytes[2 * i + 1];
-    const std::uint16_t u = endian == Endian::kLittle ? static_cast<std::uint16_t>(b0 | (b1 << 8))
-                                                      : static_cast<std::uint16_t>(b1 | (b0 << 8));
-    out[i] = type == VoxelType::kUint16 ? static_cast<float>(u)
-                                        : static_cast<float>(static_cast<std::int16_t>(u));
+    v.bytes[2 * i] = bytes[2 * i + 1];
+    v.bytes[2 * i + 1] = bytes[2 * i];
   }
 }
 
@@ -64,9 +61,9 @@ long long quantize(float v, VoxelType type) {
 }
 
 std::vector<unsigned char> encode(const Volume& volume, VoxelType type, Endian endian) {
-  std::vector<unsigned char> bytes(volume.voxel_count() * type_bytes(type));
+  std::vector<unsigned char> bytes(volume.voxel_count() * voxel_bytes(type));
   for (std::size_t i = 0; i < volume.voxel_count(); ++i) {
-    const long long q = quantize(volume.values[i], type);
+    const long long q = quantize(volume.value(i), type);
     if (type == VoxelType::kUint8) {
       bytes[i] = static_cast<unsigned char>(q);
       continue;
@@ -96,7 +93,7 @@ Volume load_raw(const std::string& path, const RawLayout& raw, std::size_t max_v
   if (!file) throw InputError("cannot open raw volume '" + path + "'");
   const auto size = static_cast<long long>(file.tellg());
   const long long expected =
-      dims[0] * dims[1] * dims[2] * static_cast<long long>(type_bytes(raw.type));
+      dims[0] * dims[1] * dims[2] * static_cast<long long>(voxel_bytes(raw.type));
   if (size != expected) {
     throw InputError("raw volume '" + path + "' has " + std::to_string(size) +
                      " bytes but --dims " + std::to_string(dims[0]) + "," +
@@ -112,8 +109,12 @@ Volume load_raw(const std::string& path, const RawLayout& raw, std::size_t max_v
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = raw.spacing;
   v.natural_range = type_range(raw.type);
-  v.values.resize(v.voxel_count());
-  decode(bytes.data(), v.voxel_count(), raw.type, raw.endian, v.values.data());
+  if (raw.type == VoxelType::kUint8 || raw.endian == Endian::kLittle) {
+    v.type = raw.type;
+    v.bytes = std::move(bytes);  // already the codes, in this machine's order
+  } else {
+    decode(bytes.data(), v.voxel_count(), raw.type, raw.endian, v);
+  }
   return v;
 }
 
@@ -230,7 +231,7 @@ Volume load_nrrd(const std::string& path, std::size_t max_voxels) {
     throw InputError(what + " has encoding '" + std::string(nio->encoding->name) +
                      "'; erp reads raw and gzip");
   }
-  if (type_bytes(type) > 1 && nio->endian != airEndianLittle && nio->endian != airEndianBig) {
+  if (voxel_bytes(type) > 1 && nio->endian != airEndianLittle && nio->endian != airEndianBig) {
     throw InputError(what + " has 16-bit voxels but no \"endian\" field");
   }
   std::array<double, 3> spacing{1, 1, 1};
@@ -267,10 +268,9 @@ Volume load_nrrd(const std::string& path, std::size_t max_voxels) {
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = spacing;
   v.natural_range = type_range(type);
-  const auto bytes = read_nrrd_data(source, v.voxel_count() * type_bytes(type), what);
-  v.values.resize(v.voxel_count());
+  const auto bytes = read_nrrd_data(source, v.voxel_count() * voxel_bytes(type), what);
   decode(bytes.data(), v.voxel_count(), type,
-         nio->endian == airEndianBig ? Endian::kBig : Endian::kLittle, v.values.data());
+         nio->endian == airEndianBig ? Endian::kBig : Endian::kLittle, v);
   return v;
 }
 
@@ -353,7 +353,7 @@ Volume load_nifti(const std::string& path, std::size_t max_voxels) {
   v.spacing = spacing;
   // nifticlib accepts a short data section silently, so the data is read and counted here, in
   // steps, so a header claiming a huge volume over a short file allocates no more than it holds.
-  const std::size_t needed = v.voxel_count() * type_bytes(type);
+  const std::size_t needed = v.voxel_count() * voxel_bytes(type);
   std::vector<unsigned char> bytes;
   znzFile file = znzopen(nim->iname, "rb", nifti_is_gzfile(nim->iname));
   if (znz_isnull(file)) throw InputError("NIfTI '" + path + "': cannot open its voxel data");
@@ -373,15 +373,14 @@ Volume load_nifti(const std::string& path, std::size_t max_voxels) {
     throw InputError("NIfTI '" + path + "': voxel data is truncated (" +
                      std::to_string(bytes.size()) + " of " + std::to_string(needed) + " bytes)");
   }
-  v.values.resize(v.voxel_count());
   decode(bytes.data(), v.voxel_count(), type,
-         nim->byteorder == kNiftiMsbFirst ? Endian::kBig : Endian::kLittle, v.values.data());
+         nim->byteorder == kNiftiMsbFirst ? Endian::kBig : Endian::kLittle, v);
   auto range = type_range(type);
   const bool scaled = nim->scl_slope != 0 && std::isfinite(nim->scl_slope) &&
                       !(nim->scl_slope == 1 && nim->scl_inter == 0);
   if (scaled) {
     const float slope = nim->scl_slope, inter = nim->scl_inter;
-    for (float& x : v.values) x = x * slope + inter;
+    v.slope = slope, v.intercept = inter;
     range = {range[0] * slope + inter, range[1] * slope + inter};
     if (range[0] > range[1]) std::swap(range[0], range[1]);
   }

@@ -132,12 +132,13 @@ TEST(FilterRender, SampleWeightThroughTheRenderer) {
   opt.shading = Shading::kNone;
   ThreadPool pool(2);
   for (int z0 : {2, 9, 25, 50}) {
-    RenderVolume v;
-    v.dims = {n, n, n};
-    v.values.assign(static_cast<std::size_t>(n) * n * n, 0.0f);
+    Volume volume;
+    volume.dims = {n, n, n};
+    volume.allocate(VoxelType::kUint8);
     for (std::size_t i = 0; i < static_cast<std::size_t>(n) * n; ++i) {
-      v.values[static_cast<std::size_t>(z0) * n * n + i] = 1.0f;
+      volume.set_code(static_cast<std::size_t>(z0) * n * n + i, 255);
     }
+    const RenderVolume v(volume, {0, 255}, plan.frame, pool);
     const RenderResult r =
         render_reference(v, plan, test::camera_at(eye, {31, 31, 31}), tf, opt, pool);
     const int region = plan.region_of_slice(z0);

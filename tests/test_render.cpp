@@ -42,10 +42,11 @@ Scene rotated(const Scene& s, const Rotation& r) {
   for (int z = 0; z < n; ++z) {
     for (int y = 0; y < n; ++y) {
       for (int x = 0; x < n; ++x) {
-        const Vec3 old = s.volume.values.empty() ? Vec3{} : Vec3{double(x), double(y), double(z)};
+        const Vec3 old{double(x), double(y), double(z)};
         const Vec3 p = r.apply(old - centre) + centre;
-        out.volume.values[out.volume.index(int(std::lround(p.x)), int(std::lround(p.y)),
-                                           int(std::lround(p.z)))] = s.volume.at(x, y, z);
+        out.volume.set_code(
+            out.volume.index(int(std::lround(p.x)), int(std::lround(p.y)), int(std::lround(p.z))),
+            s.volume.code(s.volume.index(x, y, z)));
       }
     }
   }

@@ -29,23 +29,25 @@ class VolumeIo : public ::testing::Test {
     Volume v;
     v.dims = {5, 4, 3};
     v.spacing = {0.5, 1.25, 2.0};
-    v.values.resize(v.voxel_count());
+    v.allocate(type);
     std::mt19937 rng(7);
-    const double lo = type == VoxelType::kInt16 ? -32768 : 0;
-    const double hi =
-        type == VoxelType::kUint8 ? 255 : (type == VoxelType::kUint16 ? 65535 : 32767);
-    std::uniform_int_distribution<int> d(static_cast<int>(lo), static_cast<int>(hi));
-    for (float& x : v.values) x = static_cast<float>(d(rng));
-    v.values[0] = static_cast<float>(lo);
-    v.values[1] = static_cast<float>(hi);
+    std::uniform_int_distribution<int> d(code_min(type), code_max(type));
+    for (std::size_t i = 0; i < v.voxel_count(); ++i) v.set_code(i, d(rng));
+    v.set_code(0, code_min(type));
+    v.set_code(1, code_max(type));
     return v;
+  }
+  static std::vector<float> values(const Volume& v) {
+    std::vector<float> out(v.voxel_count());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = v.value(i);
+    return out;
   }
   static void expect_same(const Volume& a, const Volume& b, bool spacing = true) {
     EXPECT_EQ(a.dims, b.dims);
     if (spacing) {
       for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.spacing[i], b.spacing[i], 1e-6);
     }
-    EXPECT_EQ(a.values, b.values);
+    EXPECT_EQ(values(a), values(b));
   }
   void write_bytes(const std::string& p, const std::string& bytes) const {
     std::ofstream(p, std::ios::binary) << bytes;
@@ -93,7 +95,7 @@ TEST_F(VolumeIo, DebianColin27MriLoads) {
   EXPECT_EQ(v.dims, (std::array<int, 3>{181, 217, 181}));
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(v.spacing[a], 1.0, 1e-6);
   float hi = 0;
-  for (float x : v.values) hi = std::max(hi, x);
+  for (float x : values(v)) hi = std::max(hi, x);
   EXPECT_GT(hi, 50);
 }
 

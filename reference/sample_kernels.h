@@ -1,0 +1,22 @@
+#pragma once
+// The float renderer's inner loops over a row of ray columns, in portable SIMD (Highway, the
+// widest vectors this CPU has, chosen at run time). Each does in vectors exactly the float
+// operations the scalar definition beside it in the comment does, in the same order.
+
+#include <cstddef>
+
+namespace erp {
+
+// The slice's voxel row `in` interpolated along x at each ray column:
+// out[c] = in[index[c]] + frac[c] * (in[index[c] + 1] - in[index[c]]).
+void interpolate_row(const float* in, const int* index, const float* frac, float* out,
+                     std::size_t n);
+
+// Each sample of a ray row between two interpolated voxel rows, and the transfer function's
+// opacity there: value[c] = top[c] + fy * (bottom[c] - top[c]); with f = value * last,
+// i = clamp(int(f), 0, last - 1), t = f - i: opacity[c] = alpha[i] + t * (alpha[i+1] - alpha[i]).
+// Also lists the columns with opacity > 0 in `visible` (ascending) and returns how many.
+std::size_t sample_row(const float* top, const float* bottom, float fy, const float* alpha,
+                       int last, float* value, float* opacity, int* visible, std::size_t n);
+
+}  // namespace erp
