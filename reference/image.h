@@ -3,12 +3,14 @@
 #include <string>
 #include <vector>
 
+#include "reference/large_pages.h"
+
 namespace erp {
 
 // An RGBA float image, premultiplied over black, row 0 at the top.
 struct Image {
   int width = 0, height = 0;
-  std::vector<float> rgba;  // 4 floats per pixel
+  LargeVector<float> rgba;  // 4 floats per pixel
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0.0f) {}

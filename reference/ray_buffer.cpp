@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "reference/image.h"
@@ -9,79 +10,101 @@
 namespace erp {
 namespace {
 
-Rgba scaled_sum(const Rgba& a, float wa, const Rgba& b, float wb) {
-  return {wa * a.r + wb * b.r, wa * a.g + wb * b.g, wa * a.b + wb * b.b, wa * a.a + wb * b.a};
-}
-
-// One axis of the merge: out[j] = 1/4 in[c-1] + 1/2 in[c] + 1/4 in[c+1], c = 2j - shift, read
-// through `fetch(k)` which returns empty outside the source window.
-template <typename Fetch>
-Rgba bartlett_tap(Fetch fetch, int centre) {
-  const Rgba l = fetch(centre - 1), c = fetch(centre), r = fetch(centre + 1);
+// 1/4 l + 1/2 c + 1/4 r per channel: one tap of the Bartlett filter along either axis.
+Rgba bartlett(const Rgba& l, const Rgba& c, const Rgba& r) {
   return {0.25f * l.r + 0.5f * c.r + 0.25f * r.r, 0.25f * l.g + 0.5f * c.g + 0.25f * r.g,
           0.25f * l.b + 0.5f * c.b + 0.25f * r.b, 0.25f * l.a + 0.5f * c.a + 0.25f * r.a};
 }
 
-// One axis of the split: child k continues parent (k + shift) / 2 when k + shift is even and
-// averages the two parents around it otherwise.
-template <typename Fetch>
-Rgba split_tap(Fetch fetch, int child, int shift) {
-  const int twice = child + shift;
-  const int floor_half = twice >= 0 ? twice / 2 : -((-twice + 1) / 2);
-  if ((twice & 1) == 0) return fetch(floor_half);
-  return scaled_sum(fetch(floor_half), 0.5f, fetch(floor_half + 1), 0.5f);
+Rgba half_sum(const Rgba& a, const Rgba& b) {
+  return {0.5f * a.r + 0.5f * b.r, 0.5f * a.g + 0.5f * b.g, 0.5f * a.b + 0.5f * b.b,
+          0.5f * a.a + 0.5f * b.a};
+}
+
+int floor_half(int v) { return v >= 0 ? v / 2 : -((-v + 1) / 2); }
+
+void run_rows(ThreadPool* pool, int rows, const std::function<void(int)>& row) {
+  if (pool == nullptr) {
+    for (int r = 0; r < rows; ++r) row(r);
+    return;
+  }
+  pool->parallel_for(rows, [&](long long b, long long e, int) {
+    for (long long r = b; r < e; ++r) row(static_cast<int>(r));
+  });
 }
 
 }  // namespace
 
-RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const Region& front) {
+// Both passes go row by row (x fastest, as the buffers are laid out): the x pass filters each
+// row of the back window onto the front's columns, the y pass combines whole filtered rows.
+// Rays and rows outside the source window read as empty.
+RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const Region& front,
+                         ThreadPool* pool) {
   const int sx = back_region.continuation_shift_x, sy = back_region.continuation_shift_y;
-  // x pass over every row of the back window, then y pass.
+  const Rgba empty{};
   RayBuffer tmp(front.x, back.y);
-  for (int iy = 0; iy < back.ny(); ++iy) {
-    auto fetch = [&](int kx) {
-      const int ix = kx - back.x.lo;
-      return ix >= 0 && ix < back.nx() ? back.at_local(ix, iy) : Rgba{};
-    };
+  const int bx = back.nx();
+  run_rows(pool, back.ny(), [&](int iy) {
+    const Rgba* in = &back.rays[static_cast<std::size_t>(iy) * bx];
+    auto ray = [&](int ix) -> const Rgba& { return ix >= 0 && ix < bx ? in[ix] : empty; };
+    Rgba* out = &tmp.at_local(0, iy);
     for (int jx = 0; jx < tmp.nx(); ++jx) {
-      tmp.at_local(jx, iy) = bartlett_tap(fetch, 2 * (front.x.lo + jx) - sx);
+      const int ix = 2 * (front.x.lo + jx) - sx - back.x.lo;
+      out[jx] = bartlett(ray(ix - 1), ray(ix), ray(ix + 1));
     }
-  }
+  });
   RayBuffer out(front.x, front.y);
-  for (int jx = 0; jx < out.nx(); ++jx) {
-    auto fetch = [&](int ky) {
-      const int iy = ky - tmp.y.lo;
-      return iy >= 0 && iy < tmp.ny() ? tmp.at_local(jx, iy) : Rgba{};
-    };
-    for (int jy = 0; jy < out.ny(); ++jy) {
-      out.at_local(jx, jy) = bartlett_tap(fetch, 2 * (front.y.lo + jy) - sy);
-    }
-  }
+  const std::vector<Rgba> empty_row(static_cast<std::size_t>(out.nx()));
+  auto tmp_row = [&](int iy) {
+    return iy >= 0 && iy < tmp.ny() ? &tmp.at_local(0, iy) : empty_row.data();
+  };
+  run_rows(pool, out.ny(), [&](int jy) {
+    const int iy = 2 * (front.y.lo + jy) - sy - tmp.y.lo;
+    const Rgba *l = tmp_row(iy - 1), *c = tmp_row(iy), *r = tmp_row(iy + 1);
+    Rgba* o = &out.at_local(0, jy);
+    for (int jx = 0; jx < out.nx(); ++jx) o[jx] = bartlett(l[jx], c[jx], r[jx]);
+  });
   return out;
 }
 
-RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region) {
+// Row by row as the merge: child k continues parent (k + shift) / 2 when k + shift is even and
+// averages the two parents around it otherwise, along x within each parent row, then along y
+// between whole rows.
+RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region, ThreadPool* pool) {
   const int sx = back_region.continuation_shift_x, sy = back_region.continuation_shift_y;
+  const Rgba empty{};
   RayBuffer tmp(back_region.x, front.y);
-  for (int iy = 0; iy < front.ny(); ++iy) {
-    auto fetch = [&](int jx) {
+  const int fx = front.nx();
+  run_rows(pool, front.ny(), [&](int iy) {
+    const Rgba* in = &front.rays[static_cast<std::size_t>(iy) * fx];
+    auto ray = [&](int jx) -> const Rgba& {
       const int ix = jx - front.x.lo;
-      return ix >= 0 && ix < front.nx() ? front.at_local(ix, iy) : Rgba{};
+      return ix >= 0 && ix < fx ? in[ix] : empty;
     };
+    Rgba* out = &tmp.at_local(0, iy);
     for (int kx = 0; kx < tmp.nx(); ++kx) {
-      tmp.at_local(kx, iy) = split_tap(fetch, back_region.x.lo + kx, sx);
+      const int twice = back_region.x.lo + kx + sx;
+      const int half = floor_half(twice);
+      out[kx] = (twice & 1) == 0 ? ray(half) : half_sum(ray(half), ray(half + 1));
     }
-  }
+  });
   RayBuffer out(back_region.x, back_region.y);
-  for (int kx = 0; kx < out.nx(); ++kx) {
-    auto fetch = [&](int jy) {
-      const int iy = jy - tmp.y.lo;
-      return iy >= 0 && iy < tmp.ny() ? tmp.at_local(kx, iy) : Rgba{};
-    };
-    for (int ky = 0; ky < out.ny(); ++ky) {
-      out.at_local(kx, ky) = split_tap(fetch, back_region.y.lo + ky, sy);
+  const std::vector<Rgba> empty_row(static_cast<std::size_t>(out.nx()));
+  auto tmp_row = [&](int jy) {
+    const int iy = jy - tmp.y.lo;
+    return iy >= 0 && iy < tmp.ny() ? &tmp.at_local(0, iy) : empty_row.data();
+  };
+  run_rows(pool, out.ny(), [&](int ky) {
+    const int twice = back_region.y.lo + ky + sy;
+    const int half = floor_half(twice);
+    Rgba* o = &out.at_local(0, ky);
+    if ((twice & 1) == 0) {
+      std::copy_n(tmp_row(half), out.nx(), o);
+      return;
     }
-  }
+    const Rgba *a = tmp_row(half), *b = tmp_row(half + 1);
+    for (int kx = 0; kx < out.nx(); ++kx) o[kx] = half_sum(a[kx], b[kx]);
+  });
   return out;
 }
 

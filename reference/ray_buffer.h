@@ -2,7 +2,9 @@
 
 #include <vector>
 
+#include "reference/large_pages.h"
 #include "reference/plan.h"
+#include "reference/thread_pool.h"
 #include "reference/transfer_function.h"
 
 namespace erp {
@@ -11,7 +13,7 @@ namespace erp {
 // x fastest. Ray (kx, ky) of the lattice lives at (kx - x.lo, ky - y.lo).
 struct RayBuffer {
   Lattice x, y;
-  std::vector<Rgba> rays;
+  LargeVector<Rgba> rays;
 
   RayBuffer() = default;
   RayBuffer(const Lattice& lx, const Lattice& ly)
@@ -37,11 +39,14 @@ BaseplaneDifference compare_baseplanes(const RayBuffer& a, const RayBuffer& b);
 // Region boundary, back to front: ray j of `front` becomes the 3x3 Bartlett filter (1/4, 1/2,
 // 1/4 per axis) of the rays around its centre 2j - shift of `back`; rays outside `back`'s window
 // count as empty. `back` is region i's buffer, `front` the lattices of region i-1.
-RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const Region& front);
+// Rows are spread over `pool` when given.
+RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const Region& front,
+                         ThreadPool* pool = nullptr);
 
 // Region boundary, front to back: every ray of `back` (region i) either continues a ray of
 // `front` (region i-1) or starts between two (four) of them and takes their bilinear average;
 // rays of `front`'s window that are missing count as empty. The transpose of the merge.
-RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region);
+RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region,
+                         ThreadPool* pool = nullptr);
 
 }  // namespace erp

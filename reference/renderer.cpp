@@ -78,24 +78,33 @@ const std::uint8_t* RenderVolume::slice_bytes(int z) const {
   return data + static_cast<std::size_t>(k) * dims[0] * dims[1] * voxel_bytes(type_);
 }
 
-void RenderVolume::slice(int z, float* out) const {
-  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1];
+void RenderVolume::slice(int z, float* out, ThreadPool* pool) const {
+  const std::size_t row = static_cast<std::size_t>(dims[0]);
   const float* table = table_.data() - code_min(type_);
   const std::uint8_t* bytes = slice_bytes(z);
-  switch (type_) {
-    case VoxelType::kUint8:
-      for (std::size_t i = 0; i < n; ++i) out[i] = table[bytes[i]];
-      break;
-    case VoxelType::kUint16: {
-      const auto* codes = reinterpret_cast<const std::uint16_t*>(bytes);
-      for (std::size_t i = 0; i < n; ++i) out[i] = table[codes[i]];
-      break;
+  auto convert = [&](auto code, std::size_t begin, std::size_t end) {
+    const auto* codes = reinterpret_cast<const decltype(code)*>(bytes);
+    for (std::size_t i = begin; i < end; ++i) out[i] = table[codes[i]];
+  };
+  auto rows = [&](long long r0, long long r1, int) {
+    const std::size_t begin = static_cast<std::size_t>(r0) * row;
+    const std::size_t end = static_cast<std::size_t>(r1) * row;
+    switch (type_) {
+      case VoxelType::kUint8:
+        convert(std::uint8_t{}, begin, end);
+        break;
+      case VoxelType::kUint16:
+        convert(std::uint16_t{}, begin, end);
+        break;
+      case VoxelType::kInt16:
+        convert(std::int16_t{}, begin, end);
+        break;
     }
-    case VoxelType::kInt16: {
-      const auto* codes = reinterpret_cast<const std::int16_t*>(bytes);
-      for (std::size_t i = 0; i < n; ++i) out[i] = table[codes[i]];
-      break;
-    }
+  };
+  if (pool == nullptr) {
+    rows(0, dims[1], 0);
+  } else {
+    pool->parallel_for(dims[1], rows);
   }
 }
 
@@ -187,6 +196,7 @@ class SliceRenderer {
       : v_(v), plan_(plan), tf_(tf), options_(options), pool_(pool) {
     light_ = normalized(plan.frame.direction_to_render(-1.0 * camera.forward));
     per_thread_samples_.resize(pool.size());
+    per_thread_across_.resize(pool.size());
     per_thread_values_.resize(pool.size());
     per_thread_opacity_.resize(pool.size());
     per_thread_visible_.resize(pool.size());
@@ -216,20 +226,8 @@ class SliceRenderer {
     const bool f2b = inherited != nullptr;
     const float stop = options_.termination_opacity;
     std::fill(per_thread_samples_.begin(), per_thread_samples_.end(), 0);
-
-    // The first half of every bilinear sample: each voxel row the rays fall between,
-    // interpolated along x at every ray column (the ray rows between the same two voxel rows
-    // share it). Rows of it: ty.index[0] .. ty.index[last] + 1.
-    const int first_row = ty.index.front(), last_row = ty.index.back() + 1;
     const std::size_t columns = tx.index.size();
-    across_.resize(static_cast<std::size_t>(last_row - first_row + 1) * columns);
-    pool_.parallel_for(last_row - first_row + 1, [&](long long b, long long e, int) {
-      for (long long r = b; r < e; ++r) {
-        const float* in = slice + static_cast<std::size_t>(first_row + r) * stride;
-        float* out = &across_[static_cast<std::size_t>(r) * columns];
-        interpolate_row(in, tx.index.data(), tx.frac.data(), out, columns);
-      }
-    });
+
     const float* alpha = tf_.alpha_table().data();
     constexpr int kLast = TransferFunction::kTableSize - 1;
 
@@ -238,13 +236,24 @@ class SliceRenderer {
       std::vector<float>& value = per_thread_values_[worker];
       std::vector<float>& opacity = per_thread_opacity_[worker];
       std::vector<int>& visible = per_thread_visible_[worker];
+      // The first half of every bilinear sample: each voxel row this chunk's rays fall between,
+      // interpolated along x at every ray column (the ray rows between the same two voxel rows
+      // share it). Rows of it: first_row .. last_row.
+      std::vector<float>& across = per_thread_across_[worker];
+      const int first_row = ty.index[row_begin], last_row = ty.index[row_end - 1] + 1;
+      across.resize(static_cast<std::size_t>(last_row - first_row + 1) * columns);
+      for (int r = first_row; r <= last_row; ++r) {
+        interpolate_row(slice + static_cast<std::size_t>(r) * stride, tx.index.data(),
+                        tx.frac.data(), &across[static_cast<std::size_t>(r - first_row) * columns],
+                        columns);
+      }
       value.resize(columns);
       opacity.resize(columns);
       visible.resize(columns);
       for (long long row = row_begin; row < row_end; ++row) {
         const int ky = s.ky_lo + static_cast<int>(row);
         const float fy = ty.frac[row];
-        const float* top = &across_[static_cast<std::size_t>(ty.index[row] - first_row) * columns];
+        const float* top = &across[static_cast<std::size_t>(ty.index[row] - first_row) * columns];
         const float* bottom = top + columns;
         Rgba* out = &buffer.at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo);
         const Rgba* front =
@@ -319,7 +328,7 @@ class SliceRenderer {
     const int nx = v_.dims[0], ny = v_.dims[1];
     victim->values.resize(static_cast<std::size_t>(nx) * ny);
     victim->z = z;
-    v_.slice(z, victim->values.data());
+    v_.slice(z, victim->values.data(), &pool_);
     return victim->values.data();
   }
 
@@ -334,9 +343,8 @@ class SliceRenderer {
   const RenderOptions& options_;
   ThreadPool& pool_;
   Vec3 light_;
-  std::vector<float> across_;  // the slice's rows interpolated at the ray columns
   std::vector<long long> per_thread_samples_;
-  std::vector<std::vector<float>> per_thread_values_, per_thread_opacity_;
+  std::vector<std::vector<float>> per_thread_across_, per_thread_values_, per_thread_opacity_;
   std::vector<std::vector<int>> per_thread_visible_;
 };
 
@@ -358,8 +366,8 @@ RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan
     RayBuffer buffer;
     for (int i = count - 1; i >= 0; --i) {
       const Region& r = plan.regions[i];
-      buffer =
-          i == count - 1 ? RayBuffer(r.x, r.y) : bartlett_merge(buffer, plan.regions[i + 1], r);
+      buffer = i == count - 1 ? RayBuffer(r.x, r.y)
+                              : bartlett_merge(buffer, plan.regions[i + 1], r, &pool);
       for (int z = r.slice_last; z >= r.slice_first; --z)
         record(slices.sample_slice(z, buffer, nullptr));
     }
@@ -375,7 +383,7 @@ RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan
   RayBuffer in_front;
   for (int i = 0; i < count; ++i) {
     const Region& r = plan.regions[i];
-    in_front = i == 0 ? RayBuffer(r.x, r.y) : bilinear_split(in_front, r);
+    in_front = i == 0 ? RayBuffer(r.x, r.y) : bilinear_split(in_front, r, &pool);
     own[i] = RayBuffer(r.x, r.y);
     for (int z = r.slice_first; z <= r.slice_last; ++z) {
       record(slices.sample_slice(z, own[i], &in_front));
@@ -386,7 +394,7 @@ RenderResult render_reference(const RenderVolume& volume, const RenderPlan& plan
     }
   }
   for (int i = count - 1; i >= 1; --i) {
-    const RayBuffer behind = bartlett_merge(own[i], plan.regions[i], plan.regions[i - 1]);
+    const RayBuffer behind = bartlett_merge(own[i], plan.regions[i], plan.regions[i - 1], &pool);
     for (std::size_t k = 0; k < behind.rays.size(); ++k) {
       Rgba& a = own[i - 1].rays[k];
       const Rgba& b = behind.rays[k];

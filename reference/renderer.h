@@ -57,8 +57,8 @@ class RenderVolume {
   RenderVolume(const Volume& volume, Window window, const AxisFrame& frame, ThreadPool& pool);
 
   std::array<int, 3> dims{0, 0, 0};  // render frame
-  // Slice z's intensities, dims[0] * dims[1] floats, x fastest.
-  void slice(int z, float* out) const;
+  // Slice z's intensities, dims[0] * dims[1] floats, x fastest; rows spread over `pool` if given.
+  void slice(int z, float* out, ThreadPool* pool = nullptr) const;
   float at(int x, int y, int z) const;
   // Slice z's stored codes, x fastest, for the golden model's words.
   const std::uint8_t* slice_bytes(int z) const;
@@ -69,7 +69,7 @@ class RenderVolume {
   VoxelType type_ = VoxelType::kUint8;
   const std::uint8_t* source_ = nullptr;  // the volume's own bytes (a z-major view)
   bool reversed_ = false;                 // slice z is the volume's nz - 1 - z
-  std::vector<std::uint8_t> transposed_;  // or the render frame's copy
+  LargeVector<std::uint8_t> transposed_;  // or the render frame's copy
   std::vector<float> table_;
 };
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "reference/large_pages.h"
+
 namespace erp {
 
 enum class VoxelType { kUint8, kUint16, kInt16 };
@@ -31,7 +33,7 @@ struct Volume {
   std::array<int, 3> dims{0, 0, 0};
   std::array<double, 3> spacing{1, 1, 1};
   VoxelType type = VoxelType::kUint8;
-  std::vector<std::uint8_t> bytes;  // voxel_count() * voxel_bytes(type); x fastest, then y, z
+  LargeVector<std::uint8_t> bytes;  // voxel_count() * voxel_bytes(type); x fastest, then y, z
   float slope = 1, intercept = 0;
   std::array<double, 2> natural_range{0, 255};
 

@@ -101,7 +101,7 @@ Volume load_raw(const std::string& path, const RawLayout& raw, std::size_t max_v
                      voxel_type_name(raw.type) + " needs " + std::to_string(expected) +
                      (size < expected ? " (truncated)" : ""));
   }
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+  LargeVector<unsigned char> bytes(static_cast<std::size_t>(size));
   file.seekg(0);
   file.read(reinterpret_cast<char*>(bytes.data()), size);
   if (!file) throw InputError("cannot read raw volume '" + path + "'");
