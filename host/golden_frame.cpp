@@ -1,5 +1,6 @@
 #include "host/golden_frame.h"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 
@@ -20,7 +21,8 @@ namespace {
 // Every slice of one region in processing order: positions, gradients and rows across threads.
 void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int index,
                    ThreadPool& pool, hw::SliceWork& work, std::vector<SliceStat>& stats,
-                   long long& samples, hw::StageRecord* record) {
+                   long long& samples, hw::StageRecord* record,
+                   std::array<ThreadPool::Balance, 2>& balance) {
   const hw::FrameRegisters& regs = engine.registers();
   const hw::RegionRegisters& r = regs.regions[index];
   hw::AxisStepper sx(r.step_x), sy(r.step_y);
@@ -37,7 +39,7 @@ void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int i
       if (regs.shader.phong) {
         const std::size_t n_voxels = static_cast<std::size_t>(volume.dims[0]) * volume.dims[1];
         work.gx.resize(n_voxels), work.gy.resize(n_voxels), work.gz.resize(n_voxels);
-        pool.parallel_for(volume.dims[1], [&](long long b, long long e, int) {
+        pool.parallel_for(volume.dims[1], balance[0], [&](long long b, long long e, int) {
           hw::gradient_rows(volume, z, static_cast<int>(b), static_cast<int>(e), work);
         });
       }
@@ -51,7 +53,7 @@ void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int i
         stat.samples = engine.composite(work, 0, static_cast<int>(work.rows()));
       } else {
         std::vector<long long> taken(pool.size(), 0);
-        pool.parallel_for(work.rows(), [&](long long b, long long e, int worker) {
+        pool.parallel_for(work.rows(), balance[1], [&](long long b, long long e, int worker) {
           taken[worker] += engine.composite(work, static_cast<int>(b), static_cast<int>(e));
         });
         for (long long t : taken) stat.samples += t;
@@ -81,10 +83,14 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   engine.set_record(record);
   RenderResult& result = f.result;
   hw::SliceWork work;
+  // The gradient rows and the ray rows, each thread keeping to its own slice after slice.
+  std::array<ThreadPool::Balance, 2> balance{ThreadPool::Balance(pool.size()),
+                                             ThreadPool::Balance(pool.size())};
   for (int step = 0; step < engine.regions(); ++step) {
     const int region = engine.region_at(step);
     engine.begin_region(region);
-    render_region(engine, volume, region, pool, work, result.slices, result.samples, record);
+    render_region(engine, volume, region, pool, work, result.slices, result.samples, record,
+                  balance);
     engine.end_region();
   }
   g.baseplane_words = engine.finish();

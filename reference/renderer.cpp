@@ -78,7 +78,7 @@ const std::uint8_t* RenderVolume::slice_bytes(int z) const {
   return data + static_cast<std::size_t>(k) * dims[0] * dims[1] * voxel_bytes(type_);
 }
 
-void RenderVolume::slice(int z, float* out, ThreadPool* pool) const {
+void RenderVolume::slice(int z, float* out, ThreadPool* pool, ThreadPool::Balance* balance) const {
   const std::size_t row = static_cast<std::size_t>(dims[0]);
   const float* table = table_.data() - code_min(type_);
   const std::uint8_t* bytes = slice_bytes(z);
@@ -103,8 +103,10 @@ void RenderVolume::slice(int z, float* out, ThreadPool* pool) const {
   };
   if (pool == nullptr) {
     rows(0, dims[1], 0);
-  } else {
+  } else if (balance == nullptr) {
     pool->parallel_for(dims[1], rows);
+  } else {
+    pool->parallel_for(dims[1], *balance, rows);
   }
 }
 
@@ -193,12 +195,17 @@ class SliceRenderer {
  public:
   SliceRenderer(const RenderVolume& v, const RenderPlan& plan, const Camera& camera,
                 const TransferFunction& tf, const RenderOptions& options, ThreadPool& pool)
-      : v_(v), plan_(plan), tf_(tf), options_(options), pool_(pool) {
+      : v_(v),
+        plan_(plan),
+        tf_(tf),
+        options_(options),
+        pool_(pool),
+        sample_balance_(pool.size()),
+        convert_balance_(pool.size()) {
     light_ = normalized(plan.frame.direction_to_render(-1.0 * camera.forward));
     per_thread_samples_.resize(pool.size());
     per_thread_across_.resize(pool.size());
     per_thread_values_.resize(pool.size());
-    per_thread_opacity_.resize(pool.size());
     per_thread_visible_.resize(pool.size());
   }
 
@@ -228,84 +235,91 @@ class SliceRenderer {
     std::fill(per_thread_samples_.begin(), per_thread_samples_.end(), 0);
     const std::size_t columns = tx.index.size();
 
-    const float* alpha = tf_.alpha_table().data();
-    constexpr int kLast = TransferFunction::kTableSize - 1;
+    const TransferFunction::LiveRanges& live = tf_.live_ranges();
+    constexpr float kScale = TransferFunction::kTableSize - 1;
 
-    pool_.parallel_for(s.rows(), [&](long long row_begin, long long row_end, int worker) {
-      long long taken = 0;
-      std::vector<float>& value = per_thread_values_[worker];
-      std::vector<float>& opacity = per_thread_opacity_[worker];
-      std::vector<int>& visible = per_thread_visible_[worker];
-      // The first half of every bilinear sample: each voxel row this chunk's rays fall between,
-      // interpolated along x at every ray column (the ray rows between the same two voxel rows
-      // share it). Rows of it: first_row .. last_row.
-      std::vector<float>& across = per_thread_across_[worker];
-      const int first_row = ty.index[row_begin], last_row = ty.index[row_end - 1] + 1;
-      across.resize(static_cast<std::size_t>(last_row - first_row + 1) * columns);
-      for (int r = first_row; r <= last_row; ++r) {
-        interpolate_row(slice + static_cast<std::size_t>(r) * stride, tx.index.data(),
-                        tx.frac.data(), &across[static_cast<std::size_t>(r - first_row) * columns],
-                        columns);
-      }
-      value.resize(columns);
-      opacity.resize(columns);
-      visible.resize(columns);
-      for (long long row = row_begin; row < row_end; ++row) {
-        const int ky = s.ky_lo + static_cast<int>(row);
-        const float fy = ty.frac[row];
-        const float* top = &across[static_cast<std::size_t>(ty.index[row] - first_row) * columns];
-        const float* bottom = top + columns;
-        Rgba* out = &buffer.at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo);
-        const Rgba* front =
-            f2b ? &inherited->at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo) : nullptr;
-        // Every sample's value and the transfer function's opacity at it, and which are not
-        // empty (most samples of a scene are); those are classified, shaded and composited.
-        const std::size_t opaque = sample_row(top, bottom, fy, alpha, kLast, value.data(),
-                                              opacity.data(), visible.data(), columns);
-        auto composite = [&](std::size_t c) {
-          const Rgba sample = tf_.lookup(value[c]);
-          float shade = 1, highlight = 0;
-          if (phong) {
-            float g[3];
-            gradient.interpolate(tx.index[c], ty.index[row], tx.frac[c], fy, g);
-            const float gx = g[0], gy = g[1], gz = g[2];
-            // Shading fades in with the gradient's length: where it is too small to have a
-            // direction (flat interiors, quantisation noise) the sample is lit as facing the
-            // light, and the blend keeps the result continuous in the gradient.
-            const float length = std::sqrt(gx * gx + gy * gy + gz * gz);
-            const float fade = std::min(1.0f, length / ph.gradient_fade);
-            const float ndotl = length > 0 ? std::fabs(gx * lx + gy * ly + gz * lz) / length : 0.0f;
-            const float facing = ndotl + (1 - ndotl) * (1 - fade);
-            shade = ph.ambient + ph.diffuse * facing;
-            highlight = ph.specular * std::pow(ndotl, ph.shininess) * fade;
+    pool_.parallel_for(
+        s.rows(), sample_balance_, [&](long long row_begin, long long row_end, int worker) {
+          long long taken = 0;
+          std::vector<float>& value = per_thread_values_[worker];
+          std::vector<int>& visible = per_thread_visible_[worker];
+          // The first half of every bilinear sample: each voxel row this chunk's rays fall between,
+          // interpolated along x at every ray column (the ray rows between the same two voxel rows
+          // share it). Rows of it: first_row .. last_row.
+          std::vector<float>& across = per_thread_across_[worker];
+          const int first_row = ty.index[row_begin], last_row = ty.index[row_end - 1] + 1;
+          across.resize(static_cast<std::size_t>(last_row - first_row + 1) * columns);
+          for (int r = first_row; r <= last_row; ++r) {
+            interpolate_row(slice + static_cast<std::size_t>(r) * stride, tx.index.data(),
+                            tx.frac.data(),
+                            &across[static_cast<std::size_t>(r - first_row) * columns], columns);
           }
-          const float a = sample.a;
-          const float cr = std::min(1.0f, sample.r * shade + highlight) * a;
-          const float cg = std::min(1.0f, sample.g * shade + highlight) * a;
-          const float cb = std::min(1.0f, sample.b * shade + highlight) * a;
-          Rgba& acc = out[c];
-          if (!f2b) {
-            const float t1 = 1 - a;
-            acc = {cr + t1 * acc.r, cg + t1 * acc.g, cb + t1 * acc.b, a + t1 * acc.a};
-          } else {
-            const float t1 = 1 - acc.a;
-            acc.r += t1 * cr, acc.g += t1 * cg, acc.b += t1 * cb, acc.a += t1 * a;
+          value.resize(columns);
+          visible.resize(columns);
+          for (long long row = row_begin; row < row_end; ++row) {
+            const int ky = s.ky_lo + static_cast<int>(row);
+            const float fy = ty.frac[row];
+            const float* top =
+                &across[static_cast<std::size_t>(ty.index[row] - first_row) * columns];
+            const float* bottom = top + columns;
+            Rgba* out = &buffer.at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo);
+            const Rgba* front =
+                f2b ? &inherited->at_local(s.kx_lo - buffer.x.lo, ky - buffer.y.lo) : nullptr;
+            // Every sample's value, and which can be other than transparent (most samples of a
+            // scene are not); those are classified, shaded and composited, as a transparent
+            // sample composites to exactly what was there.
+            const std::size_t opaque =
+                sample_row(top, bottom, fy, kScale, live.lo.data(), live.hi.data(), live.count,
+                           value.data(), visible.data(), columns);
+            auto composite = [&](std::size_t c) {
+              const Rgba sample = tf_.lookup(value[c]);
+              float shade = 1, highlight = 0;
+              if (phong) {
+                float g[3];
+                gradient.interpolate(tx.index[c], ty.index[row], tx.frac[c], fy, g);
+                const float gx = g[0], gy = g[1], gz = g[2];
+                // Shading fades in with the gradient's length: where it is too small to have a
+                // direction (flat interiors, quantisation noise) the sample is lit as facing the
+                // light, and the blend keeps the result continuous in the gradient.
+                const float length = std::sqrt(gx * gx + gy * gy + gz * gz);
+                const float fade = std::min(1.0f, length / ph.gradient_fade);
+                const float ndotl =
+                    length > 0 ? std::fabs(gx * lx + gy * ly + gz * lz) / length : 0.0f;
+                const float facing = ndotl + (1 - ndotl) * (1 - fade);
+                shade = ph.ambient + ph.diffuse * facing;
+                highlight = ph.specular * std::pow(ndotl, ph.shininess) * fade;
+              }
+              const float a = sample.a;
+              const float cr = std::min(1.0f, sample.r * shade + highlight) * a;
+              const float cg = std::min(1.0f, sample.g * shade + highlight) * a;
+              const float cb = std::min(1.0f, sample.b * shade + highlight) * a;
+              Rgba& acc = out[c];
+              if (!f2b) {
+                const float t1 = 1 - a;
+                acc = {cr + t1 * acc.r, cg + t1 * acc.g, cb + t1 * acc.b, a + t1 * acc.a};
+              } else {
+                const float t1 = 1 - acc.a;
+                acc.r += t1 * cr, acc.g += t1 * cg, acc.b += t1 * cb, acc.a += t1 * a;
+              }
+            };
+            if (!f2b) {
+              taken += static_cast<long long>(columns);
+              for (std::size_t k = 0; k < opaque; ++k)
+                composite(static_cast<std::size_t>(visible[k]));
+            } else {
+              // Front to back a ray past the termination opacity takes no sample.
+              std::size_t next = 0;
+              for (std::size_t c = 0; c < columns; ++c) {
+                const bool live = next < opaque && static_cast<std::size_t>(visible[next]) == c;
+                next += live;
+                if (front[c].a + (1 - front[c].a) * out[c].a >= stop) continue;
+                ++taken;
+                if (live) composite(c);
+              }
+            }
           }
-        };
-        if (!f2b) {
-          taken += static_cast<long long>(columns);
-          for (std::size_t k = 0; k < opaque; ++k) composite(static_cast<std::size_t>(visible[k]));
-        } else {
-          // Front to back a ray past the termination opacity takes no sample.
-          for (std::size_t c = 0; c < columns; ++c) {
-            if (front[c].a + (1 - front[c].a) * out[c].a >= stop) continue;
-            ++taken;
-            if (opacity[c] > 0) composite(c);
-          }
-        }
-      }
-      per_thread_samples_[worker] += taken;
-    });
+          per_thread_samples_[worker] += taken;
+        });
     for (long long n : per_thread_samples_) stat.samples += n;
     return stat;
   }
@@ -328,7 +342,7 @@ class SliceRenderer {
     const int nx = v_.dims[0], ny = v_.dims[1];
     victim->values.resize(static_cast<std::size_t>(nx) * ny);
     victim->z = z;
-    v_.slice(z, victim->values.data(), &pool_);
+    v_.slice(z, victim->values.data(), &pool_, &convert_balance_);
     return victim->values.data();
   }
 
@@ -342,9 +356,11 @@ class SliceRenderer {
   const TransferFunction& tf_;
   const RenderOptions& options_;
   ThreadPool& pool_;
+  // Each thread keeps to its own rows of the ray buffer and of the slices, slice after slice.
+  ThreadPool::Balance sample_balance_, convert_balance_;
   Vec3 light_;
   std::vector<long long> per_thread_samples_;
-  std::vector<std::vector<float>> per_thread_across_, per_thread_values_, per_thread_opacity_;
+  std::vector<std::vector<float>> per_thread_across_, per_thread_values_;
   std::vector<std::vector<int>> per_thread_visible_;
 };
 

@@ -57,8 +57,10 @@ class RenderVolume {
   RenderVolume(const Volume& volume, Window window, const AxisFrame& frame, ThreadPool& pool);
 
   std::array<int, 3> dims{0, 0, 0};  // render frame
-  // Slice z's intensities, dims[0] * dims[1] floats, x fastest; rows spread over `pool` if given.
-  void slice(int z, float* out, ThreadPool* pool = nullptr) const;
+  // Slice z's intensities, dims[0] * dims[1] floats, x fastest; rows split over `pool` by
+  // `balance` if given.
+  void slice(int z, float* out, ThreadPool* pool = nullptr,
+             ThreadPool::Balance* balance = nullptr) const;
   float at(int x, int y, int z) const;
   // Slice z's stored codes, x fastest, for the golden model's words.
   const std::uint8_t* slice_bytes(int z) const;

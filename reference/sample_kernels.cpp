@@ -29,39 +29,33 @@ void InterpolateRow(const float* in, const int* index, const float* frac, float*
   }
 }
 
-std::size_t SampleRow(const float* top, const float* bottom, float fy, const float* alpha, int last,
-                      float* value, float* opacity, int* visible, std::size_t n) {
+std::size_t SampleRow(const float* top, const float* bottom, float fy, float scale, const float* lo,
+                      const float* hi, int ranges, float* value, int* visible, std::size_t n) {
   const hn::ScalableTag<float> d;
   const hn::RebindToSigned<decltype(d)> di;
   const std::size_t lanes = hn::Lanes(d);
   const auto vfy = hn::Set(d, fy);
-  const auto vlast = hn::Set(d, static_cast<float>(last));
-  const auto zero = hn::Zero(di), top_index = hn::Set(di, last - 1);
-  const auto none = hn::Zero(d);
+  const auto vscale = hn::Set(d, scale);
   std::size_t c = 0, count = 0;
   for (; c + lanes <= n; c += lanes) {
     const auto t0 = hn::LoadU(d, top + c);
     const auto v = hn::Add(t0, hn::Mul(vfy, hn::Sub(hn::LoadU(d, bottom + c), t0)));
-    const auto f = hn::Mul(v, vlast);
-    const auto i = hn::Min(hn::Max(hn::ConvertTo(di, f), zero), top_index);
-    const auto t = hn::Sub(f, hn::ConvertTo(d, i));
-    const auto a0 = hn::GatherIndex(d, alpha, i);
-    const auto a1 = hn::GatherIndex(d, alpha + 1, i);
-    const auto o = hn::Add(a0, hn::Mul(t, hn::Sub(a1, a0)));
     hn::StoreU(v, d, value + c);
-    hn::StoreU(o, d, opacity + c);
+    const auto f = hn::Mul(v, vscale);
+    auto live = hn::FirstN(d, 0);
+    for (int k = 0; k < ranges; ++k) {
+      live = hn::Or(live, hn::And(hn::Ge(f, hn::Set(d, lo[k])), hn::Lt(f, hn::Set(d, hi[k]))));
+    }
     const auto columns = hn::Add(hn::Iota(di, 0), hn::Set(di, static_cast<int>(c)));
-    count += hn::CompressStore(columns, hn::RebindMask(di, hn::Gt(o, none)), di, visible + count);
+    count += hn::CompressStore(columns, hn::RebindMask(di, live), di, visible + count);
   }
   for (; c < n; ++c) {
     const float v = top[c] + fy * (bottom[c] - top[c]);
-    const float f = v * static_cast<float>(last);
-    int i = static_cast<int>(f);
-    i = i < 0 ? 0 : (i > last - 1 ? last - 1 : i);
-    const float t = f - static_cast<float>(i);
     value[c] = v;
-    opacity[c] = alpha[i] + t * (alpha[i + 1] - alpha[i]);
-    if (opacity[c] > 0) visible[count++] = static_cast<int>(c);
+    const float f = v * scale;
+    bool live = false;
+    for (int k = 0; k < ranges; ++k) live = live || (f >= lo[k] && f < hi[k]);
+    if (live) visible[count++] = static_cast<int>(c);
   }
   return count;
 }
@@ -81,9 +75,10 @@ void interpolate_row(const float* in, const int* index, const float* frac, float
   HWY_DYNAMIC_DISPATCH(InterpolateRow)(in, index, frac, out, n);
 }
 
-std::size_t sample_row(const float* top, const float* bottom, float fy, const float* alpha,
-                       int last, float* value, float* opacity, int* visible, std::size_t n) {
-  return HWY_DYNAMIC_DISPATCH(SampleRow)(top, bottom, fy, alpha, last, value, opacity, visible, n);
+std::size_t sample_row(const float* top, const float* bottom, float fy, float scale,
+                       const float* lo, const float* hi, int ranges, float* value, int* visible,
+                       std::size_t n) {
+  return HWY_DYNAMIC_DISPATCH(SampleRow)(top, bottom, fy, scale, lo, hi, ranges, value, visible, n);
 }
 
 }  // namespace erp

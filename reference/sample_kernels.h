@@ -12,11 +12,12 @@ namespace erp {
 void interpolate_row(const float* in, const int* index, const float* frac, float* out,
                      std::size_t n);
 
-// Each sample of a ray row between two interpolated voxel rows, and the transfer function's
-// opacity there: value[c] = top[c] + fy * (bottom[c] - top[c]); with f = value * last,
-// i = clamp(int(f), 0, last - 1), t = f - i: opacity[c] = alpha[i] + t * (alpha[i+1] - alpha[i]).
-// Also lists the columns with opacity > 0 in `visible` (ascending) and returns how many.
-std::size_t sample_row(const float* top, const float* bottom, float fy, const float* alpha,
-                       int last, float* value, float* opacity, int* visible, std::size_t n);
+// Each sample of a ray row between two interpolated voxel rows,
+// value[c] = top[c] + fy * (bottom[c] - top[c]), and whether the transfer function can make it
+// anything but transparent: f = value[c] * scale lies in [lo[k], hi[k]) for some k < ranges.
+// Lists those columns in `visible` (ascending) and returns how many.
+std::size_t sample_row(const float* top, const float* bottom, float fy, float scale,
+                       const float* lo, const float* hi, int ranges, float* value, int* visible,
+                       std::size_t n);
 
 }  // namespace erp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace erp {
 namespace {
@@ -14,7 +15,13 @@ bool spin_until(Ready ready) {
   const auto until = std::chrono::steady_clock::now() + kSpin;
   while (!ready()) {
     if (std::chrono::steady_clock::now() > until) return false;
+      // A pause, not a yield: with a thread per core there is nothing to yield to, and a yield
+      // is a system call, which on a virtual machine costs more than the wait it fills.
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#else
     std::this_thread::yield();
+#endif
   }
   return true;
 }
@@ -35,7 +42,18 @@ ThreadPool::~ThreadPool() {
   for (auto& t : workers_) t.join();
 }
 
+ThreadPool::Balance::Balance(int threads)
+    : share_(static_cast<std::size_t>(std::max(1, threads)), 1.0 / std::max(1, threads)),
+      seconds_(share_.size(), 0.0) {}
+
 void ThreadPool::run_chunks(const std::function<void(long long, long long, int)>& body, int id) {
+  if (balance_ != nullptr) {
+    const auto start = std::chrono::steady_clock::now();
+    if (bounds_[id] < bounds_[id + 1]) body(bounds_[id], bounds_[id + 1], id);
+    balance_->seconds_[id] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return;
+  }
   while (true) {
     const long long begin = next_.fetch_add(chunk_);
     if (begin >= n_) return;
@@ -50,10 +68,51 @@ void ThreadPool::parallel_for(long long n,
     body(0, n, 0);
     return;
   }
-  body_ = &body;
   n_ = n;
   // Eight chunks a thread: small enough to even out, large enough to stay cheap.
   chunk_ = std::max(1LL, n / (8LL * size()));
+  dispatch(body);
+}
+
+void ThreadPool::parallel_for(long long n, Balance& balance,
+                              const std::function<void(long long, long long, int)>& body) {
+  if (n <= 0) return;
+  if (workers_.empty() || n == 1 || static_cast<int>(balance.share_.size()) != size()) {
+    body(0, n, 0);
+    return;
+  }
+  const int threads = size();
+  bounds_.assign(static_cast<std::size_t>(threads) + 1, n);
+  bounds_[0] = 0;
+  double cumulative = 0;
+  for (int t = 1; t < threads; ++t) {
+    cumulative += balance.share_[t - 1];
+    bounds_[t] =
+        std::clamp(static_cast<long long>(std::llround(cumulative * n)), bounds_[t - 1], n);
+  }
+  balance_ = &balance;
+  n_ = n;
+  dispatch(body);
+  balance_ = nullptr;
+  // Each part's speed (its share over its time) sets its next share; halfway there, so that
+  // one noisy call does not swing the split.
+  double total_rate = 0;
+  std::vector<double> rate(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) {
+    rate[t] = balance.share_[t] / std::max(balance.seconds_[t], 1e-7);
+    total_rate += rate[t];
+  }
+  for (int t = 0; t < threads; ++t) {
+    const double target = std::clamp(rate[t] / total_rate, 0.02, 1.0);
+    balance.share_[t] = 0.5 * (balance.share_[t] + target);
+  }
+  double sum = 0;
+  for (double s : balance.share_) sum += s;
+  for (double& s : balance.share_) s /= sum;
+}
+
+void ThreadPool::dispatch(const std::function<void(long long, long long, int)>& body) {
+  body_ = &body;
   next_.store(0);
   pending_.store(static_cast<int>(workers_.size()));
   generation_.fetch_add(1);

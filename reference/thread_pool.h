@@ -26,16 +26,36 @@ class ThreadPool {
   // Calls body(begin, end, worker) over chunks covering [0, n); worker is in [0, size()).
   void parallel_for(long long n, const std::function<void(long long, long long, int)>& body);
 
+  // For a loop run again and again over data that stays (a renderer's ray buffer, slice after
+  // slice): one contiguous part per thread, thread t always the t-th, so each keeps its part
+  // of the data in its own cache; handing chunks to whichever thread is free moves the data
+  // between cores at every call, which costs more than the loop. The split points move after
+  // every call so that the parts take equal time.
+  class Balance {
+   public:
+    explicit Balance(int threads = 1);
+
+   private:
+    friend class ThreadPool;
+    std::vector<double> share_;    // fraction of [0, n) per thread, summing to 1
+    std::vector<double> seconds_;  // each part's time in the last call
+  };
+  void parallel_for(long long n, Balance& balance,
+                    const std::function<void(long long, long long, int)>& body);
+
  private:
   void worker_loop(int id);
-  // Runs chunks until none is left.
+  // Runs chunks until none is left, or thread id's part under a balance.
   void run_chunks(const std::function<void(long long, long long, int)>& body, int id);
+  void dispatch(const std::function<void(long long, long long, int)>& body);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(long long, long long, int)>* body_ = nullptr;
   long long n_ = 0, chunk_ = 1;
+  Balance* balance_ = nullptr;
+  std::vector<long long> bounds_;  // part t is [bounds_[t], bounds_[t + 1]) under a balance
   std::atomic<long long> next_{0};
   std::atomic<long long> generation_{0};
   std::atomic<int> pending_{0}, sleeping_{0};

@@ -2,12 +2,49 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "reference/error.h"
 #include "reference/phantom.h"
 
 namespace erp {
+namespace {
+
+TransferFunction::LiveRanges live_ranges_of(const std::vector<Rgba>& table) {
+  constexpr int kCells = TransferFunction::kTableSize - 1;
+  // Runs of live cells [first, last]; lookup() clamps its cell index, so the first cell also
+  // holds every f below it and the last every f above it.
+  std::vector<std::pair<int, int>> runs;
+  for (int i = 0; i < kCells; ++i) {
+    if (!(table[i].a > 0 || table[i + 1].a > 0)) continue;
+    if (!runs.empty() && runs.back().second == i - 1) {
+      runs.back().second = i;
+    } else {
+      runs.push_back({i, i});
+    }
+  }
+  while (runs.size() > TransferFunction::kMaxLiveRanges) {
+    std::size_t narrowest = 0;
+    for (std::size_t k = 1; k + 1 < runs.size(); ++k) {
+      if (runs[k + 1].first - runs[k].second < runs[narrowest + 1].first - runs[narrowest].second)
+        narrowest = k;
+    }
+    runs[narrowest].second = runs[narrowest + 1].second;
+    runs.erase(runs.begin() + static_cast<long>(narrowest) + 1);
+  }
+  TransferFunction::LiveRanges live;
+  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  for (const auto& [first, last] : runs) {
+    live.lo[live.count] = first == 0 ? -kInfinity : static_cast<float>(first);
+    live.hi[live.count] = last == kCells - 1 ? kInfinity : static_cast<float>(last + 1);
+    ++live.count;
+  }
+  return live;
+}
+
+}  // namespace
 
 TransferFunction::TransferFunction(std::vector<Point> points) : points_(std::move(points)) {
   if (points_.empty()) throw InputError("transfer function has no control points");
@@ -45,8 +82,7 @@ TransferFunction::TransferFunction(std::vector<Point> points) : points_(std::mov
                    mix(a.rgba.a, b.rgba.a)};
     }
   }
-  alpha_.resize(kTableSize);
-  for (int i = 0; i < kTableSize; ++i) alpha_[i] = table_[i].a;
+  live_ = live_ranges_of(table_);
 }
 
 TransferFunction TransferFunction::from_spec(const std::string& spec) {

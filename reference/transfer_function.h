@@ -40,13 +40,21 @@ class TransferFunction {
   }
   const std::vector<Point>& points() const { return points_; }
   const std::vector<Rgba>& table() const { return table_; }
-  // The table's opacities alone, for a transparency test that reads one channel.
-  const std::vector<float>& alpha_table() const { return alpha_; }
+  // Where lookup() can give opacity > 0, as ranges of f = v * (kTableSize - 1): a sample is
+  // transparent unless lo[k] <= f < hi[k] for some k. Exact per table cell (cell i is live when
+  // either of its entries is), with cells merged across the smallest gaps when there are more
+  // runs than kMaxLiveRanges, which only adds transparent samples to the live ones.
+  static constexpr int kMaxLiveRanges = 4;
+  struct LiveRanges {
+    int count = 0;
+    std::array<float, kMaxLiveRanges> lo{}, hi{};
+  };
+  const LiveRanges& live_ranges() const { return live_; }
 
  private:
   std::vector<Point> points_;
   std::vector<Rgba> table_;
-  std::vector<float> alpha_;
+  LiveRanges live_;
 };
 
 }  // namespace erp

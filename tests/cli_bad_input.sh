@@ -56,5 +56,10 @@ expect_error "bits without fixed" "--bits" render $P --bits alpha_bits=8 --out "
 expect_error "unknown format name" "NAME one of" render $P --precision fixed --bits beta_bits=8 --out "$O"
 expect_error "format width out of range" "outside" render $P --precision fixed --bits alpha_bits=40 --out "$O"
 expect_error "fixed eye inside" "inside the volume" render $P --precision fixed --eye 16,16,10 --out "$O"
+expect_error "bench: unknown view" "view 'sideways'" bench --views paper,sideways --json "$work/out/b.json"
+expect_error "bench: bad thread list" "--threads 'two'" bench --threads 1,two --json "$work/out/b.json"
+expect_error "bench: size too small" "--volume-size '8'" bench --volume-size 8 --json "$work/out/b.json"
+expect_error "bench: bad image size" "--size" bench --volume-size 32 --size 64 --json "$work/out/b.json"
+expect_error "bench: unknown method" "bench method" bench --methods er,fast --json "$work/out/b.json"
 
 finish

@@ -98,6 +98,28 @@ check "precision JSON, CSV and plot" bash -c "test -s '$work/prec.json' && grep 
 check "precision plot is an image" bash -c "oiiotool --info '$work/prec.png' | grep -q png"
 check "precision table printed" grep -q "narrowest alone" "$work/prec.txt"
 
+# The bench times real frames: one row per size, view, thread count and method, each with the
+# sample count of the frame it timed (the same for any thread count, and the render's own).
+run_ok "bench: sizes, views, thread counts" bash -c "'$erp' bench --volume-size 32,40 --views paper,+x,+y \
+  --threads 1,2 --methods er,fixed-er --repeat 1 --json '$work/bench.json' >'$work/bench.txt'"
+check "bench: 24 rows, every figure positive" python3 -c "
+import json, sys
+rows = json.load(open(sys.argv[1]))['results']
+assert len(rows) == 2 * 3 * 2 * 2, len(rows)
+assert all(r['samples'] > 0 and r['render_ms'] > 0 and r['frame_ms'] >= r['render_ms'] and
+           r['ns_per_sample'] > 0 for r in rows)
+key = lambda r: (r['volume_size'], r['view'], r['method'].replace('fixed-', ''))
+counts = {}
+for r in rows: counts.setdefault(key(r), set()).add(r['samples'])
+assert all(len(c) == 1 for c in counts.values()), counts
+assert {r['threads'] for r in rows} == {1, 2}
+" "$work/bench.json"
+check "bench: speed-up lines printed" grep -q "2 vs 1 threads: render" "$work/bench.txt"
+run_ok "render the bench's 32^3 +x view" "$erp" render --phantom checker:32 --size 64x64 \
+  --eye 40,16,16 --look-at 16,16,16 --fov 127 --out "$work/bx.png" --stats "$work/bx.json"
+same "bench samples are the render's" "$(json "$work/bx.json" samples.total)" \
+  "$(python3 -c "import json, sys; print([r['samples'] for r in json.load(open(sys.argv[1]))['results'] if r['volume_size'] == 32 and r['view'] == '+x'][0])" "$work/bench.json")"
+
 ch2=/usr/share/mricron/templates/ch2.nii.gz
 if [ -f "$ch2" ]; then
   render "Colin27 MRI" 256 256 "$work/ch2.png" --volume "$ch2" --stats "$work/ch2.json"

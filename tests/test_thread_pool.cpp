@@ -1,0 +1,76 @@
+// The thread pool's two ways of splitting a loop: every index exactly once, and under a balance
+// one contiguous part per thread, in thread order, whose split follows the work.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "reference/thread_pool.h"
+
+namespace erp {
+namespace {
+
+struct Part {
+  long long begin = -1, end = -1;
+};
+
+TEST(ThreadPool, ChunksCoverEveryIndexOnce) {
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    for (long long n : {1LL, 2LL, 7LL, 1000LL}) {
+      std::vector<std::atomic<int>> hits(static_cast<std::size_t>(n));
+      pool.parallel_for(n, [&](long long b, long long e, int worker) {
+        ASSERT_GE(worker, 0);
+        ASSERT_LT(worker, pool.size());
+        for (long long i = b; i < e; ++i) ++hits[i];
+      });
+      for (long long i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "n " << n << " i " << i;
+    }
+  }
+}
+
+TEST(ThreadPool, BalancedPartsAreContiguousInThreadOrderAndCoverEveryIndexOnce) {
+  ThreadPool pool(3);
+  ThreadPool::Balance balance(pool.size());
+  for (int call = 0; call < 20; ++call) {
+    const long long n = 50 + 37 * call;
+    std::vector<Part> parts(static_cast<std::size_t>(pool.size()));
+    std::vector<std::atomic<int>> hits(static_cast<std::size_t>(n));
+    pool.parallel_for(n, balance, [&](long long b, long long e, int worker) {
+      ASSERT_EQ(parts[worker].begin, -1) << "one call per thread";
+      parts[worker] = {b, e};
+      for (long long i = b; i < e; ++i) ++hits[i];
+    });
+    for (long long i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "call " << call;
+    long long at = 0;
+    for (const Part& p : parts) {
+      if (p.begin < 0) continue;  // an empty part is not called
+      EXPECT_EQ(p.begin, at);
+      at = p.end;
+    }
+    EXPECT_EQ(at, n);
+  }
+}
+
+TEST(ThreadPool, BalanceGivesLessToTheSlowerPart) {
+  // Indices below half cost far more than the rest: after a few calls thread 0, which holds
+  // the start, must hold fewer indices than thread 1. Only the direction is asserted.
+  ThreadPool pool(2);
+  ThreadPool::Balance balance(pool.size());
+  const long long n = 200;
+  Part first;
+  for (int call = 0; call < 8; ++call) {
+    pool.parallel_for(n, balance, [&](long long b, long long e, int worker) {
+      if (worker == 0) first = {b, e};
+      for (long long i = b; i < e; ++i) {
+        if (i < n / 2) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+    });
+  }
+  EXPECT_EQ(first.begin, 0);
+  EXPECT_LT(first.end, n / 2);
+}
+
+}  // namespace
+}  // namespace erp
