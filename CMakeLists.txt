@@ -36,6 +36,7 @@ find_library(TEEM_LIBRARY teem REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
 
 # Warnings are errors on our own code only; imported targets stay as their packagers built them.

@@ -20,7 +20,7 @@ target_include_directories(erp_reference PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(erp_reference SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR})
 target_link_libraries(erp_reference
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE erp_warnings PkgConfig::HWY PNG::PNG ${CMAKE_DL_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ${TEEM_LIBRARY}
+  PRIVATE erp_warnings PkgConfig::HWY PkgConfig::DEFLATE PNG::PNG ${CMAKE_DL_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ${TEEM_LIBRARY}
           ZLIB::ZLIB)
 
 # Every image format but PNG, through OpenImageIO, in a plugin opened on first use

@@ -91,6 +91,9 @@ std::string write_png(const std::string& path, const std::vector<unsigned char>&
     why = "libpng failed to write";
   } else {
     png_init_io(png, file);
+    // Fast deflate: zlib's default level costs as much as a small render, and on rendered
+    // frames level 1 writes files within a few percent of its size.
+    png_set_compression_level(png, 1);
     png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);

@@ -150,46 +150,18 @@ AxisTaps axis_taps(double eye_c, const Lattice& lat, int lo, int hi, double scal
 
 // Central-difference gradients of a slice, in physical units per render axis, from its
 // intensities and its neighbours' (`before` and `after`: slices z-1 and z+1, or the slice itself
-// at a border, `dz` voxels apart), computed where a sample needs them.
-class GradientStencil {
- public:
-  GradientStencil(const float* before, const float* here, const float* after, int nx, int ny,
-                  int dz, const std::array<double, 3>& spacing)
-      : before_(before), here_(here), after_(after), nx_(nx), ny_(ny) {
-    for (int steps = 1; steps <= 2; ++steps) {
-      scale_x_[steps] = static_cast<float>(1.0 / (steps * spacing[0]));
-      scale_y_[steps] = static_cast<float>(1.0 / (steps * spacing[1]));
-    }
-    scale_z_ = static_cast<float>(1.0 / (dz * spacing[2]));
+// at a border, `dz` voxels apart); gradient_samples() computes them where a sample needs them.
+GradientSlices gradient_slices(const float* before, const float* here, const float* after, int nx,
+                               int ny, int dz, const std::array<double, 3>& spacing) {
+  GradientSlices s;
+  s.before = before, s.here = here, s.after = after, s.nx = nx, s.ny = ny;
+  for (int steps = 1; steps <= 2; ++steps) {
+    s.scale_x[steps] = static_cast<float>(1.0 / (steps * spacing[0]));
+    s.scale_y[steps] = static_cast<float>(1.0 / (steps * spacing[1]));
   }
-  // The gradient at voxel (x, y): g[0..2].
-  void at(int x, int y, float g[3]) const {
-    const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, nx_ - 1);
-    const int y0 = std::max(y - 1, 0), y1 = std::min(y + 1, ny_ - 1);
-    const std::size_t i = static_cast<std::size_t>(y) * nx_ + x;
-    const float* row = here_ + static_cast<std::size_t>(y) * nx_;
-    g[0] = (row[x1] - row[x0]) * scale_x_[x1 - x0];
-    g[1] = (here_[static_cast<std::size_t>(y1) * nx_ + x] -
-            here_[static_cast<std::size_t>(y0) * nx_ + x]) *
-           scale_y_[y1 - y0];
-    g[2] = (after_[i] - before_[i]) * scale_z_;
-  }
-  // Bilinear in each component at a footprint (voxel x, y and weights fx, fy), as the sample.
-  void interpolate(int x, int y, float fx, float fy, float g[3]) const {
-    float g00[3], g10[3], g01[3], g11[3];
-    at(x, y, g00), at(x + 1, y, g10), at(x, y + 1, g01), at(x + 1, y + 1, g11);
-    for (int c = 0; c < 3; ++c) {
-      const float top = g00[c] + fx * (g10[c] - g00[c]);
-      const float bottom = g01[c] + fx * (g11[c] - g01[c]);
-      g[c] = top + fy * (bottom - top);
-    }
-  }
-
- private:
-  const float *before_, *here_, *after_;
-  int nx_, ny_;
-  float scale_x_[3] = {0, 0, 0}, scale_y_[3] = {0, 0, 0}, scale_z_ = 0;
-};
+  s.scale_z = static_cast<float>(1.0 / (dz * spacing[2]));
+  return s;
+}
 
 class SliceRenderer {
  public:
@@ -207,6 +179,7 @@ class SliceRenderer {
     per_thread_across_.resize(pool.size());
     per_thread_values_.resize(pool.size());
     per_thread_visible_.resize(pool.size());
+    per_thread_batch_.resize(pool.size());
   }
 
   // Samples slice z into `buffer` (region's window). Back to front composites each sample in
@@ -224,18 +197,25 @@ class SliceRenderer {
     const bool phong = options_.shading == Shading::kPhong;
     const float* slice = intensities(z);
     const int z0 = std::max(z - 1, 0), z1 = std::min(z + 1, v_.dims[2] - 1);
-    const GradientStencil gradient(phong ? intensities(z0) : slice, slice,
-                                   phong ? intensities(z1) : slice, nx, ny, z1 - z0, plan_.spacing);
+    const GradientSlices gradient =
+        gradient_slices(phong ? intensities(z0) : slice, slice, phong ? intensities(z1) : slice, nx,
+                        ny, z1 - z0, plan_.spacing);
     const std::size_t stride = static_cast<std::size_t>(nx);
     const PhongParams& ph = options_.phong;
-    const float lx = static_cast<float>(light_.x), ly = static_cast<float>(light_.y),
-                lz = static_cast<float>(light_.z);
+    ShadeParams shade;
+    shade.phong = phong;
+    shade.ambient = ph.ambient, shade.diffuse = ph.diffuse, shade.specular = ph.specular;
+    shade.shininess = ph.shininess, shade.gradient_fade = ph.gradient_fade;
+    shade.lx = static_cast<float>(light_.x), shade.ly = static_cast<float>(light_.y);
+    shade.lz = static_cast<float>(light_.z);
     const bool f2b = inherited != nullptr;
     const float stop = options_.termination_opacity;
     std::fill(per_thread_samples_.begin(), per_thread_samples_.end(), 0);
     const std::size_t columns = tx.index.size();
 
     const TransferFunction::LiveRanges& live = tf_.live_ranges();
+    static_assert(sizeof(Rgba) == 4 * sizeof(float), "the colour table is read as floats");
+    const float* colour_table = &tf_.table().front().r;
     constexpr float kScale = TransferFunction::kTableSize - 1;
 
     pool_.parallel_for(
@@ -243,6 +223,7 @@ class SliceRenderer {
           long long taken = 0;
           std::vector<float>& value = per_thread_values_[worker];
           std::vector<int>& visible = per_thread_visible_[worker];
+          ShadeBatch& batch = per_thread_batch_[worker];
           // The first half of every bilinear sample: each voxel row this chunk's rays fall between,
           // interpolated along x at every ray column (the ray rows between the same two voxel rows
           // share it). Rows of it: first_row .. last_row.
@@ -271,50 +252,41 @@ class SliceRenderer {
             const std::size_t opaque =
                 sample_row(top, bottom, fy, kScale, live.lo.data(), live.hi.data(), live.count,
                            value.data(), visible.data(), columns);
-            auto composite = [&](std::size_t c) {
-              const Rgba sample = tf_.lookup(value[c]);
-              float shade = 1, highlight = 0;
-              if (phong) {
-                float g[3];
-                gradient.interpolate(tx.index[c], ty.index[row], tx.frac[c], fy, g);
-                const float gx = g[0], gy = g[1], gz = g[2];
-                // Shading fades in with the gradient's length: where it is too small to have a
-                // direction (flat interiors, quantisation noise) the sample is lit as facing the
-                // light, and the blend keeps the result continuous in the gradient.
-                const float length = std::sqrt(gx * gx + gy * gy + gz * gz);
-                const float fade = std::min(1.0f, length / ph.gradient_fade);
-                const float ndotl =
-                    length > 0 ? std::fabs(gx * lx + gy * ly + gz * lz) / length : 0.0f;
-                const float facing = ndotl + (1 - ndotl) * (1 - fade);
-                shade = ph.ambient + ph.diffuse * facing;
-                highlight = ph.specular * std::pow(ndotl, ph.shininess) * fade;
+            // The samples to composite, then their colour, gradient and shading as a batch.
+            std::size_t count = opaque;
+            if (f2b) {
+              // Front to back a ray past the termination opacity takes no sample.
+              std::size_t next = 0;
+              count = 0;
+              for (std::size_t c = 0; c < columns; ++c) {
+                const bool live = next < opaque && static_cast<std::size_t>(visible[next]) == c;
+                next += live;
+                if (front[c].a + (1 - front[c].a) * out[c].a >= stop) continue;
+                ++taken;
+                if (live) visible[count++] = static_cast<int>(c);
               }
-              const float a = sample.a;
-              const float cr = std::min(1.0f, sample.r * shade + highlight) * a;
-              const float cg = std::min(1.0f, sample.g * shade + highlight) * a;
-              const float cb = std::min(1.0f, sample.b * shade + highlight) * a;
-              Rgba& acc = out[c];
+            } else {
+              taken += static_cast<long long>(columns);
+            }
+            batch.resize(count);
+            lookup_colours(colour_table, TransferFunction::kTableSize, value.data(), visible.data(),
+                           count, batch.r.data(), batch.g.data(), batch.b.data(), batch.a.data());
+            if (phong) {
+              gradient_samples(gradient, ty.index[row], fy, tx.index.data(), tx.frac.data(),
+                               visible.data(), count, batch.gx.data(), batch.gy.data(),
+                               batch.gz.data());
+            }
+            shade_samples(shade, batch.gx.data(), batch.gy.data(), batch.gz.data(), batch.r.data(),
+                          batch.g.data(), batch.b.data(), batch.a.data(), count);
+            for (std::size_t k = 0; k < count; ++k) {
+              const float a = batch.a[k], cr = batch.r[k], cg = batch.g[k], cb = batch.b[k];
+              Rgba& acc = out[visible[k]];
               if (!f2b) {
                 const float t1 = 1 - a;
                 acc = {cr + t1 * acc.r, cg + t1 * acc.g, cb + t1 * acc.b, a + t1 * acc.a};
               } else {
                 const float t1 = 1 - acc.a;
                 acc.r += t1 * cr, acc.g += t1 * cg, acc.b += t1 * cb, acc.a += t1 * a;
-              }
-            };
-            if (!f2b) {
-              taken += static_cast<long long>(columns);
-              for (std::size_t k = 0; k < opaque; ++k)
-                composite(static_cast<std::size_t>(visible[k]));
-            } else {
-              // Front to back a ray past the termination opacity takes no sample.
-              std::size_t next = 0;
-              for (std::size_t c = 0; c < columns; ++c) {
-                const bool live = next < opaque && static_cast<std::size_t>(visible[next]) == c;
-                next += live;
-                if (front[c].a + (1 - front[c].a) * out[c].a >= stop) continue;
-                ++taken;
-                if (live) composite(c);
               }
             }
           }
@@ -362,6 +334,16 @@ class SliceRenderer {
   std::vector<long long> per_thread_samples_;
   std::vector<std::vector<float>> per_thread_across_, per_thread_values_;
   std::vector<std::vector<int>> per_thread_visible_;
+  // One row's samples to composite, as arrays for the shading kernel.
+  struct ShadeBatch {
+    std::vector<float> gx, gy, gz, r, g, b, a;
+    void resize(std::size_t n) {
+      for (auto* v : {&gx, &gy, &gz, &r, &g, &b, &a}) {
+        if (v->size() < n) v->resize(n);
+      }
+    }
+  };
+  std::vector<ShadeBatch> per_thread_batch_;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "reference/volume_io.h"
 
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <nifti1_io.h>
 #include <teem/nrrd.h>
 #include <unistd.h>
@@ -313,6 +314,60 @@ nifti_image* read_nifti_header(const std::string& path) {
   return nifti_image_read(path.c_str(), 0);
 }
 
+// A gzip file read whole and inflated in one call, `out` left holding the `needed` bytes from
+// `offset` on:
+// several times faster than streaming through zlib. Only when the gzip trailer says the file
+// inflates to exactly offset + needed bytes; anything else (a short or padded file, several
+// members) is left to read_streamed, which counts what is there.
+bool inflate_whole(const char* gz_path, std::int64_t offset, std::size_t needed,
+                   LargeVector<unsigned char>& out) {
+  std::ifstream file(gz_path, std::ios::binary | std::ios::ate);
+  if (!file) return false;
+  const std::streamoff size = file.tellg();
+  if (size < 18) return false;
+  LargeVector<unsigned char> packed(static_cast<std::size_t>(size));
+  file.seekg(0);
+  if (!file.read(reinterpret_cast<char*>(packed.data()), size)) return false;
+  const unsigned char* tail = packed.data() + packed.size() - 4;
+  const std::uint32_t isize = tail[0] | tail[1] << 8 | tail[2] << 16 | std::uint32_t{tail[3]} << 24;
+  const std::size_t total = static_cast<std::size_t>(offset) + needed;
+  if (isize != static_cast<std::uint32_t>(total)) return false;
+  out.resize(total);
+  std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> inflater(
+      libdeflate_alloc_decompressor(), libdeflate_free_decompressor);
+  std::size_t in_used = 0, out_made = 0;
+  if (!inflater ||
+      libdeflate_gzip_decompress_ex(inflater.get(), packed.data(), packed.size(), out.data(),
+                                    out.size(), &in_used, &out_made) != LIBDEFLATE_SUCCESS ||
+      out_made != total || in_used != packed.size()) {
+    out.clear();
+    return false;
+  }
+  std::memmove(out.data(), out.data() + offset, needed);
+  out.resize(needed);
+  return true;
+}
+
+// The data read through nifticlib's zlib stream in steps, so a header claiming a huge volume
+// over a short file allocates no more than the file holds.
+void read_streamed(const char* data_path, std::int64_t offset, std::size_t needed,
+                   const std::string& path, LargeVector<unsigned char>& bytes) {
+  bytes.clear();
+  znzFile file = znzopen(data_path, "rb", nifti_is_gzfile(data_path));
+  if (znz_isnull(file)) throw InputError("NIfTI '" + path + "': cannot open its voxel data");
+  if (offset >= 0 && znzseek(file, static_cast<long>(offset), SEEK_SET) >= 0) {
+    constexpr std::size_t kStep = std::size_t{64} << 20;
+    while (bytes.size() < needed) {
+      const std::size_t at = bytes.size();
+      bytes.resize(std::min(needed, at + kStep));
+      const std::size_t got = znzread(bytes.data() + at, 1, bytes.size() - at, file);
+      bytes.resize(at + got);
+      if (got == 0) break;
+    }
+  }
+  znzclose(file);
+}
+
 Volume load_nifti(const std::string& path, std::size_t max_voxels) {
   std::unique_ptr<nifti_image, NiftiDeleter> nim(read_nifti_header(path));
   if (!nim) throw InputError("cannot read NIfTI '" + path + "': missing file or corrupt header");
@@ -351,30 +406,24 @@ Volume load_nifti(const std::string& path, std::size_t max_voxels) {
   Volume v;
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = spacing;
-  // nifticlib accepts a short data section silently, so the data is read and counted here, in
-  // steps, so a header claiming a huge volume over a short file allocates no more than it holds.
+  // nifticlib accepts a short data section silently, so the data is read and counted here.
   const std::size_t needed = v.voxel_count() * voxel_bytes(type);
-  std::vector<unsigned char> bytes;
-  znzFile file = znzopen(nim->iname, "rb", nifti_is_gzfile(nim->iname));
-  if (znz_isnull(file)) throw InputError("NIfTI '" + path + "': cannot open its voxel data");
-  if (nim->iname_offset >= 0 &&
-      znzseek(file, static_cast<long>(nim->iname_offset), SEEK_SET) >= 0) {
-    constexpr std::size_t kStep = std::size_t{64} << 20;
-    while (bytes.size() < needed) {
-      const std::size_t at = bytes.size();
-      bytes.resize(std::min(needed, at + kStep));
-      const std::size_t got = znzread(bytes.data() + at, 1, bytes.size() - at, file);
-      bytes.resize(at + got);
-      if (got == 0) break;
-    }
+  LargeVector<unsigned char> bytes;
+  if (!(nim->iname_offset >= 0 && nifti_is_gzfile(nim->iname) &&
+        inflate_whole(nim->iname, nim->iname_offset, needed, bytes))) {
+    read_streamed(nim->iname, nim->iname_offset, needed, path, bytes);
   }
-  znzclose(file);
   if (bytes.size() != needed) {
     throw InputError("NIfTI '" + path + "': voxel data is truncated (" +
                      std::to_string(bytes.size()) + " of " + std::to_string(needed) + " bytes)");
   }
-  decode(bytes.data(), v.voxel_count(), type,
-         nim->byteorder == kNiftiMsbFirst ? Endian::kBig : Endian::kLittle, v);
+  const Endian endian = nim->byteorder == kNiftiMsbFirst ? Endian::kBig : Endian::kLittle;
+  if (type == VoxelType::kUint8 || endian == Endian::kLittle) {
+    v.type = type;
+    v.bytes = std::move(bytes);  // already the codes, in this machine's order
+  } else {
+    decode(bytes.data(), v.voxel_count(), type, endian, v);
+  }
   auto range = type_range(type);
   const bool scaled = nim->scl_slope != 0 && std::isfinite(nim->scl_slope) &&
                       !(nim->scl_slope == 1 && nim->scl_inter == 0);

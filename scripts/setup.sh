@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   libopenimageio-dev openimageio-tools libopencv-core-dev
-  libcli11-dev nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev libpng-dev libhwy-dev
+  libcli11-dev nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev libdeflate-dev libpng-dev libhwy-dev
   libsystemc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   verilator yosys

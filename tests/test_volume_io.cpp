@@ -1,9 +1,11 @@
 // Volume loading: round trips through every format and type, the Debian MRI, and bad files.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "reference/error.h"
@@ -145,6 +147,41 @@ TEST_F(VolumeIo, CorruptHeadersAreErrors) {
   EXPECT_THROW(load_volume(path("cut.nii")), InputError);
   EXPECT_THROW(load_volume(path("missing.nrrd")), InputError);
   EXPECT_THROW(load_volume(path("volume.xyz")), InputError);
+}
+
+// .nii.gz is inflated whole when the gzip trailer promises exactly header + data, and streamed
+// otherwise; both must give the same volume, and a short file must be refused either way.
+TEST_F(VolumeIo, GzipNiftiWholeOrStreamedGivesTheSameVolume) {
+  const Volume v = sample_volume(VoxelType::kInt16);
+  save_nifti(v, path("plain.nii"), VoxelType::kInt16);
+  std::ifstream in(path("plain.nii"), std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(file.size(), 352u);
+  // One gzip member (inflated whole), and the same bytes as two members (streamed: the
+  // trailer of the last member counts only its own part).
+  auto gzip_members = [&](const std::string& name, std::size_t split) {
+    for (int member = 0; member < (split < file.size() ? 2 : 1); ++member) {
+      gzFile gz = gzopen(path(name).c_str(), member == 0 ? "wb" : "ab");
+      ASSERT_NE(gz, nullptr);
+      const std::string part = member == 0 ? file.substr(0, split) : file.substr(split);
+      ASSERT_EQ(gzwrite(gz, part.data(), static_cast<unsigned>(part.size())),
+                static_cast<int>(part.size()));
+      gzclose(gz);
+    }
+  };
+  gzip_members("one.nii.gz", file.size());
+  gzip_members("two.nii.gz", file.size() / 2);
+  expect_same(v, load_volume(path("one.nii.gz")));
+  expect_same(v, load_volume(path("two.nii.gz")));
+  // The data cut short inside a valid gzip stream, and the gzip stream itself cut short.
+  gzFile gz = gzopen(path("short.nii.gz").c_str(), "wb");
+  ASSERT_NE(gz, nullptr);
+  gzwrite(gz, file.data(), static_cast<unsigned>(file.size() - 7));
+  gzclose(gz);
+  EXPECT_THROW(load_volume(path("short.nii.gz")), InputError);
+  fs::copy_file(path("one.nii.gz"), path("cut.nii.gz"));
+  fs::resize_file(path("cut.nii.gz"), fs::file_size(path("cut.nii.gz")) - 30);
+  EXPECT_THROW(load_volume(path("cut.nii.gz")), InputError);
 }
 
 }  // namespace
