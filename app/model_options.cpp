@@ -10,7 +10,9 @@
 namespace erp::app {
 
 void ModelOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--method", method, "er, under or over")->capture_default_str();
+  cmd.add_option("--method", method,
+                 "er, under or over (and for render: reference, the image-order ground truth)")
+      ->capture_default_str();
   cmd.add_option("--order", order, "b2f (merge) or f2b (split, early termination)")
       ->capture_default_str();
   cmd.add_option("--shading", shading, "phong or none")->capture_default_str();

@@ -1,6 +1,7 @@
 #include "app/render_command.h"
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +10,7 @@
 #include "host/formats_text.h"
 #include "host/golden_frame.h"
 #include "reference/error.h"
+#include "reference/ground_truth.h"
 #include "reference/stats.h"
 
 namespace erp::app {
@@ -20,6 +22,7 @@ struct RenderArgs {
   std::string precision = "float";
   std::string out = "erp.png", baseplane, stats;
   int threads = 0;
+  int rays_per_pixel = 0;  // --method reference: K x K rays per pixel, 0 for the default
 };
 
 nlohmann::json render_stats(const RenderArgs& args, const Scene& scene, const Frame& frame,
@@ -53,8 +56,55 @@ nlohmann::json render_stats(const RenderArgs& args, const Scene& scene, const Fr
           {"samples_per_second", frame.result.samples / std::max(frame.times.render_s, 1e-9)}};
 }
 
+// The image-order ground truth (reference/ground_truth.h), with progress on stderr.
+void run_reference(const RenderArgs& args, std::chrono::steady_clock::time_point start) {
+  if (args.precision != "float") throw InputError("--method reference is float only");
+  if (!args.baseplane.empty()) throw InputError("--method reference has no baseplane");
+  if (!args.model.bits.empty()) throw InputError("--bits applies to --precision fixed");
+  if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
+  if (args.rays_per_pixel < 0 || args.rays_per_pixel > 64) {
+    throw InputError("--rays-per-pixel must be in [0, 64] (0: the default)");
+  }
+  GroundTruthOptions options;
+  options.shading = parse_shading(args.model.shading);
+  options.rays_per_pixel = args.rays_per_pixel;
+  check_image_writable(args.out);
+  const Scene scene = load_scene(args.scene.request());
+  TransferFunction::from_spec(scene.tf);
+  ThreadPool pool(args.threads);
+  options.progress = [](double done) {
+    std::fprintf(stderr, "erp render: reference %3.0f%%\n", 100 * done);
+  };
+  const GroundTruth truth = render_ground_truth(scene, options, pool);
+  Frame frame;
+  frame.image = truth.image;
+  nlohmann::json stats;
+  if (!args.stats.empty()) {
+    const Volume& v = scene.volume;
+    const char* axes = "xyz";
+    stats = {{"source", scene.source},
+             {"precision", "float"},
+             {"method", "reference"},
+             {"shading", args.model.shading},
+             {"tf", scene.tf},
+             {"threads", pool.size()},
+             {"volume", {{"dims", {v.dims[0], v.dims[1], v.dims[2]}}}},
+             {"rays_per_pixel", truth.rays_per_pixel},
+             {"major_axis", std::string(truth.increasing ? "+" : "-") + axes[truth.major_axis]},
+             {"rays", truth.rays},
+             {"samples", {{"total", truth.samples}, {"per_slice", truth.samples_per_slice}}},
+             {"time_s", {{"render", truth.seconds}, {"total", seconds_since(start)}}}};
+  }
+  write_frame_outputs(frame, args.out, "", args.stats, stats);
+  std::cerr << "erp render: float reference, " << truth.rays_per_pixel << "x"
+            << truth.rays_per_pixel << " rays per pixel, " << truth.samples << " samples in "
+            << truth.seconds << " s -> " << args.out << "\n";
+}
+
 void run_render(const RenderArgs& args) {
   const auto start = std::chrono::steady_clock::now();
+  if (args.model.method == "reference") return run_reference(args, start);
+  if (args.rays_per_pixel != 0) throw InputError("--rays-per-pixel applies to --method reference");
   // Everything that can be checked before the work is checked first.
   const bool fixed = args.precision == "fixed";
   if (!fixed && args.precision != "float") {
@@ -101,6 +151,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--baseplane", args->baseplane, "Also write the pre-warp baseplane image");
   cmd->add_option("--stats", args->stats, "Write plan, per-slice samples and times as JSON");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")
+      ->capture_default_str();
+  cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
+                  "With --method reference: K for K x K rays per pixel (0: the smallest K "
+                  "giving 2 rays per voxel on every slice)")
       ->capture_default_str();
   cmd->callback([args] { run_render(*args); });
 }

@@ -1,5 +1,6 @@
 add_library(erp_reference
   frame.cpp
+  ground_truth.cpp
   image.cpp
   nrrd_data.cpp
   phantom.cpp

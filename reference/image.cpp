@@ -180,7 +180,14 @@ ImageDifference compare_rgb8(const Image& a, const Image& b) {
   int max_abs = 0;
   long long covered = 0;
   const std::size_t pixels = qa.size() / 3;
+  double max_grey = 0;
+  std::size_t max_grey_at = 0;
+  auto grey = [](const std::vector<unsigned char>& q, std::size_t p) {
+    return 0.299 * q[3 * p] + 0.587 * q[3 * p + 1] + 0.114 * q[3 * p + 2];
+  };
   for (std::size_t p = 0; p < pixels; ++p) {
+    const double grey_difference = std::fabs(grey(qa, p) - grey(qb, p));
+    if (grey_difference > max_grey) max_grey = grey_difference, max_grey_at = p;
     const bool is_covered = a.rgba[p * 4 + 3] > 0 || b.rgba[p * 4 + 3] > 0;
     covered += is_covered ? 1 : 0;
     for (std::size_t i = p * 3; i < p * 3 + 3; ++i) {
@@ -197,6 +204,9 @@ ImageDifference compare_rgb8(const Image& a, const Image& b) {
   r.mean_abs = sum_abs / static_cast<double>(qa.size());
   r.covered_pixels = covered;
   r.covered_psnr_db = psnr_db(covered_sq, 3.0 * static_cast<double>(covered));
+  r.max_grey = max_grey;
+  r.max_grey_x = static_cast<int>(max_grey_at % static_cast<std::size_t>(a.width));
+  r.max_grey_y = static_cast<int>(max_grey_at / static_cast<std::size_t>(a.width));
   return r;
 }
 

@@ -39,6 +39,10 @@ struct ImageDifference {
   // does not dilute the error; and how many pixels that is.
   double covered_psnr_db = 0;
   long long covered_pixels = 0;
+  // The paper's metric (its Figure 8): the largest difference of grey levels out of 256, grey
+  // = 0.299 R + 0.587 G + 0.114 B of the 8-bit images (ITU-R BT.601), and the pixel where it is.
+  double max_grey = 0;
+  int max_grey_x = 0, max_grey_y = 0;
 };
 ImageDifference compare_rgb8(const Image& a, const Image& b);
 

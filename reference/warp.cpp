@@ -51,7 +51,9 @@ Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Ca
   pool.parallel_for(cam.height, [&](long long y0, long long y1, int) {
     for (long long py = y0; py < y1; ++py) {
       for (int px = 0; px < cam.width; ++px) {
-        const double u = px + 0.5, v = static_cast<double>(py) + 0.5;
+        // The homography maps pixel index (px, py) to its centre's ray, as
+        // Camera::pixel_direction does (the ground truth caught a half-pixel shift here).
+        const double u = px, v = static_cast<double>(py);
         const double w = h[6] * u + h[7] * v + h[8];
         if (!(w > 0)) continue;
         const double bi = (h[0] * u + h[1] * v + h[2]) / w;

@@ -72,9 +72,11 @@ foreach(kernel sampler shader)
   erp_yosys(${kernel} synth_memories)
 endforeach()
 foreach(kernel ${ERP_RTL_KERNELS} sampler)
-  # Yosys writes plain gate-level Verilog; its generated names are not ours to lint.
+  # Yosys writes plain gate-level Verilog; its generated names are not ours to lint, and a
+  # flattened netlist's wide signals read back into themselves bit-wise (UNOPTFLAT), which
+  # costs Verilator speed, not correctness.
   erp_rtl_bench(${kernel} netlist ${kernel}_netlist "${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v"
-                "-Wno-fatal;-Wno-lint;-Wno-style")
+                "-Wno-fatal;-Wno-lint;-Wno-style;-Wno-UNOPTFLAT")
 endforeach()
 # Yosys can read a design it does not understand into an empty one: every synthesised kernel
 # must have real logic, and the memory kernels their memories.

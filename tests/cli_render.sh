@@ -98,6 +98,16 @@ check "precision JSON, CSV and plot" bash -c "test -s '$work/prec.json' && grep 
 check "precision plot is an image" bash -c "oiiotool --info '$work/prec.png' | grep -q png"
 check "precision table printed" grep -q "narrowest alone" "$work/prec.txt"
 
+# The ground truth: an image of the size asked for, its K and axis in the stats, progress lines
+# on a long run.
+render "reference: ground truth" 64 64 "$work/truth.png" --phantom checker:32 --method reference \
+  --stats "$work/truth.json"
+stats_hold "reference: K for 2 rays per voxel, +z, every sample counted" "$work/truth.json" \
+  "s['method'] == 'reference' and s['rays_per_pixel'] == 5 and s['major_axis'] == '+z' and s['rays'] == 64 * 64 * 25 and sum(s['samples']['per_slice']) == s['samples']['total'] > 0"
+run_ok "reference: 16 rays a pixel side, with progress" bash -c "'$erp' render --phantom checker:96 \
+  --size 192x192 --method reference --rays-per-pixel 16 --threads 1 --out '$work/truth16.png' 2>'$work/truth16.err'"
+check "reference: progress printed" grep -q "erp render: reference .*%" "$work/truth16.err"
+
 # The bench times real frames: one row per size, view, thread count and method, each with the
 # sample count of the frame it timed (the same for any thread count, and the render's own).
 run_ok "bench: sizes, views, thread counts" bash -c "'$erp' bench --volume-size 32,40 --views paper,+x,+y \

@@ -2,7 +2,7 @@
 // (SIMD rows and batches, a different order of the same sums, a vector pow within a few ulp of
 // std::pow); that may move a result only by floating-point rounding. Each scene is compared
 // with the frame it rendered before that work, stored in tests/data/float_baseline/ (PSNR over
-// RGB floats, peak 1.0). Rounding alone measures 153..162 dB on these scenes; the bar is 90 dB,
+// RGB floats, peak 1.0). Rounding alone measures 155..162 dB on these scenes; the bar is 90 dB,
 // well above the 60 dB the float image is allowed to move, so that a 1% change in a shading
 // term (about 70 dB) already fails.
 #include <OpenImageIO/imageio.h>
