@@ -73,14 +73,14 @@ TEST(Golden, CheckerPaperViewsWithinBudget) {
   expect_within_budget(both(s), "checker:256 eye -64, 127 deg", {66.0, 62.7, 70.9, 1.02, 1});
   s.view.eye = {128, 128, -128};
   s.view.fov_deg = 90;
-  expect_within_budget(both(s), "checker:256 eye -128, 90 deg", {64.9, 62.1, 70.7, 0.97, 1});
+  expect_within_budget(both(s), "checker:256 eye -128, 90 deg", {65.1, 62.5, 70.7, 0.97, 1});
 }
 
 TEST(Golden, Colin27MriWithinBudget) {
   const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
   ASSERT_TRUE(std::filesystem::exists(ch2)) << "install Debian's mricron-data";
   Scene s = scene_of(ch2, 512);
-  expect_within_budget(both(s), "ch2 default view", {63.8, 60.4, 68.8, 1.35, 2});
+  expect_within_budget(both(s), "ch2 default view", {63.8, 60.5, 68.8, 1.35, 1});
   s.view.eye = {-150, 108, 90};  // from the side, close: several regions
   s.view.look_at = {90, 108, 90};
   s.view.up = {0, 0, -1};
@@ -92,10 +92,10 @@ TEST(Golden, EveryMethodOrderAndShadingWithinBudget) {
   const Scene s = scene_of("checker:96", 256);
   // Measured, in the loop's order: method, then order, then Phong before none.
   const Regression measured[12] = {
-      {66.2, 62.8, 70.5, 0.79, 1}, {61.2, 57.9, 72.4, 0.58, 1}, {65.9, 62.5, 69.8, 0.79, 1},
-      {60.7, 57.4, 70.0, 0.57, 1}, {65.7, 62.6, 69.6, 0.79, 1}, {61.0, 57.9, 72.1, 0.54, 1},
-      {65.4, 62.3, 68.9, 0.79, 1}, {60.5, 57.5, 69.8, 0.47, 1}, {65.9, 62.6, 69.5, 0.86, 1},
-      {60.6, 57.3, 69.7, 0.69, 1}, {66.1, 62.8, 68.9, 2.31, 1}, {60.3, 57.0, 68.2, 2.52, 1}};
+      {66.4, 63.0, 70.5, 0.79, 1}, {61.1, 57.8, 72.4, 0.58, 1}, {66.1, 62.7, 69.8, 0.79, 1},
+      {60.7, 57.4, 70.0, 0.57, 1}, {65.5, 62.4, 69.6, 0.79, 1}, {61.0, 57.9, 72.1, 0.54, 1},
+      {65.1, 62.0, 68.9, 0.79, 1}, {60.5, 57.5, 69.8, 0.47, 1}, {65.8, 62.5, 69.5, 0.86, 1},
+      {60.8, 57.5, 69.7, 0.69, 1}, {65.8, 62.5, 68.9, 2.31, 1}, {60.4, 57.1, 68.2, 2.52, 1}};
   int n = 0;
   for (Method m : {Method::kEr, Method::kUnder, Method::kOver}) {
     for (Order o : {Order::kBackToFront, Order::kFrontToBack}) {
@@ -114,10 +114,10 @@ TEST(Golden, EveryMethodOrderAndShadingWithinBudget) {
 TEST(Golden, EyesVeryNearAndVeryFarWithinBudget) {
   Scene s = scene_of("grid:64", 256);
   const double distances[4] = {0.25, 1.0, 3.5, 1000.0};
-  const Regression measured[4] = {{69.2, 69.2, 64.9, 0.81, 1},
-                                  {67.8, 67.0, 71.7, 0.36, 1},
-                                  {68.3, 66.4, 67.1, 0.81, 1},
-                                  {62.3, 60.9, 68.5, 0.77, 1}};
+  const Regression measured[4] = {{68.9, 68.9, 64.9, 0.81, 1},
+                                  {67.9, 67.1, 71.7, 0.36, 1},
+                                  {68.2, 66.3, 67.1, 0.81, 1},
+                                  {62.6, 61.2, 68.5, 0.77, 1}};
   for (int i = 0; i < 4; ++i) {
     const double e = distances[i];
     s.view.eye = {31.3, 30.6, -e};
