@@ -13,6 +13,7 @@
 #include "app/cli_main.h"
 #include "app/phantom_command.h"
 #include "app/render_command.h"
+#include "app/report_command.h"
 
 namespace {
 
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   CLI::App app{"erp: ER-Perspective volume rendering, modelled for hardware"};
   app.require_subcommand(1);
   erp::app::add_render_command(app);
+  erp::app::add_report_command(app);
   erp::app::add_bench_command(app);
   erp::app::add_phantom_command(app);
   // Listed for --help; run by erp-sim (above).

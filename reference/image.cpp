@@ -171,6 +171,31 @@ void write_image(const std::string& path, const Image& image) {
   }
 }
 
+namespace {
+
+// ITU-R BT.601 luma of pixel p of an 8-bit RGB image.
+double grey_level(const std::vector<unsigned char>& rgb, std::size_t p) {
+  return 0.299 * rgb[3 * p] + 0.587 * rgb[3 * p + 1] + 0.114 * rgb[3 * p + 2];
+}
+
+}  // namespace
+
+Image grey_difference_image(const Image& a, const Image& b, double gain) {
+  if (a.width != b.width || a.height != b.height) {
+    throw std::invalid_argument("grey_difference_image: image sizes differ");
+  }
+  const auto qa = to_rgb8(a), qb = to_rgb8(b);
+  Image out(a.width, a.height);
+  for (std::size_t p = 0; p < qa.size() / 3; ++p) {
+    const double d = std::fabs(grey_level(qa, p) - grey_level(qb, p)) / 255.0;
+    const float shown = static_cast<float>(std::min(1.0, d * gain));
+    float* px = &out.rgba[p * 4];
+    px[0] = px[1] = px[2] = shown;
+    px[3] = 1;
+  }
+  return out;
+}
+
 ImageDifference compare_rgb8(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height) {
     throw std::invalid_argument("compare_rgb8: image sizes differ");
@@ -180,13 +205,11 @@ ImageDifference compare_rgb8(const Image& a, const Image& b) {
   int max_abs = 0;
   long long covered = 0;
   const std::size_t pixels = qa.size() / 3;
-  double max_grey = 0;
+  double max_grey = 0, sum_grey = 0;
   std::size_t max_grey_at = 0;
-  auto grey = [](const std::vector<unsigned char>& q, std::size_t p) {
-    return 0.299 * q[3 * p] + 0.587 * q[3 * p + 1] + 0.114 * q[3 * p + 2];
-  };
   for (std::size_t p = 0; p < pixels; ++p) {
-    const double grey_difference = std::fabs(grey(qa, p) - grey(qb, p));
+    const double grey_difference = std::fabs(grey_level(qa, p) - grey_level(qb, p));
+    sum_grey += grey_difference;
     if (grey_difference > max_grey) max_grey = grey_difference, max_grey_at = p;
     const bool is_covered = a.rgba[p * 4 + 3] > 0 || b.rgba[p * 4 + 3] > 0;
     covered += is_covered ? 1 : 0;
@@ -205,6 +228,7 @@ ImageDifference compare_rgb8(const Image& a, const Image& b) {
   r.covered_pixels = covered;
   r.covered_psnr_db = psnr_db(covered_sq, 3.0 * static_cast<double>(covered));
   r.max_grey = max_grey;
+  r.mean_grey = pixels > 0 ? sum_grey / static_cast<double>(pixels) : 0;
   r.max_grey_x = static_cast<int>(max_grey_at % static_cast<std::size_t>(a.width));
   r.max_grey_y = static_cast<int>(max_grey_at / static_cast<std::size_t>(a.width));
   return r;

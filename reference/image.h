@@ -41,10 +41,13 @@ struct ImageDifference {
   long long covered_pixels = 0;
   // The paper's metric (its Figure 8): the largest difference of grey levels out of 256, grey
   // = 0.299 R + 0.587 G + 0.114 B of the 8-bit images (ITU-R BT.601), and the pixel where it is.
-  double max_grey = 0;
+  double max_grey = 0, mean_grey = 0;
   int max_grey_x = 0, max_grey_y = 0;
 };
 ImageDifference compare_rgb8(const Image& a, const Image& b);
+
+// That grey-level difference per pixel as an opaque grey image, times `gain` (clamped), to show.
+Image grey_difference_image(const Image& a, const Image& b, double gain);
 
 // PSNR of a mean squared error of 8-bit levels over `count` values (infinity for 0 error).
 double psnr_db(double sum_squared, double count);

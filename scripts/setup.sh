@@ -9,7 +9,7 @@ packages=(
   libsystemc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   verilator yosys
-  clang libfuzzer-14-dev python3
+  clang libfuzzer-14-dev python3 python3-matplotlib chromium
   mricron-data fonts-dejavu-core
 )
 

@@ -22,7 +22,9 @@ target_compile_definitions(test_float_baseline PRIVATE ERP_SOURCE_DIR="${PROJECT
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:erp>)
 add_test(NAME cli_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:erp>)
+add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_bad_input cli_render PROPERTIES LABELS "cli")
+set_tests_properties(cli_report PROPERTIES LABELS "cli;report")
 
 add_executable(test_golden test_golden.cpp)
 target_link_libraries(test_golden PRIVATE erp_host erp_warnings GTest::gtest_main)

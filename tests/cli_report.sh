@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# `erp report` end to end at a small size: the page, every image it names, the figures' JSON,
+# and the page rendered by headless Chromium to a screenshot that is not blank.
+set -u
+erp=$1
+source "$(dirname "$0")/lib.sh"
+
+R="$work/report"
+run_ok "report at 32^3" "$erp" report --out "$R" --volume-size 32
+check "index.html written, no partial folder left" bash -c "test -s '$R/index.html' && ! test -e '$R.partial'"
+check "every image the page names exists and is a PNG" python3 -c "
+import re, sys, os
+page = open(sys.argv[1] + '/index.html').read()
+names = re.findall(r'<img src=\"([^\"]+)\"', page)
+assert len(names) >= 4 * 4 + 4 * 4 + 3, len(names)
+for n in names:
+    with open(os.path.join(sys.argv[1], n), 'rb') as f:
+        assert f.read(8) == b'\x89PNG\r\n\x1a\n', n
+" "$R"
+check "figures' JSON: 4 scenes, ER nearer the truth than undersampling, eq. 13 and 14 bound ER" python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1] + '/report.json'))
+assert len(r['scenes']) == 4
+for s in r['scenes']:
+    v = s['vs_reference']
+    assert v['er']['psnr_db'] > v['under']['psnr_db'], s['id']
+    assert s['rays_per_pixel'] >= 3
+for row in r['work']['rows']:
+    assert row['eq14'] * (31 / 32) ** 2 <= row['er'] <= row['eq13'], row
+assert len(r['claim']['rows']) >= 3
+" "$R"
+# Chromium draws the page; a blank or failed page gives a screenshot of one colour.
+if command -v chromium >/dev/null; then
+  run_ok "headless Chromium screenshot" timeout 120 chromium --headless --no-sandbox --disable-gpu \
+    --hide-scrollbars --window-size=1200,2400 --screenshot="$work/shot.png" "file://$R/index.html"
+  check "screenshot is not blank" python3 -c "
+import subprocess, sys
+out = subprocess.run(['oiiotool', '--stats', sys.argv[1]], capture_output=True, text=True).stdout
+dev = [float(x) for x in out.split('Stats StdDev:')[1].split('(')[0].split()]
+assert max(dev) > 10, dev  # of 255
+" "$work/shot.png"
+else
+  echo "FAIL chromium missing: install Debian's chromium (scripts/setup.sh does)"
+  failures=$((failures + 1))
+fi
+
+expect_error "report: size too small" "--volume-size" report --out "$work/out/r" --volume-size 8
+expect_error "report: no --out" "--out" report --volume-size 32
+
+finish
