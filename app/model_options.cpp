@@ -16,6 +16,10 @@ void ModelOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--order", order, "b2f (merge) or f2b (split, early termination)")
       ->capture_default_str();
   cmd.add_option("--shading", shading, "phong or none")->capture_default_str();
+  cmd.add_option("--warp-filter", warp_filter,
+                 "baseplane to image: footprint (tent widened to the pixel's footprint), "
+                 "bilinear or gaussian")
+      ->capture_default_str();
   cmd.add_option("--bits", bits,
                  "Fixed-point widths NAME=BITS[,...] over constraints/formats.json");
   cmd.add_option("--constraints", constraints,
@@ -28,6 +32,7 @@ RenderOptions ModelOptions::render_options() const {
   o.method = parse_method(method);
   o.order = parse_order(order);
   o.shading = parse_shading(shading);
+  o.warp_filter = parse_warp_filter(warp_filter);
   return o;
 }
 

@@ -13,7 +13,8 @@ namespace erp::app {
 // The options every model takes: method, order, shading, a constraints folder read at run time
 // and fixed-point width overrides.
 struct ModelOptions {
-  std::string method = "er", order = "b2f", shading = "phong", bits, constraints;
+  std::string method = "er", order = "b2f", shading = "phong", warp_filter = "footprint", bits,
+              constraints;
 
   void add_to(CLI::App& command);
   RenderOptions render_options() const;  // throws InputError for a bad value

@@ -63,9 +63,11 @@ nlohmann::json difference_json(const ImageDifference& d) {
           {"max_grey_at", {d.max_grey_x, d.max_grey_y}}};
 }
 
-Frame render_method(const Scene& scene, Method method, ThreadPool& pool) {
+Frame render_method(const Scene& scene, Method method, ThreadPool& pool,
+                    WarpFilter filter = WarpFilter::kFootprintTent) {
   RenderOptions options;
   options.method = method;
+  options.warp_filter = filter;
   return render_frame(scene, options, pool);
 }
 
@@ -104,6 +106,15 @@ nlohmann::json study_scene(const std::string& id, const std::string& title,
       j["vs_reference"][name] = difference_json(compare_rgb8(*image, truth.image));
   }
   j["er_vs_over"] = difference_json(compare_rgb8(er.image, over.image));
+  // The filter between baseplane and image: each method through each, against the truth.
+  for (WarpFilter filter :
+       {WarpFilter::kFootprintTent, WarpFilter::kBilinear, WarpFilter::kGaussian}) {
+    for (Method m : {Method::kUnder, Method::kEr, Method::kOver}) {
+      const ImageDifference d =
+          compare_rgb8(render_method(scene, m, pool, filter).image, truth.image);
+      j["warp_filters"][warp_filter_name(filter)][method_name(m)] = difference_json(d);
+    }
+  }
   const std::tuple<const char*, const Image*, const Image*> pairs[] = {
       {"er_vs_over", &er.image, &over.image},
       {"er_vs_reference", &er.image, &truth.image},

@@ -76,6 +76,22 @@ std::string report_page(const nlohmann::json& r) {
   }
   h << "</table>\n";
 
+  h << "<h2>The filter between the baseplane and the image</h2>\n<p>PSNR dB against the "
+       "reference of each method through each warp filter (footprint: a tent widened to the "
+       "pixel's footprint on the baseplane, the default; bilinear: a tent of one baseplane ray; "
+       "gaussian: sigma half the footprint).</p>\n<table><tr><th>scene</th><th>method</th>"
+       "<th>footprint</th><th>bilinear</th><th>gaussian</th></tr>\n";
+  for (const auto& s : r["scenes"]) {
+    for (const char* m : {"under", "er", "over"}) {
+      h << "<tr><td>" << s["id"].get<std::string>() << "</td><td>" << m << "</td>";
+      for (const char* f : {"footprint", "bilinear", "gaussian"}) {
+        h << "<td>" << fixed(s["warp_filters"][f][m]["psnr_db"], 2) << "</td>";
+      }
+      h << "</tr>\n";
+    }
+  }
+  h << "</table>\n";
+
   h << "<h2>Figure 8: difference images</h2>\n<p class=\"note\">Grey-level differences "
        "(BT.601 grey of the 8-bit images), each scaled so that its largest difference shows "
        "white; the caption gives the actual range.</p>\n";

@@ -100,13 +100,13 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   }
   f.times.render_s = seconds_since(t);
   t = std::chrono::steady_clock::now();
-  finish_golden_frame(g, setup, formats, pool);
+  finish_golden_frame(g, setup, formats, pool, options.warp_filter);
   f.times.warp_s = seconds_since(t);
   return g;
 }
 
 void finish_golden_frame(GoldenFrame& g, const FrameSetup& setup, const hw::Formats& formats,
-                         ThreadPool& pool) {
+                         ThreadPool& pool, WarpFilter filter) {
   Frame& f = g.frame;
   RenderResult& result = f.result;
   result.plan = setup.plan;
@@ -119,7 +119,7 @@ void finish_golden_frame(GoldenFrame& g, const FrameSetup& setup, const hw::Form
     const hw::Rgba16& w = g.baseplane_words[k];
     result.baseplane.rays[k] = {w.r * scale, w.g * scale, w.b * scale, w.a * scale};
   }
-  f.image = warp_to_image(result.baseplane, result.plan, f.camera, pool);
+  f.image = warp_to_image(result.baseplane, result.plan, f.camera, pool, filter);
   const auto rgb = to_rgb8(f.image);
   g.image_hash = fnv1a(rgb.data(), rgb.size());
 }

@@ -10,6 +10,7 @@
 
 #include "hls/golden/golden.h"
 #include "reference/frame.h"
+#include "reference/warp.h"
 
 namespace erp::host {
 
@@ -31,7 +32,7 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
 // From baseplane words (already in g.baseplane_words) to the frame: the float baseplane
 // (word / 2^accum_bits), the reference warp, and both content hashes.
 void finish_golden_frame(GoldenFrame& g, const FrameSetup& setup, const hw::Formats& formats,
-                         ThreadPool& pool);
+                         ThreadPool& pool, WarpFilter filter = WarpFilter::kFootprintTent);
 
 // {"baseplane_fnv1a64": ..., "image_rgb8_fnv1a64": ...} as hex strings.
 nlohmann::json content_hash_json(const GoldenFrame& g);

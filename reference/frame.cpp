@@ -29,7 +29,7 @@ Frame render_frame(const Scene& scene, const RenderOptions& options, ThreadPool&
   f.result = render_reference(setup.volume, setup.plan, f.camera, setup.tf, options, pool);
   f.times.render_s = seconds_since(t);
   t = std::chrono::steady_clock::now();
-  f.image = warp_to_image(f.result.baseplane, f.result.plan, f.camera, pool);
+  f.image = warp_to_image(f.result.baseplane, f.result.plan, f.camera, pool, options.warp_filter);
   f.times.warp_s = seconds_since(t);
   return f;
 }

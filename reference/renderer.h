@@ -9,6 +9,7 @@
 #include "reference/transfer_function.h"
 #include "reference/view.h"
 #include "reference/volume.h"
+#include "reference/warp.h"
 
 namespace erp {
 
@@ -31,6 +32,7 @@ struct RenderOptions {
   PhongParams phong;
   // Front to back: a ray whose accumulated opacity reaches this stops sampling.
   float termination_opacity = 0.99f;
+  WarpFilter warp_filter = WarpFilter::kFootprintTent;  // baseplane to image (warp.h)
 };
 
 struct SliceStat {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reference/error.h"
+
 namespace erp {
 namespace {
 
@@ -43,11 +45,30 @@ Homography baseplane_homography(const RenderPlan& plan, const Camera& cam) {
   return multiply(to_pixel, multiply(meet, dir));
 }
 
+WarpFilter parse_warp_filter(const std::string& name) {
+  if (name == "footprint") return WarpFilter::kFootprintTent;
+  if (name == "bilinear") return WarpFilter::kBilinear;
+  if (name == "gaussian") return WarpFilter::kGaussian;
+  throw InputError("unknown warp filter '" + name + "' (expected footprint, bilinear or gaussian)");
+}
+
+const char* warp_filter_name(WarpFilter filter) {
+  switch (filter) {
+    case WarpFilter::kBilinear:
+      return "bilinear";
+    case WarpFilter::kGaussian:
+      return "gaussian";
+    default:
+      return "footprint";
+  }
+}
+
 Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Camera& cam,
-                    ThreadPool& pool) {
+                    ThreadPool& pool, WarpFilter filter) {
   const Homography h = baseplane_homography(plan, cam);
   Image image(cam.width, cam.height);
   const int nx = baseplane.nx(), ny = baseplane.ny();
+  const bool gaussian = filter == WarpFilter::kGaussian;
   pool.parallel_for(cam.height, [&](long long y0, long long y1, int) {
     for (long long py = y0; py < y1; ++py) {
       for (int px = 0; px < cam.width; ++px) {
@@ -58,26 +79,34 @@ Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Ca
         if (!(w > 0)) continue;
         const double bi = (h[0] * u + h[1] * v + h[2]) / w;
         const double bj = (h[3] * u + h[4] * v + h[5]) / w;
-        // Tent radius: one baseplane pixel (plain bilinear) or, where the baseplane is denser
-        // than the image, the pixel's footprint on it, so dense baseplanes are filtered, not
-        // point-sampled. The footprint comes from the homography's Jacobian.
-        const double di_du = (h[0] - bi * h[6]) / w, di_dv = (h[1] - bi * h[7]) / w;
-        const double dj_du = (h[3] - bj * h[6]) / w, dj_dv = (h[4] - bj * h[7]) / w;
-        const double rx = std::max(1.0, std::max(std::fabs(di_du), std::fabs(di_dv)));
-        const double ry = std::max(1.0, std::max(std::fabs(dj_du), std::fabs(dj_dv)));
-        if (!(bi > -rx && bj > -ry && bi < nx - 1 + rx && bj < ny - 1 + ry)) continue;
+        // The pixel's footprint on the baseplane, from the homography's Jacobian.
+        double rx = 1, ry = 1;
+        if (filter != WarpFilter::kBilinear) {
+          const double di_du = (h[0] - bi * h[6]) / w, di_dv = (h[1] - bi * h[7]) / w;
+          const double dj_du = (h[3] - bj * h[6]) / w, dj_dv = (h[4] - bj * h[7]) / w;
+          rx = std::max(1.0, std::max(std::fabs(di_du), std::fabs(di_dv)));
+          ry = std::max(1.0, std::max(std::fabs(dj_du), std::fabs(dj_dv)));
+        }
         if (rx > 64 || ry > 64) continue;  // a grazing ray; nothing sensible to gather
-        const int i0 = static_cast<int>(std::floor(bi - rx)) + 1;
-        const int i1 = static_cast<int>(std::ceil(bi + rx)) - 1;
-        const int j0 = static_cast<int>(std::floor(bj - ry)) + 1;
-        const int j1 = static_cast<int>(std::ceil(bj + ry)) - 1;
+        // Support: the tent's radius, or 3 sigma of the Gaussian (sigma = radius / 2).
+        const double sx = gaussian ? 1.5 * rx : rx, sy = gaussian ? 1.5 * ry : ry;
+        if (!(bi > -sx && bj > -sy && bi < nx - 1 + sx && bj < ny - 1 + sy)) continue;
+        const int i0 = static_cast<int>(std::floor(bi - sx)) + 1;
+        const int i1 = static_cast<int>(std::ceil(bi + sx)) - 1;
+        const int j0 = static_cast<int>(std::floor(bj - sy)) + 1;
+        const int j1 = static_cast<int>(std::ceil(bj + sy)) - 1;
+        auto weight = [gaussian](double d, double r) {
+          if (!gaussian) return 1 - std::fabs(d) / r;
+          const double sigma = 0.5 * r;
+          return std::exp(-d * d / (2 * sigma * sigma));
+        };
         double acc[4] = {0, 0, 0, 0};
         double total = 0;
         for (int j = j0; j <= j1; ++j) {
-          const double wy = 1 - std::fabs(j - bj) / ry;
+          const double wy = weight(j - bj, ry);
           if (wy <= 0) continue;
           for (int i = i0; i <= i1; ++i) {
-            const double wx = 1 - std::fabs(i - bi) / rx;
+            const double wx = weight(i - bi, rx);
             if (wx <= 0) continue;
             const double wt = wx * wy;
             total += wt;  // taps off the baseplane count, as empty rays

@@ -98,6 +98,10 @@ check "precision JSON, CSV and plot" bash -c "test -s '$work/prec.json' && grep 
 check "precision plot is an image" bash -c "oiiotool --info '$work/prec.png' | grep -q png"
 check "precision table printed" grep -q "narrowest alone" "$work/prec.txt"
 
+render "default warp filter" 64 64 "$work/gauss.png" --phantom checker:32
+check "the warp filter changes the image" bash -c "'$erp' render --phantom checker:32 --size 64x64 \
+  --warp-filter gaussian --out '$work/gauss2.png' 2>/dev/null && ! cmp -s '$work/gauss.png' '$work/gauss2.png'"
+
 # The ground truth: an image of the size asked for, its K and axis in the stats, progress lines
 # on a long run.
 render "reference: ground truth" 64 64 "$work/truth.png" --phantom checker:32 --method reference \

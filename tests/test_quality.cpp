@@ -106,6 +106,36 @@ TEST(GroundTruth, DefaultRaysPerPixelAreConverged) {
   EXPECT_EQ(fine.rays, 4 * base.rays);
 }
 
+// The default filter between baseplane and image, chosen by this study. On the checker scenes
+// the footprint-widened tent is within 0.05 dB of the best for ER and ahead by 1.2 to 4.0 dB
+// for oversampling, whose baseplane is denser than the image. On the line grid the Gaussian is
+// ahead for ER (measured 0.50 dB; held below 0.6 dB, so the exception the README states stays
+// the size it is) and the tent still ahead for oversampling (0.21 dB over the Gaussian).
+TEST(Quality, FootprintTentIsTheBestWarpFilter) {
+  for (const QualityScene& q : kScenes) {
+    const Scene scene = make_scene(q);
+    ThreadPool pool(2);
+    const GroundTruth truth = render_ground_truth(scene, GroundTruthOptions{}, pool);
+    const bool grid = std::string(q.phantom).rfind("grid", 0) == 0;
+    for (Method m : {Method::kEr, Method::kOver}) {
+      double psnr[3];
+      int f = 0;
+      for (WarpFilter filter :
+           {WarpFilter::kFootprintTent, WarpFilter::kBilinear, WarpFilter::kGaussian}) {
+        RenderOptions options;
+        options.method = m, options.warp_filter = filter;
+        psnr[f++] = compare_rgb8(render_frame(scene, options, pool).image, truth.image).psnr_db;
+      }
+      std::printf("%-16s %-5s footprint %.2f bilinear %.2f gaussian %.2f dB\n", q.name,
+                  method_name(m).c_str(), psnr[0], psnr[1], psnr[2]);
+      const bool over = m == Method::kOver;
+      const double margin = grid ? (over ? 0.0 : -0.6) : (over ? 1.0 : -0.05);
+      EXPECT_GT(psnr[0], psnr[1] + margin) << q.name << " " << method_name(m) << " bilinear";
+      EXPECT_GT(psnr[0], psnr[2] + margin) << q.name << " " << method_name(m) << " gaussian";
+    }
+  }
+}
+
 // Written apart from the plan, the caster must still agree with it on the scene's geometry:
 // the same major axis and direction, and samples on exactly the slices the plan samples.
 TEST(GroundTruth, AgreesWithThePlanOnAxisAndSlices) {

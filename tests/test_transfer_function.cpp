@@ -76,8 +76,8 @@ TEST(TransferFunction, MoreRunsThanRangesMergeWithoutLosingAny) {
 
 TEST(TransferFunction, OpaqueAtTheEndsAdmitsEverythingBeyondThem) {
   using P = TransferFunction::Point;
-  const TransferFunction tf({P{0.0, {1, 0, 0, 1}}, P{0.3, {1, 0, 0, 0}}, P{0.7, {0, 0, 1, 0}},
-                             P{1.0, {0, 0, 1, 1}}});
+  const TransferFunction tf(
+      {P{0.0, {1, 0, 0, 1}}, P{0.3, {1, 0, 0, 0}}, P{0.7, {0, 0, 1, 0}}, P{1.0, {0, 0, 1, 1}}});
   EXPECT_EQ(tf.live_ranges().count, 2);
   expect_every_opaque_sample_admitted(tf);
   EXPECT_FALSE(admitted(tf.live_ranges(), 0.5f));
