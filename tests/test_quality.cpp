@@ -18,7 +18,9 @@ namespace {
 struct QualityScene {
   const char* name;
   const char* phantom;
-  int view;  // 0: eye (N/2, N/2, -N/4), 127 degrees; 1: eye (N/2, N/2, -N/2), 90 degrees
+  // 0: eye (N/2, N/2, -N/4), 127 degrees; 1: eye (N/2, N/2, -N/2), 90 degrees, both at 2N x 2N;
+  // 2: a volume file's default view (one volume size in front of -z, 60 degrees) at 256 x 256.
+  int view;
   double er_db, under_db, over_db;
   int er_max, under_max, over_max;
 };
@@ -27,8 +29,12 @@ std::ostream& operator<<(std::ostream& os, const QualityScene& s) { return os <<
 
 Scene make_scene(const QualityScene& q) {
   SceneRequest req;
-  req.phantom = q.phantom;
+  (q.view == 2 ? req.volume_path : req.phantom) = q.phantom;
   Scene scene = load_scene(req);
+  if (q.view == 2) {
+    scene.view.width = scene.view.height = 256;
+    return scene;
+  }
   const int n = scene.volume.dims[0];
   scene.view.width = scene.view.height = 2 * n;
   if (q.view == 1) {
@@ -88,6 +94,7 @@ const QualityScene kScenes[] = {
     {"checker3_view127", "checker:128:3", 0, 22.8, 17.9, 29.1, 170, 220, 96},
     {"checker3_view90", "checker:128:3", 1, 20.8, 17.2, 26.3, 167, 212, 118},
     {"grid_view127", "grid:128", 0, 24.3, 19.9, 29.0, 161, 205, 108},
+    {"colin27", "/usr/share/mricron/templates/ch2.nii.gz", 2, 41.2, 34.9, 41.0, 31, 64, 31},
 };
 INSTANTIATE_TEST_SUITE_P(Scenes, Quality, ::testing::ValuesIn(kScenes),
                          [](const auto& info) { return std::string(info.param.name); });
@@ -113,6 +120,7 @@ TEST(GroundTruth, DefaultRaysPerPixelAreConverged) {
 // the size it is) and the tent still ahead for oversampling (0.21 dB over the Gaussian).
 TEST(Quality, FootprintTentIsTheBestWarpFilter) {
   for (const QualityScene& q : kScenes) {
+    if (q.view == 2) continue;  // the phantoms' study
     const Scene scene = make_scene(q);
     ThreadPool pool(2);
     const GroundTruth truth = render_ground_truth(scene, GroundTruthOptions{}, pool);
