@@ -10,6 +10,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def save(fig, ax, path, legend_size):
+    ax.legend(fontsize=legend_size)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def main(folder):
     with open(f"{folder}/report.json") as f:
         report = json.load(f)
@@ -30,11 +38,7 @@ def main(folder):
     ax.set_yscale("log")
     ax.set_xlabel(f"eye distance from the front face (voxels, N = {n})")
     ax.set_ylabel("in-volume samples per frame")
-    ax.legend(fontsize=7)
-    ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(f"{folder}/{report['plots']['work']}", dpi=110)
-    plt.close(fig)
+    save(fig, ax, f"{folder}/{report['plots']['work']}", 7)
 
     per_slice = report["work"]["per_slice"]
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
@@ -48,11 +52,7 @@ def main(folder):
     ax.set_xlabel("slice (from the front)")
     ax.set_ylabel("in-volume samples")
     ax.set_title(f"eye {per_slice['e']:.0f} voxels in front")
-    ax.legend(fontsize=8)
-    ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(f"{folder}/{report['plots']['per_slice']}", dpi=110)
-    plt.close(fig)
+    save(fig, ax, f"{folder}/{report['plots']['per_slice']}", 8)
 
     claim = report["claim"]["rows"]
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
@@ -65,11 +65,7 @@ def main(folder):
     ax.set_xlabel("image pixels per voxel")
     ax.set_ylabel("grey levels of 256")
     ax.set_title("ER against oversampling, paper's Figure 7 scene")
-    ax.legend(fontsize=8)
-    ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(f"{folder}/{report['plots']['claim']}", dpi=110)
-    plt.close(fig)
+    save(fig, ax, f"{folder}/{report['plots']['claim']}", 8)
 
 
 if __name__ == "__main__":
