@@ -6,7 +6,7 @@ target_include_directories(erp_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(erp_app_common PUBLIC erp_host erp_reference CLI11::CLI11 PRIVATE erp_warnings)
 
 add_executable(erp main.cpp bench_command.cpp phantom_command.cpp render_command.cpp
-                   report_command.cpp report_page.cpp)
+                   report_command.cpp report_filter.cpp report_page.cpp)
 target_link_libraries(erp PRIVATE erp_app_common erp_warnings)
 # `erp report` draws its plots with scripts/report_plots.py (matplotlib) from the source tree.
 target_compile_definitions(erp PRIVATE ERP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "app/report_filter.h"
 #include "app/report_page.h"
 #include "reference/error.h"
 #include "reference/frame.h"
@@ -232,7 +233,7 @@ void run_report(const ReportArgs& args) {
   try {
     ThreadPool pool(args.threads);
     const int n = args.size;
-    Progress progress(8);
+    Progress progress(9);
     nlohmann::json report = {{"volume_size", n}, {"threads", pool.size()}};
     const std::string size = std::to_string(n);
     const struct {
@@ -251,6 +252,8 @@ void run_report(const ReportArgs& args) {
     report["claim"] = study_claim(n, pool);
     progress.step("figure 9: work against eye distance");
     report["work"] = study_work(n);
+    progress.step("the effective filter of two cascaded merges, float and fixed point");
+    report["cascaded_merges"] = measure_cascaded_merges();
     report["plots"] = {
         {"work", "fig9_work.png"}, {"per_slice", "fig9_per_slice.png"}, {"claim", "claim.png"}};
     write_json(dir + "/report.json", report);

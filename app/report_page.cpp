@@ -138,6 +138,26 @@ std::string report_page(const nlohmann::json& r) {
       << fixed(row["eq14"], 0) << " .. " << fixed(row["eq13"], 0) << "</td><td>"
       << count(row["over"]) << "</td><td>" << fixed(row["eq10"], 0) << "</td></tr>\n";
   }
+  h << "</table>\n";
+
+  const auto& merges = r["cascaded_merges"];
+  h << "<h2>The effective filter of two cascaded Bartlett merges</h2>\n<p>A unit impulse on one "
+       "ray of region 2, merged down to the baseplane twice, read at the baseplane ray it is "
+       "centred under (checker:64, paper view): the weight each region-2 ray gets, summed over "
+       "y, against the paper's one 9-tap tent (its equation 6). The fixed-point resampler's "
+       "words are read over 2^"
+    << merges["accum_bits"].get<int>() << "; its largest difference from float over the 9 x 9 "
+    << "footprint is " << merges["largest_fixed_minus_float"].get<double>()
+    << ".</p>\n<table><tr><th>offset</th>";
+  for (int d = -4; d <= 4; ++d) h << "<th>" << d << "</th>";
+  h << "</tr>\n";
+  for (const auto& [key, label] : {std::pair<const char*, const char*>{"paper_along_x", "paper"},
+                                   {"float_along_x", "float"},
+                                   {"fixed_along_x", "fixed point"}}) {
+    h << "<tr><td>" << label << " (x16)</td>";
+    for (const auto& v : merges[key]) h << "<td>" << fixed(16 * v.get<double>(), 4) << "</td>";
+    h << "</tr>\n";
+  }
   h << "</table>\n</body></html>\n";
   return h.str();
 }

@@ -17,7 +17,7 @@ for n in names:
     with open(os.path.join(sys.argv[1], n), 'rb') as f:
         assert f.read(8) == b'\x89PNG\r\n\x1a\n', n
 " "$R"
-check "figures' JSON: 4 scenes, ER nearer the truth than undersampling, eq. 13 and 14 bound ER" python3 -c "
+check "figures' JSON: 4 scenes, ER nearer the truth than undersampling, eq. 13 and 14 bound ER, two merges the 9-tap tent" python3 -c "
 import json, sys
 r = json.load(open(sys.argv[1] + '/report.json'))
 assert len(r['scenes']) == 4
@@ -28,6 +28,9 @@ for s in r['scenes']:
 for row in r['work']['rows']:
     assert row['eq14'] * (31 / 32) ** 2 <= row['er'] <= row['eq13'], row
 assert len(r['claim']['rows']) >= 3
+m = r['cascaded_merges']
+assert m['float_along_x'] == m['paper_along_x'], m['float_along_x']  # equation 6, exactly
+assert all(abs(a - b) <= 2.0 ** -m['accum_bits'] for a, b in zip(m['fixed_along_x'], m['paper_along_x']))
 " "$R"
 # Chromium draws the page; a blank or failed page gives a screenshot of one colour.
 if command -v chromium >/dev/null; then
