@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -220,6 +221,29 @@ void run_plots(const std::string& dir) {
   std::filesystem::remove(dir + "/plots.log");
 }
 
+// The fixed-vs-float section: the width search of `erp precision` (in erp-sim beside this
+// executable) on a phantom of half the size, its plot and table read back from its JSON.
+nlohmann::json run_precision(const std::string& dir, int n) {
+  char self[4096];
+  const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (length <= 0) throw InputError("cannot find erp-sim beside erp");
+  std::string helper(self, static_cast<std::size_t>(length));
+  helper = helper.substr(0, helper.find_last_of('/') + 1) + "erp-sim";
+  const int m = std::max(32, n / 2);
+  const std::string command = "'" + helper + "' precision --phantom checker:" + std::to_string(m) +
+                              " --size " + std::to_string(2 * m) + "x" + std::to_string(2 * m) +
+                              " --out '" + dir + "/precision' >'" + dir + "/precision.log' 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    throw InputError("erp precision failed (see " + dir + "/precision.log)");
+  }
+  std::filesystem::remove(dir + "/precision.log");
+  std::ifstream in(dir + "/precision.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j.erase("sweep");  // the plot shows it
+  j["plot"] = "precision.png";
+  return j;
+}
+
 void run_report(const ReportArgs& args) {
   if (args.out.empty()) throw InputError("--out DIR is required");
   if (args.size < 16 || args.size > 512) throw InputError("--volume-size must be in [16, 512]");
@@ -233,7 +257,7 @@ void run_report(const ReportArgs& args) {
   try {
     ThreadPool pool(args.threads);
     const int n = args.size;
-    Progress progress(9);
+    Progress progress(10);
     nlohmann::json report = {{"volume_size", n}, {"threads", pool.size()}};
     const std::string size = std::to_string(n);
     const struct {
@@ -254,6 +278,8 @@ void run_report(const ReportArgs& args) {
     report["work"] = study_work(n);
     progress.step("the effective filter of two cascaded merges, float and fixed point");
     report["cascaded_merges"] = measure_cascaded_merges();
+    progress.step("fixed against float: erp precision");
+    report["precision"] = run_precision(dir, n);
     report["plots"] = {
         {"work", "fig9_work.png"}, {"per_slice", "fig9_per_slice.png"}, {"claim", "claim.png"}};
     write_json(dir + "/report.json", report);

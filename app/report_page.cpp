@@ -158,6 +158,25 @@ std::string report_page(const nlohmann::json& r) {
     for (const auto& v : merges[key]) h << "<td>" << fixed(16 * v.get<double>(), 4) << "</td>";
     h << "</tr>\n";
   }
+  h << "</table>\n";
+
+  const auto& p = r["precision"];
+  h << "<h2>Fixed point against float</h2>\n<p>The golden model's widths against the float "
+       "reference on "
+    << p["source"].get<std::string>() << " (<code>erp precision</code>, budget "
+    << fixed(p["budget"]["psnr_db"], 0) << " dB and " << p["budget"]["max_abs"].get<int>()
+    << "/255): with the default widths " << fixed(p["defaults"]["psnr_db"], 2) << " dB, max "
+    << p["defaults"]["max_abs"].get<int>() << "/255; with every format at its narrowest found "
+    << "together " << fixed(p["joint"]["psnr_db"], 2) << " dB, max "
+    << p["joint"]["max_abs"].get<int>() << "/255.</p>\n"
+    << figure(p["plot"], "each width swept alone, the others at their defaults", 640)
+    << "\n<table><tr><th>format</th><th>default bits</th><th>narrowest alone</th>"
+       "<th>narrowest together</th></tr>\n";
+  for (const auto& [name, bits] : p["defaults"]["formats"].items()) {
+    h << "<tr><td>" << name << "</td><td>" << bits.get<int>() << "</td><td>"
+      << p["narrowest_alone"][name].get<int>() << "</td><td>"
+      << p["joint"]["formats"][name].get<int>() << "</td></tr>\n";
+  }
   h << "</table>\n</body></html>\n";
   return h.str();
 }

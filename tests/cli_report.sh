@@ -12,12 +12,12 @@ check "every image the page names exists and is a PNG" python3 -c "
 import re, sys, os
 page = open(sys.argv[1] + '/index.html').read()
 names = re.findall(r'<img src=\"([^\"]+)\"', page)
-assert len(names) >= 4 * 4 + 4 * 4 + 3, len(names)
+assert len(names) == 4 * 4 + 4 * 4 + 3 + 1, len(names)  # figs 6-8, three plots, precision
 for n in names:
     with open(os.path.join(sys.argv[1], n), 'rb') as f:
         assert f.read(8) == b'\x89PNG\r\n\x1a\n', n
 " "$R"
-check "figures' JSON: 4 scenes, ER nearer the truth than undersampling, eq. 13 and 14 bound ER, two merges the 9-tap tent" python3 -c "
+check "figures' JSON: 4 scenes, ER nearer the truth than undersampling, eq. 13 and 14 bound ER, two merges the 9-tap tent, widths within the budget" python3 -c "
 import json, sys
 r = json.load(open(sys.argv[1] + '/report.json'))
 assert len(r['scenes']) == 4
@@ -31,6 +31,9 @@ assert len(r['claim']['rows']) >= 3
 m = r['cascaded_merges']
 assert m['float_along_x'] == m['paper_along_x'], m['float_along_x']  # equation 6, exactly
 assert all(abs(a - b) <= 2.0 ** -m['accum_bits'] for a, b in zip(m['fixed_along_x'], m['paper_along_x']))
+p = r['precision']
+assert p['defaults']['meets'] and p['joint']['meets'] and p['plot'] == 'precision.png'
+assert all(p['joint']['formats'][k] <= p['defaults']['formats'][k] for k in p['defaults']['formats'])
 " "$R"
 # Chromium draws the page; a blank or failed page gives a screenshot of one colour.
 if command -v chromium >/dev/null; then
