@@ -1,5 +1,7 @@
 #include "app/cli_main.h"
 
+#include <unistd.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
@@ -18,6 +20,14 @@ std::string one_line(std::string text) {
 }
 
 }  // namespace
+
+std::string sibling_executable(const char* name) {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return name;
+  std::string path(self, static_cast<std::size_t>(n));
+  return path.substr(0, path.find_last_of('/') + 1) + name;
+}
 
 int run_cli(CLI::App& app, int argc, char** argv) {
   try {

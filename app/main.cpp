@@ -22,20 +22,12 @@ constexpr const char* kElsewhere[][2] = {
     {"cosim", "Run a frame through the kernels burst by burst, chosen ones as Verilated RTL"},
     {"precision", "Find the narrowest widths that keep the image within an error budget"}};
 
-std::string sibling(const char* name) {
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) return name;
-  std::string path(self, static_cast<std::size_t>(n));
-  return path.substr(0, path.find_last_of('/') + 1) + name;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   for (const auto& command : kElsewhere) {
     if (argc > 1 && std::strcmp(argv[1], command[0]) == 0) {
-      const std::string helper = sibling("erp-sim");
+      const std::string helper = erp::app::sibling_executable("erp-sim");
       execv(helper.c_str(), argv);
       std::fprintf(stderr, "erp: error: cannot start %s for 'erp %s': %s\n", helper.c_str(),
                    command[0], std::strerror(errno));

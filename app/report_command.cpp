@@ -2,7 +2,6 @@
 
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -12,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_main.h"
 #include "app/report_filter.h"
 #include "app/report_page.h"
 #include "reference/error.h"
@@ -224,11 +224,7 @@ void run_plots(const std::string& dir) {
 // The fixed-vs-float section: the width search of `erp precision` (in erp-sim beside this
 // executable) on a phantom of half the size, its plot and table read back from its JSON.
 nlohmann::json run_precision(const std::string& dir, int n) {
-  char self[4096];
-  const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (length <= 0) throw InputError("cannot find erp-sim beside erp");
-  std::string helper(self, static_cast<std::size_t>(length));
-  helper = helper.substr(0, helper.find_last_of('/') + 1) + "erp-sim";
+  const std::string helper = sibling_executable("erp-sim");
   const int m = std::max(32, n / 2);
   const std::string command = "'" + helper + "' precision --phantom checker:" + std::to_string(m) +
                               " --size " + std::to_string(2 * m) + "x" + std::to_string(2 * m) +
