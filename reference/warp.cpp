@@ -73,7 +73,7 @@ Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Ca
     for (long long py = y0; py < y1; ++py) {
       for (int px = 0; px < cam.width; ++px) {
         // The homography maps pixel index (px, py) to its centre's ray, as
-        // Camera::pixel_direction does (the ground truth caught a half-pixel shift here).
+        // Camera::pixel_direction does; px + 1/2 here would shift the image by half a pixel.
         const double u = px, v = static_cast<double>(py);
         const double w = h[6] * u + h[7] * v + h[8];
         if (!(w > 0)) continue;
