@@ -1,6 +1,7 @@
 // The Bartlett merge and bilinear split between regions (paper section 3.1, equation 6).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -85,6 +86,47 @@ TEST_P(FilterTest, EveryRegionIRayWeighsOneQuarterToTheI) {
       const int kx = (r.x.lo + r.x.hi) / 2 + d, ky = (r.y.lo + r.y.hi) / 2 + (d & 1);
       const double total = sum_alpha(merge_down(plan, impulse(r, kx, ky), i));
       EXPECT_DOUBLE_EQ(total, std::ldexp(1.0, -2 * i)) << "region " << i << " ray " << kx;
+    }
+  }
+}
+
+// The exact area-weighted merge is the Bartlett filter: at a region boundary the lattice spacing
+// doubles, so the region i-1 ray centred on region i's ray c covers the cell [c - 1, c + 1] of
+// region i's rays (in their spacing), whose cells are [k - 1/2, k + 1/2]; weighting each by its
+// overlap over the coarse cell's area gives 1/4, 1/2, 1/4 per axis. An area-weighted option
+// would therefore be this same merge, so none is offered.
+TEST_P(FilterTest, OneMergeIsTheExactAreaWeightedMerge) {
+  const RenderPlan plan = test::plan_for(64, GetParam());
+  for (std::size_t i = 1; i < plan.regions.size(); ++i) {
+    const Region &back = plan.regions[i], &front = plan.regions[i - 1];
+    // The front ray whose centre 2j - shift lies nearest the middle of back's window.
+    auto central = [](const Lattice& f, const Lattice& b, int shift) {
+      int best = f.lo;
+      for (int j = f.lo; j <= f.hi; ++j) {
+        if (std::abs(2 * j - shift - (b.lo + b.hi) / 2) <
+            std::abs(2 * best - shift - (b.lo + b.hi) / 2)) {
+          best = j;
+        }
+      }
+      return best;
+    };
+    const int jx = central(front.x, back.x, back.continuation_shift_x);
+    const int jy = central(front.y, back.y, back.continuation_shift_y);
+    const int cx = 2 * jx - back.continuation_shift_x, cy = 2 * jy - back.continuation_shift_y;
+    ASSERT_GT(cx - 2, back.x.lo);
+    ASSERT_LT(cx + 2, back.x.hi);
+    ASSERT_GT(cy - 2, back.y.lo);
+    ASSERT_LT(cy + 2, back.y.hi);
+    auto overlap = [](double a0, double a1, double b0, double b1) {
+      return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+    };
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        const double area = overlap(dx - 0.5, dx + 0.5, -1, 1) * overlap(dy - 0.5, dy + 0.5, -1, 1);
+        const RayBuffer merged = bartlett_merge(impulse(back, cx + dx, cy + dy), back, front);
+        EXPECT_DOUBLE_EQ(merged.at_local(jx - front.x.lo, jy - front.y.lo).a, area / 4.0)
+            << "boundary " << i << " offset " << dx << "," << dy;
+      }
     }
   }
 }
