@@ -155,6 +155,45 @@ nlohmann::json study_claim(int n, ThreadPool& pool) {
           {"rows", rows}};
 }
 
+// Where in depth ER and oversampling differ, on the Figure 7 scene at 2 pixels per voxel: each
+// pixel is put in the ER region holding the slice where the reference's rays turn half opaque,
+// and the grey-level differences are summed per region (more merges lie behind deeper ones).
+nlohmann::json study_depth(int n, ThreadPool& pool) {
+  const Scene scene = paper_scene("checker:" + std::to_string(n) + ":3", 1, 2 * n);
+  const GroundTruth truth = render_ground_truth(scene, GroundTruthOptions{}, pool);
+  const Frame er = render_method(scene, Method::kEr, pool);
+  const Frame over = render_method(scene, Method::kOver, pool);
+  const auto a = to_rgb8(er.image), b = to_rgb8(over.image);
+  const std::vector<Region>& regions = er.result.plan.regions;
+  std::vector<double> sum(regions.size(), 0), largest(regions.size(), 0);
+  std::vector<long long> pixels(regions.size(), 0);
+  const int depth_slices = scene.volume.dims[truth.major_axis];
+  for (std::size_t p = 0; p < truth.depth_slice.size(); ++p) {
+    if (truth.depth_slice[p] < 0) continue;
+    const int k = static_cast<int>(std::lround(truth.depth_slice[p]));
+    const int z = truth.increasing ? k : depth_slices - 1 - k;  // render-frame slice
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      if (z < regions[i].slice_first || z > regions[i].slice_last) continue;
+      auto grey = [](const std::vector<unsigned char>& q, std::size_t at) {
+        return 0.299 * q[3 * at] + 0.587 * q[3 * at + 1] + 0.114 * q[3 * at + 2];
+      };
+      const double d = std::fabs(grey(a, p) - grey(b, p));
+      sum[i] += d, largest[i] = std::max(largest[i], d), ++pixels[i];
+    }
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    rows.push_back({{"region", static_cast<int>(i)},
+                    {"slices", {regions[i].slice_first, regions[i].slice_last}},
+                    {"pixels", pixels[i]},
+                    {"mean_grey", pixels[i] > 0 ? sum[i] / pixels[i] : 0.0},
+                    {"max_grey", largest[i]}});
+  }
+  return {{"scene", "checker:" + std::to_string(n) + ":3, eye (N/2, N/2, -N/2), 90 degrees, " +
+                        std::to_string(2 * n) + "x" + std::to_string(2 * n)},
+          {"rows", rows}};
+}
+
 // Figure 9: the work of each method against eye distance, measured from the plans (in-volume
 // samples per slice, summed), beside the paper's equations 10, 11, 13 and 14.
 nlohmann::json study_work(int n) {
@@ -253,7 +292,7 @@ void run_report(const ReportArgs& args) {
   try {
     ThreadPool pool(args.threads);
     const int n = args.size;
-    Progress progress(10);
+    Progress progress(11);
     nlohmann::json report = {{"volume_size", n}, {"threads", pool.size()}};
     const std::string size = std::to_string(n);
     const struct {
@@ -270,6 +309,8 @@ void run_report(const ReportArgs& args) {
     }
     progress.step("the 5/256 claim: ER against oversampling by image size");
     report["claim"] = study_claim(n, pool);
+    progress.step("where in depth ER and oversampling differ");
+    report["depth"] = study_depth(n, pool);
     progress.step("figure 9: work against eye distance");
     report["work"] = study_work(n);
     progress.step("the effective filter of two cascaded merges, float and fixed point");

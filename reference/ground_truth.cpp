@@ -87,9 +87,11 @@ class Caster {
               static_cast<float>(light.z)};
   }
 
-  // One ray front to back; adds its samples per slice to `per_slice`.
-  Rgba cast(const Vec3& d, std::vector<long long>& per_slice) const {
+  // One ray front to back; adds its samples per slice to `per_slice`, and gives the slice
+  // where its opacity first reaches 1/2 in `half_opaque_at` (-1 if it never does).
+  Rgba cast(const Vec3& d, std::vector<long long>& per_slice, int& half_opaque_at) const {
     Rgba acc;
+    half_opaque_at = -1;
     const int nu = g_.dims[g_.u], nv = g_.dims[g_.v];
     for (int n = 0; n < g_.slice_count(); ++n) {
       const int k = g_.slice_at(n);
@@ -125,6 +127,7 @@ class Caster {
       acc.g += t * std::min(1.0f, c.g * shade + highlight) * c.a;
       acc.b += t * std::min(1.0f, c.b * shade + highlight) * c.a;
       acc.a += t * c.a;
+      if (half_opaque_at < 0 && acc.a >= 0.5f) half_opaque_at = k;
       if (acc.a >= 1.0f) break;  // nothing behind can show
     }
     return acc;
@@ -220,6 +223,7 @@ GroundTruth render_ground_truth(const Scene& scene, const GroundTruthOptions& op
   out.major_axis = major;
   out.increasing = g.increasing;
   out.image = Image(g.camera.width, g.camera.height);
+  out.depth_slice.assign(static_cast<std::size_t>(g.camera.width) * g.camera.height, -1.0f);
   std::vector<std::vector<long long>> per_slice(
       pool.size(), std::vector<long long>(static_cast<std::size_t>(g.slice_count()), 0));
   std::atomic<long long> rows_done{0};
@@ -227,18 +231,25 @@ GroundTruth render_ground_truth(const Scene& scene, const GroundTruthOptions& op
   pool.parallel_for(g.camera.height, [&](long long y0, long long y1, int worker) {
     for (long long py = y0; py < y1; ++py) {
       for (int px = 0; px < g.camera.width; ++px) {
-        double sum[4] = {0, 0, 0, 0};
+        double sum[4] = {0, 0, 0, 0}, depth_sum = 0;
+        int depth_rays = 0;
         for (int j = 0; j < k; ++j) {
           for (int i = 0; i < k; ++i) {
             // Sub-pixel ray (i, j) of K x K, evenly spread over the pixel.
             const Vec3 d = g.direction(px - 0.5 + (i + 0.5) / k,
                                        static_cast<double>(py) - 0.5 + (j + 0.5) / k);
-            const Rgba c = caster.cast(d, per_slice[worker]);
+            int half_opaque_at = -1;
+            const Rgba c = caster.cast(d, per_slice[worker], half_opaque_at);
             sum[0] += c.r, sum[1] += c.g, sum[2] += c.b, sum[3] += c.a;
+            if (half_opaque_at >= 0) depth_sum += half_opaque_at, ++depth_rays;
           }
         }
         float* p = out.image.pixel(px, static_cast<int>(py));
         for (int c = 0; c < 4; ++c) p[c] = static_cast<float>(sum[c] / (k * k));
+        if (depth_rays > 0) {
+          out.depth_slice[static_cast<std::size_t>(py) * g.camera.width + px] =
+              static_cast<float>(depth_sum / depth_rays);
+        }
       }
       const long long done = ++rows_done;
       if (worker == 0 && options.progress) {

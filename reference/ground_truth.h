@@ -31,6 +31,9 @@ struct GroundTruth {
   bool increasing = true;  // slices visited in increasing index from the eye
   long long rays = 0, samples = 0;
   std::vector<long long> samples_per_slice;  // by slice index along the major axis
+  // Per pixel (row-major): the mean, over its rays that get there, of the slice index along the
+  // major axis where a ray's opacity first reaches 1/2; -1 where none does.
+  std::vector<float> depth_slice;
   double seconds = 0;
 };
 

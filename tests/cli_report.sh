@@ -17,7 +17,7 @@ for n in names:
     with open(os.path.join(sys.argv[1], n), 'rb') as f:
         assert f.read(8) == b'\x89PNG\r\n\x1a\n', n
 " "$R"
-check "figures' JSON: 4 scenes, ER nearer the truth than undersampling, eq. 13 and 14 bound ER, two merges the 9-tap tent, widths within the budget" python3 -c "
+check "figures' JSON: 4 scenes, ER nearer the truth than undersampling, eq. 13 and 14 bound ER, two merges the 9-tap tent, differences by depth, widths within the budget" python3 -c "
 import json, sys
 r = json.load(open(sys.argv[1] + '/report.json'))
 assert len(r['scenes']) == 4
@@ -31,6 +31,9 @@ assert len(r['claim']['rows']) >= 3
 m = r['cascaded_merges']
 assert m['float_along_x'] == m['paper_along_x'], m['float_along_x']  # equation 6, exactly
 assert all(abs(a - b) <= 2.0 ** -m['accum_bits'] for a, b in zip(m['fixed_along_x'], m['paper_along_x']))
+d = r['depth']['rows']
+assert len(d) >= 2 and all(row['pixels'] > 0 for row in d), d
+assert sum(row['pixels'] for row in d) <= 64 * 64
 p = r['precision']
 assert p['defaults']['meets'] and p['joint']['meets'] and p['plot'] == 'precision.png'
 assert all(p['joint']['formats'][k] <= p['defaults']['formats'][k] for k in p['defaults']['formats'])
