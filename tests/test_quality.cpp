@@ -95,6 +95,11 @@ const QualityScene kScenes[] = {
     {"checker3_view90", "checker:128:3", 1, 20.8, 17.2, 26.3, 167, 212, 118},
     {"grid_view127", "grid:128", 0, 24.3, 19.9, 29.0, 161, 205, 108},
     {"colin27", "/usr/share/mricron/templates/ch2.nii.gz", 2, 41.2, 34.9, 41.0, 31, 64, 31},
+    // The paper's own size, 256^3 at 512 x 512.
+    {"checker5_view127_256", "checker:256", 0, 23.5, 18.3, 29.5, 186, 243, 86},
+    {"checker5_view90_256", "checker:256", 1, 22.1, 17.7, 26.9, 160, 227, 127},
+    {"checker3_view127_256", "checker:256:3", 0, 23.6, 17.8, 28.8, 167, 229, 102},
+    {"checker3_view90_256", "checker:256:3", 1, 20.7, 16.4, 25.3, 200, 245, 119},
 };
 INSTANTIATE_TEST_SUITE_P(Scenes, Quality, ::testing::ValuesIn(kScenes),
                          [](const auto& info) { return std::string(info.param.name); });
@@ -120,7 +125,8 @@ TEST(GroundTruth, DefaultRaysPerPixelAreConverged) {
 // the size it is) and the tent still ahead for oversampling (0.21 dB over the Gaussian).
 TEST(Quality, FootprintTentIsTheBestWarpFilter) {
   for (const QualityScene& q : kScenes) {
-    if (q.view == 2) continue;  // the phantoms' study
+    // The study of the README: the phantoms at 128^3.
+    if (q.view == 2 || std::string(q.name).find("_256") != std::string::npos) continue;
     const Scene scene = make_scene(q);
     ThreadPool pool(2);
     const GroundTruth truth = render_ground_truth(scene, GroundTruthOptions{}, pool);
