@@ -163,7 +163,7 @@ nlohmann::json study_depth(int n, ThreadPool& pool) {
   const GroundTruth truth = render_ground_truth(scene, GroundTruthOptions{}, pool);
   const Frame er = render_method(scene, Method::kEr, pool);
   const Frame over = render_method(scene, Method::kOver, pool);
-  const auto a = to_rgb8(er.image), b = to_rgb8(over.image);
+  const std::vector<double> grey = grey_differences(er.image, over.image);
   const std::vector<Region>& regions = er.result.plan.regions;
   std::vector<double> sum(regions.size(), 0), largest(regions.size(), 0);
   std::vector<long long> pixels(regions.size(), 0);
@@ -174,10 +174,7 @@ nlohmann::json study_depth(int n, ThreadPool& pool) {
     const int z = truth.increasing ? k : depth_slices - 1 - k;  // render-frame slice
     for (std::size_t i = 0; i < regions.size(); ++i) {
       if (z < regions[i].slice_first || z > regions[i].slice_last) continue;
-      auto grey = [](const std::vector<unsigned char>& q, std::size_t at) {
-        return 0.299 * q[3 * at] + 0.587 * q[3 * at + 1] + 0.114 * q[3 * at + 2];
-      };
-      const double d = std::fabs(grey(a, p) - grey(b, p));
+      const double d = grey[p];
       sum[i] += d, largest[i] = std::max(largest[i], d), ++pixels[i];
     }
   }

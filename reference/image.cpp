@@ -171,24 +171,25 @@ void write_image(const std::string& path, const Image& image) {
   }
 }
 
-namespace {
-
-// ITU-R BT.601 luma of pixel p of an 8-bit RGB image.
-double grey_level(const std::vector<unsigned char>& rgb, std::size_t p) {
-  return 0.299 * rgb[3 * p] + 0.587 * rgb[3 * p + 1] + 0.114 * rgb[3 * p + 2];
-}
-
-}  // namespace
-
-Image grey_difference_image(const Image& a, const Image& b, double gain) {
+std::vector<double> grey_differences(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height) {
-    throw std::invalid_argument("grey_difference_image: image sizes differ");
+    throw std::invalid_argument("grey_differences: image sizes differ");
   }
   const auto qa = to_rgb8(a), qb = to_rgb8(b);
+  // ITU-R BT.601 luma of pixel p of an 8-bit RGB image.
+  auto grey = [](const std::vector<unsigned char>& rgb, std::size_t p) {
+    return 0.299 * rgb[3 * p] + 0.587 * rgb[3 * p + 1] + 0.114 * rgb[3 * p + 2];
+  };
+  std::vector<double> d(qa.size() / 3);
+  for (std::size_t p = 0; p < d.size(); ++p) d[p] = std::fabs(grey(qa, p) - grey(qb, p));
+  return d;
+}
+
+Image grey_difference_image(const Image& a, const Image& b, double gain) {
+  const std::vector<double> d = grey_differences(a, b);
   Image out(a.width, a.height);
-  for (std::size_t p = 0; p < qa.size() / 3; ++p) {
-    const double d = std::fabs(grey_level(qa, p) - grey_level(qb, p)) / 255.0;
-    const float shown = static_cast<float>(std::min(1.0, d * gain));
+  for (std::size_t p = 0; p < d.size(); ++p) {
+    const float shown = static_cast<float>(std::min(1.0, d[p] / 255.0 * gain));
     float* px = &out.rgba[p * 4];
     px[0] = px[1] = px[2] = shown;
     px[3] = 1;
@@ -207,8 +208,9 @@ ImageDifference compare_rgb8(const Image& a, const Image& b) {
   const std::size_t pixels = qa.size() / 3;
   double max_grey = 0, sum_grey = 0;
   std::size_t max_grey_at = 0;
+  const std::vector<double> grey = grey_differences(a, b);
   for (std::size_t p = 0; p < pixels; ++p) {
-    const double grey_difference = std::fabs(grey_level(qa, p) - grey_level(qb, p));
+    const double grey_difference = grey[p];
     sum_grey += grey_difference;
     if (grey_difference > max_grey) max_grey = grey_difference, max_grey_at = p;
     const bool is_covered = a.rgba[p * 4 + 3] > 0 || b.rgba[p * 4 + 3] > 0;

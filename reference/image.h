@@ -46,7 +46,10 @@ struct ImageDifference {
 };
 ImageDifference compare_rgb8(const Image& a, const Image& b);
 
-// That grey-level difference per pixel as an opaque grey image, times `gain` (clamped), to show.
+// That grey-level difference per pixel, row-major, in levels of 256.
+std::vector<double> grey_differences(const Image& a, const Image& b);
+
+// The same as an opaque grey image, times `gain` (clamped), to show.
 Image grey_difference_image(const Image& a, const Image& b, double gain);
 
 // PSNR of a mean squared error of 8-bit levels over `count` values (infinity for 0 error).

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <systemc>
 #include <tlm>
+#include <utility>
 #include <vector>
 
 #include "tlm/design_point.h"
@@ -28,6 +29,31 @@ struct Gather : tlm::tlm_extension<Gather> {
     runs = static_cast<const Gather&>(other).runs;
   }
 };
+
+// One gathered transaction through an initiator's DRAM socket: `runs`, their bytes
+// concatenated at `data`, issued at the quantum keeper's local time. Returns the time it
+// completes; a failed response is fatal, reported under `who`.
+template <typename Socket>
+sc_core::sc_time gathered_transport(Socket& dram, tlm::tlm_command command,
+                                    std::vector<Gather::Run> runs, unsigned char* data,
+                                    std::uint64_t bytes, const sc_core::sc_time& local_time,
+                                    const char* who) {
+  Gather gather;
+  gather.runs = std::move(runs);
+  tlm::tlm_generic_payload trans;
+  trans.set_command(command);
+  trans.set_address(gather.runs.empty() ? 0 : gather.runs.front().address);
+  trans.set_data_ptr(data);
+  trans.set_data_length(static_cast<unsigned>(bytes));
+  trans.set_streaming_width(static_cast<unsigned>(bytes));
+  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  trans.set_extension(&gather);
+  sc_core::sc_time delay = local_time;
+  dram->b_transport(trans, delay);
+  trans.clear_extension(&gather);
+  if (trans.is_response_error()) SC_REPORT_FATAL(who, "DRAM transaction failed");
+  return sc_core::sc_time_stamp() + delay;
+}
 
 struct DramCounters {
   long long read_bytes = 0, write_bytes = 0;    // moved: whole bursts

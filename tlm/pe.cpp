@@ -75,21 +75,8 @@ sc_time Pe::dram_access(tlm::tlm_command command, std::vector<Gather::Run> runs,
   for (const Gather::Run& r : runs) total += r.bytes;
   bytes.resize(total);
   if (runs.empty()) return clock_of(qk);
-  Gather gather;
-  gather.runs = std::move(runs);
-  tlm::tlm_generic_payload trans;
-  trans.set_command(command);
-  trans.set_address(gather.runs.front().address);
-  trans.set_data_ptr(bytes.data());
-  trans.set_data_length(static_cast<unsigned>(total));
-  trans.set_streaming_width(static_cast<unsigned>(total));
-  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  trans.set_extension(&gather);
-  sc_time delay = qk.get_local_time();
-  dram->b_transport(trans, delay);
-  trans.clear_extension(&gather);
-  if (trans.is_response_error()) SC_REPORT_FATAL("erp/pe", "DRAM access failed");
-  return sc_core::sc_time_stamp() + delay;
+  return gathered_transport(dram, command, std::move(runs), bytes.data(), total,
+                            qk.get_local_time(), "erp/pe");
 }
 
 // ---------------------------------------------------------------------------- load

@@ -29,21 +29,8 @@ void SliceFetcher::index_of(int x, int y, int z, int out[3]) const {
 sc_time SliceFetcher::read(std::vector<Gather::Run> runs, std::uint64_t bytes,
                            std::vector<unsigned char>& data, tlm_utils::tlm_quantumkeeper& qk) {
   data.resize(bytes);
-  Gather gather;
-  gather.runs = std::move(runs);
-  tlm::tlm_generic_payload trans;
-  trans.set_command(tlm::TLM_READ_COMMAND);
-  trans.set_address(gather.runs.empty() ? 0 : gather.runs.front().address);
-  trans.set_data_ptr(data.data());
-  trans.set_data_length(static_cast<unsigned>(bytes));
-  trans.set_streaming_width(static_cast<unsigned>(bytes));
-  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  trans.set_extension(&gather);
-  sc_time delay = qk.get_local_time();
-  dram->b_transport(trans, delay);
-  trans.clear_extension(&gather);
-  if (trans.is_response_error()) SC_REPORT_FATAL("erp/fetcher", "DRAM read failed");
-  return sc_core::sc_time_stamp() + delay;
+  return gathered_transport(dram, tlm::TLM_READ_COMMAND, std::move(runs), data.data(), bytes,
+                            qk.get_local_time(), "erp/fetcher");
 }
 
 void SliceFetcher::run() {
