@@ -1,5 +1,6 @@
-# The golden model: Vitis-style kernels and their untimed composition. No floating point here
-# outside the testbenches.
+# The golden model: Vitis-style kernels and their untimed composition. No floating point in
+# their arithmetic (outside the testbenches, only the C simulation's square root starts from a
+# double estimate, then corrects it to the exact integer the synthesised loop computes).
 add_library(erp_hls
   compositor/compositor.cpp
   golden/engine.cpp

@@ -19,10 +19,9 @@ std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t hash) {
 namespace {
 
 // Every slice of one region in processing order: positions, gradients and rows across threads.
-void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int index,
-                   ThreadPool& pool, hw::SliceWork& work, std::vector<SliceStat>& stats,
-                   long long& samples, hw::StageRecord* record,
-                   std::array<ThreadPool::Balance, 2>& balance) {
+void render_region(hw::FrameEngine& engine, SliceRing& ring, int index, ThreadPool& pool,
+                   hw::SliceWork& work, std::vector<SliceStat>& stats, long long& samples,
+                   hw::StageRecord* record, std::array<ThreadPool::Balance, 2>& balance) {
   const hw::FrameRegisters& regs = engine.registers();
   const hw::RegionRegisters& r = regs.regions[index];
   hw::AxisStepper sx(r.step_x), sy(r.step_y);
@@ -34,6 +33,8 @@ void render_region(hw::FrameEngine& engine, const hw::VoxelMemory& volume, int i
     const int z = engine.slice_at(index, n);
     if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
     hw::prepare_slice(r, sx, sy, regs.formats, z, work);
+    ring.hold(z, regs.shader.phong);
+    const hw::VoxelMemory& volume = ring.memory();
     SliceStat stat{z, index, work.columns(), work.rows(), 0};
     if (work.rows() > 0 && work.columns() > 0) {
       if (regs.shader.phong) {
@@ -75,11 +76,11 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   auto t = std::chrono::steady_clock::now();
   const hw::FrameRegisters regs = make_registers(setup.plan, setup.camera, options, formats);
   const auto tables = make_tables(setup.tf, options.phong, formats);
-  const hw::VoxelMemory volume = quantise_volume(setup.volume, formats);
+  SliceRing ring(setup.volume, formats);
   f.times.prepare_s = setup.prepare_s + seconds_since(t);
 
   t = std::chrono::steady_clock::now();
-  hw::FrameEngine engine(regs, *tables, volume);
+  hw::FrameEngine engine(regs, *tables, ring.memory());
   engine.set_record(record);
   RenderResult& result = f.result;
   hw::SliceWork work;
@@ -89,8 +90,7 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   for (int step = 0; step < engine.regions(); ++step) {
     const int region = engine.region_at(step);
     engine.begin_region(region);
-    render_region(engine, volume, region, pool, work, result.slices, result.samples, record,
-                  balance);
+    render_region(engine, ring, region, pool, work, result.slices, result.samples, record, balance);
     engine.end_region();
   }
   g.baseplane_words = engine.finish();

@@ -166,6 +166,22 @@ hw::VoxelMemory quantise_index_volume(const Volume& volume, Window window, const
   return m;
 }
 
+SliceRing::SliceRing(const RenderVolume& volume, const hw::Formats& formats)
+    : volume_(volume), words_(word_table(volume.table(), formats)) {
+  for (int a = 0; a < 3; ++a) memory_.dims[a] = volume.dims[a];
+  memory_.resident_slices = 3;
+  memory_.words.resize(static_cast<std::size_t>(3) * volume.dims[0] * volume.dims[1]);
+}
+
+void SliceRing::hold(int z, bool neighbours) {
+  const std::size_t n = static_cast<std::size_t>(volume_.dims[0]) * volume_.dims[1];
+  for (int s = neighbours ? z - 1 : z; s <= (neighbours ? z + 1 : z); ++s) {
+    if (s < 0 || s >= volume_.dims[2] || held_[s % 3] == s) continue;
+    map_codes(volume_.type(), volume_.slice_bytes(s), n, words_, memory_.slice(s));
+    held_[s % 3] = s;
+  }
+}
+
 hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& f) {
   hw::VoxelMemory m;
   for (int a = 0; a < 3; ++a) m.dims[a] = volume.dims[a];

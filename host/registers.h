@@ -34,6 +34,23 @@ std::unique_ptr<hw::ShaderTables> make_tables(const TransferFunction& tf, const 
 
 // Windowed intensities [0,1] in the render frame -> voxel_bits words.
 hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& formats);
+// quantise_volume() a slice at a time, into a ring of three slices: slice z and, for the
+// gradients, its two neighbours. A frame then keeps no second whole copy of the volume, and
+// the slices it samples stay in cache. Slices must be asked for in processing order.
+class SliceRing {
+ public:
+  SliceRing(const RenderVolume& volume, const hw::Formats& formats);
+  // Makes slice z resident, and z - 1 and z + 1 (those inside the volume) when `neighbours`.
+  void hold(int z, bool neighbours);
+  const hw::VoxelMemory& memory() const { return memory_; }
+
+ private:
+  const RenderVolume& volume_;
+  std::vector<std::uint16_t> words_;  // the word of every code
+  hw::VoxelMemory memory_;
+  int held_[3] = {-1, -1, -1};  // the slice in each ring slot
+};
+
 // The same words for the volume as stored, in index space (x fastest): what the host uploads
 // once, for every view.
 hw::VoxelMemory quantise_index_volume(const Volume& volume, Window window,

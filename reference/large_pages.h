@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <utility>
 #include <vector>
 
 namespace erp {
@@ -50,5 +51,31 @@ struct LargePageAllocator {
 
 template <typename T>
 using LargeVector = std::vector<T, LargePageAllocator<T>>;
+
+// The same, but resize() leaves new elements default-initialised (uninitialised for plain
+// integers): for buffers written whole before they are read, where zeroing tens of megabytes
+// costs as much as filling them.
+template <typename T>
+struct UninitialisedLargePageAllocator : LargePageAllocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedLargePageAllocator<U>;
+  };
+  UninitialisedLargePageAllocator() = default;
+  template <typename U>
+  UninitialisedLargePageAllocator(const UninitialisedLargePageAllocator<U>&) noexcept {}
+
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+template <typename T>
+using UninitialisedLargeVector = std::vector<T, UninitialisedLargePageAllocator<T>>;
 
 }  // namespace erp

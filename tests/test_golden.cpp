@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <random>
 
 #include "host/golden_frame.h"
 #include "host/registers.h"
@@ -268,6 +270,137 @@ TEST(Golden, StepperDriftOverTheLongestRegion) {
                 longest, plan.regions[longest].slice_last - plan.regions[longest].slice_first + 1,
                 plan.regions[longest].x.count(), worst);
     EXPECT_LT(worst, std::ldexp(0.5, -f.weight_bits)) << c.name;
+  }
+}
+
+// The shader's square root and priority encoder: the C-simulation forms equal the bounded
+// loops synthesis builds, around every perfect square and on every bit.
+TEST(FixedHelpers, FastSquareRootAndHighestBitEqualTheBoundedLoops) {
+  for (std::uint64_t x = 0; x < (1u << 18); ++x) ASSERT_EQ(hw::isqrt(x), hw::isqrt_steps(x)) << x;
+  std::mt19937_64 random(7);
+  for (int i = 0; i < 200000; ++i) {
+    // k^2 - 1, k^2 and k^2 + 1 for k up to 2^32 - 1, where the double root rounds up or down.
+    const std::uint64_t k = (random() >> (random() % 33)) & 0xFFFFFFFFull;
+    for (std::uint64_t x : {k * k - 1, k * k, k * k + 1, random(), random() >> 2}) {
+      ASSERT_EQ(hw::isqrt(x), hw::isqrt_steps(x)) << x;
+      ASSERT_EQ(hw::highest_bit(x), hw::highest_bit_steps(x)) << x;
+    }
+  }
+  for (int b = 0; b < 64; ++b) {
+    const std::uint64_t bit = std::uint64_t{1} << b;
+    ASSERT_EQ(hw::highest_bit(bit), b);
+    ASSERT_EQ(hw::highest_bit(bit | (bit - 1)), hw::highest_bit_steps(bit | (bit - 1)));
+  }
+  EXPECT_EQ(hw::highest_bit(0), hw::highest_bit_steps(0));
+  EXPECT_EQ(hw::isqrt(~std::uint64_t{0}), hw::isqrt_steps(~std::uint64_t{0}));
+}
+
+// The golden output is frozen: speed work on the C simulation must leave every bit where it
+// was. These are the content hashes `erp render --precision fixed --stats` printed for these
+// views at commit 85590cf, before the golden frame streamed its slices through a ring.
+TEST(Golden, ContentHashesAreThoseOfTheFrozenEngine) {
+  struct Pinned {
+    const char* what;
+    std::string source;
+    std::optional<Vec3> eye, look_at, up;
+    double fov;
+    Method method;
+    Order order;
+    Shading shading;
+    std::uint64_t baseplane, image;
+  };
+  const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
+  const Vec3 paper_eye{128, 128, -128}, centre{128, 128, 128}, small_eye{32, 32, -60},
+      small_centre{32, 32, 32};
+  const Method er = Method::kEr;
+  const Order b2f = Order::kBackToFront, f2b = Order::kFrontToBack;
+  const Shading phong = Shading::kPhong;
+  const Pinned pinned[] = {
+      {"paper b2f",
+       "checker:256:5",
+       paper_eye,
+       centre,
+       {},
+       90,
+       er,
+       b2f,
+       phong,
+       0x0f30f7ffdaf99ca1ull,
+       0x8320867f367e3959ull},
+      {"paper f2b",
+       "checker:256:5",
+       paper_eye,
+       centre,
+       {},
+       90,
+       er,
+       f2b,
+       phong,
+       0x4ff71f5aa8723b9aull,
+       0x69c5d21138f6c8f9ull},
+      {"paper unshaded",
+       "checker:256:5",
+       paper_eye,
+       centre,
+       {},
+       90,
+       er,
+       b2f,
+       Shading::kNone,
+       0x6f7d971c6a71647eull,
+       0x57e1037579ccd336ull},
+      {"beyond +x",
+       "checker:256:5",
+       Vec3{384, 128, 128},
+       centre,
+       {},
+       90,
+       er,
+       b2f,
+       phong,
+       0x9c7b259fbb6e13e6ull,
+       0x1d603127b5a21999ull},
+      {"beyond -y f2b", "checker:256:5", Vec3{128, -128, 128}, centre, Vec3{0, 0, 1}, 90, er, f2b,
+       phong, 0xde02532443083a0cull, 0x395ac8a5005dfae4ull},
+      {"undersampling",
+       "checker:64:3",
+       small_eye,
+       small_centre,
+       {},
+       60,
+       Method::kUnder,
+       b2f,
+       phong,
+       0xeff75e8a6e202048ull,
+       0x479bc2a456e1995full},
+      {"oversampling",
+       "checker:64:3",
+       small_eye,
+       small_centre,
+       {},
+       60,
+       Method::kOver,
+       b2f,
+       phong,
+       0x76495fb8a4fa255eull,
+       0xf29a11f8da47bd35ull},
+      {"Colin27", ch2, {}, {}, {}, 0, er, b2f, phong, 0x93b5a5905de4d95bull, 0x20c5359379471edfull},
+      {"Colin27 -x side f2b", ch2, Vec3{-150, 108, 90}, Vec3{90, 108, 90}, Vec3{0, 0, -1}, 70, er,
+       f2b, phong, 0x88d1ce3a43daea42ull, 0x697c4337e07de006ull},
+  };
+  ThreadPool pool(2);
+  for (const Pinned& p : pinned) {
+    SceneRequest req;
+    (p.source.find('/') == std::string::npos ? req.phantom : req.volume_path) = p.source;
+    req.eye = p.eye, req.look_at = p.look_at, req.up = p.up;
+    if (p.fov > 0) req.fov_deg = p.fov;
+    const bool small = p.source == "checker:64:3";
+    req.width = req.height = small ? 128 : 512;
+    RenderOptions opt;
+    opt.method = p.method, opt.order = p.order, opt.shading = p.shading;
+    const auto g = host::render_golden_frame(load_scene(req), opt, hw::kDefaultFormats, pool);
+    EXPECT_EQ(g.baseplane_hash, p.baseplane) << p.what;
+    EXPECT_EQ(g.image_hash, p.image) << p.what;
   }
 }
 

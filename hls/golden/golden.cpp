@@ -66,31 +66,63 @@ long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
   const int nx = volume.dims[0], ny = volume.dims[1];
   const std::uint16_t* slice = volume.slice(work.z);
   const bool f2b = in_front != nullptr;
+  const int first = work.x_first, columns = static_cast<int>(work.columns());
+  // C simulation takes each row in two passes: every ray's sample, then shading and compositing
+  // of the visible ones only, in the same ray order. The arithmetic is the kernels' own; only
+  // the data-dependent branch per sample goes. Per thread, as row bands run concurrently.
+  thread_local std::vector<AxisTap> x_taps;
+  thread_local std::vector<std::int32_t> rays, samples, visible;
+  x_taps.resize(columns);
+  rays.resize(columns);
+  samples.resize(columns);
+  visible.resize(columns);
+composite_x_taps:
+  for (int k = 0; k < columns; ++k) x_taps[k] = axis_tap(work.x[first + k].weighted, nx, f);
   long long taken = 0;
 composite_row_loop:
   for (int row = row_begin; row < row_end; ++row) {
     const int ky = work.y_first + row;
     const AxisTap ty = axis_tap(work.y[ky].weighted, ny, f);
-    const std::size_t ray_row = static_cast<std::size_t>(ky) * region.x.count;
-  composite_ray_loop:
-    for (int kx = work.x_first; kx <= work.x_last; ++kx) {
+    const std::size_t ray_row = static_cast<std::size_t>(ky) * region.x.count + first;
+    const std::uint16_t* top = slice + static_cast<std::size_t>(ty.index) * nx;
+    // Front to back, rays past the termination opacity take no sample.
+    int active = 0;
+  composite_active_loop:
+    for (int k = 0; k < columns; ++k) {
+      rays[active] = k;
+      active += !f2b || opacity_through(in_front[ray_row + k], buffer[ray_row + k].a, f) <
+                            regs.termination_opacity;
+    }
+    int shaded = 0;
+  composite_sample_loop:
+    for (int n = 0; n < active; ++n) {
 #pragma HLS PIPELINE II = 1
-      const std::size_t ray = ray_row + kx;
-      if (f2b && opacity_through(in_front[ray], buffer[ray].a, f) >= regs.termination_opacity) {
-        continue;
+      const AxisTap tx = x_taps[rays[n]];
+      const std::uint16_t* at = top + tx.index;
+      const std::uint32_t sample =
+          sample_voxels(at[0], at[1], at[nx], at[nx + 1], tx.weight, ty.weight, f);
+      samples[n] = static_cast<std::int32_t>(sample);
+      visible[shaded] = n;
+      shaded += tables.rgba[sample][3] != 0;  // transparent: nothing to shade or add
+    }
+    taken += active;
+    if (record) {
+      for (int n = 0; n < active; ++n) {
+        record->slices.back().requests.push_back(
+            {work.x[first + rays[n]].weighted, work.y[ky].weighted});
+        record->slices.back().samples.push_back(static_cast<std::uint16_t>(samples[n]));
       }
-      ++taken;
-      const AxisTap tx = axis_tap(work.x[kx].weighted, nx, f);
-      const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
-      const std::uint32_t sample = sample_voxels(slice[at], slice[at + 1], slice[at + nx],
-                                                 slice[at + nx + 1], tx.weight, ty.weight, f);
-      if (record) {
-        record->slices.back().requests.push_back({work.x[kx].weighted, work.y[ky].weighted});
-        record->slices.back().samples.push_back(static_cast<std::uint16_t>(sample));
-      }
-      if (tables.rgba[sample][3] == 0) continue;  // transparent: nothing to shade or add
+    }
+  composite_shade_loop:
+    for (int v = 0; v < shaded; ++v) {
+#pragma HLS PIPELINE II = 1
+      const int n = visible[v];
+      const AxisTap tx = x_taps[rays[n]];
+      const std::size_t ray = ray_row + rays[n];
+      const std::uint32_t sample = static_cast<std::uint32_t>(samples[n]);
       std::int32_t gradient[3] = {0, 0, 0};
       if (regs.shader.phong) {
+        const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
         const std::vector<std::int32_t>* g[3] = {&work.gx, &work.gy, &work.gz};
         for (int c = 0; c < 3; ++c) {
           const std::int32_t* s = g[c]->data();

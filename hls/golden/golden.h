@@ -11,6 +11,7 @@
 #include "../resampler/resampler.h"
 #include "../sampler/sampler.h"
 #include "../shader/shader.h"
+#include "reference/large_pages.h"
 
 namespace erp::hw {
 
@@ -35,12 +36,19 @@ struct FrameRegisters {
 };
 
 // The volume as volume memory holds it: voxel_bits words in the render frame, x fastest.
+// It holds every slice (resident_slices == 0), or a ring of resident_slices slices in which
+// slice z sits at z % resident_slices, for a host that streams the volume in slice by slice.
+// Either way it is filled whole before it is read, so its pages are not zeroed first.
 struct VoxelMemory {
   std::int32_t dims[3] = {0, 0, 0};
-  std::vector<std::uint16_t> words;
-  const std::uint16_t* slice(int z) const {
-    return &words[static_cast<std::size_t>(z) * dims[0] * dims[1]];
+  int resident_slices = 0;
+  UninitialisedLargeVector<std::uint16_t> words;
+  std::size_t slice_offset(int z) const {
+    const int at = resident_slices > 0 ? z % resident_slices : z;
+    return static_cast<std::size_t>(at) * dims[0] * dims[1];
   }
+  const std::uint16_t* slice(int z) const { return &words[slice_offset(z)]; }
+  std::uint16_t* slice(int z) { return &words[slice_offset(z)]; }
 };
 
 // What one slice needs: positions of every window ray along each axis, the in-volume window

@@ -2,6 +2,7 @@
 // Integer helpers every kernel uses, so each rounding and saturation is written one way:
 // round first (add half an LSB, shift), saturate second.
 
+#include <cmath>
 #include <cstdint>
 
 namespace erp::hw {
@@ -22,7 +23,7 @@ inline std::int64_t saturate_unsigned(std::int64_t x, int bits) {
 inline std::int64_t full_scale(int bits) { return (std::int64_t{1} << bits) - 1; }
 
 // floor(sqrt(x)), two bits per step, 32 bounded steps: a fully pipelinable square root.
-inline std::uint64_t isqrt(std::uint64_t x) {
+inline std::uint64_t isqrt_steps(std::uint64_t x) {
   std::uint64_t root = 0;
   std::uint64_t bit = std::uint64_t{1} << 62;
 isqrt_loop:
@@ -38,14 +39,38 @@ isqrt_loop:
   return root;
 }
 
-// Index of the highest set bit (0 for x == 0), bounded loop.
-inline int highest_bit(std::uint64_t x) {
+// Index of the highest set bit (0 for x == 0), bounded loop: a priority encoder.
+inline int highest_bit_steps(std::uint64_t x) {
   int msb = 0;
 highest_bit_loop:
   for (int i = 0; i < 64; ++i) {
     if ((x >> i) & 1) msb = i;
   }
   return msb;
+}
+
+// Synthesis builds the bounded loops above. C simulation computes the same integers faster,
+// as the shader runs once per visible sample of every golden frame; tests/test_fixed_helpers
+// holds the two equal on every boundary.
+inline std::uint64_t isqrt(std::uint64_t x) {
+#ifdef __SYNTHESIS__
+  return isqrt_steps(x);
+#else
+  // The double root is within one of floor(sqrt(x)); the products stay below 2^64.
+  std::uint64_t root = static_cast<std::uint64_t>(std::sqrt(static_cast<double>(x)));
+  if (root > 0xFFFFFFFFull) root = 0xFFFFFFFFull;
+  while (root * root > x) --root;
+  while (root < 0xFFFFFFFFull && (root + 1) * (root + 1) <= x) ++root;
+  return root;
+#endif
+}
+
+inline int highest_bit(std::uint64_t x) {
+#ifdef __SYNTHESIS__
+  return highest_bit_steps(x);
+#else
+  return x == 0 ? 0 : 63 - __builtin_clzll(x);
+#endif
 }
 
 }  // namespace erp::hw
