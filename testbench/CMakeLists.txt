@@ -37,9 +37,15 @@ function(erp_rtl_bench kernel variant top sources extra_args)
   target_link_libraries(${bench} PRIVATE erp_host)
   target_include_directories(${bench} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The Verilated C++ is generated; our warnings flags stay on our own sources only.
+  # Unreset state starts random at run time (axis_bench.h), so no bench can lean on zeros.
   verilate(${bench} SOURCES ${sources} TOP_MODULE ${top} PREFIX V${top} TRACE
-           VERILATOR_ARGS --no-timing -O3 ${extra_args})
+           VERILATOR_ARGS --no-timing -O3 --x-assign unique --x-initial unique ${extra_args})
   erp_bench_test(${bench} rtl ${bench})
+  # Two more fixed seeds: other stimulus, other random initial state, still reproducible.
+  foreach(seed 2 3)
+    add_test(NAME ${bench}_seed${seed} COMMAND ${bench})
+    set_tests_properties(${bench}_seed${seed} PROPERTIES LABELS rtl ENVIRONMENT ERP_SEED=${seed})
+  endforeach()
 endfunction()
 
 # Runs a Yosys script template for one kernel at configure time (verilate() reads netlists

@@ -97,8 +97,14 @@ struct Harness {
   std::unique_ptr<VerilatedVcdC> waves;
   BenchResult result;
 
+  // Every register and memory the RTL does not reset starts random (the models are verilated
+  // with --x-initial unique), drawn from the bench's seed, so a pipeline that relies on a zero
+  // start fails here rather than on silicon.
   explicit Harness(const BenchOptions& options) {
     if (options.trace) context->traceEverOn(true);
+    context->randReset(2);
+    context->randSeed(static_cast<int>(options.seed % 2147483646) + 1);  // 0 would mean "any"
+    Verilated::threadContextp(context.get());
     model = std::make_unique<Model>(context.get());
     if (options.trace) {
       waves = std::make_unique<VerilatedVcdC>();

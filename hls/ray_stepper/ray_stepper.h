@@ -59,6 +59,7 @@ inline void step_axis(const AxisRegisters& regs, const AxisStepper& state, const
   std::int64_t position = state.first_position;
 step_rays:
   for (int k = 0; k < regs.rays; ++k) {
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 512
 #pragma HLS PIPELINE II = 1
     out[k] = round_to_weights(position, regs.voxels, f);
     position += state.spacing;

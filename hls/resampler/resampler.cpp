@@ -56,8 +56,10 @@ void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int
 #pragma HLS INTERFACE mode=s_axilite port=count
 #pragma HLS INTERFACE mode=s_axilite port=return
   // clang-format on
+  // The trip count bounds a merge: at most 4 N^2 rays a window for N = kMaxSliceSide.
 merge_windows:
   for (int i = 0; i < count; ++i) {
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 262144
 #pragma HLS PIPELINE II = 1
     rays.write(bartlett_filter(windows.read(), kDefaultFormats));
   }

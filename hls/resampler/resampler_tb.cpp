@@ -52,6 +52,22 @@ int main() {
     std::vector<Rgba16> split(merged.size());
     bartlett_merge(src.data(), sx, sy, shift_x, shift_y, merged.data(), dx, dy, f);
     bilinear_split(src.data(), sx, sy, shift_x, shift_y, split.data(), dx, dy, f);
+    // The Vitis top streams the same merge, one window in and one ray out per beat.
+    std::vector<MergeWindow> windows;
+    merge_windows(src.data(), sx, sy, shift_x, shift_y, dx, dy, windows);
+    hls::stream<MergeWindow> window_stream("windows");
+    hls::stream<Rgba16> ray_stream("rays");
+    for (const MergeWindow& w : windows) window_stream.write(w);
+    resampler(window_stream, ray_stream, static_cast<int>(windows.size()));
+    bench.check(ray_stream.size() == merged.size() && window_stream.empty(),
+                "top trial " + std::to_string(trial) + ": " + std::to_string(ray_stream.size()) +
+                    " rays for " + std::to_string(merged.size()) + " windows");
+    for (std::size_t k = 0; k < merged.size() && !ray_stream.empty(); ++k) {
+      const Rgba16 r = ray_stream.read(), &m = merged[k];
+      bench.check(r.r == m.r && r.g == m.g && r.b == m.b && r.a == m.a,
+                  "top trial " + std::to_string(trial) + " ray " + std::to_string(k) + ": got " +
+                      std::to_string(r.a) + " expected " + std::to_string(m.a));
+    }
     for (int jy = 0; jy < dy.count; ++jy) {
       for (int jx = 0; jx < dx.count; ++jx) {
         const int cx = 2 * (dx.first + jx) - shift_x, cy = 2 * (dy.first + jy) - shift_y;

@@ -70,9 +70,16 @@ module shader (
   logic s1_valid;
   logic [63:0] s1_entry;
   logic signed [63:0] s1_g[3];
+  // Every valid bit of the pipeline is reset; the data beside it need not be.
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) begin
+      s1_valid <= 1'b0;
+    end else if (advance) begin
+      s1_valid <= requests_TVALID;
+    end
+  end
   always_ff @(posedge ap_clk) begin
     if (advance) begin
-      s1_valid <= requests_TVALID;
       s1_entry <= rgba_table[requests_TDATA[VB-1:0]];
       s1_g[0] <= scale(requests_TDATA[47:16], anisotropy_x);
       s1_g[1] <= scale(requests_TDATA[79:48], anisotropy_y);
@@ -84,9 +91,12 @@ module shader (
   logic s2_valid;
   logic [63:0] s2_entry, s2_length2, s2_dot;
   always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) s2_valid <= 1'b0;
+    else if (advance) s2_valid <= s1_valid;
+  end
+  always_ff @(posedge ap_clk) begin
     if (advance) begin
       logic signed [63:0] dot;
-      s2_valid <= s1_valid;
       s2_entry <= s1_entry;
       s2_length2 <= 64'(s1_g[0] * s1_g[0]) + 64'(s1_g[1] * s1_g[1]) + 64'(s1_g[2] * s1_g[2]);
       dot = s1_g[0] * 64'(light_x) + s1_g[1] * 64'(light_y) + s1_g[2] * 64'(light_z);
@@ -112,7 +122,6 @@ module shader (
     if (advance) begin
       logic [6:0] shift;
       shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
-      rs_valid[0] <= s2_valid;
       rs_entry[0] <= s2_entry;
       rs_zero[0] <= s2_length2 == 0;
       rs_half_shift[0] <= 6'(shift >> 1);
@@ -122,12 +131,16 @@ module shader (
     end
   end
 
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) rs_valid <= '0;
+    else if (advance) rs_valid <= {rs_valid[Roots-1:0], s2_valid};
+  end
+
   // ---------------------------------------------------------------- 32 square-root steps
   for (genvar i = 0; i < Roots; i++) begin : g_root
     localparam logic [63:0] Bit = 64'd1 << (62 - 2 * i);
     always_ff @(posedge ap_clk) begin
       if (advance) begin
-        rs_valid[i+1] <= rs_valid[i];
         rs_entry[i+1] <= rs_entry[i];
         rs_zero[i+1] <= rs_zero[i];
         rs_half_shift[i+1] <= rs_half_shift[i];
@@ -159,7 +172,6 @@ module shader (
       denominator = 80'(rs_root[Roots]) << LightFrac;
       reference = 80'(fade_length) << rs_half_shift[Roots];
       strength_num = (80'(rs_root[Roots]) << N) + (reference >> 1);
-      ds_valid[0] <= rs_valid[Roots];
       ds_entry[0] <= rs_entry[Roots];
       ds_zero[0] <= rs_zero[Roots];
       ds_n_rem[0] <= numerator + (denominator >> 1);
@@ -171,11 +183,14 @@ module shader (
       ds_s_full[0] <= (strength_num >> (N + 1)) >= reference;
     end
   end
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) ds_valid <= '0;
+    else if (advance) ds_valid <= {ds_valid[Quotient-1:0], rs_valid[Roots]};
+  end
   for (genvar j = 0; j < Quotient; j++) begin : g_divide
     localparam int Bit = Quotient - 1 - j;
     always_ff @(posedge ap_clk) begin
       if (advance) begin
-        ds_valid[j+1] <= ds_valid[j];
         ds_entry[j+1] <= ds_entry[j];
         ds_zero[j+1] <= ds_zero[j];
         ds_s_full[j+1] <= ds_s_full[j];
@@ -225,8 +240,11 @@ module shader (
     facing = ndotl[N-1:0] + blend[2*N-1:N];
   end
   always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) t_valid <= 1'b0;
+    else if (advance) t_valid <= ds_valid[Quotient];
+  end
+  always_ff @(posedge ap_clk) begin
     if (advance) begin
-      t_valid <= ds_valid[Quotient];
       t_entry <= ds_entry[Quotient];
       t_strength <= strength;
       t_shade <= reflect_shade[facing];
@@ -242,7 +260,6 @@ module shader (
       logic [63:0] shade, highlight;
       shade = 64'(t_shade);
       highlight = (64'(t_highlight) * 64'(t_strength) + (64'd1 << (N - 1))) >> N;
-      l_valid <= t_valid;
       l_alpha <= t_entry[63:48];
       for (int c = 0; c < 3; c++) begin
         logic [63:0] lit;
@@ -250,6 +267,11 @@ module shader (
         l_lit[c] <= !phong ? t_entry[16*c+:16] : (lit > 64'((1 << C) - 1) ? 16'((1 << C) - 1) : lit[15:0]);
       end
     end
+  end
+
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) l_valid <= 1'b0;
+    else if (advance) l_valid <= t_valid;
   end
 
   // ---------------------------------------------------------------- premultiply, out

@@ -12,8 +12,10 @@ void shader(const ShaderTables& tables, const ShaderRegisters& regs,
 #pragma HLS INTERFACE mode=s_axilite port=count
 #pragma HLS INTERFACE mode=s_axilite port=return
   // clang-format on
+  // The trip count bounds ER: at most 4 N^2 samples a slice for N = kMaxSliceSide.
 shade_samples:
   for (int i = 0; i < count; ++i) {
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 262144
 #pragma HLS PIPELINE II = 1
     const ShaderRequest r = requests.read();
     colours.write(shade_sample(r.sample, r.gradient, tables, regs, kDefaultFormats));
