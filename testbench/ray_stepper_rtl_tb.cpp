@@ -18,7 +18,8 @@ bool run_region(rtl::Harness<MODEL>& h, std::mt19937_64& rng, const char* name,
                 const hw::AxisRegisters& regs, int slices) {
   std::uniform_real_distribution<double> coin(0, 1);
   hls::stream<hw::AxisPosition> golden("positions");
-  hw::ray_stepper(regs, slices, golden);
+  hw::ray_stepper(regs.first_position, regs.first_spacing, regs.position_step, regs.spacing_step,
+                  regs.rays, regs.voxels, slices, golden);
   MODEL& m = *h.model;
   rtl::BenchResult& r = h.result;
   rtl::SimulationTimer timer(r);

@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
     hls::stream<hw::ShaderRequest> in("requests");
     hls::stream<hw::Rgba16> out("colours");
     for (const auto& q : requests) in.write(q);
-    hw::shader(*tables, regs, in, out, count);
+    hw::load_shader_tables(*tables);
+    hw::shade_through_top(regs, in, out, count);
     std::vector<hw::Rgba16> expected;
     for (int i = 0; i < count; ++i) expected.push_back(out.read());
     options.seed = rng();

@@ -36,6 +36,10 @@ gtest_discover_tests(test_precision PROPERTIES LABELS "golden" DISCOVERY_TIMEOUT
 
 add_test(NAME hls_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_hls_files.sh)
 set_tests_properties(hls_files PROPERTIES LABELS "golden")
+# One interface convention: each Vitis top's INTERFACE pragmas name exactly its RTL's ports.
+add_test(NAME hls_interfaces COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_interfaces.py
+                                     ${PROJECT_SOURCE_DIR})
+set_tests_properties(hls_interfaces PROPERTIES LABELS "golden;rtl")
 
 add_test(NAME cli_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_sim PROPERTIES LABELS "tlm")

@@ -83,14 +83,16 @@ long long GoldenKernels::charge(const std::vector<Burst>& lanes,
 long long GoldenKernels::load_tables(const hw::ShaderTables& tables,
                                      const hw::ShaderRegisters& regs,
                                      tlm_utils::tlm_quantumkeeper& qk) {
-  set_tables(tables, regs);
+  hw::load_shader_tables(tables);
+  shader_ = regs;
   return spend(estimate_table_cycles(hw::kDefaultFormats), qk);
 }
 
 long long GoldenKernels::run(std::vector<StepperBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {
   for (StepperBurst& b : lanes) {
     hls::stream<hw::AxisPosition> out("positions");
-    hw::ray_stepper(b.regs, b.slices, out);
+    hw::ray_stepper(b.regs.first_position, b.regs.first_spacing, b.regs.position_step,
+                    b.regs.spacing_step, b.regs.rays, b.regs.voxels, b.slices, out);
     b.positions.resize(static_cast<std::size_t>(b.regs.rays) * b.slices);
     for (auto& p : b.positions) p = out.read();
   }
@@ -114,19 +116,28 @@ long long GoldenKernels::run(std::vector<SamplerBurst>& lanes, tlm_utils::tlm_qu
 long long GoldenKernels::run(std::vector<ShaderBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {
   for (ShaderBurst& b : lanes) {
     stream_through(b.requests, b.colours,
-                   [&](auto& in, auto& out, int n) { hw::shader(*tables_, shader_, in, out, n); });
+                   [&](auto& in, auto& out, int n) { hw::shade_through_top(shader_, in, out, n); });
   }
   return charge(lanes, qk);
 }
 
 long long GoldenKernels::run(std::vector<CompositorBurst>& lanes,
                              tlm_utils::tlm_quantumkeeper& qk) {
-  for (CompositorBurst& b : lanes) stream_through(b.beats, b.rays, hw::compositor);
+  // The free-running tops take one beat a call.
+  for (CompositorBurst& b : lanes) {
+    stream_through(b.beats, b.rays, [](auto& in, auto& out, int n) {
+      for (int i = 0; i < n; ++i) hw::compositor(in, out);
+    });
+  }
   return charge(lanes, qk);
 }
 
 long long GoldenKernels::run(std::vector<ResamplerBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {
-  for (ResamplerBurst& b : lanes) stream_through(b.windows, b.rays, hw::resampler);
+  for (ResamplerBurst& b : lanes) {
+    stream_through(b.windows, b.rays, [](auto& in, auto& out, int n) {
+      for (int i = 0; i < n; ++i) hw::resampler(in, out);
+    });
+  }
   return charge(lanes, qk);
 }
 

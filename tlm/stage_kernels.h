@@ -83,10 +83,6 @@ class GoldenKernels : public StageKernels {
  public:
   GoldenKernels(const hw::PipelineParams& params, double clock_period_ns);
   bool is_rtl(Stage) const override { return false; }
-  void set_tables(const hw::ShaderTables& tables, const hw::ShaderRegisters& regs) {
-    tables_ = &tables;
-    shader_ = regs;
-  }
   long long load_tables(const hw::ShaderTables& tables, const hw::ShaderRegisters& regs,
                         tlm_utils::tlm_quantumkeeper& qk) override;
   long long run(std::vector<StepperBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) override;
@@ -103,8 +99,7 @@ class GoldenKernels : public StageKernels {
 
   hw::PipelineParams params_;
   double period_ns_;
-  const hw::ShaderTables* tables_ = nullptr;
-  hw::ShaderRegisters shader_;
+  hw::ShaderRegisters shader_;  // the shader top's tables are its own, loaded by load_tables()
 };
 
 // What one kernel did over a frame: bursts, beats in, and its cycles as run next to the TLM

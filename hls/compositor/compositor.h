@@ -38,7 +38,8 @@ struct CompositorBeat {
   Rgba16 partial;  // the ray's value in the compositing buffer
 };
 
-// Vitis top (back to front): the updated ray per beat.
-void compositor(hls::stream<CompositorBeat>& beats, hls::stream<Rgba16>& rays, int count);
+// Vitis top (back to front): the updated ray of one beat. Free-running (ap_ctrl_none), as the
+// RTL is: it has only its two streams, and each call is one beat.
+void compositor(hls::stream<CompositorBeat>& beats, hls::stream<Rgba16>& rays);
 
 }  // namespace erp::hw

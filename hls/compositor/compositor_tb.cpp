@@ -55,7 +55,7 @@ int main() {
     beats.write(b);
     sent.push_back(b);
   }
-  compositor(beats, rays, count);
+  for (int i = 0; i < count; ++i) compositor(beats, rays);
   for (const CompositorBeat& b : sent) {
     const Rgba16 got = rays.read();
     const Rgba16 want = composite_b2f(b.partial, b.sample, f);

@@ -2,14 +2,25 @@
 
 namespace erp::hw {
 
-void ray_stepper(const AxisRegisters& regs, int slices, hls::stream<AxisPosition>& positions) {
+void ray_stepper(std::int64_t first_position, std::int64_t first_spacing,
+                 std::int64_t position_step, std::int64_t spacing_step, int rays, int voxels,
+                 int slices, hls::stream<AxisPosition>& positions) {
   // clang-format off
 #pragma HLS INTERFACE mode=axis port=positions
-#pragma HLS INTERFACE mode=s_axilite port=regs
-#pragma HLS INTERFACE mode=s_axilite port=slices
-#pragma HLS INTERFACE mode=s_axilite port=return
+#pragma HLS INTERFACE mode=ap_none port=first_position
+#pragma HLS INTERFACE mode=ap_none port=first_spacing
+#pragma HLS INTERFACE mode=ap_none port=position_step
+#pragma HLS INTERFACE mode=ap_none port=spacing_step
+#pragma HLS INTERFACE mode=ap_none port=rays
+#pragma HLS INTERFACE mode=ap_none port=voxels
+#pragma HLS INTERFACE mode=ap_none port=slices
+#pragma HLS INTERFACE mode=ap_ctrl_hs port=return
   // clang-format on
   // The trip counts bound kMaxSliceSide slices and windows of at most 2 N rays an axis.
+  AxisRegisters regs;
+  regs.first_position = first_position, regs.first_spacing = first_spacing;
+  regs.position_step = position_step, regs.spacing_step = spacing_step;
+  regs.rays = rays, regs.voxels = voxels;
   AxisStepper state(regs);
 step_slices:
   for (int s = 0; s < slices; ++s) {

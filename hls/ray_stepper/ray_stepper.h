@@ -66,7 +66,10 @@ step_rays:
   }
 }
 
-// Vitis top: streams the positions of every ray of `slices` slices of one axis.
-void ray_stepper(const AxisRegisters& regs, int slices, hls::stream<AxisPosition>& positions);
+// Vitis top: streams the positions of every ray of `slices` slices of one axis. The registers
+// are the RTL's plain ports, one per AxisRegisters field, started by ap_ctrl_hs.
+void ray_stepper(std::int64_t first_position, std::int64_t first_spacing,
+                 std::int64_t position_step, std::int64_t spacing_step, int rays, int voxels,
+                 int slices, hls::stream<AxisPosition>& positions);
 
 }  // namespace erp::hw

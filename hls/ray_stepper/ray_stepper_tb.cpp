@@ -36,7 +36,8 @@ int main() {
     regs.voxels = voxels;
 
     hls::stream<AxisPosition> out("positions");
-    ray_stepper(regs, slices, out);
+    ray_stepper(regs.first_position, regs.first_spacing, regs.position_step, regs.spacing_step,
+                regs.rays, regs.voxels, slices, out);
     for (int n = 0; n < slices; ++n) {
       const double z = first_slice + direction * n;
       for (int k = 0; k < rays; ++k) {

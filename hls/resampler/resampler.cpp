@@ -49,20 +49,14 @@ merge_rows:
   }
 }
 
-void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int count) {
+void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays) {
   // clang-format off
 #pragma HLS INTERFACE mode=axis port=windows
 #pragma HLS INTERFACE mode=axis port=rays
-#pragma HLS INTERFACE mode=s_axilite port=count
-#pragma HLS INTERFACE mode=s_axilite port=return
-  // clang-format on
-  // The trip count bounds a merge: at most 4 N^2 rays a window for N = kMaxSliceSide.
-merge_windows:
-  for (int i = 0; i < count; ++i) {
-#pragma HLS LOOP_TRIPCOUNT min = 1 max = 262144
+#pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS PIPELINE II = 1
-    rays.write(bartlett_filter(windows.read(), kDefaultFormats));
-  }
+  // clang-format on
+  rays.write(bartlett_filter(windows.read(), kDefaultFormats));
 }
 
 void bilinear_split(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,

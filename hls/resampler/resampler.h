@@ -63,8 +63,9 @@ inline void split_parents(int k, int shift, int out[2]) {
   out[1] = (twice & 1) ? out[0] + 1 : out[0];
 }
 
-// Vitis top: one merged ray per window (the streaming form the RTL implements).
-void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays, int count);
+// Vitis top: the merged ray of one window. Free-running (ap_ctrl_none), as the RTL is: it has
+// only its two streams, and each call is one window.
+void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays);
 
 // The window of the merged ray centred on source ray (cx, cy).
 MergeWindow merge_window(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int cx, int cy);

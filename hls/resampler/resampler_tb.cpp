@@ -58,7 +58,7 @@ int main() {
     hls::stream<MergeWindow> window_stream("windows");
     hls::stream<Rgba16> ray_stream("rays");
     for (const MergeWindow& w : windows) window_stream.write(w);
-    resampler(window_stream, ray_stream, static_cast<int>(windows.size()));
+    for (std::size_t k = 0; k < windows.size(); ++k) resampler(window_stream, ray_stream);
     bench.check(ray_stream.size() == merged.size() && window_stream.empty(),
                 "top trial " + std::to_string(trial) + ": " + std::to_string(ray_stream.size()) +
                     " rays for " + std::to_string(merged.size()) + " windows");

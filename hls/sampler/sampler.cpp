@@ -9,10 +9,10 @@ void sampler(hls::stream<std::uint16_t>& voxels, int nx, int ny,
 #pragma HLS INTERFACE mode=axis port=voxels
 #pragma HLS INTERFACE mode=axis port=requests
 #pragma HLS INTERFACE mode=axis port=samples
-#pragma HLS INTERFACE mode=s_axilite port=nx
-#pragma HLS INTERFACE mode=s_axilite port=ny
-#pragma HLS INTERFACE mode=s_axilite port=count
-#pragma HLS INTERFACE mode=s_axilite port=return
+#pragma HLS INTERFACE mode=ap_none port=nx
+#pragma HLS INTERFACE mode=ap_none port=ny
+#pragma HLS INTERFACE mode=ap_none port=count
+#pragma HLS INTERFACE mode=ap_ctrl_hs port=return
   // clang-format on
   // The trip counts bound a slice of kMaxSliceSide^2 voxels and its at most 4 N^2 samples.
   static std::uint16_t bank[4][kBankWords];

@@ -68,7 +68,8 @@ inline int bank_of(int x, int y) { return ((y & 1) << 1) | (x & 1); }
 inline int bank_address(int x, int y) { return (y >> 1) * (kMaxSliceSide / 2) + (x >> 1); }
 
 // Vitis top: loads one slice of nx * ny voxels (row by row, nx, ny <= kMaxSliceSide) into the
-// banked slice buffer, then answers `count` requests with one sample each.
+// banked slice buffer, then answers `count` requests with one sample each. Ports as the RTL's
+// (tests/check_interfaces.py): the scalars are plain wires, started by ap_ctrl_hs.
 void sampler(hls::stream<std::uint16_t>& voxels, int nx, int ny,
              hls::stream<SamplerRequest>& requests, hls::stream<std::uint16_t>& samples, int count);
 

@@ -137,8 +137,21 @@ struct ShaderRequest {
   std::int32_t gradient[3] = {0, 0, 0};
 };
 
-// Vitis top: one premultiplied RGBA per request.
-void shader(const ShaderTables& tables, const ShaderRegisters& regs,
-            hls::stream<ShaderRequest>& requests, hls::stream<Rgba16>& colours, int count);
+// Vitis top, free-running (ap_ctrl_none) with the RTL's ports: each call is one clock. It
+// writes one table entry when table_we (the RGBA table, or with table_select the reflectance
+// table: shade in bits 0-15, highlight in 16-31), and shades the waiting request, if any, into
+// one premultiplied RGBA.
+void shader(bool table_we, bool table_select, std::uint16_t table_address, std::uint64_t table_data,
+            std::int32_t light_x, std::int32_t light_y, std::int32_t light_z,
+            std::int32_t anisotropy_x, std::int32_t anisotropy_y, std::int32_t anisotropy_z,
+            std::int64_t fade_length, bool phong, hls::stream<ShaderRequest>& requests,
+            hls::stream<Rgba16>& colours);
+
+// The host's upload of both tables through the top's table port, one entry a call (C
+// simulation drivers of the top: its tables are the top's own static memories).
+void load_shader_tables(const ShaderTables& tables);
+// `count` calls of the top with the table port idle: one colour per waiting request.
+void shade_through_top(const ShaderRegisters& regs, hls::stream<ShaderRequest>& requests,
+                       hls::stream<Rgba16>& colours, int count);
 
 }  // namespace erp::hw

@@ -149,6 +149,18 @@ int main() {
     tables->reflectance[i][1] =
         static_cast<std::uint16_t>(bench.uniform(0, (1 << f.reflectance_bits) - 1));
   }
+  // The top's tables are loaded through its write port, an entry a call, as the host does; a
+  // write with no request waiting must not produce a colour.
+  load_shader_tables(*tables);
+  {
+    hls::stream<ShaderRequest> none("none");
+    hls::stream<Rgba16> colours("colours");
+    shader(true, false, 0, 0x0123456789abcdefull, 0, 0, 0, 0, 0, 0, 1, true, none, colours);
+    bench.check(colours.empty(), "a table write with no request produced a colour");
+    std::uint64_t entry = 0;
+    for (int c = 0; c < 4; ++c) entry |= std::uint64_t{tables->rgba[0][c]} << (16 * c);
+    shader(true, false, 0, entry, 0, 0, 0, 0, 0, 0, 1, true, none, colours);  // put it back
+  }
   for (int trial = 0; trial < 40; ++trial) {
     ShaderRegisters regs;
     const double theta = bench.real(0, M_PI), phi = bench.real(0, 2 * M_PI);
@@ -181,7 +193,7 @@ int main() {
       requests.write(r);
       sent.push_back(r);
     }
-    shader(*tables, regs, requests, colours, count);
+    shade_through_top(regs, requests, colours, count);
     for (const ShaderRequest& r : sent) {
       const Rgba16 got = colours.read();
       const Rgba16 want = shade_sample(r.sample, r.gradient, *tables, regs, f);
