@@ -27,7 +27,7 @@ if(NOT ERP_BUILD_TESTS)
 endif()
 # Every kernel is synthesised by Yosys; the netlists of all but the shader (173k cells, slow to
 # verilate) run the RTL's bench again. The sampler and shader keep their memories as $mem cells.
-set(ERP_RTL_KERNELS compositor resampler ray_stepper)
+set(ERP_RTL_KERNELS compositor resampler ray_stepper gradient_unit sample_gate)
 
 function(erp_rtl_bench kernel variant top sources extra_args)
   set(bench ${kernel}_${variant}_tb)

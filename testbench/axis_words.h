@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "hls/compositor/compositor.h"
+#include "hls/gradient_unit/gradient_unit.h"
 #include "hls/ray_stepper/ray_stepper.h"
 #include "hls/resampler/resampler.h"
+#include "hls/sample_gate/sample_gate.h"
 #include "hls/sampler/sampler.h"
 #include "hls/shader/shader.h"
 
@@ -43,6 +45,30 @@ inline std::uint32_t field(const Words& words, int index, int bits) {
 inline Words pack_rgba(const hw::Rgba16& c, int bits) { return pack({c.r, c.g, c.b, c.a}, bits); }
 inline hw::Rgba16 unpack_rgba(const Words& w, int bits) {
   return {field(w, 0, bits), field(w, 1, bits), field(w, 2, bits), field(w, 3, bits)};
+}
+
+// Gradient unit: before x, y, z, after x, y, z (voxel_bits each), then the three border bits;
+// out, gx, gy, gz as 32-bit words.
+inline Words pack_gradient_neighbours(const hw::GradientNeighbours& n, int voxel_bits) {
+  Words w =
+      pack({n.before[0], n.before[1], n.before[2], n.after[0], n.after[1], n.after[2]}, voxel_bits);
+  for (int a = 0; a < 3; ++a) {
+    if (n.border[a]) w[(6 * voxel_bits + a) / 32] |= 1u << ((6 * voxel_bits + a) % 32);
+  }
+  return w;
+}
+inline Words pack_voxel_gradient(const hw::VoxelGradient& g) {
+  return {static_cast<std::uint32_t>(g.g[0]), static_cast<std::uint32_t>(g.g[1]),
+          static_cast<std::uint32_t>(g.g[2])};
+}
+
+// Sample gate: colour r, g, b, a, the opacity in front, the ray's own (accum bits each); out,
+// the colour and then the keep bit.
+inline Words pack_gate_beat(const hw::GateBeat& b, int bits) {
+  return pack({b.colour.r, b.colour.g, b.colour.b, b.colour.a, b.in_front, b.own}, bits);
+}
+inline Words pack_gated_colour(const hw::GatedColour& c, int bits) {
+  return pack({c.colour.r, c.colour.g, c.colour.b, c.colour.a, c.keep ? 1u : 0u}, bits);
 }
 
 // Compositor: sample r, g, b, a, then partial r, g, b, a.

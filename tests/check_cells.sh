@@ -20,6 +20,8 @@ expected=(
   "shader 173578 14078"
   "compositor 7534 202"
   "resampler 2957 134"
+  "gradient_unit 316 43"
+  "sample_gate 2101 66"
 )
 for row in "${expected[@]}"; do
   read -r kernel want_cells want_flops <<<"$row"

@@ -15,7 +15,9 @@ import re
 import sys
 from pathlib import Path
 
-KERNELS = ["ray_stepper", "sampler", "shader", "compositor", "resampler"]
+KERNELS = [
+    "ray_stepper", "sampler", "gradient_unit", "shader", "sample_gate", "compositor", "resampler"
+]
 C_WIDTHS = {
     "bool": 1, "int": 32, "std::int32_t": 32, "std::uint32_t": 32, "std::int64_t": 64,
     "std::uint64_t": 64, "std::uint16_t": 16, "std::int16_t": 16,

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../compositor/compositor.h"
+#include "../gradient_unit/gradient_unit.h"
 #include "../ray_stepper/ray_stepper.h"
 #include "../resampler/resampler.h"
 #include "../sampler/sampler.h"
@@ -91,13 +92,6 @@ void prepare_slice(const RegionRegisters& region, const AxisStepper& sx, const A
 
 // The in-volume window of a slice whose positions (work.x, work.y) are already stepped.
 void find_in_volume_window(SliceWork& work);
-
-// One gradient component at a voxel: the central difference times two, or at a border the
-// one-sided difference times two, so every gradient of voxel_bits data is an exact integer.
-// `before` and `after` are the neighbours (the voxel itself at a border).
-inline std::int32_t gradient_component(std::int32_t before, std::int32_t after, bool border) {
-  return (border ? 2 : 1) * (after - before);
-}
 
 // Every gradient of a slice from gradient_component(). work.gx/gy/gz must already hold a
 // slice; row bands may run concurrently.
