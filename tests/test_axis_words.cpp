@@ -12,6 +12,44 @@ namespace {
 // The layouts below are written for the default widths.
 TEST(AxisWords, DefaultWidthsTheseLayoutsAreWrittenFor) {
   ASSERT_EQ(hw::kDefaultFormats.accum_bits, 16);
+  ASSERT_EQ(hw::kDefaultFormats.voxel_bits, 12);
+}
+
+// gradient_unit.sv neighbours_TDATA: before x, y, z, after x, y, z of 12 bits (x low), then
+// the border bits of x, y, z at 72, 73, 74; gradients_TDATA: gx, gy, gz as 32-bit words.
+TEST(AxisWords, GradientNeighbours) {
+  hw::GradientNeighbours n;
+  n.before[0] = 0xabc;  // bits 0-11
+  n.before[2] = 0x001;  // bit 24
+  n.after[1] = 0xfff;   // bits 48-59
+  n.border[0] = true;   // bit 72
+  n.border[2] = true;   // bit 74
+  const Words w = pack_gradient_neighbours(n, 12);
+  ASSERT_GE(w.size(), 3u);
+  EXPECT_EQ(w[0], 0x01000abcu);
+  EXPECT_EQ(w[1], 0x0fff0000u);  // bits 48-59: the high half of word 1
+  EXPECT_EQ(w[2], 0x00000500u);  // bits 72 and 74: word 2 bits 8 and 10
+  for (std::size_t i = 3; i < w.size(); ++i) EXPECT_EQ(w[i], 0u);
+  const Words g = pack_voxel_gradient({{-2, 7, -16380}});
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0], 0xfffffffeu);
+  EXPECT_EQ(g[1], 7u);
+  EXPECT_EQ(g[2], 0xffffc004u);
+}
+
+// sample_gate.sv beats_TDATA: colour r, g, b, a, in front, own, 16 bits each, r low;
+// colours_TDATA: r, g, b, a, then the keep bit at 64.
+TEST(AxisWords, GateBeat) {
+  const Words w = pack_gate_beat({{0x1111, 0x2222, 0x3333, 0x4444}, 0xfffe, 0x0102}, 16);
+  ASSERT_GE(w.size(), 3u);
+  EXPECT_EQ(w[0], 0x22221111u);
+  EXPECT_EQ(w[1], 0x44443333u);
+  EXPECT_EQ(w[2], 0x0102fffeu);  // own : in front
+  const Words c = pack_gated_colour({{0x1111, 0x2222, 0x3333, 0x4444}, true}, 16);
+  ASSERT_GE(c.size(), 3u);
+  EXPECT_EQ(c[1], 0x44443333u);
+  EXPECT_EQ(c[2], 1u);
+  EXPECT_EQ(pack_gated_colour({{0, 0, 0, 0}, false}, 16)[2], 0u);
 }
 
 // compositor.sv beats_TDATA: sample r, g, b, a, then partial r, g, b, a; 16 bits each, r low.
