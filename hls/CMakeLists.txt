@@ -6,6 +6,7 @@ add_library(erp_hls
   golden/engine.cpp
   golden/golden.cpp
   gradient_unit/gradient_unit.cpp
+  merge_unit/merge_unit.cpp
   ray_stepper/ray_stepper.cpp
   resampler/resampler.cpp
   sample_gate/sample_gate.cpp
@@ -20,7 +21,7 @@ target_link_libraries(erp_hls PRIVATE erp_warnings)
 # verdict. Each runs again under a fresh seed with the label "random" (not part of the default
 # run, so CI is reproducible; the seed is printed to replay a failure).
 if(ERP_BUILD_TESTS)
-  foreach(kernel ray_stepper sampler gradient_unit shader sample_gate compositor resampler)
+  foreach(kernel ray_stepper sampler gradient_unit shader sample_gate compositor resampler merge_unit)
     add_executable(${kernel}_tb ${kernel}/${kernel}_tb.cpp)
     target_link_libraries(${kernel}_tb PRIVATE erp_hls erp_warnings)
     erp_bench_test(${kernel}_tb "golden;unit" ${kernel}_tb)

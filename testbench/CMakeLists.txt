@@ -49,10 +49,11 @@ function(erp_rtl_bench kernel variant top sources extra_args)
 endfunction()
 
 # Runs a Yosys script template for one kernel at configure time (verilate() reads netlists
-# then); the cell counts land in <kernel>_cells.txt.
+# then); the cell counts land in <kernel>_cells.txt. Further arguments: the RTL of submodules.
 function(erp_yosys kernel template)
   set(PACKAGE ${ERP_FORMATS_SV})
-  set(SOURCE ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv)
+  list(APPEND sources ${ARGN} ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv)
+  string(JOIN " " SOURCE ${sources})
   set(KERNEL ${kernel})
   set(NETLIST ${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v)
   set(STAT ${CMAKE_CURRENT_BINARY_DIR}/${kernel}_cells.txt)
@@ -64,20 +65,25 @@ function(erp_yosys kernel template)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "Yosys failed on ${kernel}: see ${CMAKE_CURRENT_BINARY_DIR}/${template}_${kernel}.log")
   endif()
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SOURCE}
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sources}
                                                                  ${PROJECT_SOURCE_DIR}/constraints/yosys/${template}.ys.in)
 endfunction()
 
 foreach(kernel ${ERP_RTL_KERNELS} sampler shader)
   erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv" "-Wall")
 endforeach()
+# The merge unit holds the resampler's filter as a submodule.
+erp_rtl_bench(merge_unit rtl merge_unit
+              "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv;${PROJECT_SOURCE_DIR}/hls/rtl/merge_unit.sv"
+              "-Wall")
 foreach(kernel ${ERP_RTL_KERNELS})
   erp_yosys(${kernel} synth)
 endforeach()
 foreach(kernel sampler shader)
   erp_yosys(${kernel} synth_memories)
 endforeach()
-foreach(kernel ${ERP_RTL_KERNELS} sampler)
+erp_yosys(merge_unit synth_memories ${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv)
+foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit)
   # Yosys writes plain gate-level Verilog; its generated names are not ours to lint, and a
   # flattened netlist's wide signals read back into themselves bit-wise (UNOPTFLAT), which
   # costs Verilator speed, not correctness.

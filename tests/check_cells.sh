@@ -22,6 +22,7 @@ expected=(
   "resampler 2957 134"
   "gradient_unit 316 43"
   "sample_gate 2101 66"
+  "merge_unit 9554 969"
 )
 for row in "${expected[@]}"; do
   read -r kernel want_cells want_flops <<<"$row"
@@ -32,4 +33,5 @@ for row in "${expected[@]}"; do
 done
 same "sampler: one slice-bank memory" "$(mems sampler)" 1
 same "shader: three table memories" "$(mems shader)" 3
+same "merge_unit: two line-buffer memories" "$(mems merge_unit)" 2
 finish
