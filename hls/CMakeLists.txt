@@ -12,6 +12,7 @@ add_library(erp_hls
   sample_gate/sample_gate.cpp
   sampler/sampler.cpp
   shader/shader.cpp
+  split_unit/split_unit.cpp
 )
 target_include_directories(erp_hls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ERP_GENERATED_DIR}
                                           ${PROJECT_SOURCE_DIR})
@@ -21,7 +22,7 @@ target_link_libraries(erp_hls PRIVATE erp_warnings)
 # verdict. Each runs again under a fresh seed with the label "random" (not part of the default
 # run, so CI is reproducible; the seed is printed to replay a failure).
 if(ERP_BUILD_TESTS)
-  foreach(kernel ray_stepper sampler gradient_unit shader sample_gate compositor resampler merge_unit)
+  foreach(kernel ray_stepper sampler gradient_unit shader sample_gate compositor resampler merge_unit split_unit)
     add_executable(${kernel}_tb ${kernel}/${kernel}_tb.cpp)
     target_link_libraries(${kernel}_tb PRIVATE erp_hls erp_warnings)
     erp_bench_test(${kernel}_tb "golden;unit" ${kernel}_tb)

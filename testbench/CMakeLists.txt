@@ -76,6 +76,8 @@ endforeach()
 erp_rtl_bench(merge_unit rtl merge_unit
               "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv;${PROJECT_SOURCE_DIR}/hls/rtl/merge_unit.sv"
               "-Wall")
+erp_rtl_bench(split_unit rtl split_unit "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/split_unit.sv"
+              "-Wall")
 foreach(kernel ${ERP_RTL_KERNELS})
   erp_yosys(${kernel} synth)
 endforeach()
@@ -83,7 +85,8 @@ foreach(kernel sampler shader)
   erp_yosys(${kernel} synth_memories)
 endforeach()
 erp_yosys(merge_unit synth_memories ${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv)
-foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit)
+erp_yosys(split_unit synth_memories)
+foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit split_unit)
   # Yosys writes plain gate-level Verilog; its generated names are not ours to lint, and a
   # flattened netlist's wide signals read back into themselves bit-wise (UNOPTFLAT), which
   # costs Verilator speed, not correctness.

@@ -70,6 +70,9 @@ bool run_merge(rtl::Harness<MODEL>& h, std::mt19937_64& rng, const char* name, c
   if (!done || received != want.size() || sent != src.size()) {
     std::printf("%s: a merge ended after %zu of %zu rays, %zu of %zu source rays read (done %d)\n",
                 name, received, want.size(), sent, src.size(), done);
+    std::printf("%s: source x %d+%d y %d+%d, destination x %d+%d y %d+%d, shift %d,%d\n", name,
+                b.sx.first, b.sx.count, b.sy.first, b.sy.count, b.dx.first, b.dx.count, b.dy.first,
+                b.dy.count, b.shift_x, b.shift_y);
     r.mismatches += static_cast<long long>(want.size() - std::min(received, want.size())) + 1;
     return false;
   }

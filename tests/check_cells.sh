@@ -23,6 +23,7 @@ expected=(
   "gradient_unit 316 43"
   "sample_gate 2101 66"
   "merge_unit 9554 969"
+  "split_unit 9216 592"
 )
 for row in "${expected[@]}"; do
   read -r kernel want_cells want_flops <<<"$row"
@@ -34,4 +35,5 @@ done
 same "sampler: one slice-bank memory" "$(mems sampler)" 1
 same "shader: three table memories" "$(mems shader)" 3
 same "merge_unit: two line-buffer memories" "$(mems merge_unit)" 2
+same "split_unit: two line-buffer memories" "$(mems split_unit)" 2
 finish
