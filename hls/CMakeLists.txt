@@ -2,6 +2,7 @@
 # their arithmetic (outside the testbenches, only the C simulation's square root starts from a
 # double estimate, then corrects it to the exact integer the synthesised loop computes).
 add_library(erp_hls
+  combine_unit/combine_unit.cpp
   compositor/compositor.cpp
   golden/engine.cpp
   golden/golden.cpp
@@ -22,7 +23,7 @@ target_link_libraries(erp_hls PRIVATE erp_warnings)
 # verdict. Each runs again under a fresh seed with the label "random" (not part of the default
 # run, so CI is reproducible; the seed is printed to replay a failure).
 if(ERP_BUILD_TESTS)
-  foreach(kernel ray_stepper sampler gradient_unit shader sample_gate compositor resampler merge_unit split_unit)
+  foreach(kernel ray_stepper sampler gradient_unit shader sample_gate compositor resampler merge_unit split_unit combine_unit)
     add_executable(${kernel}_tb ${kernel}/${kernel}_tb.cpp)
     target_link_libraries(${kernel}_tb PRIVATE erp_hls erp_warnings)
     erp_bench_test(${kernel}_tb "golden;unit" ${kernel}_tb)

@@ -78,6 +78,12 @@ erp_rtl_bench(merge_unit rtl merge_unit
               "-Wall")
 erp_rtl_bench(split_unit rtl split_unit "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/split_unit.sv"
               "-Wall")
+set(ERP_COMBINE_SUBMODULES ${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv
+                           ${PROJECT_SOURCE_DIR}/hls/rtl/merge_unit.sv
+                           ${PROJECT_SOURCE_DIR}/hls/rtl/compositor.sv)
+erp_rtl_bench(combine_unit rtl combine_unit
+              "${ERP_FORMATS_SV};${ERP_COMBINE_SUBMODULES};${PROJECT_SOURCE_DIR}/hls/rtl/combine_unit.sv"
+              "-Wall")
 foreach(kernel ${ERP_RTL_KERNELS})
   erp_yosys(${kernel} synth)
 endforeach()
@@ -86,7 +92,8 @@ foreach(kernel sampler shader)
 endforeach()
 erp_yosys(merge_unit synth_memories ${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv)
 erp_yosys(split_unit synth_memories)
-foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit split_unit)
+erp_yosys(combine_unit synth_memories ${ERP_COMBINE_SUBMODULES})
+foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit split_unit combine_unit)
   # Yosys writes plain gate-level Verilog; its generated names are not ours to lint, and a
   # flattened netlist's wide signals read back into themselves bit-wise (UNOPTFLAT), which
   # costs Verilator speed, not correctness.

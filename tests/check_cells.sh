@@ -24,6 +24,7 @@ expected=(
   "sample_gate 2101 66"
   "merge_unit 9554 969"
   "split_unit 9216 592"
+  "combine_unit 17259 1175"
 )
 for row in "${expected[@]}"; do
   read -r kernel want_cells want_flops <<<"$row"
@@ -36,4 +37,5 @@ same "sampler: one slice-bank memory" "$(mems sampler)" 1
 same "shader: three table memories" "$(mems shader)" 3
 same "merge_unit: two line-buffer memories" "$(mems merge_unit)" 2
 same "split_unit: two line-buffer memories" "$(mems split_unit)" 2
+same "combine_unit: the merge unit's two line buffers" "$(mems combine_unit)" 2
 finish

@@ -17,7 +17,7 @@ from pathlib import Path
 
 KERNELS = [
     "ray_stepper", "sampler", "gradient_unit", "shader", "sample_gate", "compositor", "resampler",
-    "merge_unit", "split_unit"
+    "merge_unit", "split_unit", "combine_unit"
 ]
 C_WIDTHS = {
     "bool": 1, "int": 32, "std::int32_t": 32, "std::uint32_t": 32, "std::int64_t": 64,
