@@ -60,6 +60,20 @@ inline std::vector<hw::Rgba16> random_rays(std::mt19937_64& rng, std::size_t n, 
   return rays;
 }
 
+// Sets a unit's boundary registers and pulses ap_start for one clock.
+template <typename Model>
+void start_boundary(Harness<Model>& h, const Boundary& b) {
+  Model& m = *h.model;
+  m.src_x_first = b.sx.first, m.src_x_count = b.sx.count;
+  m.src_y_first = b.sy.first, m.src_y_count = b.sy.count;
+  m.dst_x_first = b.dx.first, m.dst_x_count = b.dx.count;
+  m.dst_y_first = b.dy.first, m.dst_y_count = b.dy.count;
+  m.shift_x = b.shift_x, m.shift_y = b.shift_y;
+  m.ap_start = 1;
+  h.tick();
+  m.ap_start = 0;
+}
+
 // `Out` names the model's output stream: static data(m), valid(m), ready(m).
 template <typename Model, typename Out>
 class BoundaryBench {
@@ -85,14 +99,7 @@ class BoundaryBench {
     Model& m = *h_.model;
     BenchResult& r = h_.result;
     SimulationTimer timer(r);
-    m.src_x_first = b.sx.first, m.src_x_count = b.sx.count;
-    m.src_y_first = b.sy.first, m.src_y_count = b.sy.count;
-    m.dst_x_first = b.dx.first, m.dst_x_count = b.dx.count;
-    m.dst_y_first = b.dy.first, m.dst_y_count = b.dy.count;
-    m.shift_x = b.shift_x, m.shift_y = b.shift_y;
-    m.ap_start = 1;
-    h_.tick();
-    m.ap_start = 0;
+    start_boundary(h_, b);
     const double p_valid = 0.3 + 0.7 * coin(rng_), p_ready = 0.3 + 0.7 * coin(rng_);
     std::size_t sent = 0, received = 0;
     bool done = false;

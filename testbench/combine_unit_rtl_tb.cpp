@@ -22,14 +22,7 @@ bool run_combine(rtl::Harness<MODEL>& h, std::mt19937_64& rng, const char* name,
   MODEL& m = *h.model;
   rtl::BenchResult& r = h.result;
   rtl::SimulationTimer timer(r);
-  m.src_x_first = b.sx.first, m.src_x_count = b.sx.count;
-  m.src_y_first = b.sy.first, m.src_y_count = b.sy.count;
-  m.dst_x_first = b.dx.first, m.dst_x_count = b.dx.count;
-  m.dst_y_first = b.dy.first, m.dst_y_count = b.dy.count;
-  m.shift_x = b.shift_x, m.shift_y = b.shift_y;
-  m.ap_start = 1;
-  h.tick();
-  m.ap_start = 0;
+  rtl::start_boundary(h, b);
   const double p_valid = 0.3 + 0.7 * coin(rng), p_ready = 0.3 + 0.7 * coin(rng);
   std::size_t sent_behind = 0, sent_front = 0, received = 0;
   bool done = false;
