@@ -50,8 +50,8 @@ highest_bit_loop:
 }
 
 // Synthesis builds the bounded loops above. C simulation computes the same integers faster,
-// as the shader runs once per visible sample of every golden frame; tests/test_fixed_helpers
-// holds the two equal on every boundary.
+// as the shader runs once per visible sample of every golden frame; FixedHelpers in
+// tests/test_golden.cpp holds the two equal on every boundary.
 inline std::uint64_t isqrt(std::uint64_t x) {
 #ifdef __SYNTHESIS__
   return isqrt_steps(x);

@@ -1,11 +1,6 @@
 #include "split_unit.h"
 
 namespace erp::hw {
-namespace {
-
-int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
-
-}  // namespace
 
 void split_unit(std::int32_t src_x_first, std::int32_t src_x_count, std::int32_t src_y_first,
                 std::int32_t src_y_count, std::int32_t dst_x_first, std::int32_t dst_x_count,
@@ -26,15 +21,16 @@ void split_unit(std::int32_t src_x_first, std::int32_t src_x_count, std::int32_t
 #pragma HLS INTERFACE mode=axis port=split
 #pragma HLS INTERFACE mode=ap_ctrl_hs port=return
   // clang-format on
-  // Split ray k of an axis continues parent (k + shift) / 2, or averages the two around it:
-  // parents floor(t / 2) and ceil(t / 2) for t = first + k + shift. The parent grid spans
+  // Split ray k of an axis has the parents split_parents() names. The parent grid spans
   // [q0, q1] across and [p0, p1] down; the walk covers its union with the source window.
   static Rgba16 line[2][kMaxSplitLine];  // source rows by parity, grid columns
 #pragma HLS ARRAY_PARTITION variable = line complete dim = 1
-  const int tx0 = dst_x_first + shift_x, ty0 = dst_y_first + shift_y;
-  const int ty1 = ty0 + dst_y_count - 1, tx1 = tx0 + dst_x_count - 1;
-  const int q0 = floor_half(tx0), q1 = floor_half(tx1) + (tx1 & 1);
-  const int p0 = floor_half(ty0), p1 = floor_half(ty1) + (ty1 & 1);
+  int first_x[2], last_x[2], first_y[2], last_y[2];
+  split_parents(dst_x_first, shift_x, first_x);
+  split_parents(dst_x_first + dst_x_count - 1, shift_x, last_x);
+  split_parents(dst_y_first, shift_y, first_y);
+  split_parents(dst_y_first + dst_y_count - 1, shift_y, last_y);
+  const int q0 = first_x[0], q1 = last_x[1], p0 = first_y[0], p1 = last_y[1];
   const int sx1 = src_x_first + src_x_count - 1, sy1 = src_y_first + src_y_count - 1;
   const int u_begin = q0 < src_x_first ? q0 : src_x_first, u_end = q1 > sx1 ? q1 : sx1;
   const int p_begin = p0 < src_y_first ? p0 : src_y_first, p_end = p1 > sy1 ? p1 : sy1;
@@ -50,21 +46,25 @@ split_source_rows:
       const Rgba16 value = in_source ? source.read() : Rgba16{};
       if (u >= q0 && u <= q1) line[p & 1][u - q0] = value;
     }
-    // The split rows whose lower parent row is p: t = 2p - 1 (parents p - 1, p) and t = 2p.
+    // The split rows whose lower parent row is p: t = ky + first + shift = 2p - 1 (parents
+    // p - 1 and p) and 2p (parent p twice).
   split_rows:
     for (int t = 2 * p - 1; t <= 2 * p; ++t) {
-      if (t < ty0 || t > ty1) continue;
-      const int upper = floor_half(t), lower = upper + (t & 1);
+      const int ky = t - shift_y - dst_y_first;
+      if (ky < 0 || ky >= dst_y_count) continue;
+      int py[2];
+      split_parents(dst_y_first + ky, shift_y, py);
     split_rays:
       for (int kx = 0; kx < dst_x_count; ++kx) {
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = 2048
 #pragma HLS PIPELINE II = 1
-        const int tx = tx0 + kx, left = floor_half(tx) - q0, right = left + (tx & 1);
+        int px[2];
+        split_parents(dst_x_first + kx, shift_x, px);
         SplitWindow w;
-        w.tap[0] = line[upper & 1][left];
-        w.tap[1] = line[upper & 1][right];
-        w.tap[2] = line[lower & 1][left];
-        w.tap[3] = line[lower & 1][right];
+        w.tap[0] = line[py[0] & 1][px[0] - q0];
+        w.tap[1] = line[py[0] & 1][px[1] - q0];
+        w.tap[2] = line[py[1] & 1][px[0] - q0];
+        w.tap[3] = line[py[1] & 1][px[1] - q0];
         split.write(split_filter(w, kDefaultFormats));
       }
     }
