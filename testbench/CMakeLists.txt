@@ -3,6 +3,21 @@
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 find_program(YOSYS_PROGRAM yosys REQUIRED)
 set(ERP_FORMATS_SV ${ERP_GENERATED_DIR}/erp/erp_formats_pkg.sv)
+set(ERP_RTL_DIR ${PROJECT_SOURCE_DIR}/hls/rtl)
+# The modules each unit instantiates, submodules first; every Verilator and Yosys run of a unit
+# reads these before the unit itself.
+set(ERP_SUBMODULES_sampler ${ERP_RTL_DIR}/bilinear.sv)
+set(ERP_SUBMODULES_merge_unit ${ERP_RTL_DIR}/resampler.sv)
+set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge_unit.sv
+                                ${ERP_RTL_DIR}/compositor.sv)
+set(ERP_SUBMODULES_column_bank ${ERP_RTL_DIR}/bilinear.sv)
+set(ERP_SUBMODULES_pe ${ERP_RTL_DIR}/bilinear.sv ${ERP_RTL_DIR}/column_bank.sv ${ERP_RTL_DIR}/fifo.sv
+                      ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv
+                      ${ERP_RTL_DIR}/compositor.sv)
+# The sources of one unit, in the order the tools read them.
+function(erp_rtl_sources kernel out)
+  set(${out} ${ERP_FORMATS_SV} ${ERP_SUBMODULES_${kernel}} ${ERP_RTL_DIR}/${kernel}.sv PARENT_SCOPE)
+endfunction()
 
 # Co-simulation (erp cosim): every kernel as a Verilated SystemC model behind transactors. One
 # library holds the models and the Verilator runtime, verilated once.
@@ -10,7 +25,8 @@ set(ERP_COSIM_SOURCES cosim/axis_transactor.cpp cosim/rtl_kernels.cpp)
 add_library(erp_cosim ${ERP_COSIM_SOURCES})
 target_link_libraries(erp_cosim PUBLIC erp_tlm PkgConfig::SYSTEMC)
 foreach(kernel ray_stepper sampler shader compositor resampler)
-  verilate(erp_cosim SYSTEMC SOURCES ${ERP_FORMATS_SV} ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv
+  erp_rtl_sources(${kernel} sources)
+  verilate(erp_cosim SYSTEMC SOURCES ${sources}
            TOP_MODULE ${kernel} PREFIX Vsc_${kernel} VERILATOR_ARGS --no-timing -O3 -Wall)
   target_include_directories(erp_cosim SYSTEM PRIVATE
                              ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir/Vsc_${kernel}.dir)
@@ -49,10 +65,10 @@ function(erp_rtl_bench kernel variant top sources extra_args)
 endfunction()
 
 # Runs a Yosys script template for one kernel at configure time (verilate() reads netlists
-# then); the cell counts land in <kernel>_cells.txt. Further arguments: the RTL of submodules.
+# then); the cell counts land in <kernel>_cells.txt.
 function(erp_yosys kernel template)
   set(PACKAGE ${ERP_FORMATS_SV})
-  list(APPEND sources ${ARGN} ${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv)
+  set(sources ${ERP_SUBMODULES_${kernel}} ${ERP_RTL_DIR}/${kernel}.sv)
   string(JOIN " " SOURCE ${sources})
   set(KERNEL ${kernel})
   set(NETLIST ${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v)
@@ -69,30 +85,30 @@ function(erp_yosys kernel template)
                                                                  ${PROJECT_SOURCE_DIR}/constraints/yosys/${template}.ys.in)
 endfunction()
 
-foreach(kernel ${ERP_RTL_KERNELS} sampler shader)
-  erp_rtl_bench(${kernel} rtl ${kernel} "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/${kernel}.sv" "-Wall")
+foreach(kernel ${ERP_RTL_KERNELS} sampler shader merge_unit split_unit combine_unit)
+  erp_rtl_sources(${kernel} sources)
+  erp_rtl_bench(${kernel} rtl ${kernel} "${sources}" "-Wall")
 endforeach()
-# The merge unit holds the resampler's filter as a submodule.
-erp_rtl_bench(merge_unit rtl merge_unit
-              "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv;${PROJECT_SOURCE_DIR}/hls/rtl/merge_unit.sv"
-              "-Wall")
-erp_rtl_bench(split_unit rtl split_unit "${ERP_FORMATS_SV};${PROJECT_SOURCE_DIR}/hls/rtl/split_unit.sv"
-              "-Wall")
-set(ERP_COMBINE_SUBMODULES ${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv
-                           ${PROJECT_SOURCE_DIR}/hls/rtl/merge_unit.sv
-                           ${PROJECT_SOURCE_DIR}/hls/rtl/compositor.sv)
-erp_rtl_bench(combine_unit rtl combine_unit
-              "${ERP_FORMATS_SV};${ERP_COMBINE_SUBMODULES};${PROJECT_SOURCE_DIR}/hls/rtl/combine_unit.sv"
-              "-Wall")
+# One PE of the array: verilated for the single PE (P = 1) and for the middle PE of three,
+# whose own columns are every third from x = 1. The banks are sized for the benches' volumes.
+erp_rtl_sources(pe sources)
+foreach(point "1;0" "3;1")
+  list(GET point 0 pes)
+  list(GET point 1 id)
+  erp_rtl_bench(pe p${pes}_id${id} pe "${sources}"
+                "-Wall;-GP=${pes};-GID=${id};-GMAX_COLUMNS=64;-GMAX_ROWS=64;-GMAX_RAYS=16384")
+  target_compile_definitions(pe_p${pes}_id${id}_tb PRIVATE PE_P=${pes} PE_ID=${id} PE_MAX_SIDE=64
+                                                           PE_RAY_BITS=14)
+endforeach()
 foreach(kernel ${ERP_RTL_KERNELS})
   erp_yosys(${kernel} synth)
 endforeach()
 foreach(kernel sampler shader)
   erp_yosys(${kernel} synth_memories)
 endforeach()
-erp_yosys(merge_unit synth_memories ${PROJECT_SOURCE_DIR}/hls/rtl/resampler.sv)
-erp_yosys(split_unit synth_memories)
-erp_yosys(combine_unit synth_memories ${ERP_COMBINE_SUBMODULES})
+foreach(kernel merge_unit split_unit combine_unit)
+  erp_yosys(${kernel} synth_memories)
+endforeach()
 foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit split_unit combine_unit)
   # Yosys writes plain gate-level Verilog; its generated names are not ours to lint, and a
   # flattened netlist's wide signals read back into themselves bit-wise (UNOPTFLAT), which

@@ -91,10 +91,9 @@ module sampler #(
     end
   end
 
-  logic s1_valid, s2_valid;
+  logic s1_valid;
   logic [1:0] s1_parity;
-  logic [W:0] s1_wx, s1_wy, s2_wy;
-  logic [V+W:0] s2_top, s2_bottom;
+  logic [W:0] s1_wx, s1_wy;
   always_ff @(posedge ap_clk) begin
     if (state == Load && voxels_TVALID) begin
       for (int b = 0; b < 4; b++) begin
@@ -106,7 +105,7 @@ module sampler #(
     end
   end
 
-  // Stage 1: route the banks to the footprint's corners, interpolate along x.
+  // Stage 1: route the banks to the footprint's corners; the filter takes two more stages.
   logic [V-1:0] v00, v10, v01, v11;
   always_comb begin
     v00 = rdata[s1_parity];
@@ -114,29 +113,25 @@ module sampler #(
     v01 = rdata[{~s1_parity[1], s1_parity[0]}];
     v11 = rdata[{~s1_parity[1], ~s1_parity[0]}];
   end
-  logic [V+W:0] top, bottom;
-  logic [W:0] left_weight;
-  always_comb begin
-    left_weight = One - s1_wx;
-    top = (V + W + 1)'(v00) * (V + W + 1)'(left_weight) + (V + W + 1)'(v10) * (V + W + 1)'(s1_wx);
-    bottom = (V + W + 1)'(v01) * (V + W + 1)'(left_weight) + (V + W + 1)'(v11) * (V + W + 1)'(s1_wx);
-  end
-  // Stage 2: along y, round, out.
-  /* verilator lint_off UNUSEDSIGNAL */  // rounding drops the low bits; the sum fits V bits
-  logic [V+2*W+1:0] blend;
-  /* verilator lint_on UNUSEDSIGNAL */
-  always_comb begin
-    blend = {{(W + 1) {1'b0}}, s2_top} * {{(V + W + 1) {1'b0}}, One - s2_wy} +
-            {{(W + 1) {1'b0}}, s2_bottom} * {{(V + W + 1) {1'b0}}, s2_wy} +
-            ((V + 2 * W + 2)'(1) << (2 * W - 1));
-  end
+  bilinear filter (
+      .ap_clk,
+      .ap_rst_n,
+      .advance,
+      .in_valid(s1_valid),
+      .v00,
+      .v10,
+      .v01,
+      .v11,
+      .wx(s1_wx),
+      .wy(s1_wy),
+      .out_valid(samples_TVALID),
+      .sample(samples_TDATA)
+  );
 
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       state <= Idle;
       s1_valid <= 1'b0;
-      s2_valid <= 1'b0;
-      samples_TVALID <= 1'b0;
       ap_done <= 1'b0;
       ap_ready <= 1'b0;
     end else begin
@@ -177,12 +172,6 @@ module sampler #(
         s1_parity <= {iy[0], ix[0]};
         s1_wx <= wx;
         s1_wy <= wy;
-        s2_valid <= s1_valid;
-        s2_top <= top;
-        s2_bottom <= bottom;
-        s2_wy <= s1_wy;
-        samples_TVALID <= s2_valid;
-        samples_TDATA <= 16'(blend[V+2*W-1:2*W]);
       end
     end
   end

@@ -1,0 +1,31 @@
+// A first-in first-out queue of DEPTH words (a power of two) with a show-ahead head: `head` is
+// valid whenever `count` is not zero. Push and pop may happen in the same clock.
+module fifo #(
+    parameter int WIDTH = 32,
+    parameter int DEPTH = 16
+) (
+    input  logic                     ap_clk,
+    input  logic                     ap_rst_n,
+    input  logic                     push,
+    input  logic [WIDTH-1:0]         data,
+    input  logic                     pop,
+    output logic [WIDTH-1:0]         head,
+    output logic [$clog2(DEPTH):0]   count
+);
+  localparam int AW = $clog2(DEPTH);
+  logic [WIDTH-1:0] words[DEPTH];
+  logic [AW-1:0] write_at, read_at;
+  assign head = words[read_at];
+  always_ff @(posedge ap_clk) begin
+    if (push) words[write_at] <= data;
+    if (!ap_rst_n) begin
+      write_at <= '0;
+      read_at <= '0;
+      count <= '0;
+    end else begin
+      if (push) write_at <= write_at + 1'b1;
+      if (pop) read_at <= read_at + 1'b1;
+      count <= count + (AW + 1)'(push) - (AW + 1)'(pop);
+    end
+  end
+endmodule

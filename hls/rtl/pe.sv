@@ -1,0 +1,227 @@
+// One processing element: its column banks and the stages of its ray path, chained by
+// AXI4-Stream, around its compositing-buffer bank.
+//   rays -> column_bank (double-buffered own and right-neighbour columns, bilinear filter)
+//        -> shader -> join with the ray's partial from the buffer bank -> sample_gate
+//        -> compositor -> back into the buffer bank
+// A ray beat carries the ray's bank address; the address travels beside the samples in a
+// queue as deep as the column banks and the shader hold, so the stages keep their own
+// handshakes. The slice's end beat follows its rays through the queue: once every ray of the
+// slice is written back it counts the slice done, so the next slice never reads a partial that
+// is still in the compositor. Gradients are not yet wired: the shader classifies unshaded.
+// rays_TDATA: x position (bits 31:0), y position (63:32), end of slice (64), the ray's
+// compositing-buffer address above. Buffer words: r, g, b, a, then the opacity in front of the
+// region (front to back), ACCUM_BITS each, r in the low bits.
+module pe #(
+    parameter int P = 1,
+    parameter int ID = 0,
+    parameter int MAX_COLUMNS = 256,
+    parameter int MAX_ROWS = 256,
+    parameter int MAX_RAYS = 65536
+) (
+    input  logic                                     ap_clk,
+    input  logic                                     ap_rst_n,
+    // registers
+    input  logic [31:0]                              nx,
+    input  logic [31:0]                              ny,
+    input  logic [31:0]                              columns,
+    input  logic                                     front_to_back,
+    input  logic [31:0]                              termination_opacity,
+    input  logic                                     table_we,
+    input  logic                                     table_select,
+    input  logic [15:0]                              table_address,
+    input  logic [63:0]                              table_data,
+    // voxel columns: the distributor's share of this PE and its right neighbour's over the ring
+    input  logic [15:0]                              own_TDATA,
+    input  logic                                     own_TVALID,
+    output logic                                     own_TREADY,
+    input  logic [15:0]                              right_TDATA,
+    input  logic                                     right_TVALID,
+    output logic                                     right_TREADY,
+    // the rays this PE owns, scanline by scanline, each slice closed by an end beat
+    input  logic [64+$clog2(MAX_RAYS):0]             rays_TDATA,
+    input  logic                                     rays_TVALID,
+    output logic                                     rays_TREADY,
+    // the compositing-buffer bank, from outside while buffer_select is high (the PE idle)
+    input  logic                                     buffer_select,
+    input  logic                                     buffer_we,
+    input  logic [$clog2(MAX_RAYS)-1:0]              buffer_address,
+    input  logic [5*erp_formats_pkg::ACCUM_BITS-1:0] buffer_wdata,
+    output logic [5*erp_formats_pkg::ACCUM_BITS-1:0] buffer_rdata,
+    output logic [31:0]                              slices_done
+);
+  localparam int F = erp_formats_pkg::ACCUM_BITS;
+  localparam int RA = $clog2(MAX_RAYS);
+  localparam int InFlight = 64;  // at least the column banks' and the shader's stages
+
+  // ---------------------------------------------------------------- column banks
+  logic bank_ready, bank_valid, queue_room;
+  logic [15:0] sample;
+  logic shader_ready;
+  logic [$clog2(InFlight):0] queued;
+  assign queue_room = queued < ($clog2(InFlight) + 1)'(InFlight);
+  assign rays_TREADY = bank_ready && queue_room;
+  /* verilator lint_off PINCONNECTEMPTY */
+  column_bank #(
+      .P(P),
+      .ID(ID),
+      .MAX_COLUMNS(MAX_COLUMNS),
+      .MAX_ROWS(MAX_ROWS)
+  ) banks (
+      .ap_clk,
+      .ap_rst_n,
+      .nx,
+      .ny,
+      .columns,
+      .own_TDATA,
+      .own_TVALID,
+      .own_TREADY,
+      .right_TDATA,
+      .right_TVALID,
+      .right_TREADY,
+      .requests_TDATA(rays_TDATA[64:0]),
+      .requests_TVALID(rays_TVALID && queue_room),
+      .requests_TREADY(bank_ready),
+      .samples_TDATA(sample),
+      .samples_TVALID(bank_valid),
+      .samples_TREADY(shader_ready),
+      .full()
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+
+  // The rays in flight, in order: their addresses, and the slices' end beats.
+  logic [RA:0] ray_head;
+  logic take_ray;
+  fifo #(
+      .WIDTH(RA + 1),
+      .DEPTH(InFlight)
+  ) in_flight (
+      .ap_clk,
+      .ap_rst_n,
+      .push(rays_TVALID && rays_TREADY),
+      .data({rays_TDATA[65+:RA], rays_TDATA[64]}),
+      .pop(take_ray),
+      .head(ray_head),
+      .count(queued)
+  );
+
+  // ---------------------------------------------------------------- shader
+  logic [4*F-1:0] colour;
+  logic colour_valid, colour_ready;
+  shader shading (
+      .ap_clk,
+      .ap_rst_n,
+      .table_we,
+      .table_select,
+      .table_address,
+      .table_data,
+      .light_x('0),
+      .light_y('0),
+      .light_z('0),
+      .anisotropy_x('0),
+      .anisotropy_y('0),
+      .anisotropy_z('0),
+      .fade_length('0),
+      .phong(1'b0),
+      .requests_TDATA({96'b0, sample}),
+      .requests_TVALID(bank_valid),
+      .requests_TREADY(shader_ready),
+      .colours_TDATA(colour),
+      .colours_TVALID(colour_valid),
+      .colours_TREADY(colour_ready)
+  );
+
+  // ---------------------------------------------------------------- join, gate, compositor
+  // The stages after the join never stall: the buffer bank takes a write every clock.
+  logic head_is_end, tail_busy;
+  assign head_is_end = queued != 0 && ray_head[0];
+  assign colour_ready = queued != 0 && !ray_head[0];
+  assign take_ray = (colour_valid && colour_ready) || (head_is_end && !tail_busy);
+
+  logic [5*F-1:0] buffer[MAX_RAYS];
+  logic [5*F-1:0] partial;
+  logic j1_valid;
+  logic [4*F-1:0] j1_colour;
+  logic [RA-1:0] j1_address;
+  logic [RA-1:0] read_address, write_address;
+  logic write_enable;
+  logic [5*F-1:0] write_data;
+  assign read_address = buffer_select ? buffer_address : ray_head[RA:1];
+  always_ff @(posedge ap_clk) begin
+    partial <= buffer[read_address];
+    if (write_enable) buffer[write_address] <= write_data;
+  end
+  assign buffer_rdata = partial;
+
+  logic [6*F-1:0] gate_beat;
+  assign gate_beat = {partial[3*F+:F], partial[4*F+:F], j1_colour};
+  logic [4*F:0] gated;
+  logic gated_valid;
+  sample_gate gate (
+      .ap_clk,
+      .ap_rst_n,
+      .front_to_back,
+      .termination_opacity,
+      .beats_TDATA(gate_beat),
+      .beats_TVALID(j1_valid),
+      /* verilator lint_off PINCONNECTEMPTY */
+      .beats_TREADY(),
+      /* verilator lint_on PINCONNECTEMPTY */
+      .colours_TDATA(gated),
+      .colours_TVALID(gated_valid),
+      .colours_TREADY(1'b1)
+  );
+  logic [5*F-1:0] j2_partial;
+  logic [RA-1:0] j2_address;
+  // Front to back the partial is in front of the sample: the same "over" with the two swapped.
+  logic [8*F-1:0] over_beat;
+  assign over_beat = front_to_back ? {gated[4*F-1:0], j2_partial[4*F-1:0]} :
+                                     {j2_partial[4*F-1:0], gated[4*F-1:0]};
+  logic [4*F-1:0] composited;
+  logic composited_valid;
+  compositor over (
+      .ap_clk,
+      .ap_rst_n,
+      .beats_TDATA(over_beat),
+      .beats_TVALID(gated_valid),
+      /* verilator lint_off PINCONNECTEMPTY */
+      .beats_TREADY(),
+      /* verilator lint_on PINCONNECTEMPTY */
+      .rays_TDATA(composited),
+      .rays_TVALID(composited_valid),
+      .rays_TREADY(1'b1)
+  );
+  // Beside the compositor: where its result goes, whether the gate kept the sample, and the
+  // opacity in front, which the region keeps.
+  logic [RA+F:0] pending;
+  logic [$clog2(4):0] compositing;
+  fifo #(
+      .WIDTH(RA + F + 1),
+      .DEPTH(4)
+  ) beside (
+      .ap_clk,
+      .ap_rst_n,
+      .push(gated_valid),
+      .data({j2_address, j2_partial[4*F+:F], gated[4*F]}),
+      .pop(composited_valid),
+      .head(pending),
+      .count(compositing)
+  );
+  assign write_enable = buffer_select ? buffer_we : composited_valid && pending[0];
+  assign write_address = buffer_select ? buffer_address : pending[RA+F:F+1];
+  assign write_data = buffer_select ? buffer_wdata : {pending[F:1], composited};
+  assign tail_busy = j1_valid || gated_valid || compositing != 0;
+
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) begin
+      j1_valid <= 1'b0;
+      slices_done <= 0;
+    end else begin
+      j1_valid <= colour_valid && colour_ready;
+      if (head_is_end && !tail_busy) slices_done <= slices_done + 1;
+    end
+    j1_colour <= colour;
+    j1_address <= ray_head[RA:1];
+    j2_partial <= partial;
+    j2_address <= j1_address;
+  end
+endmodule
