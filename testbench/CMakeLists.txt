@@ -10,9 +10,10 @@ set(ERP_SUBMODULES_sampler ${ERP_RTL_DIR}/bilinear.sv)
 set(ERP_SUBMODULES_merge_unit ${ERP_RTL_DIR}/resampler.sv)
 set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge_unit.sv
                                 ${ERP_RTL_DIR}/compositor.sv)
-set(ERP_SUBMODULES_column_bank ${ERP_RTL_DIR}/bilinear.sv)
-set(ERP_SUBMODULES_pe ${ERP_RTL_DIR}/bilinear.sv ${ERP_RTL_DIR}/column_bank.sv ${ERP_RTL_DIR}/fifo.sv
-                      ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv
+set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/bilinear.sv ${ERP_RTL_DIR}/gradient_filter.sv
+                               ${ERP_RTL_DIR}/bank_memory.sv ${ERP_RTL_DIR}/gradient_unit.sv)
+set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
+                      ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv
                       ${ERP_RTL_DIR}/compositor.sv)
 # The sources of one unit, in the order the tools read them.
 function(erp_rtl_sources kernel out)

@@ -1,13 +1,14 @@
-// One processing element: its column banks and the stages of its ray path, chained by
-// AXI4-Stream, around its compositing-buffer bank.
-//   rays -> column_bank (double-buffered own and right-neighbour columns, bilinear filter)
-//        -> shader -> join with the ray's partial from the buffer bank -> sample_gate
+// One processing element: its column banks, gradient unit and the stages of its ray path,
+// chained by AXI4-Stream, around its compositing-buffer bank.
+//   columns -> slice_store (column banks, gradient unit, gradient planes)
+//   rays -> slice_store's sampler (voxel and gradient filters) -> shader
+//        -> join with the ray's partial from the buffer bank -> sample_gate
 //        -> compositor -> back into the buffer bank
 // A ray beat carries the ray's bank address; the address travels beside the samples in a
 // queue as deep as the column banks and the shader hold, so the stages keep their own
 // handshakes. The slice's end beat follows its rays through the queue: once every ray of the
 // slice is written back it counts the slice done, so the next slice never reads a partial that
-// is still in the compositor. Gradients are not yet wired: the shader classifies unshaded.
+// is still in the compositor.
 // rays_TDATA: x position (bits 31:0), y position (63:32), end of slice (64), the ray's
 // compositing-buffer address above. Buffer words: r, g, b, a, then the opacity in front of the
 // region (front to back), ACCUM_BITS each, r in the low bits.
@@ -16,7 +17,8 @@ module pe #(
     parameter int ID = 0,
     parameter int MAX_COLUMNS = 256,
     parameter int MAX_ROWS = 256,
-    parameter int MAX_RAYS = 65536
+    parameter int MAX_RAYS = 65536,
+    localparam int Gradient = erp_formats_pkg::VOXEL_BITS + 2
 ) (
     input  logic                                     ap_clk,
     input  logic                                     ap_rst_n,
@@ -24,19 +26,39 @@ module pe #(
     input  logic [31:0]                              nx,
     input  logic [31:0]                              ny,
     input  logic [31:0]                              columns,
+    input  logic [31:0]                              slices,
+    input  logic                                     descending,
+    input  logic                                     phong,
+    input  logic signed [31:0]                       light_x,
+    input  logic signed [31:0]                       light_y,
+    input  logic signed [31:0]                       light_z,
+    input  logic signed [31:0]                       anisotropy_x,
+    input  logic signed [31:0]                       anisotropy_y,
+    input  logic signed [31:0]                       anisotropy_z,
+    input  logic [63:0]                              fade_length,
     input  logic                                     front_to_back,
     input  logic [31:0]                              termination_opacity,
     input  logic                                     table_we,
     input  logic                                     table_select,
     input  logic [15:0]                              table_address,
     input  logic [63:0]                              table_data,
-    // voxel columns: the distributor's share of this PE and its right neighbour's over the ring
+    // voxel columns: the distributor's share of this PE, and its neighbours' over the ring;
+    // the right neighbour's gradient planes in, this PE's out to the left neighbour
     input  logic [15:0]                              own_TDATA,
     input  logic                                     own_TVALID,
     output logic                                     own_TREADY,
+    input  logic [15:0]                              left_TDATA,
+    input  logic                                     left_TVALID,
+    output logic                                     left_TREADY,
     input  logic [15:0]                              right_TDATA,
     input  logic                                     right_TVALID,
     output logic                                     right_TREADY,
+    input  logic [3*Gradient-1:0]                    right_gradients_TDATA,
+    input  logic                                     right_gradients_TVALID,
+    output logic                                     right_gradients_TREADY,
+    output logic [3*Gradient-1:0]                    gradients_TDATA,
+    output logic                                     gradients_TVALID,
+    input  logic                                     gradients_TREADY,
     // the rays this PE owns, scanline by scanline, each slice closed by an end beat
     input  logic [64+$clog2(MAX_RAYS):0]             rays_TDATA,
     input  logic                                     rays_TVALID,
@@ -55,13 +77,12 @@ module pe #(
 
   // ---------------------------------------------------------------- column banks
   logic bank_ready, bank_valid, queue_room;
-  logic [15:0] sample;
+  logic [111:0] sample;
   logic shader_ready;
   logic [$clog2(InFlight):0] queued;
   assign queue_room = queued < ($clog2(InFlight) + 1)'(InFlight);
   assign rays_TREADY = bank_ready && queue_room;
-  /* verilator lint_off PINCONNECTEMPTY */
-  column_bank #(
+  slice_store #(
       .P(P),
       .ID(ID),
       .MAX_COLUMNS(MAX_COLUMNS),
@@ -72,21 +93,31 @@ module pe #(
       .nx,
       .ny,
       .columns,
+      .slices,
+      .descending,
+      .phong,
       .own_TDATA,
       .own_TVALID,
       .own_TREADY,
+      .left_TDATA,
+      .left_TVALID,
+      .left_TREADY,
       .right_TDATA,
       .right_TVALID,
       .right_TREADY,
+      .right_gradients_TDATA,
+      .right_gradients_TVALID,
+      .right_gradients_TREADY,
+      .gradients_TDATA,
+      .gradients_TVALID,
+      .gradients_TREADY,
       .requests_TDATA(rays_TDATA[64:0]),
       .requests_TVALID(rays_TVALID && queue_room),
       .requests_TREADY(bank_ready),
       .samples_TDATA(sample),
       .samples_TVALID(bank_valid),
-      .samples_TREADY(shader_ready),
-      .full()
+      .samples_TREADY(shader_ready)
   );
-  /* verilator lint_on PINCONNECTEMPTY */
 
   // The rays in flight, in order: their addresses, and the slices' end beats.
   logic [RA:0] ray_head;
@@ -114,15 +145,15 @@ module pe #(
       .table_select,
       .table_address,
       .table_data,
-      .light_x('0),
-      .light_y('0),
-      .light_z('0),
-      .anisotropy_x('0),
-      .anisotropy_y('0),
-      .anisotropy_z('0),
-      .fade_length('0),
-      .phong(1'b0),
-      .requests_TDATA({96'b0, sample}),
+      .light_x,
+      .light_y,
+      .light_z,
+      .anisotropy_x,
+      .anisotropy_y,
+      .anisotropy_z,
+      .fade_length,
+      .phong,
+      .requests_TDATA(sample),
       .requests_TVALID(bank_valid),
       .requests_TREADY(shader_ready),
       .colours_TDATA(colour),
