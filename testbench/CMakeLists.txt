@@ -15,6 +15,8 @@ set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/bilinear.sv ${ERP_RTL_DIR}/gradien
 set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
                       ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv
                       ${ERP_RTL_DIR}/compositor.sv)
+set(ERP_SUBMODULES_pe_array ${ERP_SUBMODULES_pe} ${ERP_RTL_DIR}/pe.sv ${ERP_RTL_DIR}/link_port.sv
+                            ${ERP_RTL_DIR}/distributor.sv)
 # The sources of one unit, in the order the tools read them.
 function(erp_rtl_sources kernel out)
   set(${out} ${ERP_FORMATS_SV} ${ERP_SUBMODULES_${kernel}} ${ERP_RTL_DIR}/${kernel}.sv PARENT_SCOPE)
@@ -90,16 +92,13 @@ foreach(kernel ${ERP_RTL_KERNELS} sampler shader merge_unit split_unit combine_u
   erp_rtl_sources(${kernel} sources)
   erp_rtl_bench(${kernel} rtl ${kernel} "${sources}" "-Wall")
 endforeach()
-# One PE of the array: verilated for the single PE (P = 1) and for the middle PE of three,
-# whose own columns are every third from x = 1. The banks are sized for the benches' volumes.
-erp_rtl_sources(pe sources)
-foreach(point "1;0" "3;1")
-  list(GET point 0 pes)
-  list(GET point 1 id)
-  erp_rtl_bench(pe p${pes}_id${id} pe "${sources}"
-                "-Wall;-GP=${pes};-GID=${id};-GMAX_COLUMNS=64;-GMAX_ROWS=64;-GMAX_RAYS=16384")
-  target_compile_definitions(pe_p${pes}_id${id}_tb PRIVATE PE_P=${pes} PE_ID=${id} PE_MAX_SIDE=64
-                                                           PE_RAY_BITS=14)
+# The array at P = 1 to 4, its banks sized for the benches' volumes.
+erp_rtl_sources(pe_array sources)
+foreach(pes 1 2 3 4)
+  erp_rtl_bench(pe_array p${pes} pe_array "${sources}"
+                "-Wall;-GP=${pes};-GMAX_COLUMNS=64;-GMAX_ROWS=64;-GMAX_RAYS=16384")
+  target_compile_definitions(pe_array_p${pes}_tb PRIVATE ARRAY_P=${pes} ARRAY_MAX_SIDE=64
+                                                        ARRAY_RAY_BITS=14)
 endforeach()
 foreach(kernel ${ERP_RTL_KERNELS})
   erp_yosys(${kernel} synth)

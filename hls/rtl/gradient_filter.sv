@@ -20,34 +20,26 @@ module gradient_filter #(
   localparam logic signed [63:0] One = 64'sd1 <<< W;
   localparam logic signed [63:0] Half = 64'sd1 <<< (Shift - 1);
 
-  function automatic logic signed [63:0] component(input logic [3*G-1:0] g, input int a);
-    component = 64'($signed(g[a*G+:G]));
-  endfunction
-
-  logic signed [63:0] top[3], bottom[3], s1_top[3], s1_bottom[3];
   logic signed [63:0] left, right, s1_wy;
-  always_comb begin
-    right = $signed({{(63 - W) {1'b0}}, wx});
-    left  = One - right;
-    for (int a = 0; a < 3; a++) begin
-      top[a] = component(g00, a) * left + component(g10, a) * right;
-      bottom[a] = component(g01, a) * left + component(g11, a) * right;
-    end
-  end
-  /* verilator lint_off UNUSEDSIGNAL */  // the rounded sums fit 32 bits
-  logic signed [63:0] blend[3];
-  /* verilator lint_on UNUSEDSIGNAL */
-  always_comb begin
-    for (int a = 0; a < 3; a++) begin
-      blend[a] = (s1_top[a] * (One - s1_wy) + s1_bottom[a] * s1_wy + Half) >>> Shift;
-    end
-  end
+  assign right = $signed({{(63 - W) {1'b0}}, wx});
+  assign left  = One - right;
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
-      s1_top <= top;
-      s1_bottom <= bottom;
-      s1_wy <= $signed({{(63 - W) {1'b0}}, wy});
-      for (int a = 0; a < 3; a++) gradient[32*a+:32] <= blend[a][31:0];
+    if (advance) s1_wy <= $signed({{(63 - W) {1'b0}}, wy});
+  end
+  for (genvar a = 0; a < 3; a++) begin : g_component
+    logic signed [63:0] top, bottom, s1_top, s1_bottom;
+    /* verilator lint_off UNUSEDSIGNAL */  // the rounded sum fits 32 bits
+    logic signed [63:0] blend;
+    /* verilator lint_on UNUSEDSIGNAL */
+    assign top = 64'($signed(g00[a*G+:G])) * left + 64'($signed(g10[a*G+:G])) * right;
+    assign bottom = 64'($signed(g01[a*G+:G])) * left + 64'($signed(g11[a*G+:G])) * right;
+    assign blend = (s1_top * (One - s1_wy) + s1_bottom * s1_wy + Half) >>> Shift;
+    always_ff @(posedge ap_clk) begin
+      if (advance) begin
+        s1_top <= top;
+        s1_bottom <= bottom;
+        gradient[32*a+:32] <= blend[31:0];
+      end
     end
   end
 endmodule

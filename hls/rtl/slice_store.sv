@@ -15,8 +15,8 @@
 // its arrival, while the sampler works on slice g - 1: every memory has a sampler read port and
 // a gradient-unit read port.
 // Without Phong the left columns and gradients are not used and the gradient is zero.
-// Voxel streams: voxel words, column after column (y fastest), lx = 0 first. Gradient streams:
-// x, y, z, G bits each (two's complement), in the same order.
+// Voxel streams: voxel words row after row, as the slice leaves DRAM, lx fastest. Gradient
+// streams: x, y, z, G bits each (two's complement), in the same order.
 // requests_TDATA: x position (bits 31:0), y position (63:32), 2^-WEIGHT_BITS voxels, of a ray
 // this PE owns; bit 64 marks the slice's end beat, which samples nothing.
 // samples_TDATA: the sample (bits 15:0), then the gradient x, y, z, 32 bits each.
@@ -74,8 +74,8 @@ module slice_store #(
   /* verilator lint_on UNUSEDSIGNAL */
   // The next word of a stream's share: {last word of the slice, x, y}.
   function automatic logic [64:0] next_word(input logic [31:0] x, input logic [31:0] y);
-    if (y == ny - 1) next_word = {x == columns - 1, x + 32'd1, 32'd0};
-    else next_word = {1'b0, x, y + 32'd1};
+    if (x == columns - 1) next_word = {y == ny - 1, 32'd0, y + 32'd1};
+    else next_word = {1'b0, x + 32'd1, y};
   endfunction
   function automatic logic [1:0] next3(input logic [1:0] s);
     next3 = s == 2'd2 ? 2'd0 : s + 2'd1;
@@ -124,7 +124,7 @@ module slice_store #(
       left_loaded > grad_done && right_loaded > grad_done && sampled + 1 >= grad_done;
   logic stencil_in;  // the z neighbour after the stencil's voxel is in its bank
   assign stencil_in = !has_next || own_loaded > grad_done + 1 ||
-      (own_loaded == grad_done + 1 && (own_x > g_lx || (own_x == g_lx && own_y > g_y)));
+      (own_loaded == grad_done + 1 && (own_y > g_y || (own_y == g_y && own_x > g_lx)));
   logic gu_ready, n_valid, g_advance;
   assign g_advance = !n_valid || gu_ready;
   logic g_issue;
@@ -256,7 +256,9 @@ module slice_store #(
   logic [31:0] n_lx, n_y;
   logic [1:0] n_here, n_before, n_after;
   logic n_before_border, n_after_border, n_odd, n_plane;
-  logic [V-1:0] previous_here;  // row y - 1 of the stencil's column
+  // Row y - 1 of the stencil's slice: each row's voxels, kept for the row after it.
+  logic [V-1:0] row_above[MAX_COLUMNS];
+  logic [V-1:0] above;
   logic [V-1:0] here_y, here_y1, z_before, z_after, x_before, x_after, y_before, y_after;
   logic [31:0] n_x;
   logic x_border, y_border, z_border;
@@ -270,7 +272,7 @@ module slice_store #(
     x_before = n_x == 0 ? here_y : left_b[n_plane][n_odd][V-1:0];
     x_after = n_x == nx - 1 ? here_y : right_b[n_here][n_odd][V-1:0];
     y_border = n_y == 0 || n_y == ny - 1;
-    y_before = n_y == 0 ? here_y : previous_here;
+    y_before = n_y == 0 ? here_y : above;
     y_after = n_y == ny - 1 ? here_y : here_y1;
     z_border = n_before_border || n_after_border;
   end
@@ -424,7 +426,8 @@ module slice_store #(
       n_odd <= g_y[0];
       n_plane <= plane;
     end
-    if (n_valid && gu_ready) previous_here <= here_y;
+    if (g_issue) above <= row_above[g_lx[CW-1:0]];
+    if (n_valid && gu_ready) row_above[n_lx[CW-1:0]] <= here_y;
     if (advance) begin
       s1_odd <= iy[0];
       s1_wx <= wx;

@@ -1,0 +1,183 @@
+// The array's voxel side: the distributor, P PEs and the ring links between them. The slice
+// path delivers P voxels per clock; the distributor hands voxel x to PE x mod P and, over the
+// ring, to its neighbours either side, whose link ports line the columns up with their own;
+// each PE's gradient planes travel to its left neighbour the same way. Every link is one hop
+// between adjacent PEs (PE P - 1 and PE 0 are adjacent across the seam). The rays each PE owns
+// and its compositing-buffer bank are ports of the array here: the ray steppers, the migration
+// of ray columns between PEs and the resampler are not part of it yet.
+// Per-PE ports are packed, PE p's field at p * width.
+module pe_array #(
+    parameter int P = 2,
+    parameter int MAX_COLUMNS = 256,
+    parameter int MAX_ROWS = 256,
+    parameter int MAX_RAYS = 65536,
+    localparam int RA = $clog2(MAX_RAYS),
+    localparam int Ray = 65 + RA,
+    localparam int Word = 5 * erp_formats_pkg::ACCUM_BITS,
+    localparam int Gradient = 3 * (erp_formats_pkg::VOXEL_BITS + 2)
+) (
+    input  logic                 ap_clk,
+    input  logic                 ap_rst_n,
+    // registers
+    input  logic [31:0]          nx,
+    input  logic [31:0]          ny,
+    input  logic [31:0]          slices,
+    input  logic                 descending,
+    input  logic                 phong,
+    input  logic signed [31:0]   light_x,
+    input  logic signed [31:0]   light_y,
+    input  logic signed [31:0]   light_z,
+    input  logic signed [31:0]   anisotropy_x,
+    input  logic signed [31:0]   anisotropy_y,
+    input  logic signed [31:0]   anisotropy_z,
+    input  logic [63:0]          fade_length,
+    input  logic                 front_to_back,
+    input  logic [31:0]          termination_opacity,
+    input  logic                 table_we,
+    input  logic                 table_select,
+    input  logic [15:0]          table_address,
+    input  logic [63:0]          table_data,
+    // the slice path: P voxels of a row per beat
+    input  logic [16*P-1:0]      slice_TDATA,
+    input  logic                 slice_TVALID,
+    output logic                 slice_TREADY,
+    // per PE: its rays, its buffer bank, its slices done and the words into it over the ring
+    input  logic [Ray*P-1:0]     rays_TDATA,
+    input  logic [P-1:0]         rays_TVALID,
+    output logic [P-1:0]         rays_TREADY,
+    input  logic                 buffer_select,
+    input  logic [P-1:0]         buffer_we,
+    input  logic [RA*P-1:0]      buffer_address,
+    input  logic [Word*P-1:0]    buffer_wdata,
+    output logic [Word*P-1:0]    buffer_rdata,
+    output logic [32*P-1:0]      slices_done,
+    output logic [64*P-1:0]      link_words
+);
+  function automatic logic [31:0] columns_of(input int p);
+    columns_of = (nx - 32'(p) + 32'(P) - 1) / 32'(P);
+  endfunction
+
+  logic [16*P-1:0] voxel;
+  logic [P-1:0] own_valid, own_ready, to_left_valid, to_left_ready, to_right_valid, to_right_ready;
+  distributor #(.P(P)) distribute (
+      .ap_clk,
+      .ap_rst_n,
+      .nx,
+      .phong,
+      .slice_TDATA,
+      .slice_TVALID,
+      .slice_TREADY,
+      .voxel_TDATA(voxel),
+      .own_TVALID(own_valid),
+      .own_TREADY(own_ready),
+      .to_left_TVALID(to_left_valid),
+      .to_left_TREADY(to_left_ready),
+      .to_right_TVALID(to_right_valid),
+      .to_right_TREADY(to_right_ready)
+  );
+
+  logic [Gradient-1:0] gradient[P];
+  logic [P-1:0] gradient_valid, gradient_ready;
+  for (genvar p = 0; p < P; p++) begin : g_pe
+    localparam int Left = (p + P - 1) % P, Right = (p + 1) % P;
+    logic [15:0] left_data, right_data;
+    logic left_valid, left_ready, right_valid, right_ready;
+    logic [Gradient-1:0] rgrad_data;
+    logic rgrad_valid, rgrad_ready;
+    logic [63:0] left_words, right_words, gradient_words;
+    // x - 1 from the left neighbour, x + 1 and its gradients from the right one.
+    link_port #(.WIDTH(16), .INSERT_FIRST(p == 0)) left_link (
+        .ap_clk,
+        .ap_rst_n,
+        .sender_columns(columns_of(Left)),
+        .columns(columns_of(p)),
+        .in_TDATA(voxel[16*Left+:16]),
+        .in_TVALID(to_right_valid[Left]),
+        .in_TREADY(to_right_ready[Left]),
+        .out_TDATA(left_data),
+        .out_TVALID(left_valid),
+        .out_TREADY(left_ready),
+        .words(left_words)
+    );
+    link_port #(.WIDTH(16), .DROP_FIRST(p == P - 1)) right_link (
+        .ap_clk,
+        .ap_rst_n,
+        .sender_columns(columns_of(Right)),
+        .columns(columns_of(p)),
+        .in_TDATA(voxel[16*Right+:16]),
+        .in_TVALID(to_left_valid[Right]),
+        .in_TREADY(to_left_ready[Right]),
+        .out_TDATA(right_data),
+        .out_TVALID(right_valid),
+        .out_TREADY(right_ready),
+        .words(right_words)
+    );
+    link_port #(.WIDTH(Gradient), .DROP_FIRST(p == P - 1)) gradient_link (
+        .ap_clk,
+        .ap_rst_n,
+        .sender_columns(columns_of(Right)),
+        .columns(columns_of(p)),
+        .in_TDATA(gradient[Right]),
+        .in_TVALID(gradient_valid[Right]),
+        .in_TREADY(gradient_ready[Right]),
+        .out_TDATA(rgrad_data),
+        .out_TVALID(rgrad_valid),
+        .out_TREADY(rgrad_ready),
+        .words(gradient_words)
+    );
+    assign link_words[64*p+:64] = left_words + right_words + gradient_words;
+    pe #(
+        .P(P),
+        .ID(p),
+        .MAX_COLUMNS(MAX_COLUMNS),
+        .MAX_ROWS(MAX_ROWS),
+        .MAX_RAYS(MAX_RAYS)
+    ) element (
+        .ap_clk,
+        .ap_rst_n,
+        .nx,
+        .ny,
+        .columns(columns_of(p)),
+        .slices,
+        .descending,
+        .phong,
+        .light_x,
+        .light_y,
+        .light_z,
+        .anisotropy_x,
+        .anisotropy_y,
+        .anisotropy_z,
+        .fade_length,
+        .front_to_back,
+        .termination_opacity,
+        .table_we,
+        .table_select,
+        .table_address,
+        .table_data,
+        .own_TDATA(voxel[16*p+:16]),
+        .own_TVALID(own_valid[p]),
+        .own_TREADY(own_ready[p]),
+        .left_TDATA(left_data),
+        .left_TVALID(left_valid),
+        .left_TREADY(left_ready),
+        .right_TDATA(right_data),
+        .right_TVALID(right_valid),
+        .right_TREADY(right_ready),
+        .right_gradients_TDATA(rgrad_data),
+        .right_gradients_TVALID(rgrad_valid),
+        .right_gradients_TREADY(rgrad_ready),
+        .gradients_TDATA(gradient[p]),
+        .gradients_TVALID(gradient_valid[p]),
+        .gradients_TREADY(gradient_ready[p]),
+        .rays_TDATA(rays_TDATA[Ray*p+:Ray]),
+        .rays_TVALID(rays_TVALID[p]),
+        .rays_TREADY(rays_TREADY[p]),
+        .buffer_select,
+        .buffer_we(buffer_we[p]),
+        .buffer_address(buffer_address[RA*p+:RA]),
+        .buffer_wdata(buffer_wdata[Word*p+:Word]),
+        .buffer_rdata(buffer_rdata[Word*p+:Word]),
+        .slices_done(slices_done[32*p+:32])
+    );
+  end
+endmodule

@@ -1,0 +1,449 @@
+// The array's RTL (distributor, P PEs, the ring links of voxel columns and gradient planes)
+// against the golden FrameEngine over whole frames, shaded and unshaded, back to front and
+// front to back. The bench plays the slice path (each slice row by row, P voxels a beat), the
+// ray stepper (each PE's owned rays, slice by slice) and the compositing buffers' moves between
+// PEs and regions, which are not in the array yet: each region's window is loaded into every
+// PE's bank through its port.
+//   P = 1: a region's slices stream back to back; the whole window is compared at its end.
+//   P > 1: the rays of other PEs change between slices (migration), so each slice starts from
+//          the golden buffer; after it, each PE's owned rays must equal the golden ones and the
+//          rest must come back untouched.
+// Then, without stalls, one PE must keep to the overlapped schedule: per slice max(load, rays)
+// and a few clocks of drain, so the column banks' slots hide the load and the gradient unit.
+#include <algorithm>
+#include <deque>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "axis_bench.h"
+#include "hls/golden/engine.h"
+#include "host/registers.h"
+#include "reference/frame.h"
+#include MODEL_HEADER
+
+namespace {
+
+using namespace erp;
+
+constexpr int P = ARRAY_P;
+constexpr int kRayBits = ARRAY_RAY_BITS;  // a buffer bank's address width (MAX_RAYS)
+constexpr int kMaxSide = ARRAY_MAX_SIDE;  // MAX_COLUMNS and MAX_ROWS as verilated
+constexpr int kRayWidth = 65 + kRayBits;
+constexpr int kWordWidth = 5 * hw::kDefaultFormats.accum_bits;
+// A slice's end waits for its last ray to leave the compositor; the first ray of a frame
+// crosses the whole pipeline; shaded, the stencil of slice 0 waits for slice 1 to arrive.
+constexpr long long kDrainClocks = 8, kLatencyClocks = 200;
+
+struct View {
+  std::string name;
+  SceneRequest request;
+  Order order = Order::kBackToFront;
+  Shading shading = Shading::kPhong;
+};
+
+struct Slice {
+  int z = 0;
+  std::vector<std::vector<rtl::Words>> rays;  // per PE: its rays, then the end beat
+  std::vector<std::vector<std::size_t>> owned;
+};
+
+// Bits [at, at + width) of a packed port image.
+void put_bits(rtl::Words& port, int at, const rtl::Words& value, int width) {
+  for (int b = 0; b < width; ++b) {
+    const bool bit = (value[static_cast<std::size_t>(b / 32)] >> (b % 32)) & 1u;
+    const int i = at + b;
+    auto& word = port[static_cast<std::size_t>(i / 32)];
+    word = bit ? word | (1u << (i % 32)) : word & ~(1u << (i % 32));
+  }
+}
+rtl::Words get_bits(const rtl::Words& port, int at, int width) {
+  rtl::Words value(static_cast<std::size_t>((width + 31) / 32), 0);
+  for (int b = 0; b < width; ++b) {
+    const int i = at + b;
+    if ((port[static_cast<std::size_t>(i / 32)] >> (i % 32)) & 1u) {
+      value[static_cast<std::size_t>(b / 32)] |= 1u << (b % 32);
+    }
+  }
+  return value;
+}
+constexpr std::size_t words_of(int bits) { return static_cast<std::size_t>((bits + 31) / 32); }
+
+std::string hex(const rtl::Words& w) {
+  std::string s;
+  for (std::size_t i = w.size(); i-- > 0;) {
+    char part[12];
+    std::snprintf(part, sizeof part, "%08x", w[i]);
+    s += part;
+  }
+  return s;
+}
+
+rtl::Words ray_beat(std::int32_t x, std::int32_t y, bool end, std::size_t ray) {
+  rtl::Words w(words_of(kRayWidth), 0);
+  w[0] = static_cast<std::uint32_t>(x);
+  w[1] = static_cast<std::uint32_t>(y);
+  const std::uint64_t high = (end ? 1u : 0u) | (static_cast<std::uint64_t>(ray) << 1);
+  w[2] = static_cast<std::uint32_t>(high);
+  return w;
+}
+
+// A compositing-buffer word: r, g, b, a, then the opacity in front.
+rtl::Words buffer_word(const hw::Rgba16& c, std::uint32_t front) {
+  rtl::Words w = rtl::pack({c.r, c.g, c.b, c.a, front}, hw::kDefaultFormats.accum_bits);
+  w.resize(words_of(kWordWidth));
+  return w;
+}
+
+class ArrayBench {
+ public:
+  explicit ArrayBench(const rtl::BenchOptions& options) : options_(options), rng_(options.seed) {}
+
+  // Renders the view's frame through the array and the golden engine; false on a mismatch.
+  // `valid` is the probability that a stream offers its next beat in a cycle.
+  bool run_view(const View& view, double valid, long long* frame_cycles = nullptr,
+                long long* bound_cycles = nullptr) {
+    rtl::Harness<MODEL> h(options_);
+    MODEL& m = *h.model;
+    const Scene scene = load_scene(view.request);
+    ThreadPool pool(1);
+    RenderOptions options;
+    options.order = view.order;
+    options.shading = view.shading;
+    const FrameSetup setup = prepare_frame(scene, options, pool);
+    const hw::Formats& f = hw::kDefaultFormats;
+    const hw::FrameRegisters regs = host::make_registers(setup.plan, setup.camera, options, f);
+    const auto tables = host::make_tables(setup.tf, options.phong, f);
+    const hw::VoxelMemory volume = host::quantise_volume(setup.volume, f);
+    hw::FrameEngine engine(regs, *tables, volume);
+    const int nx = regs.dims[0], ny = regs.dims[1];
+    if ((nx + P - 1) / P > kMaxSide || ny > kMaxSide) {
+      std::printf("%s: FAIL: %s is %dx%d, beyond the verilated banks\n", BENCH_NAME,
+                  view.name.c_str(), nx, ny);
+      return fail();
+    }
+
+    m.ap_rst_n = 0;
+    m.slice_TVALID = 0;
+    m.rays_TVALID = 0;
+    m.buffer_select = 1;
+    m.buffer_we = 0;
+    m.table_we = 0;
+    h.reset();
+    m.nx = nx, m.ny = ny;
+    m.front_to_back = regs.front_to_back;
+    m.termination_opacity = regs.termination_opacity;
+    const hw::ShaderRegisters& shader = regs.shader;
+    m.phong = shader.phong;
+    m.light_x = shader.light[0], m.light_y = shader.light[1], m.light_z = shader.light[2];
+    m.anisotropy_x = shader.anisotropy[0], m.anisotropy_y = shader.anisotropy[1];
+    m.anisotropy_z = shader.anisotropy[2];
+    m.fade_length = static_cast<std::uint64_t>(shader.fade_length);
+    for (const rtl::TableWrite& w : rtl::shader_table_writes(*tables)) {
+      m.table_we = 1, m.table_select = w.reflectance, m.table_address = w.address;
+      m.table_data = w.data;
+      h.tick();
+    }
+    m.table_we = 0;
+
+    // Every slice of the frame in processing order: its beats on the slice path and each PE's
+    // rays. The overlapped schedule of PE 0: a slice's rays run while the next slice loads.
+    std::deque<rtl::Words> beats_in;
+    std::vector<Slice> slices;
+    const long long load = static_cast<long long>((nx + P - 1) / P) * ny;
+    long long bound = kLatencyClocks + (shader.phong ? 2 * load : 0), last_rays = 0;
+    for (int step = 0; step < engine.regions(); ++step) {
+      const int region = engine.region_at(step);
+      const hw::RegionRegisters& r = regs.regions[region];
+      hw::AxisStepper sx(r.step_x), sy(r.step_y);
+      for (int n = 0; n < engine.slice_count(region); ++n) {
+        Slice s;
+        s.z = engine.slice_at(region, n);
+        s.rays.resize(P);
+        s.owned.resize(P);
+        if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
+        hw::SliceWork work;
+        hw::prepare_slice(r, sx, sy, f, s.z, work);
+        const std::uint16_t* v = volume.slice(s.z);
+        for (int y = 0; y < ny; ++y) {
+          for (int x0 = 0; x0 < nx; x0 += P) {
+            rtl::Words beat(words_of(16 * P), 0);
+            for (int p = 0; p < P && x0 + p < nx; ++p) {
+              put_bits(beat, 16 * p, {v[static_cast<std::size_t>(y) * nx + x0 + p]}, 16);
+            }
+            beats_in.push_back(beat);
+          }
+        }
+        for (int ky = work.y_first; ky <= work.y_last; ++ky) {
+          for (int kx = work.x_first; kx <= work.x_last; ++kx) {
+            const hw::AxisPosition& px = work.x[static_cast<std::size_t>(kx)];
+            const int owner = std::min(px.weighted >> f.weight_bits, nx - 2) % P;
+            const std::size_t ray = static_cast<std::size_t>(ky) * r.x.count + kx;
+            s.owned[owner].push_back(ray);
+            s.rays[owner].push_back(
+                ray_beat(px.weighted, work.y[static_cast<std::size_t>(ky)].weighted, false, ray));
+          }
+        }
+        for (auto& rays : s.rays) rays.push_back(ray_beat(0, 0, true, 0));
+        bound += std::max(load, last_rays) + kDrainClocks;
+        last_rays = static_cast<long long>(s.rays[0].size());
+        slices.push_back(std::move(s));
+      }
+    }
+    bound += last_rays;
+    // The stencil's z neighbours are the slices before and after in processing order: the
+    // frame must run through the volume's whole depth, one way.
+    const bool descending = slices.size() > 1 && slices[1].z < slices[0].z;
+    for (std::size_t k = 0; k < slices.size(); ++k) {
+      const int z = descending ? regs.dims[2] - 1 - static_cast<int>(k) : static_cast<int>(k);
+      if (slices.size() != static_cast<std::size_t>(regs.dims[2]) || slices[k].z != z) {
+        std::printf("%s: FAIL: %s: the frame's slices are not the volume's depth in order\n",
+                    BENCH_NAME, view.name.c_str());
+        return fail();
+      }
+    }
+    m.slices = static_cast<std::uint32_t>(slices.size());
+    m.descending = descending;
+
+    std::mt19937_64& rng = rng_;
+    std::uniform_real_distribution<double> coin(0, 1);
+    std::vector<std::deque<rtl::Words>> rays(P);
+    long long cycles = 0, done = 0;
+    auto slowest = [&] {
+      const rtl::Words d = rtl::read_port(m.slices_done, words_of(32 * P));
+      long long least = d[0];
+      for (int p = 1; p < P; ++p)
+        least = std::min<long long>(least, d[static_cast<std::size_t>(p)]);
+      return least;
+    };
+    // Clocks the array until every PE has done `target` slices, under random stalls.
+    auto run_until = [&](long long target) {
+      const long long limit = cycles + 4000000;
+      m.buffer_select = 0;
+      rtl::SimulationTimer timer(h.result);
+      rtl::Words ray_port(words_of(kRayWidth * P), 0);
+      while (slowest() < target) {
+        if (cycles > limit) return false;
+        m.slice_TVALID = !beats_in.empty() && coin(rng) < valid;
+        if (m.slice_TVALID) rtl::write_port(m.slice_TDATA, beats_in.front());
+        unsigned offered = 0;
+        for (int p = 0; p < P; ++p) {
+          if (rays[p].empty() || coin(rng) >= valid) continue;
+          offered |= 1u << p;
+          put_bits(ray_port, kRayWidth * p, rays[p].front(), kRayWidth);
+        }
+        m.rays_TVALID = offered;
+        rtl::write_port(m.rays_TDATA, ray_port);
+        m.eval();
+        const bool beat = m.slice_TVALID && m.slice_TREADY;
+        const unsigned taken = offered & m.rays_TREADY;
+        h.tick();
+        ++cycles;
+        if (beat) beats_in.pop_front();
+        for (int p = 0; p < P; ++p) {
+          if ((taken >> p) & 1u) rays[p].pop_front();
+        }
+      }
+      m.slice_TVALID = 0;
+      m.rays_TVALID = 0;
+      m.buffer_select = 1;
+      return true;
+    };
+    // The window into every PE's bank at once.
+    auto load_buffers = [&](const hw::RegionRegisters& r) {
+      const hw::Rgba16* buffer = engine.buffer();
+      const std::uint32_t* front = engine.in_front();
+      rtl::Words address(words_of(kRayBits * P), 0), data(words_of(kWordWidth * P), 0);
+      m.buffer_we = (1u << P) - 1;
+      for (std::size_t i = 0; i < static_cast<std::size_t>(r.x.count) * r.y.count; ++i) {
+        const rtl::Words word = buffer_word(buffer[i], front ? front[i] : 0);
+        for (int p = 0; p < P; ++p) {
+          put_bits(address, kRayBits * p, {static_cast<std::uint32_t>(i)}, kRayBits);
+          put_bits(data, kWordWidth * p, word, kWordWidth);
+        }
+        rtl::write_port(m.buffer_address, address);
+        rtl::write_port(m.buffer_wdata, data);
+        h.tick();
+      }
+      m.buffer_we = 0;
+    };
+    // Ray i of every PE's bank.
+    auto read_rays = [&](std::size_t i) {
+      rtl::Words address(words_of(kRayBits * P), 0);
+      for (int p = 0; p < P; ++p) {
+        put_bits(address, kRayBits * p, {static_cast<std::uint32_t>(i)}, kRayBits);
+      }
+      rtl::write_port(m.buffer_address, address);
+      h.tick();
+      m.eval();
+      return rtl::read_port(m.buffer_rdata, words_of(kWordWidth * P));
+    };
+    long long compared = 0, mismatches = 0;
+    // Every PE's ray `ray`: `want_of(p)` is what PE p must hold.
+    auto compare = [&](std::size_t ray, const auto& want_of, int z) {
+      const rtl::Words all = read_rays(ray);
+      for (int p = 0; p < P; ++p) {
+        ++compared;
+        const auto [want, what] = want_of(p);
+        const rtl::Words got = get_bits(all, kWordWidth * p, kWordWidth);
+        if (got == want) continue;
+        if (mismatches++ < 5) {
+          std::printf("%s: %s: PE %d's %s ray %zu after slice %d is %s, not %s\n", BENCH_NAME,
+                      view.name.c_str(), p, what, ray, z, hex(got).c_str(), hex(want).c_str());
+        }
+      }
+    };
+
+    std::size_t at = 0;
+    for (int step = 0; step < engine.regions(); ++step) {
+      const int region = engine.region_at(step);
+      const hw::RegionRegisters& r = regs.regions[region];
+      const std::size_t window = static_cast<std::size_t>(r.x.count) * r.y.count;
+      if (window > (std::size_t{1} << kRayBits)) {
+        std::printf("%s: FAIL: %s: a window of %zu rays is beyond the bank\n", BENCH_NAME,
+                    view.name.c_str(), window);
+        return fail();
+      }
+      engine.begin_region(region);
+      if (P == 1) load_buffers(r);
+      const std::size_t first = at;
+      hw::AxisStepper sx(r.step_x), sy(r.step_y);
+      for (int n = 0; n < engine.slice_count(region); ++n, ++at) {
+        Slice& s = slices[at];
+        hw::SliceWork work;
+        if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
+        hw::prepare_slice(r, sx, sy, f, s.z, work);
+        if (shader.phong) {
+          const std::size_t voxels = static_cast<std::size_t>(nx) * ny;
+          work.gx.resize(voxels);
+          work.gy.resize(voxels);
+          work.gz.resize(voxels);
+          hw::gradient_rows(volume, s.z, 0, ny, work);
+        }
+        if (P > 1) load_buffers(r);
+        const std::vector<hw::Rgba16> before(engine.buffer(), engine.buffer() + window);
+        engine.composite(work, 0, static_cast<int>(work.rows()));
+        for (int p = 0; p < P; ++p)
+          rays[p].insert(rays[p].end(), s.rays[p].begin(), s.rays[p].end());
+        if (P == 1) continue;
+        if (!run_until(++done)) return timeout(view);
+        const std::uint32_t* front = engine.in_front();
+        std::vector<int> owner(window, -1);
+        for (int p = 0; p < P; ++p) {
+          for (std::size_t ray : s.owned[p]) owner[ray] = p;
+        }
+        for (std::size_t ray = 0; ray < window; ++ray) {
+          const std::uint32_t in_front = front ? front[ray] : 0;
+          compare(
+              ray,
+              [&](int p) {
+                const bool own = owner[ray] == p;
+                return std::make_pair(
+                    buffer_word(own ? engine.buffer()[ray] : before[ray], in_front),
+                    own ? "owned" : "other");
+              },
+              s.z);
+        }
+      }
+      if (P == 1) {
+        done += static_cast<long long>(at - first);
+        if (!run_until(done)) return timeout(view);
+        const std::uint32_t* front = engine.in_front();
+        for (std::size_t ray = 0; ray < window; ++ray) {
+          const rtl::Words want = buffer_word(engine.buffer()[ray], front ? front[ray] : 0);
+          compare(
+              ray, [&](int) { return std::make_pair(want, "window"); }, slices[at - 1].z);
+        }
+      }
+      engine.end_region();
+    }
+    const rtl::Words links = rtl::read_port(m.link_words, words_of(64 * P));
+    long long link_words = 0;
+    for (int p = 0; p < P; ++p) {
+      link_words +=
+          static_cast<long long>(links[2 * p]) | (static_cast<long long>(links[2 * p + 1]) << 32);
+    }
+    // Every voxel crosses two links (one with Phong off) and every gradient one.
+    const long long voxels =
+        static_cast<long long>(nx) * ny * static_cast<long long>(slices.size());
+    const long long want_links = voxels * (shader.phong ? 3 : 1);
+    if (link_words != want_links) {
+      std::printf("%s: %s: %lld words crossed the ring, not %lld\n", BENCH_NAME, view.name.c_str(),
+                  link_words, want_links);
+      ++mismatches;
+    }
+    std::printf(
+        "%s: %s: %zu slices, %lld rays compared in %lld clocks, %lld words over the ring, "
+        "%lld mismatches\n",
+        BENCH_NAME, view.name.c_str(), slices.size(), compared, cycles, link_words, mismatches);
+    result_.beats += compared, result_.mismatches += mismatches;
+    result_.cycles += h.result.cycles, result_.seconds += h.result.seconds;
+    if (frame_cycles) *frame_cycles = cycles;
+    if (bound_cycles) *bound_cycles = bound;
+    return mismatches == 0;
+  }
+
+  rtl::BenchResult& result() { return result_; }
+
+ private:
+  bool fail() {
+    ++result_.mismatches;
+    return false;
+  }
+  bool timeout(const View& view) {
+    std::printf("%s: FAIL: %s: the array stopped (no slice done in 4M clocks)\n", BENCH_NAME,
+                view.name.c_str());
+    return fail();
+  }
+
+  rtl::BenchOptions options_;
+  std::mt19937_64 rng_;
+  rtl::BenchResult result_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const rtl::BenchOptions options = rtl::bench_options(argc, argv, BENCH_NAME);
+  std::printf("%s: %d PEs\n", BENCH_NAME, P);
+  ArrayBench bench(options);
+  std::vector<View> views;
+  SceneRequest checker;
+  checker.phantom = "checker:32";
+  views.push_back(
+      {"checker:32 paper view b2f, unshaded", checker, Order::kBackToFront, Shading::kNone});
+  views.push_back({"checker:32 paper view b2f", checker, Order::kBackToFront});
+  views.push_back({"checker:32 paper view f2b", checker, Order::kFrontToBack});
+  SceneRequest side = checker;
+  side.eye = Vec3{-20, 14, 12};
+  views.push_back({"checker:32 beyond -x f2b", side, Order::kFrontToBack});
+  const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
+  if (std::filesystem::exists(ch2)) {
+    SceneRequest mri;
+    mri.volume_path = ch2;
+    mri.crop = std::array<int, 6>{74, 92, 74, 32, 32, 32};
+    mri.eye = Vec3{15.5, 15.5, -10};
+    views.push_back({"Colin27 crop f2b", mri, Order::kFrontToBack});
+    views.push_back({"Colin27 crop b2f, unshaded", mri, Order::kBackToFront, Shading::kNone});
+  } else {
+    std::printf("%s: FAIL: %s missing (install mricron-data)\n", BENCH_NAME, ch2.c_str());
+    ++bench.result().mismatches;
+  }
+  bool ok = true;
+  for (const View& v : views) ok = bench.run_view(v, options.valid_probability) && ok;
+  // One PE streams whole regions: it must keep to the overlapped schedule.
+  if (P == 1) {
+    for (int shaded = 0; shaded < 2; ++shaded) {
+      long long cycles = 0, bound = 0;
+      ok = bench.run_view(views[static_cast<std::size_t>(shaded)], 1.0, &cycles, &bound) && ok;
+      std::printf("%s: %s without stalls: %lld clocks, bound %lld\n", BENCH_NAME,
+                  views[static_cast<std::size_t>(shaded)].name.c_str(), cycles, bound);
+      if (cycles > bound) {
+        std::printf("%s: FAIL: the column banks do not overlap loading with sampling\n",
+                    BENCH_NAME);
+        ++bench.result().mismatches;
+      }
+    }
+  }
+  return rtl::verdict(BENCH_NAME, bench.result()) == 0 && ok ? 0 : 1;
+}
