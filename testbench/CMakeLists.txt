@@ -13,7 +13,7 @@ set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge
 set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/bilinear.sv ${ERP_RTL_DIR}/gradient_filter.sv
                                ${ERP_RTL_DIR}/bank_memory.sv ${ERP_RTL_DIR}/gradient_unit.sv)
 set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
-                      ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv
+                      ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/ray_stepper.sv ${ERP_RTL_DIR}/ray_issuer.sv ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv
                       ${ERP_RTL_DIR}/compositor.sv)
 set(ERP_SUBMODULES_pe_array ${ERP_SUBMODULES_pe} ${ERP_RTL_DIR}/pe.sv ${ERP_RTL_DIR}/link_port.sv
                             ${ERP_RTL_DIR}/distributor.sv)

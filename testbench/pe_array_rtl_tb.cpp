@@ -1,9 +1,10 @@
-// The array's RTL (distributor, P PEs, the ring links of voxel columns and gradient planes)
-// against the golden FrameEngine over whole frames, shaded and unshaded, back to front and
-// front to back. The bench plays the slice path (each slice row by row, P voxels a beat), the
-// ray stepper (each PE's owned rays, slice by slice) and the compositing buffers' moves between
-// PEs and regions, which are not in the array yet: each region's window is loaded into every
-// PE's bank through its port.
+// The array's RTL (distributor, P PEs with their ray steppers, the ring links of voxel columns
+// and gradient planes) against the golden FrameEngine over whole frames, shaded and unshaded,
+// back to front and front to back. The bench writes the region registers, starts the frame
+// (ap_ctrl_hs) and plays the slice path (each slice row by row, P voxels a beat) and the
+// compositing buffers' moves between PEs and regions, which are not in the array yet: each
+// region's window is loaded into every PE's bank through its port, the slice barrier
+// (slices_allowed) holding the PEs while it is.
 //   P = 1: a region's slices stream back to back; the whole window is compared at its end.
 //   P > 1: the rays of other PEs change between slices (migration), so each slice starts from
 //          the golden buffer; after it, each PE's owned rays must equal the golden ones and the
@@ -29,11 +30,11 @@ using namespace erp;
 constexpr int P = ARRAY_P;
 constexpr int kRayBits = ARRAY_RAY_BITS;  // a buffer bank's address width (MAX_RAYS)
 constexpr int kMaxSide = ARRAY_MAX_SIDE;  // MAX_COLUMNS and MAX_ROWS as verilated
-constexpr int kRayWidth = 65 + kRayBits;
 constexpr int kWordWidth = 5 * hw::kDefaultFormats.accum_bits;
 // A slice's end waits for its last ray to leave the compositor; the first ray of a frame
 // crosses the whole pipeline; shaded, the stencil of slice 0 waits for slice 1 to arrive.
 constexpr long long kDrainClocks = 8, kLatencyClocks = 200;
+constexpr int kMaxRegions = 16;  // the region registers as verilated
 
 struct View {
   std::string name;
@@ -44,8 +45,7 @@ struct View {
 
 struct Slice {
   int z = 0;
-  std::vector<std::vector<rtl::Words>> rays;  // per PE: its rays, then the end beat
-  std::vector<std::vector<std::size_t>> owned;
+  std::vector<std::vector<std::size_t>> owned;  // per PE: the rays it owns
 };
 
 // Bits [at, at + width) of a packed port image.
@@ -77,15 +77,6 @@ std::string hex(const rtl::Words& w) {
     s += part;
   }
   return s;
-}
-
-rtl::Words ray_beat(std::int32_t x, std::int32_t y, bool end, std::size_t ray) {
-  rtl::Words w(words_of(kRayWidth), 0);
-  w[0] = static_cast<std::uint32_t>(x);
-  w[1] = static_cast<std::uint32_t>(y);
-  const std::uint64_t high = (end ? 1u : 0u) | (static_cast<std::uint64_t>(ray) << 1);
-  w[2] = static_cast<std::uint32_t>(high);
-  return w;
 }
 
 // A compositing-buffer word: r, g, b, a, then the opacity in front.
@@ -125,7 +116,9 @@ class ArrayBench {
 
     m.ap_rst_n = 0;
     m.slice_TVALID = 0;
-    m.rays_TVALID = 0;
+    m.ap_start = 0;
+    m.region_we = 0;
+    m.slices_allowed = 0;
     m.buffer_select = 1;
     m.buffer_we = 0;
     m.table_we = 0;
@@ -145,6 +138,36 @@ class ArrayBench {
       h.tick();
     }
     m.table_we = 0;
+    // The regions in processing order, as the PEs step them.
+    if (engine.regions() > kMaxRegions) {
+      std::printf("%s: FAIL: %s has %d regions, beyond the registers\n", BENCH_NAME,
+                  view.name.c_str(), engine.regions());
+      return fail();
+    }
+    m.regions = static_cast<std::uint32_t>(engine.regions());
+    for (int step = 0; step < engine.regions(); ++step) {
+      const hw::RegionRegisters& r = regs.regions[engine.region_at(step)];
+      const std::int64_t fields[11] = {engine.slice_count(engine.region_at(step)),
+                                       r.x.count,
+                                       r.y.count,
+                                       r.step_x.first_position,
+                                       r.step_x.first_spacing,
+                                       r.step_x.position_step,
+                                       r.step_x.spacing_step,
+                                       r.step_y.first_position,
+                                       r.step_y.first_spacing,
+                                       r.step_y.position_step,
+                                       r.step_y.spacing_step};
+      for (int field = 0; field < 11; ++field) {
+        m.region_we = 1, m.region_address = step, m.region_field = field;
+        m.region_data = static_cast<std::uint64_t>(fields[field]);
+        h.tick();
+      }
+    }
+    m.region_we = 0;
+    m.ap_start = 1;
+    h.tick();
+    m.ap_start = 0;
 
     // Every slice of the frame in processing order: its beats on the slice path and each PE's
     // rays. The overlapped schedule of PE 0: a slice's rays run while the next slice loads.
@@ -159,7 +182,6 @@ class ArrayBench {
       for (int n = 0; n < engine.slice_count(region); ++n) {
         Slice s;
         s.z = engine.slice_at(region, n);
-        s.rays.resize(P);
         s.owned.resize(P);
         if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
         hw::SliceWork work;
@@ -178,15 +200,11 @@ class ArrayBench {
           for (int kx = work.x_first; kx <= work.x_last; ++kx) {
             const hw::AxisPosition& px = work.x[static_cast<std::size_t>(kx)];
             const int owner = std::min(px.weighted >> f.weight_bits, nx - 2) % P;
-            const std::size_t ray = static_cast<std::size_t>(ky) * r.x.count + kx;
-            s.owned[owner].push_back(ray);
-            s.rays[owner].push_back(
-                ray_beat(px.weighted, work.y[static_cast<std::size_t>(ky)].weighted, false, ray));
+            s.owned[owner].push_back(static_cast<std::size_t>(ky) * r.x.count + kx);
           }
         }
-        for (auto& rays : s.rays) rays.push_back(ray_beat(0, 0, true, 0));
         bound += std::max(load, last_rays) + kDrainClocks;
-        last_rays = static_cast<long long>(s.rays[0].size());
+        last_rays = static_cast<long long>(s.owned[0].size()) + 1;  // and the end beat
         slices.push_back(std::move(s));
       }
     }
@@ -207,7 +225,6 @@ class ArrayBench {
 
     std::mt19937_64& rng = rng_;
     std::uniform_real_distribution<double> coin(0, 1);
-    std::vector<std::deque<rtl::Words>> rays(P);
     long long cycles = 0, done = 0;
     auto slowest = [&] {
       const rtl::Words d = rtl::read_port(m.slices_done, words_of(32 * P));
@@ -220,32 +237,19 @@ class ArrayBench {
     auto run_until = [&](long long target) {
       const long long limit = cycles + 4000000;
       m.buffer_select = 0;
+      m.slices_allowed = static_cast<std::uint32_t>(target);
       rtl::SimulationTimer timer(h.result);
-      rtl::Words ray_port(words_of(kRayWidth * P), 0);
       while (slowest() < target) {
         if (cycles > limit) return false;
         m.slice_TVALID = !beats_in.empty() && coin(rng) < valid;
         if (m.slice_TVALID) rtl::write_port(m.slice_TDATA, beats_in.front());
-        unsigned offered = 0;
-        for (int p = 0; p < P; ++p) {
-          if (rays[p].empty() || coin(rng) >= valid) continue;
-          offered |= 1u << p;
-          put_bits(ray_port, kRayWidth * p, rays[p].front(), kRayWidth);
-        }
-        m.rays_TVALID = offered;
-        rtl::write_port(m.rays_TDATA, ray_port);
         m.eval();
         const bool beat = m.slice_TVALID && m.slice_TREADY;
-        const unsigned taken = offered & m.rays_TREADY;
         h.tick();
         ++cycles;
         if (beat) beats_in.pop_front();
-        for (int p = 0; p < P; ++p) {
-          if ((taken >> p) & 1u) rays[p].pop_front();
-        }
       }
       m.slice_TVALID = 0;
-      m.rays_TVALID = 0;
       m.buffer_select = 1;
       return true;
     };
@@ -323,8 +327,6 @@ class ArrayBench {
         if (P > 1) load_buffers(r);
         const std::vector<hw::Rgba16> before(engine.buffer(), engine.buffer() + window);
         engine.composite(work, 0, static_cast<int>(work.rows()));
-        for (int p = 0; p < P; ++p)
-          rays[p].insert(rays[p].end(), s.rays[p].begin(), s.rays[p].end());
         if (P == 1) continue;
         if (!run_until(++done)) return timeout(view);
         const std::uint32_t* front = engine.in_front();
@@ -356,6 +358,12 @@ class ArrayBench {
         }
       }
       engine.end_region();
+    }
+    // The frame is done: ap_done was pulsed and the array is idle.
+    for (int i = 0; i < 4 && !m.ap_idle; ++i) h.tick();
+    if (!m.ap_idle) {
+      std::printf("%s: %s: the array is not idle after the frame\n", BENCH_NAME, view.name.c_str());
+      ++mismatches;
     }
     const rtl::Words links = rtl::read_port(m.link_words, words_of(64 * P));
     long long link_words = 0;

@@ -17,28 +17,33 @@ module gradient_filter #(
 );
   localparam int W = erp_formats_pkg::WEIGHT_BITS;
   localparam int Shift = 2 * W - erp_formats_pkg::GRADIENT_FRAC_BITS;
-  localparam logic signed [63:0] One = 64'sd1 <<< W;
-  localparam logic signed [63:0] Half = 64'sd1 <<< (Shift - 1);
+  localparam int X = G + W + 2;      // g * (1 - wx) + g' * wx, with its sign
+  localparam int Y = X + W + 2;      // and along y
+  localparam logic signed [Y-1:0] Half = Y'(1) <<< (Shift - 1);
 
-  logic signed [63:0] left, right, s1_wy;
-  assign right = $signed({{(63 - W) {1'b0}}, wx});
-  assign left  = One - right;
+  // Weights as signed numbers: 0 .. 2^W.
+  logic signed [W+1:0] left, right, s1_up, s1_down;
+  assign right = $signed({1'b0, wx});
+  assign left  = $signed({1'b0, (W + 1)'(1) << W}) - right;
   always_ff @(posedge ap_clk) begin
-    if (advance) s1_wy <= $signed({{(63 - W) {1'b0}}, wy});
+    if (advance) begin
+      s1_down <= $signed({1'b0, wy});
+      s1_up <= $signed({1'b0, (W + 1)'(1) << W}) - $signed({1'b0, wy});
+    end
   end
   for (genvar a = 0; a < 3; a++) begin : g_component
-    logic signed [63:0] top, bottom, s1_top, s1_bottom;
+    logic signed [X-1:0] top, bottom, s1_top, s1_bottom;
     /* verilator lint_off UNUSEDSIGNAL */  // the rounded sum fits 32 bits
-    logic signed [63:0] blend;
+    logic signed [Y-1:0] blend;
     /* verilator lint_on UNUSEDSIGNAL */
-    assign top = 64'($signed(g00[a*G+:G])) * left + 64'($signed(g10[a*G+:G])) * right;
-    assign bottom = 64'($signed(g01[a*G+:G])) * left + 64'($signed(g11[a*G+:G])) * right;
-    assign blend = (s1_top * (One - s1_wy) + s1_bottom * s1_wy + Half) >>> Shift;
+    assign top = X'($signed(g00[a*G+:G])) * X'(left) + X'($signed(g10[a*G+:G])) * X'(right);
+    assign bottom = X'($signed(g01[a*G+:G])) * X'(left) + X'($signed(g11[a*G+:G])) * X'(right);
+    assign blend = (Y'(s1_top) * Y'(s1_up) + Y'(s1_bottom) * Y'(s1_down) + Half) >>> Shift;
     always_ff @(posedge ap_clk) begin
       if (advance) begin
         s1_top <= top;
         s1_bottom <= bottom;
-        gradient[32*a+:32] <= blend[31:0];
+        gradient[32*a+:32] <= 32'(blend);
       end
     end
   end

@@ -1,7 +1,8 @@
-// One processing element: its column banks, gradient unit and the stages of its ray path,
-// chained by AXI4-Stream, around its compositing-buffer bank.
+// One processing element: its column banks, gradient unit, ray stepper and the stages of its
+// ray path, chained by AXI4-Stream, around its compositing-buffer bank.
 //   columns -> slice_store (column banks, gradient unit, gradient planes)
-//   rays -> slice_store's sampler (voxel and gradient filters) -> shader
+//   ray_issuer (two ray steppers, the in-volume window, this PE's rays)
+//        -> slice_store's sampler (voxel and gradient filters) -> shader
 //        -> join with the ray's partial from the buffer bank -> sample_gate
 //        -> compositor -> back into the buffer bank
 // A ray beat carries the ray's bank address; the address travels beside the samples in a
@@ -9,19 +10,23 @@
 // handshakes. The slice's end beat follows its rays through the queue: once every ray of the
 // slice is written back it counts the slice done, so the next slice never reads a partial that
 // is still in the compositor.
-// rays_TDATA: x position (bits 31:0), y position (63:32), end of slice (64), the ray's
-// compositing-buffer address above. Buffer words: r, g, b, a, then the opacity in front of the
-// region (front to back), ACCUM_BITS each, r in the low bits.
+// ap_start starts a frame; the PE is idle again once every slice it issued is written back.
+// Buffer words: r, g, b, a, then the opacity in front of the region (front to back),
+// ACCUM_BITS each, r in the low bits.
 module pe #(
     parameter int P = 1,
     parameter int ID = 0,
     parameter int MAX_COLUMNS = 256,
     parameter int MAX_ROWS = 256,
     parameter int MAX_RAYS = 65536,
+    parameter int MAX_WINDOW = 256,
+    parameter int MAX_REGIONS = 16,
     localparam int Gradient = erp_formats_pkg::VOXEL_BITS + 2
 ) (
     input  logic                                     ap_clk,
     input  logic                                     ap_rst_n,
+    input  logic                                     ap_start,
+    output logic                                     ap_idle,
     // registers
     input  logic [31:0]                              nx,
     input  logic [31:0]                              ny,
@@ -42,6 +47,12 @@ module pe #(
     input  logic                                     table_select,
     input  logic [15:0]                              table_address,
     input  logic [63:0]                              table_data,
+    input  logic [31:0]                              regions,
+    input  logic                                     region_we,
+    input  logic [$clog2(MAX_REGIONS)-1:0]           region_address,
+    input  logic [3:0]                               region_field,
+    input  logic [63:0]                              region_data,
+    input  logic [31:0]                              slices_allowed,
     // voxel columns: the distributor's share of this PE, and its neighbours' over the ring;
     // the right neighbour's gradient planes in, this PE's out to the left neighbour
     input  logic [15:0]                              own_TDATA,
@@ -59,10 +70,6 @@ module pe #(
     output logic [3*Gradient-1:0]                    gradients_TDATA,
     output logic                                     gradients_TVALID,
     input  logic                                     gradients_TREADY,
-    // the rays this PE owns, scanline by scanline, each slice closed by an end beat
-    input  logic [64+$clog2(MAX_RAYS):0]             rays_TDATA,
-    input  logic                                     rays_TVALID,
-    output logic                                     rays_TREADY,
     // the compositing-buffer bank, from outside while buffer_select is high (the PE idle)
     input  logic                                     buffer_select,
     input  logic                                     buffer_we,
@@ -74,6 +81,42 @@ module pe #(
   localparam int F = erp_formats_pkg::ACCUM_BITS;
   localparam int RA = $clog2(MAX_RAYS);
   localparam int InFlight = 64;  // at least the column banks' and the shader's stages
+
+  // ---------------------------------------------------------------- rays
+  // The rays this PE owns, scanline by scanline, each slice closed by an end beat: x position
+  // (bits 31:0), y position (63:32), end of slice (64), the ray's buffer address above.
+  logic [64+RA:0] rays_TDATA;
+  logic rays_TVALID, rays_TREADY, issuer_idle;
+  logic [31:0] issued;
+  /* verilator lint_off PINCONNECTEMPTY */
+  ray_issuer #(
+      .P(P),
+      .ID(ID),
+      .MAX_RAYS(MAX_RAYS),
+      .MAX_WINDOW(MAX_WINDOW),
+      .MAX_REGIONS(MAX_REGIONS)
+  ) issuer (
+      .ap_clk,
+      .ap_rst_n,
+      .ap_start,
+      .ap_done(),
+      .ap_idle(issuer_idle),
+      .ap_ready(),
+      .nx,
+      .ny,
+      .regions,
+      .region_we,
+      .region_address,
+      .region_field,
+      .region_data,
+      .slices_allowed,
+      .issued,
+      .rays_TDATA,
+      .rays_TVALID,
+      .rays_TREADY
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+  assign ap_idle = issuer_idle && slices_done == issued;
 
   // ---------------------------------------------------------------- column banks
   logic bank_ready, bank_valid, queue_room;

@@ -2,22 +2,29 @@
 // path delivers P voxels per clock; the distributor hands voxel x to PE x mod P and, over the
 // ring, to its neighbours either side, whose link ports line the columns up with their own;
 // each PE's gradient planes travel to its left neighbour the same way. Every link is one hop
-// between adjacent PEs (PE P - 1 and PE 0 are adjacent across the seam). The rays each PE owns
-// and its compositing-buffer bank are ports of the array here: the ray steppers, the migration
-// of ray columns between PEs and the resampler are not part of it yet.
+// between adjacent PEs (PE P - 1 and PE 0 are adjacent across the seam). Each PE steps its own
+// rays from the region registers, written into every PE at once. Control is ap_ctrl_hs: a frame
+// is done when every PE has written back every slice. `slices_allowed` is the slice barrier:
+// no PE issues a slice at or beyond it. The compositing-buffer banks are ports of the array
+// here: the migration of ray columns between PEs and the resampler are not part of it yet.
 // Per-PE ports are packed, PE p's field at p * width.
 module pe_array #(
     parameter int P = 2,
     parameter int MAX_COLUMNS = 256,
     parameter int MAX_ROWS = 256,
     parameter int MAX_RAYS = 65536,
+    parameter int MAX_WINDOW = 256,
+    parameter int MAX_REGIONS = 16,
     localparam int RA = $clog2(MAX_RAYS),
-    localparam int Ray = 65 + RA,
     localparam int Word = 5 * erp_formats_pkg::ACCUM_BITS,
     localparam int Gradient = 3 * (erp_formats_pkg::VOXEL_BITS + 2)
 ) (
     input  logic                 ap_clk,
     input  logic                 ap_rst_n,
+    input  logic                 ap_start,
+    output logic                 ap_done,
+    output logic                 ap_idle,
+    output logic                 ap_ready,
     // registers
     input  logic [31:0]          nx,
     input  logic [31:0]          ny,
@@ -37,14 +44,17 @@ module pe_array #(
     input  logic                 table_select,
     input  logic [15:0]          table_address,
     input  logic [63:0]          table_data,
+    input  logic [31:0]          regions,
+    input  logic                 region_we,
+    input  logic [$clog2(MAX_REGIONS)-1:0] region_address,
+    input  logic [3:0]           region_field,
+    input  logic [63:0]          region_data,
+    input  logic [31:0]          slices_allowed,
     // the slice path: P voxels of a row per beat
     input  logic [16*P-1:0]      slice_TDATA,
     input  logic                 slice_TVALID,
     output logic                 slice_TREADY,
-    // per PE: its rays, its buffer bank, its slices done and the words into it over the ring
-    input  logic [Ray*P-1:0]     rays_TDATA,
-    input  logic [P-1:0]         rays_TVALID,
-    output logic [P-1:0]         rays_TREADY,
+    // per PE: its buffer bank, its slices done and the words into it over the ring
     input  logic                 buffer_select,
     input  logic [P-1:0]         buffer_we,
     input  logic [RA*P-1:0]      buffer_address,
@@ -75,6 +85,22 @@ module pe_array #(
       .to_right_TVALID(to_right_valid),
       .to_right_TREADY(to_right_ready)
   );
+
+  // ap_ctrl_hs over the PEs: busy from ap_start until every PE is idle again.
+  logic [P-1:0] pe_idle;
+  logic busy;
+  assign ap_idle = !busy;
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) begin
+      busy <= 1'b0;
+      ap_done <= 1'b0;
+    end else begin
+      ap_done <= busy && !ap_start && &pe_idle;
+      if (ap_start && !busy) busy <= 1'b1;
+      else if (busy && &pe_idle) busy <= 1'b0;
+    end
+  end
+  assign ap_ready = ap_done;
 
   logic [Gradient-1:0] gradient[P];
   logic [P-1:0] gradient_valid, gradient_ready;
@@ -131,10 +157,14 @@ module pe_array #(
         .ID(p),
         .MAX_COLUMNS(MAX_COLUMNS),
         .MAX_ROWS(MAX_ROWS),
-        .MAX_RAYS(MAX_RAYS)
+        .MAX_RAYS(MAX_RAYS),
+        .MAX_WINDOW(MAX_WINDOW),
+        .MAX_REGIONS(MAX_REGIONS)
     ) element (
         .ap_clk,
         .ap_rst_n,
+        .ap_start,
+        .ap_idle(pe_idle[p]),
         .nx,
         .ny,
         .columns(columns_of(p)),
@@ -154,6 +184,12 @@ module pe_array #(
         .table_select,
         .table_address,
         .table_data,
+        .regions,
+        .region_we,
+        .region_address,
+        .region_field,
+        .region_data,
+        .slices_allowed,
         .own_TDATA(voxel[16*p+:16]),
         .own_TVALID(own_valid[p]),
         .own_TREADY(own_ready[p]),
@@ -169,9 +205,6 @@ module pe_array #(
         .gradients_TDATA(gradient[p]),
         .gradients_TVALID(gradient_valid[p]),
         .gradients_TREADY(gradient_ready[p]),
-        .rays_TDATA(rays_TDATA[Ray*p+:Ray]),
-        .rays_TVALID(rays_TVALID[p]),
-        .rays_TREADY(rays_TREADY[p]),
         .buffer_select,
         .buffer_we(buffer_we[p]),
         .buffer_address(buffer_address[RA*p+:RA]),

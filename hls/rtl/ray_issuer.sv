@@ -1,0 +1,316 @@
+// A PE's ray stepper and issue logic: per region, two ray steppers (x and y) step every window
+// ray's position slice by slice from the region's registers. As a slice's positions arrive the
+// in-volume run of each axis is found (the first in-volume position and the run after it) and
+// the window columns of the x run this PE owns (the footprint's base column, clamped to nx - 2,
+// mod P) are listed; then those rays leave scanline by scanline, one a clock, with their
+// compositing-buffer address, the slice closed by an end beat. Two buffers of each: the
+// steppers fill the next slice's while this one issues.
+// A slice issues only below `slices_allowed`, the array's slice barrier.
+// Region registers, written before ap_start, one field per write: 0 slices, 1 window columns,
+// 2 window rows, 3..6 the x stepper's first position, first spacing, position step and spacing
+// step, 7..10 the y stepper's. Regions run in the order written, 0 first.
+module ray_issuer #(
+    parameter int P = 1,
+    parameter int ID = 0,
+    parameter int MAX_RAYS = 65536,
+    parameter int MAX_WINDOW = 256,  // window rays along one axis
+    parameter int MAX_REGIONS = 16,
+    localparam int RA = $clog2(MAX_RAYS),
+    localparam int RG = $clog2(MAX_REGIONS)
+) (
+    input  logic          ap_clk,
+    input  logic          ap_rst_n,
+    input  logic          ap_start,
+    output logic          ap_done,
+    output logic          ap_idle,
+    output logic          ap_ready,
+    input  logic [31:0]   nx,
+    input  logic [31:0]   ny,
+    input  logic [31:0]   regions,
+    input  logic          region_we,
+    input  logic [RG-1:0] region_address,
+    input  logic [3:0]    region_field,
+    input  logic [63:0]   region_data,
+    input  logic [31:0]   slices_allowed,
+    output logic [31:0]   issued,  // slices issued this frame
+    output logic [64+RA:0] rays_TDATA,
+    output logic          rays_TVALID,
+    input  logic          rays_TREADY
+);
+  localparam int W = erp_formats_pkg::WEIGHT_BITS;
+  localparam int KW = $clog2(MAX_WINDOW);
+
+  // ---------------------------------------------------------------- region registers
+  logic [63:0] field[MAX_REGIONS][11];
+  always_ff @(posedge ap_clk) begin
+    if (region_we) field[region_address][region_field] <= region_data;
+  end
+
+  // ---------------------------------------------------------------- steppers
+  logic [31:0] region;  // the stepping region, in the order written
+  logic running, stepping;  // the frame; a region's steppers
+  logic x_done, y_done, x_started, y_started;
+  logic [31:0] region_slices, x_count, y_count;
+  logic start_steppers;
+  /* verilator lint_off UNUSEDSIGNAL */  // the position stream's pad bits
+  logic [39:0] x_position, y_position;
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic x_valid, y_valid, x_ready, y_ready;
+  /* verilator lint_off PINCONNECTEMPTY */
+  ray_stepper x_stepper (
+      .ap_clk,
+      .ap_rst_n,
+      .ap_start(start_steppers),
+      .ap_done(x_done),
+      .ap_idle(),
+      .ap_ready(),
+      .first_position(field[region[RG-1:0]][3]),
+      .first_spacing(field[region[RG-1:0]][4]),
+      .position_step(field[region[RG-1:0]][5]),
+      .spacing_step(field[region[RG-1:0]][6]),
+      .rays(x_count),
+      .voxels(nx),
+      .slices(region_slices),
+      .positions_TDATA(x_position),
+      .positions_TVALID(x_valid),
+      .positions_TREADY(x_ready)
+  );
+  ray_stepper y_stepper (
+      .ap_clk,
+      .ap_rst_n,
+      .ap_start(start_steppers),
+      .ap_done(y_done),
+      .ap_idle(),
+      .ap_ready(),
+      .first_position(field[region[RG-1:0]][7]),
+      .first_spacing(field[region[RG-1:0]][8]),
+      .position_step(field[region[RG-1:0]][9]),
+      .spacing_step(field[region[RG-1:0]][10]),
+      .rays(y_count),
+      .voxels(ny),
+      .slices(region_slices),
+      .positions_TDATA(y_position),
+      .positions_TVALID(y_valid),
+      .positions_TREADY(y_ready)
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+  assign region_slices = field[region[RG-1:0]][0][31:0];
+  assign x_count = field[region[RG-1:0]][1][31:0];
+  assign y_count = field[region[RG-1:0]][2][31:0];
+
+  // ---------------------------------------------------------------- collecting a slice
+  // Per buffer: the y positions, the x run's columns this PE owns (column, position), and each
+  // axis's in-volume run.
+  logic [31:0] y_positions[2][MAX_WINDOW];
+  logic [KW+31:0] own[2][MAX_WINDOW];
+  logic [31:0] own_count[2], owning;  // listed, and being listed
+  logic [1:0] full;                      // a buffer holds both axes of a slice
+  logic [31:0] y_first[2], y_last[2], count_x[2];
+  logic x_filled, y_filled;              // this axis of the buffer being filled is in
+  logic fill;                            // the buffer being filled
+  logic [31:0] x_at, y_at;               // the next position's index
+  logic x_found, x_open, y_found, y_open;
+  assign x_ready = !full[fill] && !x_filled;
+  assign y_ready = !full[fill] && !y_filled;
+  logic x_take, y_take;
+  assign x_take = x_valid && x_ready;
+  assign y_take = y_valid && y_ready;
+  // An in-volume position of the x run, and whether this PE owns its footprint's base column.
+  logic [31:0] base, owner;
+  logic x_owned;
+  always_comb begin
+    base = 32'($signed(x_position[31:0]) >>> W);
+    if (base > nx - 2) base = nx - 2;
+    owner = base % 32'(P);
+    x_owned = x_position[32] && (!x_found || x_open) && owner == 32'(ID);
+  end
+  always_ff @(posedge ap_clk) begin
+    if (x_take && x_owned) own[fill][owning[KW-1:0]] <= {x_at[KW-1:0], x_position[31:0]};
+    if (y_take) y_positions[fill][y_at[KW-1:0]] <= y_position[31:0];
+  end
+
+  // ---------------------------------------------------------------- issuing
+  logic issue;       // the buffer being issued
+  logic [31:0] frame_slices, total_slices;
+  always_comb begin
+    total_slices = 0;
+    for (int r = 0; r < MAX_REGIONS; r++) begin
+      if (32'(r) < regions) total_slices = total_slices + field[r][0][31:0];
+    end
+  end
+  logic active;      // issuing the rays of buffer `issue`
+  logic [31:0] at, ky, row_address;  // the own-list entry and row being read
+  logic [31:0] y_here;  // stage 1: the ray's y position
+  logic s1_valid;    // stage 1: an own-list entry read, the row's address
+  logic [KW+31:0] s1_entry;
+  logic [31:0] s1_row;
+  logic [64+RA:0] queue_head;
+  logic [3:0] queued;
+  logic push, last_pushed;
+  logic [64+RA:0] push_data;
+  fifo #(
+      .WIDTH(65 + RA),
+      .DEPTH(8)
+  ) out (
+      .ap_clk,
+      .ap_rst_n,
+      .push,
+      .data(push_data),
+      .pop(rays_TVALID && rays_TREADY),
+      .head(queue_head),
+      .count(queued)
+  );
+  assign rays_TDATA = queue_head;
+  assign rays_TVALID = queued != 0;
+  logic room;
+  assign room = 4'(queued) + 4'(s1_valid) < 4'd6;
+  logic window_empty;
+  assign window_empty = own_count[issue] == 0 || y_last[issue] < y_first[issue];
+  logic read_x;  // stage 0: read the positions of ray (kx, ky)
+  assign read_x = active && room && !last_pushed;
+  logic [64:0] end_beat;
+  assign end_beat = {1'b1, 64'd0};
+  always_comb begin
+    push = 1'b0;
+    push_data = '0;
+    if (s1_valid) begin
+      push = 1'b1;
+      push_data = {RA'(s1_row + 32'(s1_entry[32+:KW])), 1'b0, y_here, s1_entry[31:0]};
+    end else if (active && last_pushed && !s1_valid && room) begin
+      push = 1'b1;
+      push_data = {{RA{1'b0}}, end_beat};
+    end
+  end
+  always_ff @(posedge ap_clk) begin
+    if (read_x) begin
+      s1_entry <= own[issue][at[KW-1:0]];
+      y_here <= y_positions[issue][ky[KW-1:0]];
+      s1_row <= row_address;
+    end
+  end
+
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) begin
+      running <= 1'b0;
+      stepping <= 1'b0;
+      start_steppers <= 1'b0;
+      x_started <= 1'b0;
+      y_started <= 1'b0;
+      full <= 2'b00;
+      fill <= 1'b0;
+      x_filled <= 1'b0;
+      y_filled <= 1'b0;
+      issue <= 1'b0;
+      active <= 1'b0;
+      s1_valid <= 1'b0;
+      ap_done <= 1'b0;
+      ap_ready <= 1'b0;
+    end else begin
+      ap_done <= 1'b0;
+      ap_ready <= 1'b0;
+      start_steppers <= 1'b0;
+      // Frame: regions one after another, each once both steppers are done with the last.
+      if (!running && ap_start) begin
+        running <= 1'b1;
+        region <= 0;
+        issued <= 0;
+        frame_slices <= total_slices;
+      end
+      if (running && !stepping && region < regions && !start_steppers) begin
+        stepping <= 1'b1;
+        start_steppers <= 1'b1;
+        x_started <= 1'b1;
+        y_started <= 1'b1;
+      end
+      if (x_done) x_started <= 1'b0;
+      if (y_done) y_started <= 1'b0;
+      // The next region's counts apply once the last slice of this one is collected.
+      if (stepping && !start_steppers && !x_started && !y_started && !x_valid && !y_valid &&
+          !x_filled && !y_filled) begin
+        stepping <= 1'b0;
+        region <= region + 1;
+      end
+      // Collecting: each axis's positions and in-volume run.
+      if (x_take) begin
+        if (x_position[32] && !x_found) begin
+          x_found <= 1'b1;
+          x_open <= 1'b1;
+        end else if (!x_position[32]) begin
+          x_open <= 1'b0;
+        end
+        if (x_owned) owning <= owning + 1;
+        if (x_at + 1 == x_count) x_filled <= 1'b1;
+        x_at <= x_at + 1;
+      end
+      if (y_take) begin
+        if (y_position[32] && !y_found) begin
+          y_found <= 1'b1;
+          y_open <= 1'b1;
+          y_first[fill] <= y_at;
+          y_last[fill] <= y_at;
+        end else if (y_position[32] && y_open) begin
+          y_last[fill] <= y_at;
+        end else if (!y_position[32]) begin
+          y_open <= 1'b0;
+        end
+        if (y_at + 1 == y_count) y_filled <= 1'b1;
+        y_at <= y_at + 1;
+      end
+      if (x_filled && y_filled) begin
+        full[fill] <= 1'b1;
+        count_x[fill] <= x_count;
+        own_count[fill] <= owning;
+        if (!y_found) begin
+          y_first[fill] <= 1;
+          y_last[fill] <= 0;
+        end
+        fill <= !fill;
+        x_filled <= 1'b0;
+        y_filled <= 1'b0;
+      end
+      if ((x_filled && y_filled) || !running) begin
+        x_at <= 0;
+        y_at <= 0;
+        owning <= 0;
+        x_found <= 1'b0;
+        x_open <= 1'b0;
+        y_found <= 1'b0;
+        y_open <= 1'b0;
+      end
+      // Issuing: row by row through the window, then the end beat.
+      if (!active && full[issue] && issued < slices_allowed) begin
+        active <= 1'b1;
+        at <= 0;
+        ky <= y_first[issue];
+        row_address <= y_first[issue] * count_x[issue];
+        last_pushed <= window_empty;
+      end
+      s1_valid <= read_x;
+      if (read_x) begin
+        if (at + 1 == own_count[issue]) begin
+          at <= 0;
+          if (ky == y_last[issue]) begin
+            last_pushed <= 1'b1;
+          end else begin
+            ky <= ky + 1;
+            row_address <= row_address + count_x[issue];
+          end
+        end else begin
+          at <= at + 1;
+        end
+      end
+      if (active && last_pushed && !s1_valid && room) begin
+        active <= 1'b0;
+        full[issue] <= 1'b0;
+        issue <= !issue;
+        issued <= issued + 1;
+        if (issued + 1 == frame_slices) begin
+          running <= 1'b0;
+          ap_done <= 1'b1;
+          ap_ready <= 1'b1;
+        end
+      end
+    end
+  end
+  assign ap_idle = !running;
+endmodule
