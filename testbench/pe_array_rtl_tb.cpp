@@ -1,14 +1,13 @@
-// The array's RTL (distributor, P PEs with their ray steppers, the ring links of voxel columns
-// and gradient planes) against the golden FrameEngine over whole frames, shaded and unshaded,
-// back to front and front to back. The bench writes the region registers, starts the frame
-// (ap_ctrl_hs) and plays the slice path (each slice row by row, P voxels a beat) and the
-// compositing buffers' moves between PEs and regions, which are not in the array yet: each
-// region's window is loaded into every PE's bank through its port, the slice barrier
-// (slices_allowed) holding the PEs while it is.
-//   P = 1: a region's slices stream back to back; the whole window is compared at its end.
-//   P > 1: the rays of other PEs change between slices (migration), so each slice starts from
-//          the golden buffer; after it, each PE's owned rays must equal the golden ones and the
-//          rest must come back untouched.
+// The array's RTL (distributor, P PEs with their ray steppers, the ring links of voxel columns,
+// gradient planes and migrating ray columns) against the golden FrameEngine over whole frames,
+// shaded and unshaded, back to front and front to back. The bench writes the region registers,
+// starts the frame (ap_ctrl_hs) and plays the slice path (each slice row by row, P voxels a
+// beat). The resampler between regions is not in the array yet: at each region's start the
+// bench loads the golden window into every PE's buffer bank through its port, the slice
+// barrier (slices_allowed) holding the PEs meanwhile. Within a region the slices stream back to
+// back and the PEs move the ray columns that change owner between slices themselves, over one
+// hop or several. At the region's end every window ray must equal the golden one in the PE that
+// owns its column on the last slice.
 // Then, without stalls, one PE must keep to the overlapped schedule: per slice max(load, rays)
 // and a few clocks of drain, so the column banks' slots hide the load and the gradient unit.
 #include <algorithm>
@@ -283,12 +282,13 @@ class ArrayBench {
       return rtl::read_port(m.buffer_rdata, words_of(kWordWidth * P));
     };
     long long compared = 0, mismatches = 0;
-    // Every PE's ray `ray`: `want_of(p)` is what PE p must hold.
+    // Every PE's ray `ray`: `want_of(p)` is what PE p must hold (nothing: anything).
     auto compare = [&](std::size_t ray, const auto& want_of, int z) {
       const rtl::Words all = read_rays(ray);
       for (int p = 0; p < P; ++p) {
-        ++compared;
         const auto [want, what] = want_of(p);
+        if (want.empty()) continue;  // not this PE's ray
+        ++compared;
         const rtl::Words got = get_bits(all, kWordWidth * p, kWordWidth);
         if (got == want) continue;
         if (mismatches++ < 5) {
@@ -309,8 +309,9 @@ class ArrayBench {
         return fail();
       }
       engine.begin_region(region);
-      if (P == 1) load_buffers(r);
+      load_buffers(r);
       const std::size_t first = at;
+      std::vector<int> last_owner(static_cast<std::size_t>(r.x.count), 0);
       hw::AxisStepper sx(r.step_x), sy(r.step_y);
       for (int n = 0; n < engine.slice_count(region); ++n, ++at) {
         Slice& s = slices[at];
@@ -324,38 +325,35 @@ class ArrayBench {
           work.gz.resize(voxels);
           hw::gradient_rows(volume, s.z, 0, ny, work);
         }
-        if (P > 1) load_buffers(r);
-        const std::vector<hw::Rgba16> before(engine.buffer(), engine.buffer() + window);
         engine.composite(work, 0, static_cast<int>(work.rows()));
-        if (P == 1) continue;
-        if (!run_until(++done)) return timeout(view);
-        const std::uint32_t* front = engine.in_front();
-        std::vector<int> owner(window, -1);
-        for (int p = 0; p < P; ++p) {
-          for (std::size_t ray : s.owned[p]) owner[ray] = p;
-        }
-        for (std::size_t ray = 0; ray < window; ++ray) {
-          const std::uint32_t in_front = front ? front[ray] : 0;
-          compare(
-              ray,
-              [&](int p) {
-                const bool own = owner[ray] == p;
-                return std::make_pair(
-                    buffer_word(own ? engine.buffer()[ray] : before[ray], in_front),
-                    own ? "owned" : "other");
-              },
-              s.z);
+        // Whole columns belong to the PE of their footprint's base column; outside the volume
+        // the interleave simply continues.
+        for (int kx = 0; kx < r.x.count; ++kx) {
+          const hw::AxisPosition& px = work.x[static_cast<std::size_t>(kx)];
+          int base = px.weighted >> f.weight_bits;
+          if (px.in_volume) base = std::min(base, nx - 2);
+          last_owner[static_cast<std::size_t>(kx)] = ((base % P) + P) % P;
         }
       }
-      if (P == 1) {
-        done += static_cast<long long>(at - first);
-        if (!run_until(done)) return timeout(view);
-        const std::uint32_t* front = engine.in_front();
-        for (std::size_t ray = 0; ray < window; ++ray) {
-          const rtl::Words want = buffer_word(engine.buffer()[ray], front ? front[ray] : 0);
-          compare(
-              ray, [&](int) { return std::make_pair(want, "window"); }, slices[at - 1].z);
+      done += static_cast<long long>(at - first);
+      if (!run_until(done)) {
+        // Where each PE stands: slices done, and columns that had to move past a neighbour.
+        const rtl::Words d = rtl::read_port(m.slices_done, words_of(32 * P));
+        const rtl::Words far = rtl::read_port(m.far_migrations, words_of(32 * P));
+        for (int p = 0; p < P; ++p) {
+          std::printf("%s: %s: PE %d stopped after %u slices, %u columns past a neighbour\n",
+                      BENCH_NAME, view.name.c_str(), p, d[static_cast<std::size_t>(p)],
+                      far[static_cast<std::size_t>(p)]);
         }
+        return timeout(view);
+      }
+      const std::uint32_t* front = engine.in_front();
+      for (std::size_t ray = 0; ray < window; ++ray) {
+        const int owner = last_owner[ray % static_cast<std::size_t>(r.x.count)];
+        const rtl::Words want = buffer_word(engine.buffer()[ray], front ? front[ray] : 0);
+        compare(
+            ray, [&](int p) { return std::make_pair(p == owner ? want : rtl::Words{}, "owned"); },
+            slices[at - 1].z);
       }
       engine.end_region();
     }
@@ -365,6 +363,10 @@ class ArrayBench {
       std::printf("%s: %s: the array is not idle after the frame\n", BENCH_NAME, view.name.c_str());
       ++mismatches;
     }
+    // Columns whose next owner is not a neighbour cross several links.
+    const rtl::Words far = rtl::read_port(m.far_migrations, words_of(32 * P));
+    long long far_columns = 0;
+    for (int p = 0; p < P; ++p) far_columns += far[static_cast<std::size_t>(p)];
     const rtl::Words links = rtl::read_port(m.link_words, words_of(64 * P));
     long long link_words = 0;
     for (int p = 0; p < P; ++p) {
@@ -382,8 +384,9 @@ class ArrayBench {
     }
     std::printf(
         "%s: %s: %zu slices, %lld rays compared in %lld clocks, %lld words over the ring, "
-        "%lld mismatches\n",
-        BENCH_NAME, view.name.c_str(), slices.size(), compared, cycles, link_words, mismatches);
+        "%lld columns moved past a neighbour, %lld mismatches\n",
+        BENCH_NAME, view.name.c_str(), slices.size(), compared, cycles, link_words, far_columns,
+        mismatches);
     result_.beats += compared, result_.mismatches += mismatches;
     result_.cycles += h.result.cycles, result_.seconds += h.result.seconds;
     if (frame_cycles) *frame_cycles = cycles;

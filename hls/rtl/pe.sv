@@ -21,7 +21,8 @@ module pe #(
     parameter int MAX_RAYS = 65536,
     parameter int MAX_WINDOW = 256,
     parameter int MAX_REGIONS = 16,
-    localparam int Gradient = erp_formats_pkg::VOXEL_BITS + 2
+    localparam int Gradient = erp_formats_pkg::VOXEL_BITS + 2,
+    localparam int Migration = 9 + $clog2(MAX_RAYS) + 5 * erp_formats_pkg::ACCUM_BITS
 ) (
     input  logic                                     ap_clk,
     input  logic                                     ap_rst_n,
@@ -53,6 +54,8 @@ module pe #(
     input  logic [3:0]                               region_field,
     input  logic [63:0]                              region_data,
     input  logic [31:0]                              slices_allowed,
+    output logic                                     ready,  // for the slice barrier
+    input  logic                                     go,
     // voxel columns: the distributor's share of this PE, and its neighbours' over the ring;
     // the right neighbour's gradient planes in, this PE's out to the left neighbour
     input  logic [15:0]                              own_TDATA,
@@ -76,7 +79,22 @@ module pe #(
     input  logic [$clog2(MAX_RAYS)-1:0]              buffer_address,
     input  logic [5*erp_formats_pkg::ACCUM_BITS-1:0] buffer_wdata,
     output logic [5*erp_formats_pkg::ACCUM_BITS-1:0] buffer_rdata,
-    output logic [31:0]                              slices_done
+    output logic [31:0]                              slices_done,
+    // ray columns that change owner between slices, to and from the neighbours: the parity of
+    // the slice they move into, the PE they move to, the ray's buffer address, then its word
+    output logic [Migration-1:0]                     to_left_TDATA,
+    output logic                                     to_left_TVALID,
+    input  logic                                     to_left_TREADY,
+    output logic [Migration-1:0]                     to_right_TDATA,
+    output logic                                     to_right_TVALID,
+    input  logic                                     to_right_TREADY,
+    input  logic [Migration-1:0]                     from_left_TDATA,
+    input  logic                                     from_left_TVALID,
+    output logic                                     from_left_TREADY,
+    input  logic [Migration-1:0]                     from_right_TDATA,
+    input  logic                                     from_right_TVALID,
+    output logic                                     from_right_TREADY,
+    output logic [31:0]                              far_migrations
 );
   localparam int F = erp_formats_pkg::ACCUM_BITS;
   localparam int RA = $clog2(MAX_RAYS);
@@ -88,6 +106,10 @@ module pe #(
   logic [64+RA:0] rays_TDATA;
   logic rays_TVALID, rays_TREADY, issuer_idle;
   logic [31:0] issued;
+  logic [$clog2(MAX_WINDOW)+8:0] leave;
+  logic leave_valid, leave_ready, sender_idle;
+  logic [31:0] window_columns, window_rows, received;
+  logic issuing;
   /* verilator lint_off PINCONNECTEMPTY */
   ray_issuer #(
       .P(P),
@@ -111,6 +133,17 @@ module pe #(
       .region_data,
       .slices_allowed,
       .issued,
+      .leave_TDATA(leave),
+      .leave_TVALID(leave_valid),
+      .leave_TREADY(leave_ready),
+      .window_columns,
+      .window_rows,
+      .sender_idle,
+      .received,
+      .far_migrations,
+      .issuing,
+      .ready,
+      .go,
       .rays_TDATA,
       .rays_TVALID,
       .rays_TREADY
@@ -219,7 +252,7 @@ module pe #(
   logic [RA-1:0] read_address, write_address;
   logic write_enable;
   logic [5*F-1:0] write_data;
-  assign read_address = buffer_select ? buffer_address : ray_head[RA:1];
+  assign read_address = buffer_select ? buffer_address : sending ? send_address : ray_head[RA:1];
   always_ff @(posedge ap_clk) begin
     partial <= buffer[read_address];
     if (write_enable) buffer[write_address] <= write_data;
@@ -280,9 +313,126 @@ module pe #(
       .head(pending),
       .count(compositing)
   );
-  assign write_enable = buffer_select ? buffer_we : composited_valid && pending[0];
-  assign write_address = buffer_select ? buffer_address : pending[RA+F:F+1];
-  assign write_data = buffer_select ? buffer_wdata : {pending[F:1], composited};
+  assign write_enable = buffer_select ? buffer_we : arrival || (composited_valid && pending[0]);
+  assign write_address = buffer_select ? buffer_address :
+      arrival ? arrival_word[5*F+:RA] : pending[RA+F:F+1];
+  assign write_data = buffer_select ? buffer_wdata :
+      arrival ? arrival_word[5*F-1:0] : {pending[F:1], composited};
+
+  // ---------------------------------------------------------------- migration
+  // Once every slice issued is written back, the columns leaving are read out of the bank,
+  // row by row, towards the PE that owns them next; the columns arriving are written in, and
+  // words for PEs further on are passed along the way they were going.
+  localparam int KW = $clog2(MAX_WINDOW);
+  logic quiet;  // between slices: every ray issued is written back
+  assign quiet = !issuing && slices_done == issued && !buffer_select;
+  logic send_busy, send_right, read_valid, read_right, sending;
+  logic [7:0] send_to, read_to;
+  logic [31:0] send_row, send_base;
+  logic [RA-1:0] send_address, read_ray;
+  logic [Migration:0] out_head;
+  logic [2:0] out_count;
+  assign leave_ready = !send_busy && quiet;
+  assign sending = send_busy && out_count + 3'(read_valid) < 3'd3;
+  assign send_address = RA'(send_base);
+  assign sender_idle = !send_busy && !read_valid && out_count == 0;
+  fifo #(
+      .WIDTH(Migration + 1),
+      .DEPTH(4)
+  ) departing (
+      .ap_clk,
+      .ap_rst_n,
+      .push(read_valid),
+      .data({read_right, issued[0], read_to, read_ray, partial}),
+      .pop(own_left || own_right),
+      .head(out_head),
+      .count(out_count)
+  );
+  // Words passing through, one queue per direction; they go before this PE's own.
+  logic [Migration-1:0] pass_right_head, pass_left_head;
+  logic [1:0] pass_right_count, pass_left_count;
+  logic left_through, right_through;  // an input word for a PE further on
+  assign left_through = from_left_TVALID && from_left_TDATA[5*F+RA+:8] != 8'(ID);
+  assign right_through = from_right_TVALID && from_right_TDATA[5*F+RA+:8] != 8'(ID);
+  logic pass_right_pop, pass_left_pop, own_right, own_left;
+  assign pass_right_pop = pass_right_count != 0 && to_right_TREADY;
+  assign pass_left_pop = pass_left_count != 0 && to_left_TREADY;
+  assign own_right = out_count != 0 && out_head[Migration] && pass_right_count == 0 &&
+      to_right_TREADY;
+  assign own_left = out_count != 0 && !out_head[Migration] && pass_left_count == 0 &&
+      to_left_TREADY;
+  fifo #(
+      .WIDTH(Migration),
+      .DEPTH(2)
+  ) passing_right (
+      .ap_clk,
+      .ap_rst_n,
+      .push(left_through && pass_right_count < 2),
+      .data(from_left_TDATA),
+      .pop(pass_right_pop),
+      .head(pass_right_head),
+      .count(pass_right_count)
+  );
+  fifo #(
+      .WIDTH(Migration),
+      .DEPTH(2)
+  ) passing_left (
+      .ap_clk,
+      .ap_rst_n,
+      .push(right_through && pass_left_count < 2),
+      .data(from_right_TDATA),
+      .pop(pass_left_pop),
+      .head(pass_left_head),
+      .count(pass_left_count)
+  );
+  assign to_right_TVALID = pass_right_count != 0 || (out_count != 0 && out_head[Migration]);
+  assign to_left_TVALID = pass_left_count != 0 || (out_count != 0 && !out_head[Migration]);
+  assign to_right_TDATA = pass_right_count != 0 ? pass_right_head : out_head[Migration-1:0];
+  assign to_left_TDATA = pass_left_count != 0 ? pass_left_head : out_head[Migration-1:0];
+  logic arrival;
+  /* verilator lint_off UNUSEDSIGNAL */  // the parity and the destination were checked
+  logic [Migration-1:0] arrival_word;
+  /* verilator lint_on UNUSEDSIGNAL */
+  // Only the columns moving into this PE's next slice: a PE ahead may already send the next
+  // transition's.
+  logic left_now, right_now;
+  assign left_now = from_left_TVALID && !left_through && from_left_TDATA[Migration-1] == issued[0];
+  assign right_now = from_right_TVALID && !right_through &&
+      from_right_TDATA[Migration-1] == issued[0];
+  assign from_left_TREADY = left_through ? pass_right_count < 2 :
+      quiet && from_left_TDATA[Migration-1] == issued[0];
+  assign from_right_TREADY = right_through ? pass_left_count < 2 :
+      quiet && !left_now && from_right_TDATA[Migration-1] == issued[0];
+  assign arrival = quiet && (left_now || right_now);
+  assign arrival_word = left_now ? from_left_TDATA : from_right_TDATA;
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) begin
+      send_busy <= 1'b0;
+      read_valid <= 1'b0;
+      received <= 0;
+    end else begin
+      if (ap_start && issuer_idle) received <= 0;
+      else if (arrival) received <= received + 1;
+      read_valid <= sending;
+      if (leave_valid && leave_ready) begin
+        send_busy <= 1'b1;
+        send_right <= leave[KW+8];
+        send_to <= leave[KW+:8];
+        send_row <= 0;
+        send_base <= 32'(leave[KW-1:0]);
+      end
+      if (sending) begin
+        send_row <= send_row + 1;
+        send_base <= send_base + window_columns;
+        if (send_row + 1 == window_rows) send_busy <= 1'b0;
+      end
+    end
+    if (sending) begin
+      read_ray <= send_address;
+      read_right <= send_right;
+      read_to <= send_to;
+    end
+  end
   assign tail_busy = j1_valid || gated_valid || compositing != 0;
 
   always_ff @(posedge ap_clk) begin

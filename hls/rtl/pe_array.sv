@@ -6,7 +6,8 @@
 // rays from the region registers, written into every PE at once. Control is ap_ctrl_hs: a frame
 // is done when every PE has written back every slice. `slices_allowed` is the slice barrier:
 // no PE issues a slice at or beyond it. The compositing-buffer banks are ports of the array
-// here: the migration of ray columns between PEs and the resampler are not part of it yet.
+// here, and between slices of a region the ray columns that change owner move over the ring
+// to the neighbour that owns them next; the resampler between regions is not part of it yet.
 // Per-PE ports are packed, PE p's field at p * width.
 module pe_array #(
     parameter int P = 2,
@@ -17,7 +18,8 @@ module pe_array #(
     parameter int MAX_REGIONS = 16,
     localparam int RA = $clog2(MAX_RAYS),
     localparam int Word = 5 * erp_formats_pkg::ACCUM_BITS,
-    localparam int Gradient = 3 * (erp_formats_pkg::VOXEL_BITS + 2)
+    localparam int Gradient = 3 * (erp_formats_pkg::VOXEL_BITS + 2),
+    localparam int Migration = 9 + RA + Word
 ) (
     input  logic                 ap_clk,
     input  logic                 ap_rst_n,
@@ -61,7 +63,8 @@ module pe_array #(
     input  logic [Word*P-1:0]    buffer_wdata,
     output logic [Word*P-1:0]    buffer_rdata,
     output logic [32*P-1:0]      slices_done,
-    output logic [64*P-1:0]      link_words
+    output logic [64*P-1:0]      link_words,
+    output logic [32*P-1:0]      far_migrations
 );
   function automatic logic [31:0] columns_of(input int p);
     columns_of = (nx - 32'(p) + 32'(P) - 1) / 32'(P);
@@ -87,7 +90,7 @@ module pe_array #(
   );
 
   // ap_ctrl_hs over the PEs: busy from ap_start until every PE is idle again.
-  logic [P-1:0] pe_idle;
+  logic [P-1:0] pe_idle, pe_ready;  // every PE starts each slice together
   logic busy;
   assign ap_idle = !busy;
   always_ff @(posedge ap_clk) begin
@@ -102,6 +105,8 @@ module pe_array #(
   end
   assign ap_ready = ap_done;
 
+  logic [Migration-1:0] to_left[P], to_right[P];
+  logic [P-1:0] to_left_valid_m, to_left_ready_m, to_right_valid_m, to_right_ready_m;
   logic [Gradient-1:0] gradient[P];
   logic [P-1:0] gradient_valid, gradient_ready;
   for (genvar p = 0; p < P; p++) begin : g_pe
@@ -190,6 +195,8 @@ module pe_array #(
         .region_field,
         .region_data,
         .slices_allowed,
+        .ready(pe_ready[p]),
+        .go(&pe_ready),
         .own_TDATA(voxel[16*p+:16]),
         .own_TVALID(own_valid[p]),
         .own_TREADY(own_ready[p]),
@@ -210,7 +217,21 @@ module pe_array #(
         .buffer_address(buffer_address[RA*p+:RA]),
         .buffer_wdata(buffer_wdata[Word*p+:Word]),
         .buffer_rdata(buffer_rdata[Word*p+:Word]),
-        .slices_done(slices_done[32*p+:32])
+        .slices_done(slices_done[32*p+:32]),
+        .to_left_TDATA(to_left[p]),
+        .to_left_TVALID(to_left_valid_m[p]),
+        .to_left_TREADY(to_left_ready_m[p]),
+        .to_right_TDATA(to_right[p]),
+        .to_right_TVALID(to_right_valid_m[p]),
+        .to_right_TREADY(to_right_ready_m[p]),
+        // the left neighbour's rightward columns, the right neighbour's leftward ones
+        .from_left_TDATA(to_right[Left]),
+        .from_left_TVALID(to_right_valid_m[Left]),
+        .from_left_TREADY(to_right_ready_m[Left]),
+        .from_right_TDATA(to_left[Right]),
+        .from_right_TVALID(to_left_valid_m[Right]),
+        .from_right_TREADY(to_left_ready_m[Right]),
+        .far_migrations(far_migrations[32*p+:32])
     );
   end
 endmodule

@@ -5,7 +5,13 @@
 // mod P) are listed; then those rays leave scanline by scanline, one a clock, with their
 // compositing-buffer address, the slice closed by an end beat. Two buffers of each: the
 // steppers fill the next slice's while this one issues.
-// A slice issues only below `slices_allowed`, the array's slice barrier.
+// A slice issues only below `slices_allowed`, and on every PE together: `ready` says this PE
+// could start its next slice, and it starts once `go` (every PE ready) says so.
+// Between two slices of a region the window columns whose owner changes move: the issuer lists
+// the columns leaving this PE (with the PE that owns them next, and which way round the ring is
+// shorter) for the PE's sender, counts the rays arriving, and issues the next slice once every
+// column is out and in. A column whose next owner is not a neighbour takes several hops, and
+// is counted in `far_migrations`.
 // Region registers, written before ap_start, one field per write: 0 slices, 1 window columns,
 // 2 window rows, 3..6 the x stepper's first position, first spacing, position step and spacing
 // step, 7..10 the y stepper's. Regions run in the order written, 0 first.
@@ -16,7 +22,8 @@ module ray_issuer #(
     parameter int MAX_WINDOW = 256,  // window rays along one axis
     parameter int MAX_REGIONS = 16,
     localparam int RA = $clog2(MAX_RAYS),
-    localparam int RG = $clog2(MAX_REGIONS)
+    localparam int RG = $clog2(MAX_REGIONS),
+    localparam int KW = $clog2(MAX_WINDOW)
 ) (
     input  logic          ap_clk,
     input  logic          ap_rst_n,
@@ -33,12 +40,23 @@ module ray_issuer #(
     input  logic [63:0]   region_data,
     input  logic [31:0]   slices_allowed,
     output logic [31:0]   issued,  // slices issued this frame
+    // migration: the columns leaving ({rightwards, next owner, column}), the current window
+    output logic [KW+8:0] leave_TDATA,
+    output logic          leave_TVALID,
+    input  logic          leave_TREADY,
+    output logic [31:0]   window_columns,
+    output logic [31:0]   window_rows,
+    input  logic          sender_idle,
+    input  logic [31:0]   received,  // rays that arrived this frame
+    output logic [31:0]   far_migrations,
+    output logic          issuing,  // a slice's rays are leaving
+    output logic          ready,
+    input  logic          go,
     output logic [64+RA:0] rays_TDATA,
     output logic          rays_TVALID,
     input  logic          rays_TREADY
 );
   localparam int W = erp_formats_pkg::WEIGHT_BITS;
-  localparam int KW = $clog2(MAX_WINDOW);
 
   // ---------------------------------------------------------------- region registers
   logic [63:0] field[MAX_REGIONS][11];
@@ -104,6 +122,11 @@ module ray_issuer #(
   logic [31:0] y_positions[2][MAX_WINDOW];
   logic [KW+31:0] own[2][MAX_WINDOW];
   logic [31:0] own_count[2], owning;  // listed, and being listed
+  // Every window column's owner (outside the volume the interleave simply continues), the
+  // window's rows, and whether the slice starts its region: what migration needs.
+  logic [7:0] owners[2][MAX_WINDOW];
+  logic [31:0] count_y[2], region_collected;
+  logic first_of_region[2];
   logic [1:0] full;                      // a buffer holds both axes of a slice
   logic [31:0] y_first[2], y_last[2], count_x[2];
   logic x_filled, y_filled;              // this axis of the buffer being filled is in
@@ -117,15 +140,22 @@ module ray_issuer #(
   assign y_take = y_valid && y_ready;
   // An in-volume position of the x run, and whether this PE owns its footprint's base column.
   logic [31:0] base, owner;
+  logic [7:0] any_owner;
+  logic signed [31:0] any_base, remainder;
   logic x_owned;
   always_comb begin
     base = 32'($signed(x_position[31:0]) >>> W);
     if (base > nx - 2) base = nx - 2;
     owner = base % 32'(P);
     x_owned = x_position[32] && (!x_found || x_open) && owner == 32'(ID);
+    any_base = $signed(x_position[31:0]) >>> W;
+    if (x_position[32]) any_base = $signed(base);
+    remainder = any_base % $signed(32'(P));
+    any_owner = 8'(remainder < 0 ? remainder + $signed(32'(P)) : remainder);
   end
   always_ff @(posedge ap_clk) begin
     if (x_take && x_owned) own[fill][owning[KW-1:0]] <= {x_at[KW-1:0], x_position[31:0]};
+    if (x_take) owners[fill][x_at[KW-1:0]] <= any_owner;
     if (y_take) y_positions[fill][y_at[KW-1:0]] <= y_position[31:0];
   end
 
@@ -139,6 +169,46 @@ module ray_issuer #(
     end
   end
   logic active;      // issuing the rays of buffer `issue`
+  logic held;        // the slice before (buffer !issue) is kept for the migration
+  // The owner scan of a transition runs as soon as both slices are collected, mostly while the
+  // first still issues: old and new are the two slices' buffers.
+  logic scanning, scanned, scan_valid, scan_old, scan_new;
+  logic [31:0] scan, expected;
+  logic [7:0] was_owner, next_owner;
+  logic [KW-1:0] scan_column;
+  always_ff @(posedge ap_clk) begin
+    was_owner <= owners[scan_old][scan[KW-1:0]];
+    next_owner <= owners[scan_new][scan[KW-1:0]];
+    scan_column <= scan[KW-1:0];
+  end
+  // The slice to scan into: the one collected behind the active slice, or the next one once the
+  // active slice is done.
+  logic scan_start;
+  assign scan_start = P > 1 && !scanning && !scanned && (active ?
+      full[!issue] && !first_of_region[!issue] :
+      held && full[issue] && !first_of_region[issue]);
+  // The columns leaving, queued for the PE's sender.
+  logic [KW+8:0] leaving_head;
+  // Rightwards when the next owner is at most half the ring away that way.
+  logic [7:0] hops_right;
+  assign hops_right = 8'((32'(next_owner) + 32'(P) - 32'(ID)) % 32'(P));
+  logic [2:0] leaving;
+  logic leave_push;
+  assign leave_push = scan_valid && was_owner == 8'(ID) && next_owner != 8'(ID);
+  fifo #(
+      .WIDTH(KW + 9),
+      .DEPTH(4)
+  ) departures (
+      .ap_clk,
+      .ap_rst_n,
+      .push(leave_push),
+      .data({32'(hops_right) <= 32'(P / 2), next_owner, scan_column}),
+      .pop(leave_TVALID && leave_TREADY),
+      .head(leaving_head),
+      .count(leaving)
+  );
+  assign leave_TDATA = leaving_head;
+  assign leave_TVALID = leaving != 0;
   logic [31:0] at, ky, row_address;  // the own-list entry and row being read
   logic [31:0] y_here;  // stage 1: the ray's y position
   logic s1_valid;    // stage 1: an own-list entry read, the row's address
@@ -202,6 +272,10 @@ module ray_issuer #(
       y_filled <= 1'b0;
       issue <= 1'b0;
       active <= 1'b0;
+      held <= 1'b0;
+      scanning <= 1'b0;
+      scanned <= 1'b0;
+      scan_valid <= 1'b0;
       s1_valid <= 1'b0;
       ap_done <= 1'b0;
       ap_ready <= 1'b0;
@@ -213,7 +287,10 @@ module ray_issuer #(
       if (!running && ap_start) begin
         running <= 1'b1;
         region <= 0;
+        region_collected <= 0;
         issued <= 0;
+        far_migrations <= 0;
+        expected <= 0;
         frame_slices <= total_slices;
       end
       if (running && !stepping && region < regions && !start_steppers) begin
@@ -229,6 +306,7 @@ module ray_issuer #(
           !x_filled && !y_filled) begin
         stepping <= 1'b0;
         region <= region + 1;
+        region_collected <= 0;
       end
       // Collecting: each axis's positions and in-volume run.
       if (x_take) begin
@@ -259,7 +337,10 @@ module ray_issuer #(
       if (x_filled && y_filled) begin
         full[fill] <= 1'b1;
         count_x[fill] <= x_count;
+        count_y[fill] <= y_count;
         own_count[fill] <= owning;
+        first_of_region[fill] <= region_collected == 0;
+        region_collected <= region_collected + 1;
         if (!y_found) begin
           y_first[fill] <= 1;
           y_last[fill] <= 0;
@@ -277,9 +358,34 @@ module ray_issuer #(
         y_found <= 1'b0;
         y_open <= 1'b0;
       end
+      // Between slices of a region: the columns that change owner, out and in.
+      if (scan_start) begin
+        scanning <= 1'b1;
+        scan <= 0;
+        scan_old <= active ? issue : !issue;
+        scan_new <= active ? !issue : issue;
+      end
+      scan_valid <= scanning && scan < count_x[scan_new] && leaving < 2;
+      if (scanning && scan < count_x[scan_new] && leaving < 2) scan <= scan + 1;
+      if (scan_valid) begin
+        if (was_owner == 8'(ID) && next_owner != 8'(ID)) begin
+          if (next_owner != 8'((ID + 1) % P) && next_owner != 8'((ID + P - 1) % P)) begin
+            far_migrations <= far_migrations + 1;
+          end
+        end
+        if (was_owner != 8'(ID) && next_owner == 8'(ID)) expected <= expected + count_y[scan_new];
+      end
+      if (scanning && scan >= count_x[scan_new] && !scan_valid) begin
+        scanning <= 1'b0;
+        scanned <= 1'b1;
+      end
       // Issuing: row by row through the window, then the end beat.
-      if (!active && full[issue] && issued < slices_allowed) begin
+      // A slice issues once the columns moving into it are in and those leaving are out.
+      if (ready && go) begin
         active <= 1'b1;
+        scanned <= 1'b0;
+        held <= 1'b0;
+        if (held) full[!issue] <= 1'b0;
         at <= 0;
         ky <= y_first[issue];
         row_address <= y_first[issue] * count_x[issue];
@@ -301,7 +407,7 @@ module ray_issuer #(
       end
       if (active && last_pushed && !s1_valid && room) begin
         active <= 1'b0;
-        full[issue] <= 1'b0;
+        held <= 1'b1;  // its owners stay until the next slice's migration
         issue <= !issue;
         issued <= issued + 1;
         if (issued + 1 == frame_slices) begin
@@ -313,4 +419,10 @@ module ray_issuer #(
     end
   end
   assign ap_idle = !running;
+  assign issuing = active;
+  assign ready = running && !active && full[issue] && issued < slices_allowed &&
+      (!held || first_of_region[issue] || P == 1 ||
+       (scanned && leaving == 0 && sender_idle && received == expected));
+  assign window_columns = count_x[issue];
+  assign window_rows = count_y[issue];
 endmodule
