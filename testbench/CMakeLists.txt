@@ -92,8 +92,11 @@ foreach(kernel ${ERP_RTL_KERNELS} sampler shader merge_unit split_unit combine_u
   erp_rtl_sources(${kernel} sources)
   erp_rtl_bench(${kernel} rtl ${kernel} "${sources}" "-Wall")
 endforeach()
-# The array at P = 1 to 4, its banks sized for the benches' volumes.
+# The array at P = 1 to 4, its banks sized for the benches' volumes. Its sources, in order, for
+# scripts/synth_array.sh.
 erp_rtl_sources(pe_array sources)
+string(JOIN "\n" source_lines ${sources})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pe_array_sources.txt "${source_lines}\n")
 foreach(pes 1 2 3 4)
   erp_rtl_bench(pe_array p${pes} pe_array "${sources}"
                 "-Wall;-GP=${pes};-GMAX_COLUMNS=64;-GMAX_ROWS=64;-GMAX_RAYS=16384")

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "axis_bench.h"
+#include "bench_scenes.h"
 #include "hls/resampler/resampler.h"
 #include "host/registers.h"
 #include "reference/frame.h"
@@ -163,15 +164,9 @@ class BoundaryBench {
     SceneRequest checker;
     checker.phantom = "checker:32";
     std::vector<std::pair<std::string, SceneRequest>> views{{"checker:32 paper view", checker}};
-    const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
-    if (std::filesystem::exists(ch2)) {
-      SceneRequest mri;
-      mri.volume_path = ch2;
-      mri.crop = std::array<int, 6>{74, 92, 74, 32, 32, 32};
-      mri.eye = Vec3{15.5, 15.5, -10};
-      views.push_back({"Colin27 crop, close", mri});
+    if (const auto mri = colin27_crop(name_)) {
+      views.push_back({"Colin27 crop, close", *mri});
     } else {
-      std::printf("%s: FAIL: %s missing (install mricron-data)\n", name_, ch2.c_str());
       ++h_.result.mismatches;
     }
     for (const auto& [what, request] : views) {

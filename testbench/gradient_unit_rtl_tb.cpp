@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "axis_bench.h"
+#include "bench_scenes.h"
 #include "hls/golden/golden.h"
 #include "host/registers.h"
 #include "reference/scene.h"
@@ -86,14 +87,9 @@ int main(int argc, char** argv) {
   SceneRequest checker;
   checker.phantom = "checker:32";
   volumes.push_back({"checker:32", checker});
-  const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
-  if (std::filesystem::exists(ch2)) {
-    SceneRequest mri;
-    mri.volume_path = ch2;
-    mri.crop = std::array<int, 6>{74, 92, 74, 32, 32, 32};
-    volumes.push_back({"Colin27 crop 32^3", mri});
+  if (const auto mri = rtl::colin27_crop(name)) {
+    volumes.push_back({"Colin27 crop 32^3", *mri});
   } else {
-    std::printf("%s: FAIL: %s missing (install mricron-data)\n", name, ch2.c_str());
     ++r.mismatches;
   }
   for (const auto& [what, request] : volumes) {

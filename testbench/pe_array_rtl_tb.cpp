@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "axis_bench.h"
+#include "bench_scenes.h"
 #include "hls/golden/engine.h"
 #include "host/registers.h"
 #include "reference/frame.h"
@@ -428,16 +429,10 @@ int main(int argc, char** argv) {
   SceneRequest side = checker;
   side.eye = Vec3{-20, 14, 12};
   views.push_back({"checker:32 beyond -x f2b", side, Order::kFrontToBack});
-  const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
-  if (std::filesystem::exists(ch2)) {
-    SceneRequest mri;
-    mri.volume_path = ch2;
-    mri.crop = std::array<int, 6>{74, 92, 74, 32, 32, 32};
-    mri.eye = Vec3{15.5, 15.5, -10};
-    views.push_back({"Colin27 crop f2b", mri, Order::kFrontToBack});
-    views.push_back({"Colin27 crop b2f, unshaded", mri, Order::kBackToFront, Shading::kNone});
+  if (const auto mri = rtl::colin27_crop(BENCH_NAME)) {
+    views.push_back({"Colin27 crop f2b", *mri, Order::kFrontToBack});
+    views.push_back({"Colin27 crop b2f, unshaded", *mri, Order::kBackToFront, Shading::kNone});
   } else {
-    std::printf("%s: FAIL: %s missing (install mricron-data)\n", BENCH_NAME, ch2.c_str());
     ++bench.result().mismatches;
   }
   bool ok = true;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_scenes.h"
 #include "host/golden_frame.h"
 
 namespace erp::rtl {
@@ -33,16 +34,9 @@ inline std::vector<RecordedFrame> recorded_frames() {
   checker.width = checker.height = 64;
   record("checker:32", checker);
 
-  const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
-  if (std::filesystem::exists(ch2)) {
-    SceneRequest mri;
-    mri.volume_path = ch2;
-    mri.crop = std::array<int, 6>{74, 92, 74, 32, 32, 32};  // the centre of the 181x217x181 head
-    mri.width = mri.height = 64;
-    mri.eye = Vec3{15.5, 15.5, -10};  // close: several regions
-    record("Colin27 crop 32^3", mri);
-  } else {
-    std::printf("recorded frames: FAIL: %s missing (install mricron-data)\n", ch2.c_str());
+  if (auto mri = colin27_crop("recorded frames")) {
+    mri->width = mri->height = 64;
+    record("Colin27 crop 32^3", *mri);
   }
   for (const auto& f : frames) {
     std::printf(
