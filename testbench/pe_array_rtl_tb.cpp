@@ -426,9 +426,29 @@ int main(int argc, char** argv) {
       {"checker:32 paper view b2f, unshaded", checker, Order::kBackToFront, Shading::kNone});
   views.push_back({"checker:32 paper view b2f", checker, Order::kBackToFront});
   views.push_back({"checker:32 paper view f2b", checker, Order::kFrontToBack});
-  SceneRequest side = checker;
-  side.eye = Vec3{-20, 14, 12};
-  views.push_back({"checker:32 beyond -x f2b", side, Order::kFrontToBack});
+  // Beyond every other face (the paper's eye is beyond -z), alternating the order.
+  const struct {
+    const char* name;
+    Vec3 eye, up;
+    Order order;
+  } faces[] = {{"checker:32 beyond -x f2b", {-20, 14, 12}, {0, -1, 0}, Order::kFrontToBack},
+               {"checker:32 beyond +x b2f", {52, 18, 20}, {0, -1, 0}, Order::kBackToFront},
+               {"checker:32 beyond -y f2b", {14, -20, 18}, {0, 0, 1}, Order::kFrontToBack},
+               {"checker:32 beyond +y b2f", {18, 52, 14}, {0, 0, 1}, Order::kBackToFront},
+               {"checker:32 beyond +z f2b", {14, 18, 52}, {0, -1, 0}, Order::kFrontToBack}};
+  for (const auto& face : faces) {
+    SceneRequest side = checker;
+    side.eye = face.eye;
+    side.up = face.up;
+    side.look_at = Vec3{15.5, 15.5, 15.5};
+    side.fov_deg = 60;
+    views.push_back({face.name, side, face.order});
+  }
+  // Not a cube: every axis a different length.
+  SceneRequest box;
+  box.phantom = "checker:48";
+  box.crop = std::array<int, 6>{0, 0, 0, 48, 40, 36};
+  views.push_back({"checker 48x40x36 b2f", box, Order::kBackToFront});
   if (const auto mri = rtl::colin27_crop(BENCH_NAME)) {
     views.push_back({"Colin27 crop f2b", *mri, Order::kFrontToBack});
     views.push_back({"Colin27 crop b2f, unshaded", *mri, Order::kBackToFront, Shading::kNone});
