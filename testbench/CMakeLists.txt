@@ -6,11 +6,12 @@ set(ERP_FORMATS_SV ${ERP_GENERATED_DIR}/erp/erp_formats_pkg.sv)
 set(ERP_RTL_DIR ${PROJECT_SOURCE_DIR}/hls/rtl)
 # The modules each unit instantiates, submodules first; every Verilator and Yosys run of a unit
 # reads these before the unit itself.
-set(ERP_SUBMODULES_sampler ${ERP_RTL_DIR}/bilinear.sv)
+set(ERP_SUBMODULES_sampler ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv)
 set(ERP_SUBMODULES_merge_unit ${ERP_RTL_DIR}/resampler.sv)
 set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge_unit.sv
                                 ${ERP_RTL_DIR}/compositor.sv)
-set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/bilinear.sv ${ERP_RTL_DIR}/gradient_filter.sv
+set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv
+                               ${ERP_RTL_DIR}/gradient_filter.sv
                                ${ERP_RTL_DIR}/bank_memory.sv ${ERP_RTL_DIR}/gradient_unit.sv)
 set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
                       ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/ray_stepper.sv ${ERP_RTL_DIR}/ray_issuer.sv ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv

@@ -79,6 +79,14 @@ std::string hex(const rtl::Words& w) {
   return s;
 }
 
+// Whole window columns belong to the PE of their footprint's base column (inside the volume
+// clamped to nx - 2); outside the volume the interleave simply continues.
+int owner_of(const hw::AxisPosition& x, int nx) {
+  int base = x.weighted >> hw::kDefaultFormats.weight_bits;
+  if (x.in_volume) base = std::min(base, nx - 2);
+  return ((base % P) + P) % P;
+}
+
 // A compositing-buffer word: r, g, b, a, then the opacity in front.
 rtl::Words buffer_word(const hw::Rgba16& c, std::uint32_t front) {
   rtl::Words w = rtl::pack({c.r, c.g, c.b, c.a, front}, hw::kDefaultFormats.accum_bits);
@@ -199,7 +207,7 @@ class ArrayBench {
         for (int ky = work.y_first; ky <= work.y_last; ++ky) {
           for (int kx = work.x_first; kx <= work.x_last; ++kx) {
             const hw::AxisPosition& px = work.x[static_cast<std::size_t>(kx)];
-            const int owner = std::min(px.weighted >> f.weight_bits, nx - 2) % P;
+            const int owner = owner_of(px, nx);
             s.owned[owner].push_back(static_cast<std::size_t>(ky) * r.x.count + kx);
           }
         }
@@ -327,13 +335,9 @@ class ArrayBench {
           hw::gradient_rows(volume, s.z, 0, ny, work);
         }
         engine.composite(work, 0, static_cast<int>(work.rows()));
-        // Whole columns belong to the PE of their footprint's base column; outside the volume
-        // the interleave simply continues.
         for (int kx = 0; kx < r.x.count; ++kx) {
-          const hw::AxisPosition& px = work.x[static_cast<std::size_t>(kx)];
-          int base = px.weighted >> f.weight_bits;
-          if (px.in_volume) base = std::min(base, nx - 2);
-          last_owner[static_cast<std::size_t>(kx)] = ((base % P) + P) % P;
+          last_owner[static_cast<std::size_t>(kx)] =
+              owner_of(work.x[static_cast<std::size_t>(kx)], nx);
         }
       }
       done += static_cast<long long>(at - first);

@@ -138,20 +138,17 @@ module ray_issuer #(
   logic x_take, y_take;
   assign x_take = x_valid && x_ready;
   assign y_take = y_valid && y_ready;
-  // An in-volume position of the x run, and whether this PE owns its footprint's base column.
-  logic [31:0] base, owner;
+  // The owner of every window column: its base column (inside the volume clamped to nx - 2)
+  // mod P; outside, the interleave simply continues.
+  logic signed [31:0] base, remainder;
   logic [7:0] any_owner;
-  logic signed [31:0] any_base, remainder;
   logic x_owned;
   always_comb begin
-    base = 32'($signed(x_position[31:0]) >>> W);
-    if (base > nx - 2) base = nx - 2;
-    owner = base % 32'(P);
-    x_owned = x_position[32] && (!x_found || x_open) && owner == 32'(ID);
-    any_base = $signed(x_position[31:0]) >>> W;
-    if (x_position[32]) any_base = $signed(base);
-    remainder = any_base % $signed(32'(P));
+    base = $signed(x_position[31:0]) >>> W;
+    if (x_position[32] && base > $signed(nx - 2)) base = $signed(nx - 2);
+    remainder = base % $signed(32'(P));
     any_owner = 8'(remainder < 0 ? remainder + $signed(32'(P)) : remainder);
+    x_owned = x_position[32] && (!x_found || x_open) && any_owner == 8'(ID);
   end
   always_ff @(posedge ap_clk) begin
     if (x_take && x_owned) own[fill][owning[KW-1:0]] <= {x_at[KW-1:0], x_position[31:0]};

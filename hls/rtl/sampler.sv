@@ -32,7 +32,6 @@ module sampler #(
   localparam int Half = MAX_SIDE / 2;
   localparam int BankWords = Half * Half;
   localparam int AW = $clog2(BankWords);
-  localparam logic [W:0] One = {1'b1, {W{1'b0}}};
 
   typedef enum logic [1:0] {
     Idle,
@@ -62,24 +61,20 @@ module sampler #(
   endfunction
 
   // Stage 0: the footprint of a request, one address per bank.
-  logic [31:0] rx, ry, ix, iy;
+  logic [31:0] ix, iy;
   logic [W:0] wx, wy;
-  always_comb begin
-    rx = requests_TDATA[31:0];
-    ry = requests_TDATA[63:32];
-    ix = rx >> W;
-    iy = ry >> W;
-    wx = {1'b0, rx[W-1:0]};
-    wy = {1'b0, ry[W-1:0]};
-    if (ix >= nx - 1) begin
-      ix = nx - 2;
-      wx = One;
-    end
-    if (iy >= ny - 1) begin
-      iy = ny - 2;
-      wy = One;
-    end
-  end
+  axis_tap tap_x (
+      .position(requests_TDATA[31:0]),
+      .voxels(nx),
+      .index(ix),
+      .weight(wx)
+  );
+  axis_tap tap_y (
+      .position(requests_TDATA[63:32]),
+      .voxels(ny),
+      .index(iy),
+      .weight(wy)
+  );
   logic [AW-1:0] raddr[4];
   always_comb begin
     for (int b = 0; b < 4; b++) begin

@@ -64,7 +64,6 @@ module slice_store #(
   localparam int AW = $clog2(SW);
   localparam int CW = $clog2(MAX_COLUMNS);
   localparam int RW = $clog2(HalfRows);
-  localparam logic [W:0] One = {1'b1, {W{1'b0}}};
 
   // Column lx, row y of a slot: in the bank of y's parity at (lx, y / 2).
   /* verilator lint_off UNUSEDSIGNAL */  // the columns and rows fit the address's fields
@@ -149,21 +148,19 @@ module slice_store #(
   assign end_beat = requests_TDATA[64];
   logic [31:0] ix, iy, lx;
   logic [W:0] wx, wy;
-  always_comb begin
-    ix = requests_TDATA[31:0] >> W;
-    iy = requests_TDATA[63:32] >> W;
-    wx = {1'b0, requests_TDATA[W-1:0]};
-    wy = {1'b0, requests_TDATA[32+:W]};
-    if (ix >= nx - 1) begin
-      ix = nx - 2;
-      wx = One;
-    end
-    if (iy >= ny - 1) begin
-      iy = ny - 2;
-      wy = One;
-    end
-    lx = (ix - 32'(ID)) / 32'(P);
-  end
+  axis_tap tap_x (
+      .position(requests_TDATA[31:0]),
+      .voxels(nx),
+      .index(ix),
+      .weight(wx)
+  );
+  axis_tap tap_y (
+      .position(requests_TDATA[63:32]),
+      .voxels(ny),
+      .index(iy),
+      .weight(wy)
+  );
+  assign lx = (ix - 32'(ID)) / 32'(P);  // the column within this PE's share
   logic [AW-1:0] sample_address[2];  // per parity: the footprint's row of that parity
   always_comb begin
     for (int b = 0; b < 2; b++) sample_address[b] = address(lx, iy + 32'((iy[0] != b[0]) ? 1 : 0));
