@@ -14,7 +14,10 @@ set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinea
                                ${ERP_RTL_DIR}/gradient_filter.sv
                                ${ERP_RTL_DIR}/bank_memory.sv ${ERP_RTL_DIR}/gradient_unit.sv)
 set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
-                      ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/ray_stepper.sv ${ERP_RTL_DIR}/ray_issuer.sv ${ERP_RTL_DIR}/shader.sv ${ERP_RTL_DIR}/sample_gate.sv
+                      ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/ray_stepper.sv ${ERP_RTL_DIR}/ray_issuer.sv
+                      ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/ray_bank.sv
+                      ${ERP_RTL_DIR}/resample_lane.sv ${ERP_RTL_DIR}/shader.sv
+                      ${ERP_RTL_DIR}/sample_gate.sv
                       ${ERP_RTL_DIR}/compositor.sv)
 set(ERP_SUBMODULES_pe_array ${ERP_SUBMODULES_pe} ${ERP_RTL_DIR}/pe.sv ${ERP_RTL_DIR}/link_port.sv
                             ${ERP_RTL_DIR}/distributor.sv)
@@ -102,7 +105,7 @@ foreach(pes 1 2 3 4)
   erp_rtl_bench(pe_array p${pes} pe_array "${sources}"
                 "-Wall;-GP=${pes};-GMAX_COLUMNS=64;-GMAX_ROWS=64;-GMAX_RAYS=16384")
   target_compile_definitions(pe_array_p${pes}_tb PRIVATE ARRAY_P=${pes} ARRAY_MAX_SIDE=64
-                                                        ARRAY_RAY_BITS=14)
+                                                        ARRAY_MAX_RAYS=16384)
 endforeach()
 foreach(kernel ${ERP_RTL_KERNELS})
   erp_yosys(${kernel} synth)

@@ -2,14 +2,17 @@
 // gradient planes and migrating ray columns) against the golden FrameEngine over whole frames,
 // shaded and unshaded, back to front and front to back. The bench writes the region registers,
 // starts the frame (ap_ctrl_hs) and plays the slice path (each slice row by row, P voxels a
-// beat). The resampler between regions is not in the array yet: at each region's start the
-// bench loads the golden window into every PE's buffer bank through its port, the slice
-// barrier (slices_allowed) holding the PEs meanwhile. Within a region the slices stream back to
-// back and the PEs move the ray columns that change owner between slices themselves, over one
-// hop or several. At the region's end every window ray must equal the golden one in the PE that
-// owns its column on the last slice.
+// beat). Within a region the slices stream back to back and the PEs move the ray columns that
+// change owner between slices themselves, over one hop or several. Back to front the PEs'
+// resample lanes clear the first window and merge each region's window into the next; front to
+// back the split is not in the array yet, so at each later region's start the bench loads the
+// golden window into every PE's buffer bank through its port. The slice barrier
+// (slices_allowed) holds the PEs at every region's end: every window ray must then equal the
+// golden one in the PE that owns its column on the last slice, and the last window is the
+// baseplane.
 // Then, without stalls, one PE must keep to the overlapped schedule: per slice max(load, rays)
-// and a few clocks of drain, so the column banks' slots hide the load and the gradient unit.
+// and a few clocks of drain, so the column banks' slots hide the load and the gradient unit,
+// and per region its lane's walk (three old columns down every new one).
 #include <algorithm>
 #include <deque>
 #include <filesystem>
@@ -28,7 +31,12 @@ namespace {
 using namespace erp;
 
 constexpr int P = ARRAY_P;
-constexpr int kRayBits = ARRAY_RAY_BITS;  // a buffer bank's address width (MAX_RAYS)
+constexpr int ceil_log2(long long n) { return n <= 1 ? 0 : 1 + ceil_log2((n + 1) / 2); }
+// The buffer bank's six memories (ray_bank.sv): a window's address bits in one of them, and a
+// buffer address (region half, row parity, column mod 3, then those bits).
+constexpr int kMaxRays = ARRAY_MAX_RAYS, kMaxWindow = 256;
+constexpr int kMemoryBits = ceil_log2((kMaxRays + 5) / 6 + kMaxWindow);
+constexpr int kAddressBits = kMemoryBits + 4;
 constexpr int kMaxSide = ARRAY_MAX_SIDE;  // MAX_COLUMNS and MAX_ROWS as verilated
 constexpr int kWordWidth = 5 * hw::kDefaultFormats.accum_bits;
 // A slice's end waits for its last ray to leave the compositor; the first ray of a frame
@@ -94,6 +102,25 @@ rtl::Words buffer_word(const hw::Rgba16& c, std::uint32_t front) {
   return w;
 }
 
+// Ray `ray` (row-major) of a window `columns` wide, in the bank's half `half`.
+std::uint32_t buffer_address(int half, std::size_t ray, int columns) {
+  const std::uint32_t kx = static_cast<std::uint32_t>(ray % static_cast<std::size_t>(columns));
+  const std::uint32_t ky = static_cast<std::uint32_t>(ray / static_cast<std::size_t>(columns));
+  const std::uint32_t thirds = (static_cast<std::uint32_t>(columns) + 2) / 3;
+  return static_cast<std::uint32_t>(half) << (kMemoryBits + 3) | (ky & 1) << (kMemoryBits + 2) |
+         (kx % 3) << kMemoryBits | ((ky >> 1) * thirds + kx / 3);
+}
+
+// One PE's resample lane filling window `to` (all of it: the PE owns every column) from `from`
+// (the frame's start: clearing it). Per new column: finding it, then one new ray a clock (after
+// one more row pair to start the walk), and the filter's drain.
+long long lane_clocks(const hw::RegionRegisters* from, const hw::RegionRegisters& to) {
+  constexpr long long kPerColumn = 6, kClearPerColumn = 2;
+  const long long rows = to.y.count;
+  if (!from) return to.x.count * (rows + kClearPerColumn) + 1;
+  return to.x.count * (rows + 1 + kPerColumn) + 1;
+}
+
 class ArrayBench {
  public:
   explicit ArrayBench(const rtl::BenchOptions& options) : options_(options), rng_(options.seed) {}
@@ -155,7 +182,7 @@ class ArrayBench {
     m.regions = static_cast<std::uint32_t>(engine.regions());
     for (int step = 0; step < engine.regions(); ++step) {
       const hw::RegionRegisters& r = regs.regions[engine.region_at(step)];
-      const std::int64_t fields[11] = {engine.slice_count(engine.region_at(step)),
+      const std::int64_t fields[15] = {engine.slice_count(engine.region_at(step)),
                                        r.x.count,
                                        r.y.count,
                                        r.step_x.first_position,
@@ -165,8 +192,12 @@ class ArrayBench {
                                        r.step_y.first_position,
                                        r.step_y.first_spacing,
                                        r.step_y.position_step,
-                                       r.step_y.spacing_step};
-      for (int field = 0; field < 11; ++field) {
+                                       r.step_y.spacing_step,
+                                       r.x.first,
+                                       r.y.first,
+                                       r.shift_x,
+                                       r.shift_y};
+      for (int field = 0; field < 15; ++field) {
         m.region_we = 1, m.region_address = step, m.region_field = field;
         m.region_data = static_cast<std::uint64_t>(fields[field]);
         h.tick();
@@ -186,6 +217,9 @@ class ArrayBench {
     for (int step = 0; step < engine.regions(); ++step) {
       const int region = engine.region_at(step);
       const hw::RegionRegisters& r = regs.regions[region];
+      if (step == 0 || !regs.front_to_back) {
+        bound += lane_clocks(step == 0 ? nullptr : &regs.regions[engine.region_at(step - 1)], r);
+      }
       hw::AxisStepper sx(r.step_x), sy(r.step_y);
       for (int n = 0; n < engine.slice_count(region); ++n) {
         Slice s;
@@ -261,16 +295,16 @@ class ArrayBench {
       m.buffer_select = 1;
       return true;
     };
-    // The window into every PE's bank at once.
-    auto load_buffers = [&](const hw::RegionRegisters& r) {
+    // The window into every PE's bank at once, in the region's half.
+    auto load_buffers = [&](const hw::RegionRegisters& r, int half) {
       const hw::Rgba16* buffer = engine.buffer();
       const std::uint32_t* front = engine.in_front();
-      rtl::Words address(words_of(kRayBits * P), 0), data(words_of(kWordWidth * P), 0);
+      rtl::Words address(words_of(kAddressBits * P), 0), data(words_of(kWordWidth * P), 0);
       m.buffer_we = (1u << P) - 1;
       for (std::size_t i = 0; i < static_cast<std::size_t>(r.x.count) * r.y.count; ++i) {
         const rtl::Words word = buffer_word(buffer[i], front ? front[i] : 0);
         for (int p = 0; p < P; ++p) {
-          put_bits(address, kRayBits * p, {static_cast<std::uint32_t>(i)}, kRayBits);
+          put_bits(address, kAddressBits * p, {buffer_address(half, i, r.x.count)}, kAddressBits);
           put_bits(data, kWordWidth * p, word, kWordWidth);
         }
         rtl::write_port(m.buffer_address, address);
@@ -279,11 +313,11 @@ class ArrayBench {
       }
       m.buffer_we = 0;
     };
-    // Ray i of every PE's bank.
-    auto read_rays = [&](std::size_t i) {
-      rtl::Words address(words_of(kRayBits * P), 0);
+    // Ray i of every PE's bank, in the region's half.
+    auto read_rays = [&](int half, std::size_t i, int columns) {
+      rtl::Words address(words_of(kAddressBits * P), 0);
       for (int p = 0; p < P; ++p) {
-        put_bits(address, kRayBits * p, {static_cast<std::uint32_t>(i)}, kRayBits);
+        put_bits(address, kAddressBits * p, {buffer_address(half, i, columns)}, kAddressBits);
       }
       rtl::write_port(m.buffer_address, address);
       h.tick();
@@ -292,8 +326,8 @@ class ArrayBench {
     };
     long long compared = 0, mismatches = 0;
     // Every PE's ray `ray`: `want_of(p)` is what PE p must hold (nothing: anything).
-    auto compare = [&](std::size_t ray, const auto& want_of, int z) {
-      const rtl::Words all = read_rays(ray);
+    auto compare = [&](int half, std::size_t ray, int columns, const auto& want_of, int z) {
+      const rtl::Words all = read_rays(half, ray, columns);
       for (int p = 0; p < P; ++p) {
         const auto [want, what] = want_of(p);
         if (want.empty()) continue;  // not this PE's ray
@@ -312,13 +346,16 @@ class ArrayBench {
       const int region = engine.region_at(step);
       const hw::RegionRegisters& r = regs.regions[region];
       const std::size_t window = static_cast<std::size_t>(r.x.count) * r.y.count;
-      if (window > (std::size_t{1} << kRayBits)) {
+      const std::size_t in_one_memory =
+          static_cast<std::size_t>((r.x.count + 2) / 3) * ((r.y.count + 1) / 2);
+      if (window > static_cast<std::size_t>(kMaxRays) || r.x.count > kMaxWindow ||
+          r.y.count > kMaxWindow || in_one_memory > (std::size_t{1} << kMemoryBits)) {
         std::printf("%s: FAIL: %s: a window of %zu rays is beyond the bank\n", BENCH_NAME,
                     view.name.c_str(), window);
         return fail();
       }
       engine.begin_region(region);
-      load_buffers(r);
+      if (regs.front_to_back && step > 0) load_buffers(r, step & 1);
       const std::size_t first = at;
       std::vector<int> last_owner(static_cast<std::size_t>(r.x.count), 0);
       hw::AxisStepper sx(r.step_x), sy(r.step_y);
@@ -357,7 +394,8 @@ class ArrayBench {
         const int owner = last_owner[ray % static_cast<std::size_t>(r.x.count)];
         const rtl::Words want = buffer_word(engine.buffer()[ray], front ? front[ray] : 0);
         compare(
-            ray, [&](int p) { return std::make_pair(p == owner ? want : rtl::Words{}, "owned"); },
+            step & 1, ray, r.x.count,
+            [&](int p) { return std::make_pair(p == owner ? want : rtl::Words{}, "owned"); },
             slices[at - 1].z);
       }
       engine.end_region();

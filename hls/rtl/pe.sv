@@ -5,6 +5,7 @@
 //        -> slice_store's sampler (voxel and gradient filters) -> shader
 //        -> join with the ray's partial from the buffer bank -> sample_gate
 //        -> compositor -> back into the buffer bank
+//   resample_lane between regions: the old window's half of the bank into the new one's
 // A ray beat carries the ray's bank address; the address travels beside the samples in a
 // queue as deep as the column banks and the shader hold, so the stages keep their own
 // handshakes. The slice's end beat follows its rays through the queue: once every ray of the
@@ -12,7 +13,9 @@
 // is still in the compositor.
 // ap_start starts a frame; the PE is idle again once every slice it issued is written back.
 // Buffer words: r, g, b, a, then the opacity in front of the region (front to back),
-// ACCUM_BITS each, r in the low bits.
+// ACCUM_BITS each, r in the low bits. The bank (ray_bank.sv) holds two windows of up to
+// MAX_RAYS rays in six memories: a buffer address is the region's parity, the row's parity, the
+// column mod 3, then (row >> 1) * ceil(columns / 3) + column / 3 in SA bits.
 module pe #(
     parameter int P = 1,
     parameter int ID = 0,
@@ -22,7 +25,9 @@ module pe #(
     parameter int MAX_WINDOW = 256,
     parameter int MAX_REGIONS = 16,
     localparam int Gradient = erp_formats_pkg::VOXEL_BITS + 2,
-    localparam int Migration = 9 + $clog2(MAX_RAYS) + 5 * erp_formats_pkg::ACCUM_BITS
+    // a window in one memory: a sixth of it, and up to a column and a row more
+    localparam int SA = $clog2((MAX_RAYS + 5) / 6 + MAX_WINDOW),
+    localparam int Migration = 13 + SA + 5 * erp_formats_pkg::ACCUM_BITS
 ) (
     input  logic                                     ap_clk,
     input  logic                                     ap_rst_n,
@@ -76,7 +81,7 @@ module pe #(
     // the compositing-buffer bank, from outside while buffer_select is high (the PE idle)
     input  logic                                     buffer_select,
     input  logic                                     buffer_we,
-    input  logic [$clog2(MAX_RAYS)-1:0]              buffer_address,
+    input  logic [SA+3:0]                            buffer_address,
     input  logic [5*erp_formats_pkg::ACCUM_BITS-1:0] buffer_wdata,
     output logic [5*erp_formats_pkg::ACCUM_BITS-1:0] buffer_rdata,
     output logic [31:0]                              slices_done,
@@ -97,7 +102,7 @@ module pe #(
     output logic [31:0]                              far_migrations
 );
   localparam int F = erp_formats_pkg::ACCUM_BITS;
-  localparam int RA = $clog2(MAX_RAYS);
+  localparam int RA = SA + 4;  // a buffer address
   localparam int InFlight = 64;  // at least the column banks' and the shader's stages
 
   // ---------------------------------------------------------------- rays
@@ -108,13 +113,14 @@ module pe #(
   logic [31:0] issued;
   logic [$clog2(MAX_WINDOW)+8:0] leave;
   logic leave_valid, leave_ready, sender_idle;
-  logic [31:0] window_columns, window_rows, received;
+  logic [31:0] send_thirds, send_rows, received;
+  logic send_half, quiet;
   logic issuing;
   /* verilator lint_off PINCONNECTEMPTY */
   ray_issuer #(
       .P(P),
       .ID(ID),
-      .MAX_RAYS(MAX_RAYS),
+      .SA(SA),
       .MAX_WINDOW(MAX_WINDOW),
       .MAX_REGIONS(MAX_REGIONS)
   ) issuer (
@@ -132,24 +138,94 @@ module pe #(
       .region_field,
       .region_data,
       .slices_allowed,
+      .merging(!front_to_back),
+      .settled(quiet),
       .issued,
       .leave_TDATA(leave),
       .leave_TVALID(leave_valid),
       .leave_TREADY(leave_ready),
-      .window_columns,
-      .window_rows,
+      .send_thirds,
+      .send_rows,
+      .send_half,
       .sender_idle,
       .received,
       .far_migrations,
       .issuing,
       .ready,
       .go,
+      .lane_start,
+      .lane_clear,
+      .lane_done,
+      .lane_src_x_first,
+      .lane_src_x_count,
+      .lane_src_y_first,
+      .lane_src_y_count,
+      .lane_src_thirds,
+      .lane_dst_x_first,
+      .lane_dst_x_count,
+      .lane_dst_y_first,
+      .lane_dst_y_count,
+      .lane_dst_thirds,
+      .lane_shift_x,
+      .lane_shift_y,
+      .lane_src_half,
+      .lane_dst_half,
+      .lane_column,
+      .lane_owner,
       .rays_TDATA,
       .rays_TVALID,
       .rays_TREADY
   );
   /* verilator lint_on PINCONNECTEMPTY */
-  assign ap_idle = issuer_idle && slices_done == issued;
+  assign ap_idle = issuer_idle && slices_done == issued && lane_idle;
+
+  // ---------------------------------------------------------------- resample lane
+  logic lane_start, lane_clear, lane_done, lane_idle, lane_src_half, lane_dst_half;
+  logic signed [31:0] lane_src_x_first, lane_src_x_count, lane_src_y_first, lane_src_y_count;
+  logic signed [31:0] lane_dst_x_first, lane_dst_x_count, lane_dst_y_first, lane_dst_y_count;
+  logic signed [31:0] lane_shift_x, lane_shift_y;
+  logic [31:0] lane_src_thirds, lane_dst_thirds;
+  logic [$clog2(MAX_WINDOW)-1:0] lane_column;
+  logic [7:0] lane_owner;
+  logic lane_read, lane_write;
+  logic [6*(SA+1)-1:0] lane_read_address;
+  logic [RA-1:0] lane_write_address;
+  logic [5*F-1:0] lane_write_data;
+  resample_lane #(
+      .ID(ID),
+      .SA(SA),
+      .MAX_WINDOW(MAX_WINDOW)
+  ) lane (
+      .ap_clk,
+      .ap_rst_n,
+      .ap_start(lane_start),
+      .ap_done(lane_done),
+      .ap_idle(lane_idle),
+      .clear(lane_clear),
+      .front_to_back,
+      .src_x_first(lane_src_x_first),
+      .src_x_count(lane_src_x_count),
+      .src_y_first(lane_src_y_first),
+      .src_y_count(lane_src_y_count),
+      .src_thirds(lane_src_thirds),
+      .dst_x_first(lane_dst_x_first),
+      .dst_x_count(lane_dst_x_count),
+      .dst_y_first(lane_dst_y_first),
+      .dst_y_count(lane_dst_y_count),
+      .dst_thirds(lane_dst_thirds),
+      .shift_x(lane_shift_x),
+      .shift_y(lane_shift_y),
+      .src_half(lane_src_half),
+      .dst_half(lane_dst_half),
+      .owner_column(lane_column),
+      .owner(lane_owner),
+      .read_enable(lane_read),
+      .read_address(lane_read_address),
+      .read_data(lane_data),
+      .write_enable(lane_write),
+      .write_address(lane_write_address),
+      .write_data(lane_write_data)
+  );
 
   // ---------------------------------------------------------------- column banks
   logic bank_ready, bank_valid, queue_room;
@@ -244,7 +320,6 @@ module pe #(
   assign colour_ready = queued != 0 && !ray_head[0];
   assign take_ray = (colour_valid && colour_ready) || (head_is_end && !tail_busy);
 
-  logic [5*F-1:0] buffer[MAX_RAYS];
   logic [5*F-1:0] partial;
   logic j1_valid;
   logic [4*F-1:0] j1_colour;
@@ -253,10 +328,32 @@ module pe #(
   logic write_enable;
   logic [5*F-1:0] write_data;
   assign read_address = buffer_select ? buffer_address : sending ? send_address : ray_head[RA:1];
-  always_ff @(posedge ap_clk) begin
-    partial <= buffer[read_address];
-    if (write_enable) buffer[write_address] <= write_data;
+  // One ray a clock from the memory its address names, or the lane's six.
+  logic [2:0] read_bank;
+  logic [6*(SA+1)-1:0] bank_read_address;
+  logic [30*F-1:0] bank_data;
+  logic [24*F-1:0] lane_data;
+  always_comb begin
+    for (int m = 0; m < 6; m++) begin
+      bank_read_address[m*(SA+1)+:SA+1] = lane_read && !buffer_select ?
+          lane_read_address[m*(SA+1)+:SA+1] : {read_address[SA+3], read_address[SA-1:0]};
+      lane_data[m*4*F+:4*F] = bank_data[m*5*F+:4*F];
+    end
   end
+  always_ff @(posedge ap_clk) read_bank <= 3'(3 * 32'(read_address[SA+2]) + 32'(read_address[SA+:2]));
+  ray_bank #(
+      .SA(SA),
+      .WIDTH(5 * F)
+  ) bank (
+      .ap_clk,
+      .read_address(bank_read_address),
+      .read_data(bank_data),
+      .write_enable,
+      .write_bank(3'(3 * 32'(write_address[SA+2]) + 32'(write_address[SA+:2]))),
+      .write_address({write_address[SA+3], write_address[SA-1:0]}),
+      .write_data
+  );
+  assign partial = bank_data[32'(read_bank)*5*F+:5*F];
   assign buffer_rdata = partial;
 
   logic [6*F-1:0] gate_beat;
@@ -313,28 +410,31 @@ module pe #(
       .head(pending),
       .count(compositing)
   );
-  assign write_enable = buffer_select ? buffer_we : arrival || (composited_valid && pending[0]);
-  assign write_address = buffer_select ? buffer_address :
+  assign write_enable = buffer_select ? buffer_we :
+      lane_write || arrival || (composited_valid && pending[0]);
+  assign write_address = buffer_select ? buffer_address : lane_write ? lane_write_address :
       arrival ? arrival_word[5*F+:RA] : pending[RA+F:F+1];
-  assign write_data = buffer_select ? buffer_wdata :
+  assign write_data = buffer_select ? buffer_wdata : lane_write ? lane_write_data :
       arrival ? arrival_word[5*F-1:0] : {pending[F:1], composited};
 
   // ---------------------------------------------------------------- migration
   // Once every slice issued is written back, the columns leaving are read out of the bank,
   // row by row, towards the PE that owns them next; the columns arriving are written in, and
-  // words for PEs further on are passed along the way they were going.
+  // words for PEs further on are passed along the way they were going. Between regions the
+  // same words carry the old window's columns a neighbour's lane taps, into the same addresses.
   localparam int KW = $clog2(MAX_WINDOW);
-  logic quiet;  // between slices: every ray issued is written back
+  // between slices: every ray issued is written back
   assign quiet = !issuing && slices_done == issued && !buffer_select;
   logic send_busy, send_right, read_valid, read_right, sending;
   logic [7:0] send_to, read_to;
-  logic [31:0] send_row, send_base;
+  logic [31:0] send_row, send_base, send_third;
+  logic [1:0] send_mod;
   logic [RA-1:0] send_address, read_ray;
   logic [Migration:0] out_head;
   logic [2:0] out_count;
   assign leave_ready = !send_busy && quiet;
-  assign sending = send_busy && out_count + 3'(read_valid) < 3'd3;
-  assign send_address = RA'(send_base);
+  assign sending = send_busy && !buffer_select && out_count + 3'(read_valid) < 3'd3;
+  assign send_address = {send_half, send_row[0], send_mod, SA'(send_base + send_third)};
   assign sender_idle = !send_busy && !read_valid && out_count == 0;
   fifo #(
       .WIDTH(Migration + 1),
@@ -399,11 +499,13 @@ module pe #(
   assign left_now = from_left_TVALID && !left_through && from_left_TDATA[Migration-1] == issued[0];
   assign right_now = from_right_TVALID && !right_through &&
       from_right_TDATA[Migration-1] == issued[0];
+  logic taking;  // the bank's write port is free for arrivals
+  assign taking = quiet && lane_idle;
   assign from_left_TREADY = left_through ? pass_right_count < 2 :
-      quiet && from_left_TDATA[Migration-1] == issued[0];
+      taking && from_left_TDATA[Migration-1] == issued[0];
   assign from_right_TREADY = right_through ? pass_left_count < 2 :
-      quiet && !left_now && from_right_TDATA[Migration-1] == issued[0];
-  assign arrival = quiet && (left_now || right_now);
+      taking && !left_now && from_right_TDATA[Migration-1] == issued[0];
+  assign arrival = taking && (left_now || right_now);
   assign arrival_word = left_now ? from_left_TDATA : from_right_TDATA;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
@@ -419,12 +521,14 @@ module pe #(
         send_right <= leave[KW+8];
         send_to <= leave[KW+:8];
         send_row <= 0;
-        send_base <= 32'(leave[KW-1:0]);
+        send_base <= 0;
+        send_third <= 32'(leave[KW-1:0]) / 32'd3;
+        send_mod <= 2'(32'(leave[KW-1:0]) % 32'd3);
       end
       if (sending) begin
         send_row <= send_row + 1;
-        send_base <= send_base + window_columns;
-        if (send_row + 1 == window_rows) send_busy <= 1'b0;
+        if (send_row[0]) send_base <= send_base + send_thirds;
+        if (send_row + 1 == send_rows) send_busy <= 1'b0;
       end
     end
     if (sending) begin

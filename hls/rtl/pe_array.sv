@@ -5,9 +5,12 @@
 // between adjacent PEs (PE P - 1 and PE 0 are adjacent across the seam). Each PE steps its own
 // rays from the region registers, written into every PE at once. Control is ap_ctrl_hs: a frame
 // is done when every PE has written back every slice. `slices_allowed` is the slice barrier:
-// no PE issues a slice at or beyond it. The compositing-buffer banks are ports of the array
-// here, and between slices of a region the ray columns that change owner move over the ring
-// to the neighbour that owns them next; the resampler between regions is not part of it yet.
+// no PE issues a slice at or beyond it. Between slices of a region the ray columns that change
+// owner move over the ring to the neighbour that owns them next; between regions (back to
+// front) each PE's resample lane merges the old window into the new one, the old columns its
+// neighbours tap crossing the ring the same way. The compositing-buffer banks are ports of the
+// array for the host while it is idle: the baseplane is read back through them, and front to
+// back the host loads each region's window (the split is not in the array yet).
 // Per-PE ports are packed, PE p's field at p * width.
 module pe_array #(
     parameter int P = 2,
@@ -16,7 +19,8 @@ module pe_array #(
     parameter int MAX_RAYS = 65536,
     parameter int MAX_WINDOW = 256,
     parameter int MAX_REGIONS = 16,
-    localparam int RA = $clog2(MAX_RAYS),
+    localparam int SA = $clog2((MAX_RAYS + 5) / 6 + MAX_WINDOW),  // as in pe.sv
+    localparam int RA = SA + 4,  // a buffer address
     localparam int Word = 5 * erp_formats_pkg::ACCUM_BITS,
     localparam int Gradient = 3 * (erp_formats_pkg::VOXEL_BITS + 2),
     localparam int Migration = 9 + RA + Word

@@ -12,16 +12,25 @@
 // shorter) for the PE's sender, counts the rays arriving, and issues the next slice once every
 // column is out and in. A column whose next owner is not a neighbour takes several hops, and
 // is counted in `far_migrations`.
+// Between regions (back to front) the resample lane merges the old window into the new one:
+// the issuer lists the old window's columns this PE holds that a neighbour's new columns tap
+// (each new column j reads the old columns around its centre 2 (x_first' + j) - shift - x_first,
+// so an old column feeds at most two), counts the columns it must receive itself, and starts
+// the lane once they are in; the region's first slice issues once the lane is done. At the
+// frame's start the lane clears the first window. A ray's buffer address (ray_bank.sv): the
+// region's parity (the lane reads one half and writes the other), the row's parity, the
+// column mod 3, then (row >> 1) * ceil(columns / 3) + column / 3.
 // Region registers, written before ap_start, one field per write: 0 slices, 1 window columns,
 // 2 window rows, 3..6 the x stepper's first position, first spacing, position step and spacing
-// step, 7..10 the y stepper's. Regions run in the order written, 0 first.
+// step, 7..10 the y stepper's, 11 and 12 the window's first column and row, 13 and 14 the shift
+// of its rays against the region after it. Regions run in the order written, 0 first.
 module ray_issuer #(
     parameter int P = 1,
     parameter int ID = 0,
-    parameter int MAX_RAYS = 65536,
+    parameter int SA = 12,  // a window's address bits in one of the bank's memories
     parameter int MAX_WINDOW = 256,  // window rays along one axis
     parameter int MAX_REGIONS = 16,
-    localparam int RA = $clog2(MAX_RAYS),
+    localparam int RA = SA + 4,  // a buffer address
     localparam int RG = $clog2(MAX_REGIONS),
     localparam int KW = $clog2(MAX_WINDOW)
 ) (
@@ -39,19 +48,42 @@ module ray_issuer #(
     input  logic [3:0]    region_field,
     input  logic [63:0]   region_data,
     input  logic [31:0]   slices_allowed,
+    input  logic          merging,  // back to front: the lane merges between regions
+    input  logic          settled,  // every ray issued is written back
     output logic [31:0]   issued,  // slices issued this frame
     // migration: the columns leaving ({rightwards, next owner, column}), the current window
     output logic [KW+8:0] leave_TDATA,
     output logic          leave_TVALID,
     input  logic          leave_TREADY,
-    output logic [31:0]   window_columns,
-    output logic [31:0]   window_rows,
+    output logic [31:0]   send_thirds,  // the window the leaving columns are read from
+    output logic [31:0]   send_rows,
+    output logic          send_half,
     input  logic          sender_idle,
     input  logic [31:0]   received,  // rays that arrived this frame
     output logic [31:0]   far_migrations,
     output logic          issuing,  // a slice's rays are leaving
     output logic          ready,
     input  logic          go,
+    // the resample lane: started per region, the old and new windows, the new owners
+    output logic          lane_start,
+    output logic          lane_clear,  // the frame's first window: nothing to merge
+    input  logic          lane_done,
+    output logic signed [31:0] lane_src_x_first,
+    output logic signed [31:0] lane_src_x_count,
+    output logic signed [31:0] lane_src_y_first,
+    output logic signed [31:0] lane_src_y_count,
+    output logic [31:0]   lane_src_thirds,
+    output logic signed [31:0] lane_dst_x_first,
+    output logic signed [31:0] lane_dst_x_count,
+    output logic signed [31:0] lane_dst_y_first,
+    output logic signed [31:0] lane_dst_y_count,
+    output logic [31:0]   lane_dst_thirds,
+    output logic signed [31:0] lane_shift_x,
+    output logic signed [31:0] lane_shift_y,
+    output logic          lane_src_half,
+    output logic          lane_dst_half,
+    input  logic [KW-1:0] lane_column,
+    output logic [7:0]    lane_owner,
     output logic [64+RA:0] rays_TDATA,
     output logic          rays_TVALID,
     input  logic          rays_TREADY
@@ -59,7 +91,7 @@ module ray_issuer #(
   localparam int W = erp_formats_pkg::WEIGHT_BITS;
 
   // ---------------------------------------------------------------- region registers
-  logic [63:0] field[MAX_REGIONS][11];
+  logic [63:0] field[MAX_REGIONS][15];
   always_ff @(posedge ap_clk) begin
     if (region_we) field[region_address][region_field] <= region_data;
   end
@@ -120,13 +152,17 @@ module ray_issuer #(
   // Per buffer: the y positions, the x run's columns this PE owns (column, position), and each
   // axis's in-volume run.
   logic [31:0] y_positions[2][MAX_WINDOW];
-  logic [KW+31:0] own[2][MAX_WINDOW];
+  logic [KW+33:0] own[2][MAX_WINDOW];  // column mod 3, column / 3, position
   logic [31:0] own_count[2], owning;  // listed, and being listed
   // Every window column's owner (outside the volume the interleave simply continues), the
   // window's rows, and whether the slice starts its region: what migration needs.
   logic [7:0] owners[2][MAX_WINDOW];
   logic [31:0] count_y[2], region_collected;
+  logic [31:0] thirds[2];  // ceil(window columns / 3)
+  logic [KW-1:0] x_third;  // x_at / 3 and x_at mod 3
+  logic [1:0] x_mod;
   logic first_of_region[2];
+  logic [RG-1:0] region_of[2];  // the region each buffer's slice is in
   logic [1:0] full;                      // a buffer holds both axes of a slice
   logic [31:0] y_first[2], y_last[2], count_x[2];
   logic x_filled, y_filled;              // this axis of the buffer being filled is in
@@ -151,7 +187,7 @@ module ray_issuer #(
     x_owned = x_position[32] && (!x_found || x_open) && any_owner == 8'(ID);
   end
   always_ff @(posedge ap_clk) begin
-    if (x_take && x_owned) own[fill][owning[KW-1:0]] <= {x_at[KW-1:0], x_position[31:0]};
+    if (x_take && x_owned) own[fill][owning[KW-1:0]] <= {x_mod, x_third, x_position[31:0]};
     if (x_take) owners[fill][x_at[KW-1:0]] <= any_owner;
     if (y_take) y_positions[fill][y_at[KW-1:0]] <= y_position[31:0];
   end
@@ -169,21 +205,52 @@ module ray_issuer #(
   logic held;        // the slice before (buffer !issue) is kept for the migration
   // The owner scan of a transition runs as soon as both slices are collected, mostly while the
   // first still issues: old and new are the two slices' buffers.
-  logic scanning, scanned, scan_valid, scan_old, scan_new;
-  logic [31:0] scan, expected;
+  logic scanning, scanned, scan_valid, scan_old, scan_new, boundary;
+  logic [31:0] scan, scan_end, expected;
   logic [7:0] was_owner, next_owner;
   logic [KW-1:0] scan_column;
+  // At a boundary each old column t is looked at twice, once for each new column that may tap
+  // it: j = (t + offset + look) >> 1, offset = x_first + shift_x - 2 x_first' (the second look
+  // is the same column when t + offset is even).
+  logic signed [31:0] tap_offset, tapped_by, old_column;
+  logic tap_second, tapped_valid;
+  always_comb begin
+    old_column = boundary ? $signed(scan >> 1) : $signed(scan);
+    tap_offset = $signed(field[region_of[scan_old]][11][31:0]) +
+                 $signed(field[region_of[scan_old]][13][31:0]) -
+                 2 * $signed(field[region_of[scan_new]][11][31:0]);
+    tapped_by = (old_column + tap_offset + $signed({31'b0, scan[0]})) >>> 1;
+  end
+  logic parity;  // of t + offset
+  assign parity = old_column[0] ^ tap_offset[0];
   always_ff @(posedge ap_clk) begin
-    was_owner <= owners[scan_old][scan[KW-1:0]];
-    next_owner <= owners[scan_new][scan[KW-1:0]];
-    scan_column <= scan[KW-1:0];
+    was_owner <= owners[scan_old][old_column[KW-1:0]];
+    next_owner <= owners[scan_new][boundary ? tapped_by[KW-1:0] : scan[KW-1:0]];
+    scan_column <= old_column[KW-1:0];
+    tap_second <= boundary && scan[0];
+    tapped_valid <= !boundary || (tapped_by >= 0 && tapped_by < $signed(count_x[scan_new]) &&
+                                  !(scan[0] && !parity));
+  end
+  // Whether the first look at this old column sent it (and where) or needs it here.
+  logic first_sent, first_needed, send_column, need_column;
+  logic [7:0] first_to;
+  assign send_column = tapped_valid && was_owner == 8'(ID) && next_owner != 8'(ID) &&
+      !(tap_second && first_sent && first_to == next_owner);
+  assign need_column = tapped_valid && was_owner != 8'(ID) && next_owner == 8'(ID) &&
+      !(tap_second && first_needed);
+  always_ff @(posedge ap_clk) begin
+    if (scan_valid && !tap_second) begin
+      first_sent <= send_column;
+      first_to <= next_owner;
+      first_needed <= need_column;
+    end
   end
   // The slice to scan into: the one collected behind the active slice, or the next one once the
-  // active slice is done.
+  // active slice is done. Front to back a region's window arrives from outside.
   logic scan_start;
   assign scan_start = P > 1 && !scanning && !scanned && (active ?
-      full[!issue] && !first_of_region[!issue] :
-      held && full[issue] && !first_of_region[issue]);
+      full[!issue] && (merging || !first_of_region[!issue]) :
+      held && full[issue] && (merging || !first_of_region[issue]));
   // The columns leaving, queued for the PE's sender.
   logic [KW+8:0] leaving_head;
   // Rightwards when the next owner is at most half the ring away that way.
@@ -191,7 +258,7 @@ module ray_issuer #(
   assign hops_right = 8'((32'(next_owner) + 32'(P) - 32'(ID)) % 32'(P));
   logic [2:0] leaving;
   logic leave_push;
-  assign leave_push = scan_valid && was_owner == 8'(ID) && next_owner != 8'(ID);
+  assign leave_push = scan_valid && send_column;
   fifo #(
       .WIDTH(KW + 9),
       .DEPTH(4)
@@ -209,7 +276,8 @@ module ray_issuer #(
   logic [31:0] at, ky, row_address;  // the own-list entry and row being read
   logic [31:0] y_here;  // stage 1: the ray's y position
   logic s1_valid;    // stage 1: an own-list entry read, the row's address
-  logic [KW+31:0] s1_entry;
+  logic [KW+33:0] s1_entry;
+  logic s1_odd;  // the row's parity
   logic [31:0] s1_row;
   logic [64+RA:0] queue_head;
   logic [3:0] queued;
@@ -242,7 +310,8 @@ module ray_issuer #(
     push_data = '0;
     if (s1_valid) begin
       push = 1'b1;
-      push_data = {RA'(s1_row + 32'(s1_entry[32+:KW])), 1'b0, y_here, s1_entry[31:0]};
+      push_data = {region_of[issue][0], s1_odd, s1_entry[32+KW+:2],
+                   SA'(s1_row + 32'(s1_entry[32+:KW])), 1'b0, y_here, s1_entry[31:0]};
     end else if (active && last_pushed && !s1_valid && room) begin
       push = 1'b1;
       push_data = {{RA{1'b0}}, end_beat};
@@ -253,6 +322,7 @@ module ray_issuer #(
       s1_entry <= own[issue][at[KW-1:0]];
       y_here <= y_positions[issue][ky[KW-1:0]];
       s1_row <= row_address;
+      s1_odd <= ky[0];
     end
   end
 
@@ -273,6 +343,8 @@ module ray_issuer #(
       scanning <= 1'b0;
       scanned <= 1'b0;
       scan_valid <= 1'b0;
+      lane_started <= 1'b0;
+      lane_finished <= 1'b0;
       s1_valid <= 1'b0;
       ap_done <= 1'b0;
       ap_ready <= 1'b0;
@@ -316,6 +388,8 @@ module ray_issuer #(
         if (x_owned) owning <= owning + 1;
         if (x_at + 1 == x_count) x_filled <= 1'b1;
         x_at <= x_at + 1;
+        x_third <= x_mod == 2 ? x_third + 1 : x_third;
+        x_mod <= x_mod == 2 ? 0 : x_mod + 1;
       end
       if (y_take) begin
         if (y_position[32] && !y_found) begin
@@ -334,9 +408,11 @@ module ray_issuer #(
       if (x_filled && y_filled) begin
         full[fill] <= 1'b1;
         count_x[fill] <= x_count;
+        thirds[fill] <= 32'(x_third) + 32'(x_mod != 0);  // x_at is x_count
         count_y[fill] <= y_count;
         own_count[fill] <= owning;
         first_of_region[fill] <= region_collected == 0;
+        region_of[fill] <= region[RG-1:0];
         region_collected <= region_collected + 1;
         if (!y_found) begin
           y_first[fill] <= 1;
@@ -348,6 +424,8 @@ module ray_issuer #(
       end
       if ((x_filled && y_filled) || !running) begin
         x_at <= 0;
+        x_third <= 0;
+        x_mod <= 0;
         y_at <= 0;
         owning <= 0;
         x_found <= 1'b0;
@@ -361,31 +439,38 @@ module ray_issuer #(
         scan <= 0;
         scan_old <= active ? issue : !issue;
         scan_new <= active ? !issue : issue;
+        boundary <= active ? first_of_region[!issue] : first_of_region[issue];
+        scan_end <= (active ? first_of_region[!issue] : first_of_region[issue]) ?
+            2 * count_x[active ? issue : !issue] : count_x[active ? !issue : issue];
       end
-      scan_valid <= scanning && scan < count_x[scan_new] && leaving < 2;
-      if (scanning && scan < count_x[scan_new] && leaving < 2) scan <= scan + 1;
+      scan_valid <= scanning && scan < scan_end && leaving < 2;
+      if (scanning && scan < scan_end && leaving < 2) scan <= scan + 1;
       if (scan_valid) begin
-        if (was_owner == 8'(ID) && next_owner != 8'(ID)) begin
+        if (send_column) begin
           if (next_owner != 8'((ID + 1) % P) && next_owner != 8'((ID + P - 1) % P)) begin
             far_migrations <= far_migrations + 1;
           end
         end
-        if (was_owner != 8'(ID) && next_owner == 8'(ID)) expected <= expected + count_y[scan_new];
+        if (need_column) expected <= expected + count_y[scan_old];
       end
-      if (scanning && scan >= count_x[scan_new] && !scan_valid) begin
+      if (scanning && scan >= scan_end && !scan_valid) begin
         scanning <= 1'b0;
         scanned <= 1'b1;
       end
       // Issuing: row by row through the window, then the end beat.
       // A slice issues once the columns moving into it are in and those leaving are out.
+      if (lane_start) lane_started <= 1'b1;
+      if (lane_done) lane_finished <= 1'b1;
       if (ready && go) begin
         active <= 1'b1;
         scanned <= 1'b0;
+        lane_started <= 1'b0;
+        lane_finished <= 1'b0;
         held <= 1'b0;
         if (held) full[!issue] <= 1'b0;
         at <= 0;
         ky <= y_first[issue];
-        row_address <= y_first[issue] * count_x[issue];
+        row_address <= (y_first[issue] >> 1) * thirds[issue];
         last_pushed <= window_empty;
       end
       s1_valid <= read_x;
@@ -396,7 +481,7 @@ module ray_issuer #(
             last_pushed <= 1'b1;
           end else begin
             ky <= ky + 1;
-            row_address <= row_address + count_x[issue];
+            if (ky[0]) row_address <= row_address + thirds[issue];
           end
         end else begin
           at <= at + 1;
@@ -417,9 +502,33 @@ module ray_issuer #(
   end
   assign ap_idle = !running;
   assign issuing = active;
-  assign ready = running && !active && full[issue] && issued < slices_allowed &&
-      (!held || first_of_region[issue] || P == 1 ||
-       (scanned && leaving == 0 && sender_idle && received == expected));
-  assign window_columns = count_x[issue];
-  assign window_rows = count_y[issue];
+  // The columns of the transition into the next slice are out and in (front to back a
+  // region's window comes from outside); a region's first slice also waits for the lane.
+  logic moved, lane_started, lane_finished;
+  assign moved = !held || P == 1 || (first_of_region[issue] && !merging) ||
+      (scanned && leaving == 0 && sender_idle && received == expected);
+  assign lane_start = running && !active && full[issue] && first_of_region[issue] &&
+      issued < slices_allowed && settled && moved && !lane_started;
+  assign ready = running && !active && full[issue] && issued < slices_allowed && moved &&
+      (!first_of_region[issue] || lane_finished);
+  assign send_thirds = thirds[scan_old];
+  assign send_rows = count_y[scan_old];
+  assign send_half = region_of[scan_old][0];
+  // The lane's windows: the old (the slice held) and the new (the next to issue).
+  assign lane_clear = !held;
+  assign lane_src_x_first = $signed(field[region_of[!issue]][11][31:0]);
+  assign lane_src_y_first = $signed(field[region_of[!issue]][12][31:0]);
+  assign lane_shift_x = $signed(field[region_of[!issue]][13][31:0]);
+  assign lane_shift_y = $signed(field[region_of[!issue]][14][31:0]);
+  assign lane_src_x_count = $signed(count_x[!issue]);
+  assign lane_src_y_count = $signed(count_y[!issue]);
+  assign lane_src_thirds = thirds[!issue];
+  assign lane_dst_x_first = $signed(field[region_of[issue]][11][31:0]);
+  assign lane_dst_y_first = $signed(field[region_of[issue]][12][31:0]);
+  assign lane_dst_x_count = $signed(count_x[issue]);
+  assign lane_dst_y_count = $signed(count_y[issue]);
+  assign lane_dst_thirds = thirds[issue];
+  assign lane_src_half = region_of[!issue][0];
+  assign lane_dst_half = region_of[issue][0];
+  assign lane_owner = owners[issue][lane_column];
 endmodule
