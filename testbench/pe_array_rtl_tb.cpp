@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "array_layout.h"
 #include "axis_bench.h"
 #include "bench_scenes.h"
 #include "hls/golden/engine.h"
@@ -31,11 +32,10 @@ namespace {
 using namespace erp;
 
 constexpr int P = ARRAY_P;
-constexpr int ceil_log2(long long n) { return n <= 1 ? 0 : 1 + ceil_log2((n + 1) / 2); }
 // The buffer bank's six memories (ray_bank.sv): a window's address bits in one of them, and a
 // buffer address (region half, row parity, column mod 3, then those bits).
 constexpr int kMaxRays = ARRAY_MAX_RAYS, kMaxWindow = 256;
-constexpr int kMemoryBits = ceil_log2((kMaxRays + 5) / 6 + kMaxWindow);
+constexpr int kMemoryBits = rtl::bank_memory_bits(kMaxRays, kMaxWindow);
 constexpr int kAddressBits = kMemoryBits + 4;
 constexpr int kMaxSide = ARRAY_MAX_SIDE;  // MAX_COLUMNS and MAX_ROWS as verilated
 constexpr int kWordWidth = 5 * hw::kDefaultFormats.accum_bits;
@@ -56,26 +56,9 @@ struct Slice {
   std::vector<std::vector<std::size_t>> owned;  // per PE: the rays it owns
 };
 
-// Bits [at, at + width) of a packed port image.
-void put_bits(rtl::Words& port, int at, const rtl::Words& value, int width) {
-  for (int b = 0; b < width; ++b) {
-    const bool bit = (value[static_cast<std::size_t>(b / 32)] >> (b % 32)) & 1u;
-    const int i = at + b;
-    auto& word = port[static_cast<std::size_t>(i / 32)];
-    word = bit ? word | (1u << (i % 32)) : word & ~(1u << (i % 32));
-  }
-}
-rtl::Words get_bits(const rtl::Words& port, int at, int width) {
-  rtl::Words value(static_cast<std::size_t>((width + 31) / 32), 0);
-  for (int b = 0; b < width; ++b) {
-    const int i = at + b;
-    if ((port[static_cast<std::size_t>(i / 32)] >> (i % 32)) & 1u) {
-      value[static_cast<std::size_t>(b / 32)] |= 1u << (b % 32);
-    }
-  }
-  return value;
-}
-constexpr std::size_t words_of(int bits) { return static_cast<std::size_t>((bits + 31) / 32); }
+using rtl::get_bits;
+using rtl::put_bits;
+using rtl::words_of;
 
 std::string hex(const rtl::Words& w) {
   std::string s;
@@ -103,12 +86,10 @@ rtl::Words buffer_word(const hw::Rgba16& c, std::uint32_t front) {
 }
 
 // Ray `ray` (row-major) of a window `columns` wide, in the bank's half `half`.
-std::uint32_t buffer_address(int half, std::size_t ray, int columns) {
-  const std::uint32_t kx = static_cast<std::uint32_t>(ray % static_cast<std::size_t>(columns));
-  const std::uint32_t ky = static_cast<std::uint32_t>(ray / static_cast<std::size_t>(columns));
-  const std::uint32_t thirds = (static_cast<std::uint32_t>(columns) + 2) / 3;
-  return static_cast<std::uint32_t>(half) << (kMemoryBits + 3) | (ky & 1) << (kMemoryBits + 2) |
-         (kx % 3) << kMemoryBits | ((ky >> 1) * thirds + kx / 3);
+rtl::Words buffer_address(int half, std::size_t ray, int columns) {
+  const int kx = static_cast<int>(ray % static_cast<std::size_t>(columns));
+  const int ky = static_cast<int>(ray / static_cast<std::size_t>(columns));
+  return rtl::buffer_address(kMemoryBits, half, kx, ky, columns);
 }
 
 // One PE's resample lane filling window `to` (all of it: the PE owns every column) from `from`
@@ -182,24 +163,10 @@ class ArrayBench {
     m.regions = static_cast<std::uint32_t>(engine.regions());
     for (int step = 0; step < engine.regions(); ++step) {
       const hw::RegionRegisters& r = regs.regions[engine.region_at(step)];
-      const std::int64_t fields[15] = {engine.slice_count(engine.region_at(step)),
-                                       r.x.count,
-                                       r.y.count,
-                                       r.step_x.first_position,
-                                       r.step_x.first_spacing,
-                                       r.step_x.position_step,
-                                       r.step_x.spacing_step,
-                                       r.step_y.first_position,
-                                       r.step_y.first_spacing,
-                                       r.step_y.position_step,
-                                       r.step_y.spacing_step,
-                                       r.x.first,
-                                       r.y.first,
-                                       r.shift_x,
-                                       r.shift_y};
-      for (int field = 0; field < 15; ++field) {
+      const auto fields = rtl::region_fields(r, engine.slice_count(engine.region_at(step)));
+      for (int field = 0; field < rtl::kRegionFields; ++field) {
         m.region_we = 1, m.region_address = step, m.region_field = field;
-        m.region_data = static_cast<std::uint64_t>(fields[field]);
+        m.region_data = static_cast<std::uint64_t>(fields[static_cast<std::size_t>(field)]);
         h.tick();
       }
     }
@@ -304,7 +271,7 @@ class ArrayBench {
       for (std::size_t i = 0; i < static_cast<std::size_t>(r.x.count) * r.y.count; ++i) {
         const rtl::Words word = buffer_word(buffer[i], front ? front[i] : 0);
         for (int p = 0; p < P; ++p) {
-          put_bits(address, kAddressBits * p, {buffer_address(half, i, r.x.count)}, kAddressBits);
+          put_bits(address, kAddressBits * p, buffer_address(half, i, r.x.count), kAddressBits);
           put_bits(data, kWordWidth * p, word, kWordWidth);
         }
         rtl::write_port(m.buffer_address, address);
@@ -317,7 +284,7 @@ class ArrayBench {
     auto read_rays = [&](int half, std::size_t i, int columns) {
       rtl::Words address(words_of(kAddressBits * P), 0);
       for (int p = 0; p < P; ++p) {
-        put_bits(address, kAddressBits * p, {buffer_address(half, i, columns)}, kAddressBits);
+        put_bits(address, kAddressBits * p, buffer_address(half, i, columns), kAddressBits);
       }
       rtl::write_port(m.buffer_address, address);
       h.tick();

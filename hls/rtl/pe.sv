@@ -107,12 +107,14 @@ module pe #(
 
   // ---------------------------------------------------------------- rays
   // The rays this PE owns, scanline by scanline, each slice closed by an end beat: x position
-  // (bits 31:0), y position (63:32), end of slice (64), the ray's buffer address above.
-  logic [64+RA:0] rays_TDATA;
+  // (bits 31:0), y position (63:32), end of slice (64), last ray of its row (65), the ray's
+  // buffer address above.
+  logic [65+RA:0] rays_TDATA;
   logic rays_TVALID, rays_TREADY, issuer_idle;
   logic [31:0] issued;
   logic [$clog2(MAX_WINDOW)+8:0] leave;
-  logic leave_valid, leave_ready, sender_idle;
+  logic leave_valid, leave_ready, sender_idle, scan_done, old_has_rays;
+  logic [31:0] old_y_first, old_y_last, old_row_base;
   logic [31:0] send_thirds, send_rows, received;
   logic send_half, quiet;
   logic issuing;
@@ -148,6 +150,11 @@ module pe #(
       .send_rows,
       .send_half,
       .sender_idle,
+      .scan_done,
+      .old_y_first,
+      .old_y_last,
+      .old_row_base,
+      .old_has_rays,
       .received,
       .far_migrations,
       .issuing,
@@ -271,17 +278,17 @@ module pe #(
       .samples_TREADY(shader_ready)
   );
 
-  // The rays in flight, in order: their addresses, and the slices' end beats.
-  logic [RA:0] ray_head;
+  // The rays in flight, in order: their addresses and row ends, and the slices' end beats.
+  logic [RA+1:0] ray_head;
   logic take_ray;
   fifo #(
-      .WIDTH(RA + 1),
+      .WIDTH(RA + 2),
       .DEPTH(InFlight)
   ) in_flight (
       .ap_clk,
       .ap_rst_n,
       .push(rays_TVALID && rays_TREADY),
-      .data({rays_TDATA[65+:RA], rays_TDATA[64]}),
+      .data({rays_TDATA[66+:RA], rays_TDATA[65], rays_TDATA[64]}),
       .pop(take_ray),
       .head(ray_head),
       .count(queued)
@@ -321,26 +328,86 @@ module pe #(
   assign take_ray = (colour_valid && colour_ready) || (head_is_end && !tail_busy);
 
   logic [5*F-1:0] partial;
-  logic j1_valid;
+  logic j1_valid, j1_row_end;
   logic [4*F-1:0] j1_colour;
   logic [RA-1:0] j1_address;
-  logic [RA-1:0] read_address, write_address;
-  logic write_enable;
+
+  // ---------------------------------------------------------------- buffer bank
+  // Its users: the host port (the PE idle), the resample lane (between regions), the join (the
+  // head ray's partial, needed only when the head is taken) and the compositor's write-back;
+  // beside them the migration's reads and arrivals, each served in a clock where it touches a
+  // memory (row parity, column mod 3) the others leave free.
+  function automatic logic [2:0] memory_of(input logic [RA-1:0] a);
+    memory_of = (a[SA+2] ? 3'd3 : 3'd0) + 3'(a[SA+:2]);
+  endfunction
+  function automatic logic [SA:0] word_of(input logic [RA-1:0] a);
+    word_of = {a[SA+3], a[SA-1:0]};
+  endfunction
+  logic [RA-1:0] single_address, write_address;
+  logic single_read, write_enable;
   logic [5*F-1:0] write_data;
-  assign read_address = buffer_select ? buffer_address : sending ? send_address : ray_head[RA:1];
-  // One ray a clock from the memory its address names, or the lane's six.
-  logic [2:0] read_bank;
-  logic [6*(SA+1)-1:0] bank_read_address;
-  logic [30*F-1:0] bank_data;
+  // the two senders' reads (0 leftwards, 1 rightwards) and the two arrivals (0 from the left)
+  logic [RA-1:0] send_address[2], arrival_address[2];
+  logic send_wanted[2], granted_left, granted_right, from_left, from_right;
+  logic [5*F-1:0] arrival_data[2];
+  assign single_address = buffer_select ? buffer_address : ray_head[RA+1:2];
+  assign single_read = buffer_select || take_ray;
+  assign write_enable = buffer_select ? buffer_we :
+      lane_write || (composited_valid && pending[0]);
+  assign write_address = buffer_select ? buffer_address : lane_write ? lane_write_address :
+      pending[RA+F:F+1];
+  assign write_data = buffer_select ? buffer_wdata : lane_write ? lane_write_data :
+      {pending[F:1], composited};
+  // A migrating word may use memory m this clock.
+  function automatic logic read_free(input logic [2:0] m);
+    read_free = !buffer_select && !lane_read && !(single_read && memory_of(single_address) == m);
+  endfunction
+  function automatic logic write_free(input logic [2:0] m);
+    write_free = !buffer_select && lane_idle && !(write_enable && memory_of(write_address) == m);
+  endfunction
+  logic [6*(SA+1)-1:0] bank_read_address, bank_write_address;
+  logic [5:0] bank_write_enable;
+  logic [30*F-1:0] bank_data, bank_write_data;
   logic [24*F-1:0] lane_data;
+  // The leftward sender before the rightward one, where both want one memory.
+  assign granted_left = read_free(memory_of(send_address[0]));
+  assign granted_right = read_free(memory_of(send_address[1])) &&
+      !(send_wanted[0] && granted_left && memory_of(send_address[0]) == memory_of(send_address[1]));
   always_comb begin
     for (int m = 0; m < 6; m++) begin
-      bank_read_address[m*(SA+1)+:SA+1] = lane_read && !buffer_select ?
-          lane_read_address[m*(SA+1)+:SA+1] : {read_address[SA+3], read_address[SA-1:0]};
+      bank_read_address[m*(SA+1)+:SA+1] = word_of(single_address);
+      if (lane_read && !buffer_select) begin
+        bank_read_address[m*(SA+1)+:SA+1] = lane_read_address[m*(SA+1)+:SA+1];
+      end else if (!(single_read && memory_of(single_address) == 3'(m))) begin
+        if (send_wanted[1] && granted_right && memory_of(send_address[1]) == 3'(m)) begin
+          bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address[1]);
+        end
+        if (send_wanted[0] && granted_left && memory_of(send_address[0]) == 3'(m)) begin
+          bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address[0]);
+        end
+      end
       lane_data[m*4*F+:4*F] = bank_data[m*5*F+:4*F];
+      bank_write_enable[m] = 1'b0;
+      bank_write_address[m*(SA+1)+:SA+1] = word_of(write_address);
+      bank_write_data[m*5*F+:5*F] = write_data;
+      if (write_enable && memory_of(write_address) == 3'(m)) begin
+        bank_write_enable[m] = 1'b1;
+      end else begin
+        if (from_right && memory_of(arrival_address[1]) == 3'(m)) begin
+          bank_write_enable[m] = 1'b1;
+          bank_write_address[m*(SA+1)+:SA+1] = word_of(arrival_address[1]);
+          bank_write_data[m*5*F+:5*F] = arrival_data[1];
+        end
+        if (from_left && memory_of(arrival_address[0]) == 3'(m)) begin
+          bank_write_enable[m] = 1'b1;
+          bank_write_address[m*(SA+1)+:SA+1] = word_of(arrival_address[0]);
+          bank_write_data[m*5*F+:5*F] = arrival_data[0];
+        end
+      end
     end
   end
-  always_ff @(posedge ap_clk) read_bank <= 3'(3 * 32'(read_address[SA+2]) + 32'(read_address[SA+:2]));
+  logic [2:0] single_memory;  // what the single read's word comes out of
+  always_ff @(posedge ap_clk) single_memory <= memory_of(single_address);
   ray_bank #(
       .SA(SA),
       .WIDTH(5 * F)
@@ -348,12 +415,11 @@ module pe #(
       .ap_clk,
       .read_address(bank_read_address),
       .read_data(bank_data),
-      .write_enable,
-      .write_bank(3'(3 * 32'(write_address[SA+2]) + 32'(write_address[SA+:2]))),
-      .write_address({write_address[SA+3], write_address[SA-1:0]}),
-      .write_data
+      .write_enable(bank_write_enable),
+      .write_address(bank_write_address),
+      .write_data(bank_write_data)
   );
-  assign partial = bank_data[32'(read_bank)*5*F+:5*F];
+  assign partial = bank_data[32'(single_memory)*5*F+:5*F];
   assign buffer_rdata = partial;
 
   logic [6*F-1:0] gate_beat;
@@ -376,6 +442,7 @@ module pe #(
   );
   logic [5*F-1:0] j2_partial;
   logic [RA-1:0] j2_address;
+  logic j2_row_end;
   // Front to back the partial is in front of the sample: the same "over" with the two swapped.
   logic [8*F-1:0] over_beat;
   assign over_beat = front_to_back ? {gated[4*F-1:0], j2_partial[4*F-1:0]} :
@@ -396,71 +463,90 @@ module pe #(
   );
   // Beside the compositor: where its result goes, whether the gate kept the sample, and the
   // opacity in front, which the region keeps.
-  logic [RA+F:0] pending;
+  logic [RA+F+1:0] pending;
   logic [$clog2(4):0] compositing;
   fifo #(
-      .WIDTH(RA + F + 1),
+      .WIDTH(RA + F + 2),
       .DEPTH(4)
   ) beside (
       .ap_clk,
       .ap_rst_n,
       .push(gated_valid),
-      .data({j2_address, j2_partial[4*F+:F], gated[4*F]}),
+      .data({j2_row_end, j2_address, j2_partial[4*F+:F], gated[4*F]}),
       .pop(composited_valid),
       .head(pending),
       .count(compositing)
   );
-  assign write_enable = buffer_select ? buffer_we :
-      lane_write || arrival || (composited_valid && pending[0]);
-  assign write_address = buffer_select ? buffer_address : lane_write ? lane_write_address :
-      arrival ? arrival_word[5*F+:RA] : pending[RA+F:F+1];
-  assign write_data = buffer_select ? buffer_wdata : lane_write ? lane_write_data :
-      arrival ? arrival_word[5*F-1:0] : {pending[F:1], composited};
 
   // ---------------------------------------------------------------- migration
-  // Once every slice issued is written back, the columns leaving are read out of the bank,
-  // row by row, towards the PE that owns them next; the columns arriving are written in, and
-  // words for PEs further on are passed along the way they were going. Between regions the
+  // Between two slices of a region the columns whose owner changes move; between regions the
   // same words carry the old window's columns a neighbour's lane taps, into the same addresses.
+  // The issuer lists the columns leaving; a sender per direction (column_sender.sv) keeps its
+  // list and sends it row by row as the slice's rows are written back, so the words flow while
+  // the slice is still being composited. Arrivals from both sides are written beside the
+  // compositor, each in a memory it leaves free; words for PEs further on are passed along the
+  // way they were going. A word carries the parity of the slice its column moves into.
   localparam int KW = $clog2(MAX_WINDOW);
   // between slices: every ray issued is written back
   assign quiet = !issuing && slices_done == issued && !buffer_select;
-  logic send_busy, send_right, read_valid, read_right, sending;
-  logic [7:0] send_to, read_to;
-  logic [31:0] send_row, send_base, send_third;
-  logic [1:0] send_mod;
-  logic [RA-1:0] send_address, read_ray;
-  logic [Migration:0] out_head;
-  logic [2:0] out_count;
-  assign leave_ready = !send_busy && quiet;
-  assign sending = send_busy && !buffer_select && out_count + 3'(read_valid) < 3'd3;
-  assign send_address = {send_half, send_row[0], send_mod, SA'(send_base + send_third)};
-  assign sender_idle = !send_busy && !read_valid && out_count == 0;
-  fifo #(
-      .WIDTH(Migration + 1),
-      .DEPTH(4)
-  ) departing (
-      .ap_clk,
-      .ap_rst_n,
-      .push(read_valid),
-      .data({read_right, issued[0], read_to, read_ray, partial}),
-      .pop(own_left || own_right),
-      .head(out_head),
-      .count(out_count)
-  );
+  logic next_parity;  // of the slice the current transition moves into
+  assign next_parity = issuing ? !issued[0] : issued[0];
+  logic [31:0] rows_written;  // row ends written back this frame
+  always_ff @(posedge ap_clk) begin
+    if (ap_start && issuer_idle) rows_written <= 0;
+    else if (composited_valid && pending[RA+F+1]) rows_written <= rows_written + 1;
+  end
+
+  logic slice_starts, clear_senders;
+  assign slice_starts = ready && go;
+  assign clear_senders = slice_starts || (ap_start && issuer_idle);
+  logic [Migration-1:0] own_word[2];
+  logic own_valid[2], own_ready[2], collecting[2], sent[2];
+  assign leave_ready = collecting[0] && collecting[1];
+  for (genvar d = 0; d < 2; d++) begin : g_sender
+    column_sender #(
+        .SA(SA),
+        .MAX_WINDOW(MAX_WINDOW)
+    ) sender (
+        .ap_clk,
+        .ap_rst_n,
+        .clear(clear_senders),
+        .leave_valid(leave_valid && leave_ready && leave[KW+8] == d[0]),
+        .leave_data(leave[KW+7:0]),
+        .collecting(collecting[d]),
+        .scan_done,
+        .rows(send_rows),
+        .thirds(send_thirds),
+        .half(send_half),
+        .old_y_first,
+        .old_y_last,
+        .old_row_base,
+        .old_has_rays,
+        .rows_written,
+        .parity(next_parity),
+        .read_wanted(send_wanted[d]),
+        .read_address(send_address[d]),
+        .read_granted(d == 0 ? granted_left : granted_right),
+        .bank_data,
+        .words_TDATA(own_word[d]),
+        .words_TVALID(own_valid[d]),
+        .words_TREADY(own_ready[d]),
+        .sent(sent[d])
+    );
+  end
+  assign sender_idle = sent[0] && sent[1];
+
   // Words passing through, one queue per direction; they go before this PE's own.
   logic [Migration-1:0] pass_right_head, pass_left_head;
   logic [1:0] pass_right_count, pass_left_count;
   logic left_through, right_through;  // an input word for a PE further on
   assign left_through = from_left_TVALID && from_left_TDATA[5*F+RA+:8] != 8'(ID);
   assign right_through = from_right_TVALID && from_right_TDATA[5*F+RA+:8] != 8'(ID);
-  logic pass_right_pop, pass_left_pop, own_right, own_left;
+  logic pass_right_pop, pass_left_pop;
   assign pass_right_pop = pass_right_count != 0 && to_right_TREADY;
   assign pass_left_pop = pass_left_count != 0 && to_left_TREADY;
-  assign own_right = out_count != 0 && out_head[Migration] && pass_right_count == 0 &&
-      to_right_TREADY;
-  assign own_left = out_count != 0 && !out_head[Migration] && pass_left_count == 0 &&
-      to_left_TREADY;
+  assign own_ready[0] = pass_left_count == 0 && to_left_TREADY;
+  assign own_ready[1] = pass_right_count == 0 && to_right_TREADY;
   fifo #(
       .WIDTH(Migration),
       .DEPTH(2)
@@ -485,56 +571,30 @@ module pe #(
       .head(pass_left_head),
       .count(pass_left_count)
   );
-  assign to_right_TVALID = pass_right_count != 0 || (out_count != 0 && out_head[Migration]);
-  assign to_left_TVALID = pass_left_count != 0 || (out_count != 0 && !out_head[Migration]);
-  assign to_right_TDATA = pass_right_count != 0 ? pass_right_head : out_head[Migration-1:0];
-  assign to_left_TDATA = pass_left_count != 0 ? pass_left_head : out_head[Migration-1:0];
-  logic arrival;
-  /* verilator lint_off UNUSEDSIGNAL */  // the parity and the destination were checked
-  logic [Migration-1:0] arrival_word;
-  /* verilator lint_on UNUSEDSIGNAL */
-  // Only the columns moving into this PE's next slice: a PE ahead may already send the next
-  // transition's.
-  logic left_now, right_now;
-  assign left_now = from_left_TVALID && !left_through && from_left_TDATA[Migration-1] == issued[0];
-  assign right_now = from_right_TVALID && !right_through &&
-      from_right_TDATA[Migration-1] == issued[0];
-  logic taking;  // the bank's write port is free for arrivals
-  assign taking = quiet && lane_idle;
-  assign from_left_TREADY = left_through ? pass_right_count < 2 :
-      taking && from_left_TDATA[Migration-1] == issued[0];
-  assign from_right_TREADY = right_through ? pass_left_count < 2 :
-      taking && !left_now && from_right_TDATA[Migration-1] == issued[0];
-  assign arrival = taking && (left_now || right_now);
-  assign arrival_word = left_now ? from_left_TDATA : from_right_TDATA;
+  assign to_right_TVALID = pass_right_count != 0 || own_valid[1];
+  assign to_left_TVALID = pass_left_count != 0 || own_valid[0];
+  assign to_right_TDATA = pass_right_count != 0 ? pass_right_head : own_word[1];
+  assign to_left_TDATA = pass_left_count != 0 ? pass_left_head : own_word[0];
+  // Only the columns moving into this PE's next slice, each once its memory is free (from the
+  // right only if not the memory the word from the left takes).
+  assign arrival_address[0] = from_left_TDATA[5*F+:RA];
+  assign arrival_address[1] = from_right_TDATA[5*F+:RA];
+  assign arrival_data[0] = from_left_TDATA[5*F-1:0];
+  assign arrival_data[1] = from_right_TDATA[5*F-1:0];
+  assign from_left = from_left_TVALID && !left_through &&
+      from_left_TDATA[Migration-1] == next_parity && write_free(memory_of(arrival_address[0]));
+  assign from_right = from_right_TVALID && !right_through &&
+      from_right_TDATA[Migration-1] == next_parity && write_free(memory_of(arrival_address[1])) &&
+      !(from_left && memory_of(arrival_address[0]) == memory_of(arrival_address[1]));
+  assign from_left_TREADY = left_through ? pass_right_count < 2 : from_left;
+  assign from_right_TREADY = right_through ? pass_left_count < 2 : from_right;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
-      send_busy <= 1'b0;
-      read_valid <= 1'b0;
+      received <= 0;
+    end else if (ap_start && issuer_idle) begin
       received <= 0;
     end else begin
-      if (ap_start && issuer_idle) received <= 0;
-      else if (arrival) received <= received + 1;
-      read_valid <= sending;
-      if (leave_valid && leave_ready) begin
-        send_busy <= 1'b1;
-        send_right <= leave[KW+8];
-        send_to <= leave[KW+:8];
-        send_row <= 0;
-        send_base <= 0;
-        send_third <= 32'(leave[KW-1:0]) / 32'd3;
-        send_mod <= 2'(32'(leave[KW-1:0]) % 32'd3);
-      end
-      if (sending) begin
-        send_row <= send_row + 1;
-        if (send_row[0]) send_base <= send_base + send_thirds;
-        if (send_row + 1 == send_rows) send_busy <= 1'b0;
-      end
-    end
-    if (sending) begin
-      read_ray <= send_address;
-      read_right <= send_right;
-      read_to <= send_to;
+      received <= received + 32'(from_left) + 32'(from_right);
     end
   end
   assign tail_busy = j1_valid || gated_valid || compositing != 0;
@@ -548,8 +608,10 @@ module pe #(
       if (head_is_end && !tail_busy) slices_done <= slices_done + 1;
     end
     j1_colour <= colour;
-    j1_address <= ray_head[RA:1];
+    j1_address <= ray_head[RA+1:2];
+    j1_row_end <= ray_head[1];
     j2_partial <= partial;
     j2_address <= j1_address;
+    j2_row_end <= j1_row_end;
   end
 endmodule

@@ -3,8 +3,9 @@
 // in-volume run of each axis is found (the first in-volume position and the run after it) and
 // the window columns of the x run this PE owns (the footprint's base column, clamped to nx - 2,
 // mod P) are listed; then those rays leave scanline by scanline, one a clock, with their
-// compositing-buffer address, the slice closed by an end beat. Two buffers of each: the
-// steppers fill the next slice's while this one issues.
+// compositing-buffer address, the slice closed by an end beat. Three buffers of each, used in
+// turn: the slice before (kept for the migration), the one issuing, and the next, which the
+// steppers fill while this one issues, so the next transition's scan starts with the slice.
 // A slice issues only below `slices_allowed`, and on every PE together: `ready` says this PE
 // could start its next slice, and it starts once `go` (every PE ready) says so.
 // Between two slices of a region the window columns whose owner changes move: the issuer lists
@@ -58,7 +59,13 @@ module ray_issuer #(
     output logic [31:0]   send_thirds,  // the window the leaving columns are read from
     output logic [31:0]   send_rows,
     output logic          send_half,
-    input  logic          sender_idle,
+    input  logic          sender_idle,  // the transition's leaving columns are all out
+    output logic          scan_done,    // ... and all listed
+    // the slice the leaving columns leave: its rows, and the row ends issued before it
+    output logic [31:0]   old_y_first,
+    output logic [31:0]   old_y_last,
+    output logic [31:0]   old_row_base,
+    output logic          old_has_rays,
     input  logic [31:0]   received,  // rays that arrived this frame
     output logic [31:0]   far_migrations,
     output logic          issuing,  // a slice's rays are leaving
@@ -84,7 +91,7 @@ module ray_issuer #(
     output logic          lane_dst_half,
     input  logic [KW-1:0] lane_column,
     output logic [7:0]    lane_owner,
-    output logic [64+RA:0] rays_TDATA,
+    output logic [65+RA:0] rays_TDATA,
     output logic          rays_TVALID,
     input  logic          rays_TREADY
 );
@@ -151,22 +158,28 @@ module ray_issuer #(
   // ---------------------------------------------------------------- collecting a slice
   // Per buffer: the y positions, the x run's columns this PE owns (column, position), and each
   // axis's in-volume run.
-  logic [31:0] y_positions[2][MAX_WINDOW];
-  logic [KW+33:0] own[2][MAX_WINDOW];  // column mod 3, column / 3, position
-  logic [31:0] own_count[2], owning;  // listed, and being listed
+  logic [31:0] y_positions[3][MAX_WINDOW];
+  logic [KW+33:0] own[3][MAX_WINDOW];  // column mod 3, column / 3, position
+  logic [31:0] own_count[3], owning;  // listed, and being listed
   // Every window column's owner (outside the volume the interleave simply continues), the
   // window's rows, and whether the slice starts its region: what migration needs.
-  logic [7:0] owners[2][MAX_WINDOW];
-  logic [31:0] count_y[2], region_collected;
-  logic [31:0] thirds[2];  // ceil(window columns / 3)
+  logic [7:0] owners[3][MAX_WINDOW];
+  logic [31:0] count_y[3], region_collected;
+  logic [31:0] thirds[3];  // ceil(window columns / 3)
   logic [KW-1:0] x_third;  // x_at / 3 and x_at mod 3
   logic [1:0] x_mod;
-  logic first_of_region[2];
-  logic [RG-1:0] region_of[2];  // the region each buffer's slice is in
-  logic [1:0] full;                      // a buffer holds both axes of a slice
-  logic [31:0] y_first[2], y_last[2], count_x[2];
+  logic first_of_region[3];
+  logic [RG-1:0] region_of[3];  // the region each buffer's slice is in
+  logic [2:0] full;                      // a buffer holds both axes of a slice
+  logic [31:0] y_first[3], y_last[3], count_x[3];
   logic x_filled, y_filled;              // this axis of the buffer being filled is in
-  logic fill;                            // the buffer being filled
+  logic [1:0] fill;                      // the buffer being filled
+  function automatic logic [1:0] next_of(input logic [1:0] b);
+    next_of = b == 2'd2 ? 2'd0 : b + 2'd1;
+  endfunction
+  function automatic logic [1:0] previous_of(input logic [1:0] b);
+    previous_of = b == 2'd0 ? 2'd2 : b - 2'd1;
+  endfunction
   logic [31:0] x_at, y_at;               // the next position's index
   logic x_found, x_open, y_found, y_open;
   assign x_ready = !full[fill] && !x_filled;
@@ -193,7 +206,7 @@ module ray_issuer #(
   end
 
   // ---------------------------------------------------------------- issuing
-  logic issue;       // the buffer being issued
+  logic [1:0] issue;  // the buffer being issued
   logic [31:0] frame_slices, total_slices;
   always_comb begin
     total_slices = 0;
@@ -202,10 +215,11 @@ module ray_issuer #(
     end
   end
   logic active;      // issuing the rays of buffer `issue`
-  logic held;        // the slice before (buffer !issue) is kept for the migration
+  logic held;        // the slice before (buffer previous_of(issue)) is kept for the migration
   // The owner scan of a transition runs as soon as both slices are collected, mostly while the
   // first still issues: old and new are the two slices' buffers.
-  logic scanning, scanned, scan_valid, scan_old, scan_new, boundary;
+  logic scanning, scanned, scan_valid, boundary;
+  logic [1:0] scan_old, scan_new;
   logic [31:0] scan, scan_end, expected;
   logic [7:0] was_owner, next_owner;
   logic [KW-1:0] scan_column;
@@ -249,7 +263,7 @@ module ray_issuer #(
   // active slice is done. Front to back a region's window arrives from outside.
   logic scan_start;
   assign scan_start = P > 1 && !scanning && !scanned && (active ?
-      full[!issue] && (merging || !first_of_region[!issue]) :
+      full[next_of(issue)] && (merging || !first_of_region[next_of(issue)]) :
       held && full[issue] && (merging || !first_of_region[issue]));
   // The columns leaving, queued for the PE's sender.
   logic [KW+8:0] leaving_head;
@@ -279,12 +293,12 @@ module ray_issuer #(
   logic [KW+33:0] s1_entry;
   logic s1_odd;  // the row's parity
   logic [31:0] s1_row;
-  logic [64+RA:0] queue_head;
+  logic [65+RA:0] queue_head;
   logic [3:0] queued;
   logic push, last_pushed;
-  logic [64+RA:0] push_data;
+  logic [65+RA:0] push_data;
   fifo #(
-      .WIDTH(65 + RA),
+      .WIDTH(66 + RA),
       .DEPTH(8)
   ) out (
       .ap_clk,
@@ -311,10 +325,10 @@ module ray_issuer #(
     if (s1_valid) begin
       push = 1'b1;
       push_data = {region_of[issue][0], s1_odd, s1_entry[32+KW+:2],
-                   SA'(s1_row + 32'(s1_entry[32+:KW])), 1'b0, y_here, s1_entry[31:0]};
+                   SA'(s1_row + 32'(s1_entry[32+:KW])), s1_row_end, 1'b0, y_here, s1_entry[31:0]};
     end else if (active && last_pushed && !s1_valid && room) begin
       push = 1'b1;
-      push_data = {{RA{1'b0}}, end_beat};
+      push_data = {{(RA + 1){1'b0}}, end_beat};
     end
   end
   always_ff @(posedge ap_clk) begin
@@ -323,7 +337,16 @@ module ray_issuer #(
       y_here <= y_positions[issue][ky[KW-1:0]];
       s1_row <= row_address;
       s1_odd <= ky[0];
+      s1_row_end <= at + 1 == own_count[issue];
     end
+  end
+  // Each row's last ray carries a row end: once it is written back, the row is final.
+  logic s1_row_end;
+  logic [31:0] rows_issued, row_base[3];
+  always_ff @(posedge ap_clk) begin
+    if (!running && ap_start) rows_issued <= 0;
+    else if (read_x && at + 1 == own_count[issue]) rows_issued <= rows_issued + 1;
+    if (ready && go) row_base[issue] <= rows_issued;
   end
 
   always_ff @(posedge ap_clk) begin
@@ -333,11 +356,11 @@ module ray_issuer #(
       start_steppers <= 1'b0;
       x_started <= 1'b0;
       y_started <= 1'b0;
-      full <= 2'b00;
-      fill <= 1'b0;
+      full <= 3'b000;
+      fill <= 2'd0;
       x_filled <= 1'b0;
       y_filled <= 1'b0;
-      issue <= 1'b0;
+      issue <= 2'd0;
       active <= 1'b0;
       held <= 1'b0;
       scanning <= 1'b0;
@@ -418,7 +441,7 @@ module ray_issuer #(
           y_first[fill] <= 1;
           y_last[fill] <= 0;
         end
-        fill <= !fill;
+        fill <= next_of(fill);
         x_filled <= 1'b0;
         y_filled <= 1'b0;
       end
@@ -437,11 +460,11 @@ module ray_issuer #(
       if (scan_start) begin
         scanning <= 1'b1;
         scan <= 0;
-        scan_old <= active ? issue : !issue;
-        scan_new <= active ? !issue : issue;
-        boundary <= active ? first_of_region[!issue] : first_of_region[issue];
-        scan_end <= (active ? first_of_region[!issue] : first_of_region[issue]) ?
-            2 * count_x[active ? issue : !issue] : count_x[active ? !issue : issue];
+        scan_old <= active ? issue : previous_of(issue);
+        scan_new <= active ? next_of(issue) : issue;
+        boundary <= active ? first_of_region[next_of(issue)] : first_of_region[issue];
+        scan_end <= (active ? first_of_region[next_of(issue)] : first_of_region[issue]) ?
+            2 * count_x[active ? issue : previous_of(issue)] : count_x[active ? next_of(issue) : issue];
       end
       scan_valid <= scanning && scan < scan_end && leaving < 2;
       if (scanning && scan < scan_end && leaving < 2) scan <= scan + 1;
@@ -467,7 +490,7 @@ module ray_issuer #(
         lane_started <= 1'b0;
         lane_finished <= 1'b0;
         held <= 1'b0;
-        if (held) full[!issue] <= 1'b0;
+        if (held) full[previous_of(issue)] <= 1'b0;
         at <= 0;
         ky <= y_first[issue];
         row_address <= (y_first[issue] >> 1) * thirds[issue];
@@ -490,7 +513,7 @@ module ray_issuer #(
       if (active && last_pushed && !s1_valid && room) begin
         active <= 1'b0;
         held <= 1'b1;  // its owners stay until the next slice's migration
-        issue <= !issue;
+        issue <= next_of(issue);
         issued <= issued + 1;
         if (issued + 1 == frame_slices) begin
           running <= 1'b0;
@@ -512,23 +535,28 @@ module ray_issuer #(
   assign ready = running && !active && full[issue] && issued < slices_allowed && moved &&
       (!first_of_region[issue] || lane_finished);
   assign send_thirds = thirds[scan_old];
+  assign scan_done = scanned && leaving == 0;
+  assign old_y_first = y_first[scan_old];
+  assign old_y_last = y_last[scan_old];
+  assign old_row_base = row_base[scan_old];
+  assign old_has_rays = own_count[scan_old] != 0;
   assign send_rows = count_y[scan_old];
   assign send_half = region_of[scan_old][0];
   // The lane's windows: the old (the slice held) and the new (the next to issue).
   assign lane_clear = !held;
-  assign lane_src_x_first = $signed(field[region_of[!issue]][11][31:0]);
-  assign lane_src_y_first = $signed(field[region_of[!issue]][12][31:0]);
-  assign lane_shift_x = $signed(field[region_of[!issue]][13][31:0]);
-  assign lane_shift_y = $signed(field[region_of[!issue]][14][31:0]);
-  assign lane_src_x_count = $signed(count_x[!issue]);
-  assign lane_src_y_count = $signed(count_y[!issue]);
-  assign lane_src_thirds = thirds[!issue];
+  assign lane_src_x_first = $signed(field[region_of[previous_of(issue)]][11][31:0]);
+  assign lane_src_y_first = $signed(field[region_of[previous_of(issue)]][12][31:0]);
+  assign lane_shift_x = $signed(field[region_of[previous_of(issue)]][13][31:0]);
+  assign lane_shift_y = $signed(field[region_of[previous_of(issue)]][14][31:0]);
+  assign lane_src_x_count = $signed(count_x[previous_of(issue)]);
+  assign lane_src_y_count = $signed(count_y[previous_of(issue)]);
+  assign lane_src_thirds = thirds[previous_of(issue)];
   assign lane_dst_x_first = $signed(field[region_of[issue]][11][31:0]);
   assign lane_dst_y_first = $signed(field[region_of[issue]][12][31:0]);
   assign lane_dst_x_count = $signed(count_x[issue]);
   assign lane_dst_y_count = $signed(count_y[issue]);
   assign lane_dst_thirds = thirds[issue];
-  assign lane_src_half = region_of[!issue][0];
+  assign lane_src_half = region_of[previous_of(issue)][0];
   assign lane_dst_half = region_of[issue][0];
   assign lane_owner = owners[issue][lane_column];
 endmodule
