@@ -51,7 +51,12 @@ void PeArray::control_thread() {
     job->frame = frame_;
     job->regs = regs_.get();
     job->tables = tables_.get();
-    job->start = clock_of(qk);
+    // The shader's tables load first, an entry a clock through its table port: nothing can be
+    // shaded before, so the frame's units start after.
+    const sc_time frame_start = clock_of(qk);
+    const long long table_entries =
+        (1ll << regs_->formats.voxel_bits) + (1ll << regs_->formats.normal_bits);
+    job->start = frame_start + table_entries * period;
     job->slices = regs_->dims[2];
     job->slice_base = slices_done_;
     job->region_of.resize(static_cast<std::size_t>(job->slices));
@@ -85,7 +90,7 @@ void PeArray::control_thread() {
     advance_to(qk, end);
     qk.sync();
     FrameCounters c;
-    c.start = job_->start;
+    c.start = frame_start;
     c.end = end;
     c.dram = dram_.counters();
     c.fetcher = fetcher_.counters();

@@ -221,6 +221,7 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after,
 
 sc_time Pe::write_columns(int region, tlm_utils::tlm_quantumkeeper& qk) {
   RayBank& bank = banks_[bank_];
+  const sc_time start = clock_of(qk);
   const int bits = job_->regs->formats.accum_bits, bytes = design_.ray_bytes();
   std::vector<Gather::Run> runs;
   std::vector<unsigned char> data;
@@ -236,7 +237,9 @@ sc_time Pe::write_columns(int region, tlm_utils::tlm_quantumkeeper& qk) {
                     static_cast<std::uint32_t>(bank.rows() * bytes)});
     for (const hw::Rgba16& r : c->rays) pack_ray(r, bits, &data[at], bytes), at += bytes;
   }
-  return dram_access(tlm::TLM_WRITE_COMMAND, std::move(runs), data, qk);
+  // The columns leave the bank a ray a clock, streaming to DRAM as they are read.
+  const sc_time read = start + cycles(static_cast<long long>(held.size()) * bank.rows());
+  return std::max(read, dram_access(tlm::TLM_WRITE_COMMAND, std::move(runs), data, qk));
 }
 
 sc_time Pe::end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk) {
@@ -343,6 +346,16 @@ void Pe::compositor_thread() {
     Stamp ps;
     PlanPtr plan = plans_.get(ps, qk);
     begin_window(*plan);
+    // The resample lane clears the first window's columns this PE owns, a ray a clock (and a
+    // clock to pass each column it does not), before the first slice issues.
+    {
+      const hw::RegionRegisters& first = regs.regions[static_cast<std::size_t>(plan->region)];
+      long long own = 0;
+      for (int kx = 0; kx < first.x.count; ++kx)
+        own += plan->owner[static_cast<std::size_t>(kx)] == id_;
+      const long long clocks = own * (first.y.count + 2) + (first.x.count - own) + 1;
+      sequencer_.moved(0, clock_of(qk) + cycles(clocks));
+    }
     Stamp incoming{clock_of(qk), clock_of(qk)};  // what this slice's rays wait for
     for (int k = 0; k < job.slices; ++k) {
       RayBank& bank = banks_[bank_];
@@ -398,11 +411,15 @@ void Pe::compositor_thread() {
       PlanPtr next = plans_.get(ps, qk);
       if (next->region == plan->region) {
         incoming = migrate(*plan, *next, {slice_start, done}, qk);
+        // One PE moves nothing: its next slice waits for no column.
+        sequencer_.moved(k + 1,
+                         design_.pes > 1 ? std::max(incoming.last, done) : sc_core::SC_ZERO_TIME);
       } else {
         advance_to(qk, done);
         if (f2b) end_region_f2b(plan->region, qk);
         const sc_time ready = resample(*plan, *next, qk);
         incoming = {ready, ready};
+        sequencer_.moved(k + 1, ready);
       }
       plan = next;
     }

@@ -173,9 +173,8 @@ void Pe::shader_thread() {
     const FrameJob& job = *job_;
     const hw::FrameRegisters& regs = *job.regs;
     const hw::Formats& f = regs.formats;
-    // The tables load through the table port, an entry per clock, before the first sample.
+    // The tables loaded through the table port before the frame's job started (pe_array.cpp).
     tables_ = *job.tables;
-    advance_to(qk, clock_of(qk) + cycles((1ll << f.voxel_bits) + (1ll << f.normal_bits)));
     const int ii = design_.timing.ii;
     const sc_time latency = cycles(design_.timing.shader + design_.timing.test);
     while (true) {

@@ -23,7 +23,21 @@ Ring::Ring(sc_core::sc_module_name name, const DesignPoint& design, Deliver deli
       right_(design.pes),
       left_(design.pes),
       right_free_(design.pes),
-      left_free_(design.pes) {}
+      left_free_(design.pes),
+      right_busy_(design.pes),
+      left_busy_(design.pes) {}
+
+int Ring::channel_of(MessageKind kind) {
+  switch (kind) {
+    case MessageKind::kLeftColumns:
+    case MessageKind::kRightColumns:
+      return 0;
+    case MessageKind::kGradients:
+      return 1;
+    default:
+      return 2;
+  }
+}
 
 int Ring::steps_between(int from, int to) const {
   int steps = ((to - from) % P_ + P_) % P_;
@@ -66,7 +80,10 @@ void Ring::send(int from, int steps, Message message, Stamp sent) {
   }
   const long long bits = bits_of(message);
   const sc_time period(design_.period_ns(), sc_core::SC_NS);
-  const sc_time duration = ((bits + design_.link_bits - 1) / design_.link_bits) * period;
+  const int channel = channel_of(message.kind);
+  const long long clocks = channel == 2 ? (bits + design_.link_bits - 1) / design_.link_bits
+                                        : static_cast<long long>(words);
+  const sc_time duration = clocks * period;
   const sc_time latency = design_.link_latency * period;
   Stamp at = sent;
   int p = from;
@@ -74,10 +91,12 @@ void Ring::send(int from, int steps, Message message, Stamp sent) {
   for (int hop = 0; hop < std::abs(steps); ++hop) {
     const int link = dir > 0 ? p : (p - 1 + P_) % P_;
     LinkCounters& c = dir > 0 ? right_[link] : left_[link];
-    sc_time& free = dir > 0 ? right_free_[link] : left_free_[link];
+    sc_time& free = (dir > 0 ? right_free_[link] : left_free_[link])[channel];
+    sc_time& busy = (dir > 0 ? right_busy_[link] : left_busy_[link])[channel];
     const sc_time start = std::max(at.first, free);
     free = start + duration;
-    c.words += words, c.bits += bits, c.busy += duration;
+    busy += duration;
+    c.words += words, c.bits += bits, c.busy = std::max(c.busy, busy);
     at = {start + latency, std::max(at.last, start + duration) + latency};
     p = (p + dir + P_) % P_;
   }
@@ -104,6 +123,8 @@ long long Ring::words() const {
 void Ring::reset_counters() {
   for (auto& c : right_) c = {};
   for (auto& c : left_) c = {};
+  for (auto& b : right_busy_) b = {};
+  for (auto& b : left_busy_) b = {};
   max_hop_ = 0;
   fault_fired_ = false;
 }

@@ -1,9 +1,12 @@
 #pragma once
-// The ring of nearest-neighbour links (rule 1): link p joins PE p and PE p+1 (mod P), one
-// channel each way, link_bits per clock. A message to a PE further away goes hop by hop, each
-// hop occupying its link for the message's length and counted in its words and cycles. A
-// message to the sender itself (P = 1, or a tap a PE already holds) is a local copy.
+// The ring of nearest-neighbour links (rule 1): link p joins PE p and PE p+1 (mod P). Each way
+// a link is three channels, as the RTL's link ports are: neighbour voxels a voxel a clock,
+// gradient planes a gradient a clock, and ray columns (migrations and resampler taps)
+// link_bits a clock. A message to a PE further away goes hop by hop, each hop occupying its
+// channel for the message's length and counted in its link's words and cycles. A message to
+// the sender itself (P = 1, or a tap a PE already holds) is a local copy.
 
+#include <array>
 #include <functional>
 #include <systemc>
 #include <vector>
@@ -51,8 +54,11 @@ class Ring : public sc_core::sc_module {
   const DesignPoint& design_;
   Deliver deliver_;
   int P_;
+  static constexpr int kChannels = 3;  // voxels, gradients, ray columns
+  static int channel_of(MessageKind kind);
   std::vector<LinkCounters> right_, left_;  // link p, rightwards (p -> p+1) and leftwards
-  std::vector<sc_time> right_free_, left_free_;
+  // Per link and channel: when it is free, and how long it has been busy this frame.
+  std::vector<std::array<sc_time, kChannels>> right_free_, left_free_, right_busy_, left_busy_;
   int max_hop_ = 0;
   int fault_slice_ = -1;
   bool fault_fired_ = false;

@@ -1,7 +1,9 @@
 #pragma once
 // The control block's slice sequencer: every PE reports when its sampler has issued the last
-// ray of a slice; the next slice starts on every PE once all have (Cube-4 lockstep), so a
-// slice's compute costs its busiest PE.
+// ray of a slice, and when its compositor has finished the transition into the next (the ray
+// columns that change owner out and in, or between regions the resample lane); the next slice
+// starts on every PE once all have done both (Cube-4 lockstep, as the RTL's slice barrier), so
+// a slice costs its busiest PE.
 
 // <tlm.h> first: the quantum keeper needs SystemC declared.
 #include <tlm.h>
@@ -23,28 +25,42 @@ class SliceSequencer {
     pes_ = pes, start_ = start, latency_ = latency;
     reported_.assign(slices, 0);
     latest_.assign(slices, sc_core::SC_ZERO_TIME);
+    moved_.assign(slices, 0);
+    latest_moved_.assign(slices, sc_core::SC_ZERO_TIME);
+  }
+  // The PE's transition into `slice` is complete at `t`.
+  void moved(int slice, const sc_time& t) {
+    ++moved_[slice];
+    latest_moved_[slice] = std::max(latest_moved_[slice], t);
+    if (moved_[slice] == pes_) all_.notify(sc_core::SC_ZERO_TIME);
   }
   void issued(int slice, const sc_time& t) {
     ++reported_[slice];
     latest_[slice] = std::max(latest_[slice], t);
     if (reported_[slice] == pes_) all_.notify(sc_core::SC_ZERO_TIME);
   }
-  // When slice `slice` may start: the frame's start for the first, else once every PE has
-  // issued the one before.
+  // When slice `slice` may start: the first once every PE has cleared its first window, the
+  // others once every PE has issued the one before and moved into this one.
   sc_time go(int slice, tlm_utils::tlm_quantumkeeper& qk) {
-    if (slice == 0) return start_;
-    while (reported_[slice - 1] < pes_) {
+    if (slice == 0) {  // once every PE's first window is clear
+      while (moved_[0] < pes_) {
+        if (sync_first(qk)) continue;
+        sc_core::wait(all_);
+      }
+      return std::max(start_, latest_moved_[0]);
+    }
+    while (reported_[slice - 1] < pes_ || moved_[slice] < pes_) {
       if (sync_first(qk)) continue;
       sc_core::wait(all_);
     }
-    return latest_[slice - 1] + latency_;
+    return std::max(latest_[slice - 1], latest_moved_[slice]) + latency_;
   }
 
  private:
   int pes_ = 1;
   sc_time start_, latency_;
-  std::vector<int> reported_;
-  std::vector<sc_time> latest_;
+  std::vector<int> reported_, moved_;
+  std::vector<sc_time> latest_, latest_moved_;
   sc_core::sc_event all_;
 };
 
