@@ -9,6 +9,7 @@
 #include "reference/image.h"
 #include "tlm/staged_frame.h"
 #ifdef ERP_HAVE_RTL
+#include "testbench/cosim/rtl_array.h"
 #include "testbench/cosim/rtl_kernels.h"
 #endif
 
@@ -44,8 +45,35 @@ void check_rtl_frame(const hw::FrameRegisters& regs, const cosim::StageSet& stag
   }
 }
 
+// The whole array as one RTL model behind the structural model's ports.
+void run_array_cosim(const CosimArgs& args, const RenderOptions& options,
+                     const hw::Formats& formats, const hw::PipelineParams& params) {
+  cosim::ArrayCosimOptions opts;
+  opts.params = params;
+  opts.params.pes = static_cast<double>(args.pes);
+  opts.pin_rate = args.pin_rate;
+  opts.seed = args.seed;
+  opts.trace_path = args.trace;
+  const Scene scene = load_scene(args.scene.request());
+  ThreadPool pool(args.threads);
+  const cosim::ArrayCosimResult r = cosim::run_array_cosim(scene, options, formats, opts, pool);
+  nlohmann::json report = r.report;
+  report["source"] = scene.source;
+  report["method"] = args.model.method;
+  report["order"] = args.model.order;
+  report["shading"] = args.model.shading;
+  report["rtl"]["stages_requested"] = args.rtl;
+  write_frame_outputs(r.frame.frame, args.out, args.baseplane, args.report, report);
+  std::fprintf(stderr,
+               "erp cosim: RTL array, %d PE(s): frame %lld cycles; simulated %lld cycles in %.2f s "
+               "(%.2f M cycles/s) -> %s\n",
+               args.pes, r.cycles, r.rtl_cycles, r.rtl_seconds,
+               r.rtl_seconds > 0 ? r.rtl_cycles / r.rtl_seconds / 1e6 : 0.0, args.out.c_str());
+}
+
 void run_cosim(const CosimArgs& args) {
-  const cosim::StageSet stages = cosim::parse_stage_set(args.rtl);
+  const bool array = args.rtl == "array";
+  const cosim::StageSet stages = array ? cosim::StageSet{} : cosim::parse_stage_set(args.rtl);
   if (!(args.pin_rate > 0 && args.pin_rate <= 1)) throw InputError("--pin-rate must be in (0, 1]");
   if (args.pes < 1 || args.pes > 32) throw InputError("--pes must be in [1, 32]");
   if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
@@ -64,6 +92,10 @@ void run_cosim(const CosimArgs& args) {
       throw InputError("--clock-mhz must be in (0, 10000]");
     }
     staged.params.clock_mhz = args.clock_mhz;
+  }
+  if (array) {
+    run_array_cosim(args, options, formats, staged.params);
+    return;
   }
   staged.pes = args.pes;
   staged.trace_path = args.trace;
@@ -119,7 +151,8 @@ void add_cosim_command(CLI::App& app) {
       "cosim", "Run a frame through the kernels burst by burst, chosen ones as Verilated RTL");
   cmd->add_option("--rtl", args->rtl,
                   "Kernels to run as RTL: stepper, sampler, shader, compositor, resampler "
-                  "(comma-separated) or all")
+                  "(comma-separated) or all; or array: the whole PE array as one RTL model "
+                  "(back to front, 1 to 4 PEs)")
       ->required();
   cmd->add_option("--pin-rate", args->pin_rate,
                   "Random back-pressure on the RTL's stream pins: each cycle a transactor offers a "

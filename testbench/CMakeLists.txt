@@ -29,7 +29,8 @@ endfunction()
 
 # Co-simulation (erp cosim): every kernel as a Verilated SystemC model behind transactors. One
 # library holds the models and the Verilator runtime, verilated once.
-set(ERP_COSIM_SOURCES cosim/axis_transactor.cpp cosim/rtl_kernels.cpp)
+set(ERP_COSIM_SOURCES cosim/axis_transactor.cpp cosim/rtl_kernels.cpp cosim/array_pins.cpp
+                      cosim/rtl_array.cpp)
 add_library(erp_cosim ${ERP_COSIM_SOURCES})
 target_link_libraries(erp_cosim PUBLIC erp_tlm PkgConfig::SYSTEMC)
 foreach(kernel ray_stepper sampler shader compositor resampler)
@@ -38,6 +39,15 @@ foreach(kernel ray_stepper sampler shader compositor resampler)
            TOP_MODULE ${kernel} PREFIX Vsc_${kernel} VERILATOR_ARGS --no-timing -O3 -Wall)
   target_include_directories(erp_cosim SYSTEM PRIVATE
                              ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir/Vsc_${kernel}.dir)
+endforeach()
+# The whole array (erp cosim --rtl array), once per P; its banks as cosim/array_pins.h says.
+erp_rtl_sources(pe_array array_sources)
+foreach(pes 1 2 3 4)
+  verilate(erp_cosim SYSTEMC SOURCES ${array_sources} TOP_MODULE pe_array PREFIX Vsc_pe_array_p${pes}
+           VERILATOR_ARGS --no-timing -O3 -Wall -GP=${pes} -GMAX_COLUMNS=128 -GMAX_ROWS=128
+                          -GMAX_RAYS=65536)
+  target_include_directories(erp_cosim SYSTEM PRIVATE
+                             ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir/Vsc_pe_array_p${pes}.dir)
 endforeach()
 # Warnings are errors on our sources; the Verilator runtime and generated models are included
 # as system headers and compiled as their generator wrote them.

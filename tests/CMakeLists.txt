@@ -46,6 +46,9 @@ set_tests_properties(cli_sim PROPERTIES LABELS "tlm")
 if(ERP_BUILD_RTL)
   add_test(NAME cli_cosim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cosim.sh $<TARGET_FILE:erp>)
   set_tests_properties(cli_cosim PROPERTIES LABELS "cosim")
+  add_test(NAME cli_cosim_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cosim_array.sh
+                                        $<TARGET_FILE:erp>)
+  set_tests_properties(cli_cosim_array PROPERTIES LABELS "cosim")
 endif()
 
 add_executable(test_register_map test_register_map.cpp)

@@ -104,6 +104,8 @@ class TimedFifo {
     return std::move(e.item);
   }
 
+  // For a cycle-driven consumer that polls instead of blocking.
+  bool empty() const { return entries_.empty(); }
   int capacity() const { return capacity_; }
   int high_water() const { return high_water_; }
   long long high_water_bits() const { return high_water_bits_; }

@@ -21,7 +21,12 @@ namespace erp::cosim {
 using rtl::Words;
 
 // Verilator maps 1-bit ports to bool, up to 32 bits to uint32_t, up to 64 to uint64_t and wider
-// ones to sc_bv<N>.
+// ones to sc_bv<N>: the signal type of a port of `Bits` bits, and conversions to and from words.
+template <int Bits>
+using PortType = std::conditional_t<
+    Bits == 1, bool,
+    std::conditional_t<Bits <= 32, std::uint32_t,
+                       std::conditional_t<Bits <= 64, std::uint64_t, sc_dt::sc_bv<Bits>>>>;
 template <typename T>
 struct PortValue {
   static T from(const Words& w) {

@@ -19,13 +19,6 @@ using tlm_model::Stage;
 
 namespace {
 
-// The signal type Verilator gives a port of `Bits` bits.
-template <int Bits>
-using PortType = std::conditional_t<
-    Bits == 1, bool,
-    std::conditional_t<Bits <= 32, std::uint32_t,
-                       std::conditional_t<Bits <= 64, std::uint64_t, sc_dt::sc_bv<Bits>>>>;
-
 constexpr int kAccum = hw::kDefaultFormats.accum_bits;
 using RgbaPort = PortType<4 * kAccum>;
 

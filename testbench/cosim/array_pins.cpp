@@ -1,0 +1,148 @@
+#include "testbench/cosim/array_pins.h"
+
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "Vsc_pe_array_p1.h"
+#include "Vsc_pe_array_p2.h"
+#include "Vsc_pe_array_p3.h"
+#include "Vsc_pe_array_p4.h"
+#include "hls/golden/golden.h"
+#include "testbench/array_layout.h"
+#include "testbench/cosim/rtl_array.h"
+
+namespace erp::cosim {
+namespace {
+
+constexpr int kAddressBits =
+    rtl::bank_memory_bits(kArrayMaxRays, kArrayMaxWindow) + 4;  // pe_array.sv's RA
+constexpr int kWordBits = 5 * hw::kDefaultFormats.accum_bits;
+
+template <int P, typename Model>
+class PinsOf final : public ArrayPins {
+ public:
+  explicit PinsOf(const char* name) : model(name) {
+    model.ap_clk(clk), model.ap_rst_n(rst_n), model.ap_start(start_), model.ap_done(done_);
+    model.ap_idle(idle_), model.ap_ready(ready_);
+    model.nx(nx), model.ny(ny), model.slices(slices), model.descending(descending);
+    model.phong(phong), model.light_x(light[0]), model.light_y(light[1]);
+    model.light_z(light[2]), model.anisotropy_x(anisotropy[0]);
+    model.anisotropy_y(anisotropy[1]), model.anisotropy_z(anisotropy[2]);
+    model.fade_length(fade_length), model.front_to_back(front_to_back);
+    model.termination_opacity(termination_opacity), model.table_we(table_we);
+    model.table_select(table_select), model.table_address(table_address);
+    model.table_data(table_data), model.regions(regions), model.region_we(region_we);
+    model.region_address(region_address), model.region_field(region_field);
+    model.region_data(region_data), model.slices_allowed(allowed);
+    model.slice_TDATA(slice_data), model.slice_TVALID(slice_valid);
+    model.slice_TREADY(slice_ready_);
+    model.buffer_select(buffer_select), model.buffer_we(buffer_we);
+    model.buffer_address(buffer_address), model.buffer_wdata(buffer_wdata);
+    model.buffer_rdata(buffer_rdata), model.slices_done(slices_done_);
+    model.link_words(link_words_), model.far_migrations(far_migrations_);
+  }
+  int pes() const override { return P; }
+  void clock(bool level) override { clk.write(level); }
+  void reset_n(bool level) override { rst_n.write(level); }
+  void start(bool level) override { start_.write(level); }
+  bool done() const override { return done_.read(); }
+  bool idle() const override { return idle_.read(); }
+  void scalars(const ArrayScalars& s) override {
+    nx.write(s.nx), ny.write(s.ny), slices.write(s.slices), descending.write(s.descending);
+    phong.write(s.phong), front_to_back.write(s.front_to_back);
+    termination_opacity.write(s.termination_opacity), regions.write(s.regions);
+    for (int i = 0; i < 3; ++i) {
+      light[i].write(static_cast<std::uint32_t>(s.light[i]));
+      anisotropy[i].write(static_cast<std::uint32_t>(s.anisotropy[i]));
+    }
+    fade_length.write(s.fade_length);
+  }
+  void slices_allowed(std::uint32_t n) override { allowed.write(n); }
+  void region_write(bool enable, int address, int field, std::uint64_t data) override {
+    region_we.write(enable);
+    region_address.write(static_cast<std::uint32_t>(address));
+    region_field.write(static_cast<std::uint32_t>(field));
+    region_data.write(data);
+  }
+  void table_write(bool enable, bool reflectance, int address, std::uint64_t data) override {
+    table_we.write(enable), table_select.write(reflectance);
+    table_address.write(static_cast<std::uint32_t>(address)), table_data.write(data);
+  }
+  void slice(bool valid, const Words& data) override {
+    slice_valid.write(valid);
+    if (valid) slice_data.write(PortValue<SliceData>::from(data));
+  }
+  bool slice_ready() const override { return slice_ready_.read(); }
+  void buffer(bool select, const Words& address) override {
+    buffer_select.write(select);
+    buffer_address.write(PortValue<Address>::from(address));
+  }
+  Words buffer_data() const override { return PortValue<Data>::to(buffer_rdata.read()); }
+  Words slices_done() const override { return PortValue<Counts>::to(slices_done_.read()); }
+  Words link_words() const override { return PortValue<Words64>::to(link_words_.read()); }
+  Words far_migrations() const override { return PortValue<Counts>::to(far_migrations_.read()); }
+  void trace(sc_core::sc_trace_file* f) const override {
+    sc_core::sc_trace(f, clk, "ap_clk");
+    sc_core::sc_trace(f, rst_n, "ap_rst_n");
+    sc_core::sc_trace(f, start_, "ap_start");
+    sc_core::sc_trace(f, done_, "ap_done");
+    sc_core::sc_trace(f, idle_, "ap_idle");
+    sc_core::sc_trace(f, slice_data, "slice_TDATA");
+    sc_core::sc_trace(f, slice_valid, "slice_TVALID");
+    sc_core::sc_trace(f, slice_ready_, "slice_TREADY");
+    sc_core::sc_trace(f, slices_done_, "slices_done");
+  }
+
+ private:
+  using SliceData = PortType<16 * P>;
+  using Address = PortType<kAddressBits * P>;
+  using Data = PortType<kWordBits * P>;
+  using Counts = PortType<32 * P>;
+  using Words64 = PortType<64 * P>;
+  sc_core::sc_signal<bool> clk{"ap_clk"}, rst_n{"ap_rst_n"}, start_{"ap_start"}, done_{"ap_done"};
+  sc_core::sc_signal<bool> idle_{"ap_idle"}, ready_{"ap_ready"};
+  sc_core::sc_signal<std::uint32_t> nx{"nx"}, ny{"ny"}, slices{"slices"};
+  sc_core::sc_signal<bool> descending{"descending"}, phong{"phong"};
+  sc_core::sc_signal<std::uint32_t> light[3], anisotropy[3];
+  sc_core::sc_signal<std::uint64_t> fade_length{"fade_length"};
+  sc_core::sc_signal<bool> front_to_back{"front_to_back"};
+  sc_core::sc_signal<std::uint32_t> termination_opacity{"termination_opacity"};
+  sc_core::sc_signal<bool> table_we{"table_we"}, table_select{"table_select"};
+  sc_core::sc_signal<std::uint32_t> table_address{"table_address"};
+  sc_core::sc_signal<std::uint64_t> table_data{"table_data"};
+  sc_core::sc_signal<std::uint32_t> regions{"regions"};
+  sc_core::sc_signal<bool> region_we{"region_we"};
+  sc_core::sc_signal<std::uint32_t> region_address{"region_address"}, region_field{"region_field"};
+  sc_core::sc_signal<std::uint64_t> region_data{"region_data"};
+  sc_core::sc_signal<std::uint32_t> allowed{"slices_allowed"};
+  sc_core::sc_signal<SliceData> slice_data{"slice_TDATA"};
+  sc_core::sc_signal<bool> slice_valid{"slice_TVALID"}, slice_ready_{"slice_TREADY"};
+  sc_core::sc_signal<bool> buffer_select{"buffer_select"};
+  sc_core::sc_signal<PortType<P>> buffer_we{"buffer_we"};
+  sc_core::sc_signal<Address> buffer_address{"buffer_address"};
+  sc_core::sc_signal<Data> buffer_wdata{"buffer_wdata"}, buffer_rdata{"buffer_rdata"};
+  sc_core::sc_signal<Counts> slices_done_{"slices_done"}, far_migrations_{"far_migrations"};
+  sc_core::sc_signal<Words64> link_words_{"link_words"};
+  Model model;
+};
+
+}  // namespace
+
+std::unique_ptr<ArrayPins> make_array_pins(int pes, const char* name) {
+  switch (pes) {
+    case 1:
+      return std::make_unique<PinsOf<1, Vsc_pe_array_p1>>(name);
+    case 2:
+      return std::make_unique<PinsOf<2, Vsc_pe_array_p2>>(name);
+    case 3:
+      return std::make_unique<PinsOf<3, Vsc_pe_array_p3>>(name);
+    case 4:
+      return std::make_unique<PinsOf<4, Vsc_pe_array_p4>>(name);
+    default:
+      throw std::logic_error("make_array_pins: no array verilated for " + std::to_string(pes) +
+                             " PEs");
+  }
+}
+
+}  // namespace erp::cosim

@@ -1,0 +1,53 @@
+#pragma once
+// The pins of one verilated pe_array (Vsc_pe_array_pN, P = N): a signal bound to every port, set
+// and read through one interface whatever P made the packed ports' widths.
+
+#include <memory>
+#include <systemc>
+
+#include "testbench/cosim/axis_transactor.h"
+
+namespace erp::cosim {
+
+// The array's scalar registers, as the frame registers give them.
+struct ArrayScalars {
+  std::uint32_t nx = 0, ny = 0, slices = 0, regions = 0, termination_opacity = 0;
+  bool descending = false, phong = false, front_to_back = false;
+  std::int32_t light[3] = {0, 0, 0}, anisotropy[3] = {0, 0, 0};
+  std::uint64_t fade_length = 0;
+};
+
+// As verilated (testbench/CMakeLists.txt): banks for slices of 128 x 128 voxels per PE and
+// windows of 65536 rays, at most 256 along an axis.
+constexpr int kArrayMaxColumns = 128, kArrayMaxRows = 128, kArrayMaxRays = 65536;
+constexpr int kArrayMaxWindow = 256, kArrayMaxRegions = 16;
+
+class ArrayPins {
+ public:
+  virtual ~ArrayPins() = default;
+  virtual int pes() const = 0;
+  virtual void clock(bool level) = 0;
+  virtual void reset_n(bool level) = 0;
+  virtual void start(bool level) = 0;
+  virtual bool done() const = 0;
+  virtual bool idle() const = 0;
+  virtual void scalars(const ArrayScalars& s) = 0;
+  virtual void slices_allowed(std::uint32_t n) = 0;
+  virtual void region_write(bool enable, int address, int field, std::uint64_t data) = 0;
+  virtual void table_write(bool enable, bool reflectance, int address, std::uint64_t data) = 0;
+  // The slice path: P voxels a beat, voxel p in bits 16 p.
+  virtual void slice(bool valid, const Words& data) = 0;
+  virtual bool slice_ready() const = 0;
+  // The buffer banks' host port (the array idle): PE p's address in bits p * address width.
+  virtual void buffer(bool select, const Words& address) = 0;
+  virtual Words buffer_data() const = 0;
+  virtual Words slices_done() const = 0;
+  virtual Words link_words() const = 0;
+  virtual Words far_migrations() const = 0;
+  virtual void trace(sc_core::sc_trace_file* f) const = 0;
+};
+
+// The array verilated for `pes` PEs (1 .. kArrayMaxPes), named `name`.
+std::unique_ptr<ArrayPins> make_array_pins(int pes, const char* name);
+
+}  // namespace erp::cosim

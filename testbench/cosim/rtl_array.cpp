@@ -1,0 +1,468 @@
+#include "testbench/cosim/rtl_array.h"
+
+#include <tlm_utils/simple_initiator_socket.h>
+// <tlm.h> first: the quantum keeper needs SystemC declared.
+#include <tlm.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <memory>
+
+#include "host/registers.h"
+#include "reference/error.h"
+#include "testbench/array_layout.h"
+#include "testbench/cosim/array_pins.h"
+#include "tlm/control_block.h"
+#include "tlm/design_point.h"
+#include "tlm/dram.h"
+#include "tlm/host_driver.h"
+#include "tlm/ray_words.h"
+#include "tlm/register_map.h"
+#include "tlm/slice_fetcher.h"
+#include "tlm/volume_layout.h"
+
+namespace erp::cosim {
+namespace {
+
+using tlm_model::Stamp;
+
+using rtl::get_bits;
+using rtl::put_bits;
+using rtl::words_of;
+
+constexpr int kMemoryBits = rtl::bank_memory_bits(kArrayMaxRays, kArrayMaxWindow);
+constexpr int kAddressBits = kMemoryBits + 4;
+constexpr int kWordBits = 5 * hw::kDefaultFormats.accum_bits;
+// A frame that moves no slice beat and finishes no slice for this long has stopped.
+constexpr long long kStallLimit = 4000000;
+
+// The regions in processing order, and each one's slices.
+int region_at(const hw::FrameRegisters& regs, int step) {
+  return regs.front_to_back ? step : static_cast<int>(regs.regions.size()) - 1 - step;
+}
+int slice_count(const hw::RegionRegisters& r) {
+  return r.slice_last >= r.slice_first ? r.slice_last - r.slice_first + 1 : 0;
+}
+
+// Which PE holds each window column on the region's last slice: its footprint's base voxel
+// column (inside the volume clamped to nx - 2) mod P, as the ray issuer decides.
+std::vector<int> last_owners(const hw::FrameRegisters& regs, int region, int pes) {
+  const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
+  hw::AxisStepper sx(r.step_x);
+  for (int n = 1; n < slice_count(r); ++n) sx.next_slice(r.step_x);
+  std::vector<hw::AxisPosition> positions(static_cast<std::size_t>(r.x.count));
+  hw::step_axis(r.step_x, sx, regs.formats, positions.data());
+  std::vector<int> owner(static_cast<std::size_t>(r.x.count));
+  const int nx = regs.dims[0];
+  for (int kx = 0; kx < r.x.count; ++kx) {
+    const hw::AxisPosition& x = positions[static_cast<std::size_t>(kx)];
+    int base = x.weighted >> regs.formats.weight_bits;
+    if (x.in_volume) base = std::min(base, nx - 2);
+    owner[static_cast<std::size_t>(kx)] = ((base % pes) + pes) % pes;
+  }
+  return owner;
+}
+
+struct ArrayCounters {
+  long long cycles = 0, clocked = 0, link_words = 0, far_migrations = 0;
+  double seconds = 0;
+  bool done = false;
+};
+
+// The adapter: the RTL array where the structural model has its PeArray.
+class RtlArray : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_initiator_socket<RtlArray> dram;
+
+  SC_HAS_PROCESS(RtlArray);
+  RtlArray(sc_core::sc_module_name name, const tlm_model::DesignPoint& design,
+           const tlm_model::VolumeLayout& layout, tlm_model::ControlBlock& control,
+           tlm_model::Dram& memory, std::uint64_t baseplane_address, double pin_rate,
+           std::uint64_t seed)
+      : sc_core::sc_module(name),
+        design_(design),
+        control_(control),
+        baseplane_address_(baseplane_address),
+        period_(design.period_ns(), sc_core::SC_NS),
+        stream_("slice_stream", 1),
+        fetcher_("fetcher", design, layout, stream_),
+        pacer_(pin_rate, seed),
+        pins_(make_array_pins(design.pes, "pe_array")) {
+    fetcher_.dram.bind(memory.socket);
+    fetcher_.set_path(&ready_for_);
+    SC_THREAD(run);
+    set_stack_size(1 << 20);
+  }
+  const ArrayCounters& counters() const { return counters_; }
+  void trace(sc_core::sc_trace_file* f) const { pins_->trace(f); }
+
+ private:
+  // One clock: inputs set, low half, the handshakes the edge registers, high half.
+  void cycle() {
+    const auto t0 = std::chrono::steady_clock::now();
+    pins_->clock(false);
+    sc_core::wait(period_ / 2);
+    pins_->clock(true);
+    sc_core::wait(period_ / 2);
+    ++counters_.clocked;
+    counters_.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  void write_registers(const hw::FrameRegisters& regs, const hw::ShaderTables& tables) {
+    for (const rtl::TableWrite& w : rtl::shader_table_writes(tables)) {
+      pins_->table_write(true, w.reflectance, static_cast<int>(w.address), w.data);
+      cycle();
+    }
+    pins_->table_write(false, false, 0, 0);
+    const int regions = static_cast<int>(regs.regions.size());
+    for (int step = 0; step < regions; ++step) {
+      const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region_at(regs, step))];
+      const auto fields = rtl::region_fields(r, slice_count(r));
+      for (int field = 0; field < rtl::kRegionFields; ++field) {
+        pins_->region_write(true, step, field,
+                            static_cast<std::uint64_t>(fields[static_cast<std::size_t>(field)]));
+        cycle();
+      }
+    }
+    pins_->region_write(false, 0, 0, 0);
+    ArrayScalars s;
+    s.nx = static_cast<std::uint32_t>(regs.dims[0]);
+    s.ny = static_cast<std::uint32_t>(regs.dims[1]);
+    s.slices = static_cast<std::uint32_t>(regs.dims[2]);
+    s.regions = static_cast<std::uint32_t>(regions);
+    s.descending = !regs.front_to_back;
+    s.front_to_back = regs.front_to_back;
+    s.termination_opacity = regs.termination_opacity;
+    s.phong = regs.shader.phong;
+    for (int i = 0; i < 3; ++i) {
+      s.light[i] = static_cast<std::int32_t>(regs.shader.light[i]);
+      s.anisotropy[i] = static_cast<std::int32_t>(regs.shader.anisotropy[i]);
+    }
+    s.fade_length = static_cast<std::uint64_t>(regs.shader.fade_length);
+    pins_->scalars(s);
+    pins_->slices_allowed(s.slices);
+  }
+
+  long long slowest_slices() const {
+    const Words d = pins_->slices_done();
+    long long least = d[0];
+    for (int p = 1; p < design_.pes; ++p) {
+      least = std::min<long long>(least, d[static_cast<std::size_t>(p)]);
+    }
+    return least;
+  }
+
+  // The frame: slices from the fetcher onto the slice path until ap_done.
+  void stream_frame(const hw::FrameRegisters& regs, long long slice_base) {
+    const int P = design_.pes, nx = regs.dims[0], ny = regs.dims[1];
+    const int slices = regs.dims[2];
+    const int beats_per_row = (nx + P - 1) / P;
+    std::deque<Words> beats;            // the slice on the path
+    std::vector<sc_core::sc_time> due;  // when DRAM has delivered each of its beats
+    std::size_t next = 0;
+    int taken = 0;
+    bool offering = false;
+    Words offered;
+    tlm_utils::tlm_quantumkeeper qk;
+    long long quiet = 0, last_done = 0;
+    pins_->start(true);
+    cycle();
+    pins_->start(false);
+    while (true) {
+      if (next == due.size() && taken < slices && !stream_.empty()) {
+        qk.reset();
+        Stamp stamp;
+        const tlm_model::SliceStream s = stream_.get(stamp, qk);
+        ++taken;
+        ready_for_.publish(slice_base + taken, sc_core::sc_time_stamp());
+        beats.clear();
+        due.clear();
+        next = 0;
+        const long long total = static_cast<long long>(beats_per_row) * ny;
+        for (int y = 0; y < ny; ++y) {
+          for (int x0 = 0; x0 < nx; x0 += P) {
+            Words beat(words_of(16 * P), 0);
+            for (int p = 0; p < P && x0 + p < nx; ++p) {
+              put_bits(beat, 16 * p, Words{s.voxels[static_cast<std::size_t>(y) * nx + x0 + p]},
+                       16);
+            }
+            beats.push_back(std::move(beat));
+            const long long k = static_cast<long long>(due.size());
+            due.push_back(stamp.first + (stamp.last - stamp.first) *
+                                            (static_cast<double>(k) / static_cast<double>(total)));
+          }
+        }
+      }
+      if (!offering && next < due.size() && due[next] <= sc_core::sc_time_stamp() && pacer_.go()) {
+        offering = true;
+        offered = beats[next];
+      }
+      pins_->slice(offering, offered);
+      pins_->clock(false);
+      const auto t0 = std::chrono::steady_clock::now();
+      sc_core::wait(period_ / 2);
+      const bool moved = offering && pins_->slice_ready();
+      pins_->clock(true);
+      sc_core::wait(period_ / 2);
+      ++counters_.clocked;
+      counters_.seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (moved) {
+        offering = false;
+        ++next;
+      }
+      if (pins_->done()) break;
+      const long long done = slowest_slices();
+      quiet = moved || done != last_done ? 0 : quiet + 1;
+      last_done = done;
+      if (quiet > kStallLimit) {
+        throw std::runtime_error("RTL pe_array stopped after " + std::to_string(done) + " of " +
+                                 std::to_string(slices) + " slices");
+      }
+    }
+    pins_->slice(false, offered);
+  }
+
+  // The baseplane (the last window, back to front) out of the banks, each column from the PE
+  // that held it on the last slice, all PEs a ray a clock; then into DRAM, column by column.
+  sc_core::sc_time read_baseplane(const hw::FrameRegisters& regs) {
+    const int P = design_.pes, steps = static_cast<int>(regs.regions.size());
+    const int region = region_at(regs, steps - 1), half = (steps - 1) & 1;
+    const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
+    const std::vector<int> owner = last_owners(regs, region, P);
+    std::vector<std::vector<std::pair<int, int>>> rays(static_cast<std::size_t>(P));
+    for (int kx = 0; kx < r.x.count; ++kx) {
+      for (int ky = 0; ky < r.y.count; ++ky) {
+        rays[static_cast<std::size_t>(owner[static_cast<std::size_t>(kx)])].push_back({kx, ky});
+      }
+    }
+    std::size_t longest = 0;
+    for (const auto& list : rays) longest = std::max(longest, list.size());
+    const int bytes = design_.ray_bytes(), bits = regs.formats.accum_bits;
+    std::vector<unsigned char> data(static_cast<std::size_t>(r.x.count) * r.y.count * bytes);
+    for (std::size_t i = 0; i <= longest; ++i) {
+      if (i > 0) {  // the words addressed the clock before
+        const Words all = pins_->buffer_data();
+        for (int p = 0; p < P; ++p) {
+          const auto& list = rays[static_cast<std::size_t>(p)];
+          if (i - 1 >= list.size()) continue;
+          const hw::Rgba16 ray = rtl::unpack_rgba(get_bits(all, kWordBits * p, kWordBits), bits);
+          const auto [kx, ky] = list[i - 1];
+          tlm_model::pack_ray(
+              ray, bits, &data[(static_cast<std::size_t>(kx) * r.y.count + ky) * bytes], bytes);
+        }
+      }
+      if (i == longest) break;
+      Words address(words_of(kAddressBits * P), 0);
+      for (int p = 0; p < P; ++p) {
+        const auto& list = rays[static_cast<std::size_t>(p)];
+        if (i >= list.size()) continue;
+        put_bits(address, kAddressBits * p,
+                 rtl::buffer_address(kMemoryBits, half, list[i].first, list[i].second, r.x.count),
+                 kAddressBits);
+      }
+      pins_->buffer(true, address);
+      cycle();
+    }
+    pins_->buffer(false, Words(words_of(kAddressBits * P), 0));
+    // The PEs' columns stream to DRAM as they are read, from the frame's end: the write takes
+    // its own time from there, and ends no earlier than the last read.
+    const sc_core::sc_time reads_done = sc_core::sc_time_stamp();
+    const sc_core::sc_time written = tlm_model::gathered_transport(
+        dram, tlm::TLM_WRITE_COMMAND,
+        {{baseplane_address_, static_cast<std::uint32_t>(data.size())}}, data.data(), data.size(),
+        sc_core::SC_ZERO_TIME, "erp/rtl_array");
+    return std::max(reads_done, frame_end_ + (written - reads_done));
+  }
+
+  void run() {
+    for (int i = 0; i < 4; ++i) {
+      pins_->reset_n(false);
+      cycle();
+    }
+    pins_->reset_n(true);
+    long long slice_base = 0;
+    while (true) {
+      sc_core::wait(control_.start);
+      // On the heap: a SystemC thread's stack is small.
+      const auto frame =
+          std::make_unique<hw::FrameRegisters>(tlm_model::decode_frame(control_.frame_words()));
+      const hw::FrameRegisters& regs = *frame;
+      const auto tables = std::make_unique<hw::ShaderTables>();
+      tlm_model::decode_tables(control_.table_words(), regs.formats, *tables);
+      frame_start_ = sc_core::sc_time_stamp();  // the table load is part of the frame
+      write_registers(regs, *tables);
+      fetcher_.begin_frame(&regs, sc_core::sc_time_stamp(), slice_base);
+      ready_for_.publish(slice_base, sc_core::sc_time_stamp());
+      stream_frame(regs, slice_base);
+      frame_end_ = sc_core::sc_time_stamp();
+      const sc_core::sc_time end = read_baseplane(regs);
+      const sc_core::sc_time now = sc_core::sc_time_stamp();
+      if (end > now) sc_core::wait(end - now);
+      counters_.cycles = static_cast<long long>((end - frame_start_) / period_ + 0.5);
+      const Words links = pins_->link_words(), far = pins_->far_migrations();
+      for (int p = 0; p < design_.pes; ++p) {
+        counters_.link_words += static_cast<long long>(links[2 * static_cast<std::size_t>(p)]) |
+                                static_cast<long long>(links[2 * static_cast<std::size_t>(p) + 1])
+                                    << 32;
+        counters_.far_migrations += far[static_cast<std::size_t>(p)];
+      }
+      counters_.done = true;
+      slice_base += regs.dims[2];
+      control_.set_done();
+    }
+  }
+
+  const tlm_model::DesignPoint& design_;
+  tlm_model::ControlBlock& control_;
+  std::uint64_t baseplane_address_;
+  sc_core::sc_time period_, frame_start_, frame_end_;
+  tlm_model::TimedFifo<tlm_model::SliceStream> stream_;
+  tlm_model::SliceFetcher fetcher_;
+  tlm_model::TimedSignal ready_for_;
+  Pacer pacer_;
+  std::unique_ptr<ArrayPins> pins_;
+  ArrayCounters counters_;
+};
+
+std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + to - 1) / to * to; }
+
+// What the verilated array cannot take, named before anything runs.
+void check_frame(const hw::FrameRegisters& regs, const RenderOptions& options,
+                 const tlm_model::DesignPoint& d, const hw::PipelineParams& params) {
+  if (options.order != Order::kBackToFront) {
+    throw InputError(
+        "--rtl array renders back to front only (--order b2f): the front-to-back split between "
+        "regions is not in the RTL array yet");
+  }
+  if (d.pes < 1 || d.pes > kArrayMaxPes) {
+    throw InputError("--rtl array is verilated for 1 to " + std::to_string(kArrayMaxPes) +
+                     " PEs; --pes " + std::to_string(d.pes) + " is not one of them");
+  }
+  if (params.slice_path_voxels_per_clock != 0 && d.slice_path != d.pes) {
+    throw InputError("--rtl array: the RTL slice path takes P voxels a clock; --slice-path " +
+                     std::to_string(d.slice_path) + " is not P = " + std::to_string(d.pes));
+  }
+  for (const hw::FormatField& field : hw::kFormatFields) {
+    if (regs.formats.*field.member != hw::kDefaultFormats.*field.member) {
+      throw InputError(std::string("--bits: the RTL is built for ") + field.name + " = " +
+                       std::to_string(hw::kDefaultFormats.*field.member) +
+                       " (constraints/formats.json); cosim cannot change it");
+    }
+  }
+  const int columns = (regs.dims[0] + d.pes - 1) / d.pes;
+  if (columns > kArrayMaxColumns || regs.dims[1] > kArrayMaxRows) {
+    throw InputError("--rtl array: each PE's column banks hold " +
+                     std::to_string(kArrayMaxColumns) + " columns of " +
+                     std::to_string(kArrayMaxRows) + " voxels; this view's slices are " +
+                     std::to_string(regs.dims[0]) + "x" + std::to_string(regs.dims[1]) +
+                     " at P = " + std::to_string(d.pes));
+  }
+  if (static_cast<int>(regs.regions.size()) > kArrayMaxRegions) {
+    throw InputError("--rtl array holds " + std::to_string(kArrayMaxRegions) +
+                     " regions' registers; this view has " + std::to_string(regs.regions.size()));
+  }
+  for (const hw::RegionRegisters& r : regs.regions) {
+    const long long rays = static_cast<long long>(r.x.count) * r.y.count;
+    if (rays > kArrayMaxRays || r.x.count > kArrayMaxWindow || r.y.count > kArrayMaxWindow) {
+      throw InputError("--rtl array: the compositing buffer holds windows of " +
+                       std::to_string(kArrayMaxRays) + " rays, at most " +
+                       std::to_string(kArrayMaxWindow) + " along an axis; this view needs " +
+                       std::to_string(r.x.count) + "x" + std::to_string(r.y.count));
+    }
+  }
+}
+
+}  // namespace
+
+ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& options,
+                                 const hw::Formats& formats, const ArrayCosimOptions& opts,
+                                 ThreadPool& pool) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const tlm_model::DesignPoint design =
+      tlm_model::make_design_point(opts.params, formats, scene.volume.dims);
+  const TransferFunction tf = TransferFunction::from_spec(scene.tf);
+  const auto tables = host::make_tables(tf, options.phong, formats);
+  const Camera camera = make_camera(scene.view);
+  FrameSetup setup{camera, tf,
+                   make_plan(scene.volume.dims, scene.volume.spacing, camera, options.method),
+                   RenderVolume{}, 0.0};
+  const hw::FrameRegisters regs = host::make_registers(setup.plan, setup.camera, options, formats);
+  check_frame(regs, options, design, opts.params);
+
+  tlm_model::VolumeLayout layout(scene.volume.dims, design.layout, design.brick,
+                                 design.dram_voxel_bytes());
+  const std::uint64_t baseplane_at =
+      aligned(layout.bytes(), static_cast<std::uint64_t>(design.dram.burst_bytes));
+  const hw::RegionRegisters& last = regs.regions[0];  // back to front, region 0 ends the frame
+  const std::uint64_t dram_bytes =
+      baseplane_at + static_cast<std::uint64_t>(last.x.count) * last.y.count * design.ray_bytes();
+  tlm_model::HostFrame hf;
+  hf.frame_words = tlm_model::encode_frame(regs);
+  hf.table_words = tlm_model::encode_tables(*tables, formats);
+  hf.columns = last.x.count;
+  hf.rows = last.y.count;
+  hf.baseplane_address = baseplane_at;
+  const hw::VoxelMemory volume = host::quantise_index_volume(scene.volume, scene.window, formats);
+
+  sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(100, sc_core::SC_US));
+  tlm_model::Dram dram("dram", dram_bytes, design.dram);
+  tlm_model::ControlBlock control("control");
+  RtlArray array("array", design, layout, control, dram, baseplane_at, opts.pin_rate, opts.seed);
+  array.dram.bind(dram.socket);
+  std::vector<tlm_model::HostFrame> frames;
+  frames.push_back(std::move(hf));
+  tlm_model::HostDriver host_driver("host", volume, layout, std::move(frames), formats.accum_bits,
+                                    design.ray_bytes(), control);
+  host_driver.dram.bind(dram.socket);
+  host_driver.control.bind(control.socket);
+  sc_core::sc_trace_file* trace = nullptr;
+  if (!opts.trace_path.empty()) {
+    std::string base = opts.trace_path;
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0)
+      base.resize(base.size() - 4);
+    trace = sc_core::sc_create_vcd_trace_file(base.c_str());
+    array.trace(trace);
+  }
+  sc_core::sc_start();
+  if (trace) sc_core::sc_close_vcd_trace_file(trace);
+  const ArrayCounters& c = array.counters();
+  if (!c.done || host_driver.baseplanes().size() != 1) {
+    throw std::runtime_error("co-simulation ended before the frame was done");
+  }
+
+  ArrayCosimResult result;
+  result.frame.baseplane_words = host_driver.baseplanes()[0];
+  finish_golden_frame(result.frame, setup, formats, pool);
+  result.cycles = c.cycles;
+  result.rtl_cycles = c.clocked;
+  result.rtl_seconds = c.seconds;
+  const double seconds = static_cast<double>(c.cycles) * design.period_ns() * 1e-9;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  nlohmann::json& rep = result.report;
+  rep["design"] = {{"pes", design.pes},
+                   {"clock_mhz", 1e3 / design.period_ns()},
+                   {"volume", {scene.volume.dims[0], scene.volume.dims[1], scene.volume.dims[2]}},
+                   {"slice_path_voxels_per_clock", design.slice_path},
+                   {"dram", {{"layout", tlm_model::layout_name(design.layout)}}}};
+  rep["frame"] = {{"cycles", c.cycles}, {"seconds", seconds}, {"fps", 1 / seconds}};
+  rep["links"] = {{"words_per_frame", c.link_words},
+                  {"columns_past_a_neighbour", c.far_migrations}};
+  rep["rtl"] = {{"model", "pe_array"},
+                {"pes", design.pes},
+                {"pin_rate", opts.pin_rate},
+                {"cycles_clocked", c.clocked},
+                {"wall_seconds", c.seconds},
+                {"cycles_per_second", c.seconds > 0 ? c.clocked / c.seconds : 0.0}};
+  rep["content_hash"] = host::content_hash_json(result.frame);
+  rep["wall_seconds"] = wall;
+  return result;
+}
+
+}  // namespace erp::cosim

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# `erp cosim --rtl array`: the whole PE array as one Verilated model behind the structural
+# model's ports. Its frame is the golden frame byte for byte (image and baseplane hash):
+# - the checker phantom at 32^3 from beyond each of the six faces (every major axis), with
+#   every P the array is verilated for (1 to 4);
+# - the checker cropped to 48x40x36, and a 32^3 crop of the Colin27 MRI, shaded and not;
+# - under random back-pressure on the slice path, which then costs cycles.
+# Its frame cycles on the paper view stay where they were measured, and near erp sim's on the
+# same design point; what the verilated array cannot take is refused.
+set -u
+erp=$1
+source "$(dirname "$0")/lib.sh"
+
+# golden NAME ARGS...: the golden frame of a view, into $work/NAME.golden.{png,json}.
+golden() {
+  local name=$1
+  shift
+  run_ok "$name: golden frame" "$erp" render "$@" --precision fixed --stats "$work/$name.golden.json" \
+    --out "$work/$name.golden.png"
+}
+# equals_golden NAME RUN: the cosim run's image bytes and baseplane hash are the golden's.
+equals_golden() {
+  local name=$1 run=$2
+  same "$run: baseplane equals golden" "$(hash_of "$work/$run.json")" "$(hash_of "$work/$name.golden.json")"
+  check "$run: image bytes equal golden" cmp -s "$work/$run.png" "$work/$name.golden.png"
+}
+
+small="--size 64x64"
+faces=(
+  "paper|--phantom checker:32"
+  "-x|--phantom checker:32 --eye -20,14,12 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "+x|--phantom checker:32 --eye 52,18,20 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "-y|--phantom checker:32 --eye 14,-20,18 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
+  "+y|--phantom checker:32 --eye 18,52,14 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
+  "+z|--phantom checker:32 --eye 14,18,52 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+)
+for entry in "${faces[@]}"; do
+  name=${entry%%|*}
+  args=${entry#*|}
+  # shellcheck disable=SC2086
+  golden "$name" $args $small
+  for pes in 1 2 3 4; do
+    run="$name.$pes"
+    # shellcheck disable=SC2086
+    run_ok "$name, $pes PE(s): erp cosim --rtl array" "$erp" cosim --rtl array $args $small \
+      --pes $pes --report "$work/$run.json" --out "$work/$run.png" && equals_golden "$name" "$run"
+  done
+done
+
+ch2=/usr/share/mricron/templates/ch2.nii.gz
+others=(
+  "box|3|--phantom checker:48 --crop 0,0,0,48,40,36"
+  "mri|2|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10"
+  "mri-unshaded|4|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10 --shading none"
+)
+for entry in "${others[@]}"; do
+  IFS='|' read -r name pes args <<<"$entry"
+  # shellcheck disable=SC2086
+  golden "$name" $args $small
+  # shellcheck disable=SC2086
+  run_ok "$name, $pes PE(s): erp cosim --rtl array" "$erp" cosim --rtl array $args $small \
+    --pes "$pes" --report "$work/$name.$pes.json" --out "$work/$name.$pes.png" &&
+    equals_golden "$name" "$name.$pes"
+done
+
+# Back-pressure on the slice path: the same bytes, and the stalls cost cycles.
+run_ok "paper, slice path at 30%: erp cosim" "$erp" cosim --rtl array --phantom checker:32 $small \
+  --pes 2 --pin-rate 0.3 --seed 5 --report "$work/paced.json" --out "$work/paced.png" &&
+  equals_golden paper paced
+check "paper, slice path at 30%: the stalls cost cycles" test \
+  "$(json "$work/paced.json" frame.cycles)" -gt "$(json "$work/paper.2.json" frame.cycles)"
+
+# The array's frame cycles on the paper view (ap_start's table load to the baseplane in DRAM) as
+# measured when this was written: a change of the RTL's timing updates them deliberately.
+# And erp sim on the same design point; the README's co-simulation table gives the figures.
+measured=(0 98492 64135 44221 36744)
+for pes in 1 2 3 4; do
+  check "paper, $pes PE(s): RTL frame cycles within 0.5% of ${measured[$pes]}" python3 -c "
+import json, sys
+c = json.load(open(sys.argv[1]))['frame']['cycles']
+print('    ', c, 'cycles')
+sys.exit(0 if abs(c - $((measured[pes]))) <= 0.005 * $((measured[pes])) else 1)" "$work/paper.$pes.json"
+  run_ok "paper, $pes PE(s): erp sim" "$erp" sim --phantom checker:32 --pes $pes \
+    --report "$work/sim.$pes.json" --out "$work/sim.$pes.png" &&
+    check "paper, $pes PE(s): erp sim within 8% of the RTL's cycles" python3 -c "
+import json, sys
+rtl = json.load(open(sys.argv[1]))['frame']['cycles']
+tlm = json.load(open(sys.argv[2]))['frame']['cycles']
+print(f'     RTL {rtl}, TLM {tlm} ({100 * (tlm / rtl - 1):+.1f}%)')
+sys.exit(0 if abs(tlm / rtl - 1) <= 0.08 else 1)" "$work/paper.$pes.json" "$work/sim.$pes.json"
+done
+
+O="$work/out/image.png"
+expect_error "front to back" "back to front only" cosim --rtl array --phantom checker:32 --order f2b --out "$O"
+expect_error "a P not verilated" "verilated for 1 to 4 PEs" cosim --rtl array --phantom checker:32 --pes 5 --out "$O"
+expect_error "other widths" "built for alpha_bits" cosim --rtl array --phantom checker:32 --bits alpha_bits=8 --out "$O"
+expect_error "slices beyond the column banks" "column banks hold 128 columns" cosim --rtl array --phantom checker:200 --size 16x16 --out "$O"
+
+finish
