@@ -106,8 +106,13 @@ void Pe::sampler_thread() {
         const sc_time before = clock_of(qk);
         const sc_time banks = std::max(before, ready_.await(current, qk));
         const sc_time go = std::max(banks, sequencer_.go(current, qk));
+        // Past every PE's issue of the slice before, the barrier waits for the columns moving
+        // into this slice: the ring's share (between regions the lane's, counted as resample).
+        const sc_time issued = std::min(go, std::max(banks, sequencer_.issued_by(current)));
+        const bool moving = current > 0 && !plan.first_of_region;
         counters_.wait_banks += banks - before;
-        counters_.wait_barrier += go - banks;
+        counters_.wait_barrier += (moving ? issued : go) - banks;
+        if (moving) counters_.wait_links += go - issued;
         advance_to(qk, go);
       }
       if (b.end) {

@@ -56,6 +56,10 @@ class SliceSequencer {
     return std::max(latest_[slice - 1], latest_moved_[slice]) + latency_;
   }
 
+  // After go(slice): when every PE had issued the slice before (plus the latency), the part of
+  // the barrier that is not the migration's.
+  sc_time issued_by(int slice) const { return slice == 0 ? start_ : latest_[slice - 1] + latency_; }
+
  private:
   int pes_ = 1;
   sc_time start_, latency_;
