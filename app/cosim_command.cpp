@@ -19,7 +19,7 @@ namespace {
 struct CosimArgs {
   SceneOptions scene;
   ModelOptions model;
-  std::string out = "erp_cosim.png", baseplane, report, trace, rtl;
+  std::string out = "erp_cosim.png", baseplane, report, trace, rtl, fault;
   int pes = 1, threads = 0;
   double clock_mhz = 0, pin_rate = 1;
   unsigned long long seed = 1;
@@ -54,6 +54,7 @@ void run_array_cosim(const CosimArgs& args, const RenderOptions& options,
   opts.pin_rate = args.pin_rate;
   opts.seed = args.seed;
   opts.trace_path = args.trace;
+  opts.bank_fault = args.fault == "bank";
   const Scene scene = load_scene(args.scene.request());
   ThreadPool pool(args.threads);
   const cosim::ArrayCosimResult r = cosim::run_array_cosim(scene, options, formats, opts, pool);
@@ -74,6 +75,11 @@ void run_array_cosim(const CosimArgs& args, const RenderOptions& options,
 void run_cosim(const CosimArgs& args) {
   const bool array = args.rtl == "array";
   const cosim::StageSet stages = array ? cosim::StageSet{} : cosim::parse_stage_set(args.rtl);
+  if (!args.fault.empty() && !array) throw InputError("--inject-fault needs --rtl array");
+  if (!args.fault.empty() && args.fault != "bank") {
+    throw InputError("--inject-fault '" + args.fault +
+                     "': the RTL array takes bank (one bit of a buffer-bank ray flips)");
+  }
   if (!(args.pin_rate > 0 && args.pin_rate <= 1)) throw InputError("--pin-rate must be in (0, 1]");
   if (args.pes < 1 || args.pes > 32) throw InputError("--pes must be in [1, 32]");
   if (args.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
@@ -163,6 +169,9 @@ void add_cosim_command(CLI::App& app) {
   cmd->add_option("--pes", args->pes, "Kernel instances per stage (PEs)")->capture_default_str();
   cmd->add_option("--clock-mhz", args->clock_mhz, "Clock (default constraints/pipeline.json)");
   cmd->add_option("--seed", args->seed, "Seed of the pin back-pressure")->capture_default_str();
+  cmd->add_option("--inject-fault", args->fault,
+                  "Verification aid, with --rtl array: bank (one bit of one buffer-bank ray flips "
+                  "near the eye, through the banks' host port)");
   cmd->add_option("--out", args->out, "Output image")->capture_default_str();
   cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
   cmd->add_option("--report", args->report, "Cycles per stage, RTL speed and hashes as JSON");

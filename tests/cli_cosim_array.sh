@@ -5,6 +5,7 @@
 #   every P the array is verilated for (1 to 4);
 # - the checker cropped to 48x40x36, and a 32^3 crop of the Colin27 MRI, shaded and not;
 # - under random back-pressure on the slice path, which then costs cycles.
+# A bit flipped in a PE's buffer bank near the eye must change the frame.
 # Its frame cycles on the paper view stay where they were measured, and near erp sim's on the
 # same design point; what the verilated array cannot take is refused.
 set -u
@@ -70,6 +71,20 @@ run_ok "paper, slice path at 30%: erp cosim" "$erp" cosim --rtl array --phantom 
 check "paper, slice path at 30%: the stalls cost cycles" test \
   "$(json "$work/paced.json" frame.cycles)" -gt "$(json "$work/paper.2.json" frame.cycles)"
 
+# A bit of one buffer-bank ray flipped near the eye, in the RTL's own bank: the frame changes.
+for pes in 1 3; do
+  run_ok "paper, $pes PE(s), bank fault: erp cosim" "$erp" cosim --rtl array --phantom checker:32 $small \
+    --pes $pes --inject-fault bank --report "$work/fault.$pes.json" --out "$work/fault.$pes.png" &&
+    check "paper, $pes PE(s), bank fault: it fired and the baseplane differs from golden" python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))
+g = json.load(open(sys.argv[2]))
+print('    ', r['fault'])
+sys.exit(0 if r['fault']['fired'] and
+         r['content_hash']['baseplane_fnv1a64'] != g['content_hash']['baseplane_fnv1a64'] else 1)" \
+      "$work/fault.$pes.json" "$work/paper.golden.json"
+done
+
 # The array's frame cycles on the paper view (ap_start's table load to the baseplane in DRAM) as
 # measured when this was written: a change of the RTL's timing updates them deliberately.
 # And erp sim on the same design point; the README's co-simulation table gives the figures.
@@ -94,6 +109,8 @@ O="$work/out/image.png"
 expect_error "front to back" "back to front only" cosim --rtl array --phantom checker:32 --order f2b --out "$O"
 expect_error "a P not verilated" "verilated for 1 to 4 PEs" cosim --rtl array --phantom checker:32 --pes 5 --out "$O"
 expect_error "other widths" "built for alpha_bits" cosim --rtl array --phantom checker:32 --bits alpha_bits=8 --out "$O"
+expect_error "a fault the array does not take" "takes bank" cosim --rtl array --phantom checker:32 --inject-fault link --out "$O"
+expect_error "a fault without the array" "needs --rtl array" cosim --rtl all --phantom checker:32 --inject-fault bank --out "$O"
 expect_error "slices beyond the column banks" "column banks hold 128 columns" cosim --rtl array --phantom checker:200 --size 16x16 --out "$O"
 
 finish

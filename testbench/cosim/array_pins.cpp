@@ -78,6 +78,10 @@ class PinsOf final : public ArrayPins {
     buffer_select.write(select);
     buffer_address.write(PortValue<Address>::from(address));
   }
+  void buffer_write(std::uint32_t pes, const Words& data) override {
+    buffer_we.write(static_cast<PortType<P>>(pes));
+    buffer_wdata.write(PortValue<Data>::from(data));
+  }
   Words buffer_data() const override { return PortValue<Data>::to(buffer_rdata.read()); }
   Words slices_done() const override { return PortValue<Counts>::to(slices_done_.read()); }
   Words link_words() const override { return PortValue<Words64>::to(link_words_.read()); }

@@ -40,6 +40,8 @@ class ArrayPins {
   virtual bool slice_ready() const = 0;
   // The buffer banks' host port (the array idle): PE p's address in bits p * address width.
   virtual void buffer(bool select, const Words& address) = 0;
+  // Writes PE p's word (bits p * word width of `data`) where bit p of `pes` is set.
+  virtual void buffer_write(std::uint32_t pes, const Words& data) = 0;
   virtual Words buffer_data() const = 0;
   virtual Words slices_done() const = 0;
   virtual Words link_words() const = 0;

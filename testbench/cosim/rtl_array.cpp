@@ -46,12 +46,12 @@ int slice_count(const hw::RegionRegisters& r) {
   return r.slice_last >= r.slice_first ? r.slice_last - r.slice_first + 1 : 0;
 }
 
-// Which PE holds each window column on the region's last slice: its footprint's base voxel
+// Which PE holds each window column on the region's n-th slice: its footprint's base voxel
 // column (inside the volume clamped to nx - 2) mod P, as the ray issuer decides.
-std::vector<int> last_owners(const hw::FrameRegisters& regs, int region, int pes) {
+std::vector<int> owners_at(const hw::FrameRegisters& regs, int region, int slice, int pes) {
   const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
   hw::AxisStepper sx(r.step_x);
-  for (int n = 1; n < slice_count(r); ++n) sx.next_slice(r.step_x);
+  for (int n = 1; n <= slice; ++n) sx.next_slice(r.step_x);
   std::vector<hw::AxisPosition> positions(static_cast<std::size_t>(r.x.count));
   hw::step_axis(r.step_x, sx, regs.formats, positions.data());
   std::vector<int> owner(static_cast<std::size_t>(r.x.count));
@@ -64,6 +64,11 @@ std::vector<int> last_owners(const hw::FrameRegisters& regs, int region, int pes
   }
   return owner;
 }
+
+struct BankFault {
+  bool tried = false, fired = false;
+  int slice = -1, pe = -1, ray = -1;  // after which slice, in which PE, which window ray
+};
 
 struct ArrayCounters {
   long long cycles = 0, clocked = 0, link_words = 0, far_migrations = 0;
@@ -96,6 +101,8 @@ class RtlArray : public sc_core::sc_module {
     set_stack_size(1 << 20);
   }
   const ArrayCounters& counters() const { return counters_; }
+  const BankFault& fault() const { return fault_; }
+  bool bank_fault_ = false;  // set before the run: one bank bit flips
   void trace(sc_core::sc_trace_file* f) const { pins_->trace(f); }
 
  private:
@@ -155,67 +162,88 @@ class RtlArray : public sc_core::sc_module {
     return least;
   }
 
-  // The frame: slices from the fetcher onto the slice path until ap_done.
-  void stream_frame(const hw::FrameRegisters& regs, long long slice_base) {
-    const int P = design_.pes, nx = regs.dims[0], ny = regs.dims[1];
-    const int slices = regs.dims[2];
-    const int beats_per_row = (nx + P - 1) / P;
-    std::deque<Words> beats;            // the slice on the path
-    std::vector<sc_core::sc_time> due;  // when DRAM has delivered each of its beats
+  // The slice path: the slice on it, beat by beat, and when DRAM delivered each beat.
+  struct SlicePath {
+    const hw::FrameRegisters* regs = nullptr;
+    long long base = 0;  // slices down the path before this frame
+    std::deque<Words> beats;
+    std::vector<sc_core::sc_time> due;
     std::size_t next = 0;
     int taken = 0;
     bool offering = false;
     Words offered;
-    tlm_utils::tlm_quantumkeeper qk;
+  };
+
+  // One clock with the slice path running: the next fetched slice taken when the last is
+  // played, a beat offered once DRAM has it (and the pacer agrees) and held until taken.
+  // Returns whether a beat moved.
+  bool step(SlicePath& path) {
+    const int P = design_.pes, nx = path.regs->dims[0], ny = path.regs->dims[1];
+    if (path.next == path.due.size() && path.taken < path.regs->dims[2] && !stream_.empty()) {
+      tlm_utils::tlm_quantumkeeper qk;
+      Stamp stamp;
+      const tlm_model::SliceStream s = stream_.get(stamp, qk);
+      ++path.taken;
+      ready_for_.publish(path.base + path.taken, sc_core::sc_time_stamp());
+      path.beats.clear();
+      path.due.clear();
+      path.next = 0;
+      const double total = static_cast<double>((nx + P - 1) / P) * ny;
+      for (int y = 0; y < ny; ++y) {
+        for (int x0 = 0; x0 < nx; x0 += P) {
+          Words beat(words_of(16 * P), 0);
+          for (int p = 0; p < P && x0 + p < nx; ++p) {
+            put_bits(beat, 16 * p, Words{s.voxels[static_cast<std::size_t>(y) * nx + x0 + p]}, 16);
+          }
+          path.beats.push_back(std::move(beat));
+          const double k = static_cast<double>(path.due.size());
+          path.due.push_back(stamp.first + (stamp.last - stamp.first) * (k / total));
+        }
+      }
+    }
+    if (!path.offering && path.next < path.due.size() &&
+        path.due[path.next] <= sc_core::sc_time_stamp() && pacer_.go()) {
+      path.offering = true;
+      path.offered = path.beats[path.next];
+    }
+    pins_->slice(path.offering, path.offered);
+    pins_->clock(false);
+    const auto t0 = std::chrono::steady_clock::now();
+    sc_core::wait(period_ / 2);
+    const bool moved = path.offering && pins_->slice_ready();
+    pins_->clock(true);
+    sc_core::wait(period_ / 2);
+    ++counters_.clocked;
+    counters_.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (moved) {
+      path.offering = false;
+      ++path.next;
+    }
+    return moved;
+  }
+
+  // The frame: slices from the fetcher onto the slice path until ap_done; with a bank fault,
+  // the array held at the slice barrier after slice `fault_slice` while a bit flips.
+  void stream_frame(const hw::FrameRegisters& regs, long long slice_base) {
+    const int slices = regs.dims[2];
+    SlicePath path;
+    path.regs = &regs;
+    path.base = slice_base;
+    const int fault_slice = bank_fault_ ? bank_fault_slice(regs) : -1;
+    if (fault_slice >= 0) pins_->slices_allowed(static_cast<std::uint32_t>(fault_slice + 1));
     long long quiet = 0, last_done = 0;
     pins_->start(true);
     cycle();
     pins_->start(false);
     while (true) {
-      if (next == due.size() && taken < slices && !stream_.empty()) {
-        qk.reset();
-        Stamp stamp;
-        const tlm_model::SliceStream s = stream_.get(stamp, qk);
-        ++taken;
-        ready_for_.publish(slice_base + taken, sc_core::sc_time_stamp());
-        beats.clear();
-        due.clear();
-        next = 0;
-        const long long total = static_cast<long long>(beats_per_row) * ny;
-        for (int y = 0; y < ny; ++y) {
-          for (int x0 = 0; x0 < nx; x0 += P) {
-            Words beat(words_of(16 * P), 0);
-            for (int p = 0; p < P && x0 + p < nx; ++p) {
-              put_bits(beat, 16 * p, Words{s.voxels[static_cast<std::size_t>(y) * nx + x0 + p]},
-                       16);
-            }
-            beats.push_back(std::move(beat));
-            const long long k = static_cast<long long>(due.size());
-            due.push_back(stamp.first + (stamp.last - stamp.first) *
-                                            (static_cast<double>(k) / static_cast<double>(total)));
-          }
-        }
-      }
-      if (!offering && next < due.size() && due[next] <= sc_core::sc_time_stamp() && pacer_.go()) {
-        offering = true;
-        offered = beats[next];
-      }
-      pins_->slice(offering, offered);
-      pins_->clock(false);
-      const auto t0 = std::chrono::steady_clock::now();
-      sc_core::wait(period_ / 2);
-      const bool moved = offering && pins_->slice_ready();
-      pins_->clock(true);
-      sc_core::wait(period_ / 2);
-      ++counters_.clocked;
-      counters_.seconds +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (moved) {
-        offering = false;
-        ++next;
-      }
+      const bool moved = step(path);
       if (pins_->done()) break;
       const long long done = slowest_slices();
+      if (fault_slice >= 0 && !fault_.tried && done > fault_slice) {
+        flip_bank_bit(regs, fault_slice, path);
+        pins_->slices_allowed(static_cast<std::uint32_t>(slices));
+      }
       quiet = moved || done != last_done ? 0 : quiet + 1;
       last_done = done;
       if (quiet > kStallLimit) {
@@ -223,7 +251,78 @@ class RtlArray : public sc_core::sc_module {
                                  std::to_string(slices) + " slices");
       }
     }
-    pins_->slice(false, offered);
+    pins_->slice(false, path.offered);
+  }
+
+  // The bank fault's slice: near the eye (a few before the last), inside a region, so that the
+  // ray it hits stays in its PE into the next slice.
+  static int bank_fault_slice(const hw::FrameRegisters& regs) {
+    std::vector<int> region_of;
+    for (int step = 0; step < static_cast<int>(regs.regions.size()); ++step) {
+      const int region = region_at(regs, step);
+      for (int n = 0; n < slice_count(regs.regions[static_cast<std::size_t>(region)]); ++n) {
+        region_of.push_back(step);
+      }
+    }
+    for (int k = static_cast<int>(region_of.size()) - 3; k >= 0; --k) {
+      if (region_of[static_cast<std::size_t>(k)] == region_of[static_cast<std::size_t>(k + 1)]) {
+        return k;
+      }
+    }
+    return -1;
+  }
+
+  // With every PE held after slice k: of the rays that are not empty and whose column keeps its
+  // PE into slice k + 1, the least opaque (the likeliest to show through what lies in front)
+  // gets one bit of its red flipped in that PE's bank, through the host port: each candidate
+  // read a clock, then one write.
+  void flip_bank_bit(const hw::FrameRegisters& regs, int k, SlicePath& path) {
+    const int P = design_.pes, bits = regs.formats.accum_bits;
+    int step_index = 0, n = k;
+    while (n >= slice_count(regs.regions[static_cast<std::size_t>(region_at(regs, step_index))])) {
+      n -= slice_count(regs.regions[static_cast<std::size_t>(region_at(regs, step_index))]);
+      ++step_index;
+    }
+    const int region = region_at(regs, step_index), half = step_index & 1;
+    const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
+    const std::vector<int> now = owners_at(regs, region, n, P);
+    const std::vector<int> next = owners_at(regs, region, n + 1, P);
+    const Words none(words_of(kAddressBits * P), 0);
+    auto address_of = [&](int p, int kx, int ky) {
+      Words address = none;
+      put_bits(address, kAddressBits * p, rtl::buffer_address(kMemoryBits, half, kx, ky, r.x.count),
+               kAddressBits);
+      return address;
+    };
+    int best_kx = -1, best_ky = -1;
+    std::uint32_t best_alpha = 0;
+    Words best;
+    for (int kx = 0; kx < r.x.count; ++kx) {
+      const int p = now[static_cast<std::size_t>(kx)];
+      if (p != next[static_cast<std::size_t>(kx)]) continue;
+      for (int ky = 0; ky < r.y.count; ++ky) {
+        pins_->buffer(true, address_of(p, kx, ky));
+        step(path);
+        const Words word = get_bits(pins_->buffer_data(), kWordBits * p, kWordBits);
+        const std::uint32_t alpha = rtl::unpack_rgba(word, bits).a;
+        if (alpha != 0 && (best_kx < 0 || alpha < best_alpha)) {
+          best_kx = kx, best_ky = ky, best_alpha = alpha, best = word;
+        }
+      }
+    }
+    if (best_kx >= 0) {
+      const int p = now[static_cast<std::size_t>(best_kx)];
+      best[static_cast<std::size_t>((bits - 2) / 32)] ^= 1u << ((bits - 2) % 32);  // red
+      Words data(words_of(kWordBits * P), 0);
+      put_bits(data, kWordBits * p, best, kWordBits);
+      pins_->buffer(true, address_of(p, best_kx, best_ky));
+      pins_->buffer_write(1u << p, data);
+      step(path);
+      pins_->buffer_write(0, data);
+      fault_ = {true, true, k, p, best_ky * r.x.count + best_kx};
+    }
+    fault_.tried = true;
+    pins_->buffer(false, none);
   }
 
   // The baseplane (the last window, back to front) out of the banks, each column from the PE
@@ -232,7 +331,7 @@ class RtlArray : public sc_core::sc_module {
     const int P = design_.pes, steps = static_cast<int>(regs.regions.size());
     const int region = region_at(regs, steps - 1), half = (steps - 1) & 1;
     const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
-    const std::vector<int> owner = last_owners(regs, region, P);
+    const std::vector<int> owner = owners_at(regs, region, slice_count(r) - 1, P);
     std::vector<std::vector<std::pair<int, int>>> rays(static_cast<std::size_t>(P));
     for (int kx = 0; kx < r.x.count; ++kx) {
       for (int ky = 0; ky < r.y.count; ++ky) {
@@ -326,6 +425,7 @@ class RtlArray : public sc_core::sc_module {
   Pacer pacer_;
   std::unique_ptr<ArrayPins> pins_;
   ArrayCounters counters_;
+  BankFault fault_;
 };
 
 std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + to - 1) / to * to; }
@@ -415,6 +515,7 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
   tlm_model::ControlBlock control("control");
   RtlArray array("array", design, layout, control, dram, baseplane_at, opts.pin_rate, opts.seed);
   array.dram.bind(dram.socket);
+  array.bank_fault_ = opts.bank_fault;
   std::vector<tlm_model::HostFrame> frames;
   frames.push_back(std::move(hf));
   tlm_model::HostDriver host_driver("host", volume, layout, std::move(frames), formats.accum_bits,
@@ -461,6 +562,14 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                 {"wall_seconds", c.seconds},
                 {"cycles_per_second", c.seconds > 0 ? c.clocked / c.seconds : 0.0}};
   rep["content_hash"] = host::content_hash_json(result.frame);
+  if (opts.bank_fault) {
+    const BankFault& f = array.fault();
+    rep["fault"] = {{"kind", "bank"},
+                    {"fired", f.fired},
+                    {"after_slice", f.slice},
+                    {"pe", f.pe},
+                    {"ray", f.ray}};
+  }
   rep["wall_seconds"] = wall;
   return result;
 }

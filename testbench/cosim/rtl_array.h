@@ -22,6 +22,9 @@ struct ArrayCosimOptions {
   double pin_rate = 1;  // each cycle the slice path offers a beat with this probability
   unsigned long long seed = 1;
   std::string trace_path;  // VCD of the array's outer pins, or empty
+  // Verification aid: one bit of one buffer-bank ray flips near the eye (through the banks'
+  // host port, the array held at the slice barrier), so the frame must change.
+  bool bank_fault = false;
 };
 
 struct ArrayCosimResult {
