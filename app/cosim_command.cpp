@@ -29,14 +29,7 @@ struct CosimArgs {
 // The RTL is built for the widths in constraints/formats.json and slices the sampler's banks
 // hold; anything else is refused before a model is built.
 void check_rtl_frame(const hw::FrameRegisters& regs, const cosim::StageSet& stages) {
-  for (const hw::FormatField& field : hw::kFormatFields) {
-    if (regs.formats.*field.member != hw::kDefaultFormats.*field.member) {
-      throw InputError(std::string("--bits: the RTL is built for ") + field.name + " = " +
-                       std::to_string(hw::kDefaultFormats.*field.member) +
-                       " (constraints/formats.json); cosim cannot change it with --bits or "
-                       "--constraints");
-    }
-  }
+  cosim::check_rtl_formats(regs.formats);
   const bool sampler = stages[static_cast<int>(tlm_model::Stage::kSampler)];
   if (sampler && (regs.dims[0] > hw::kMaxSliceSide || regs.dims[1] > hw::kMaxSliceSide)) {
     throw InputError("the sampler RTL holds slices up to " + std::to_string(hw::kMaxSliceSide) +

@@ -11,6 +11,14 @@
 
 namespace erp::rtl {
 
+// The PE that owns a window column (ray_issuer.sv): its footprint's base voxel column, inside
+// the volume clamped to nx - 2, mod P; outside the volume the interleave simply continues.
+inline int column_owner(const hw::AxisPosition& x, int nx, int pes, int weight_bits) {
+  int base = x.weighted >> weight_bits;
+  if (x.in_volume && base > nx - 2) base = nx - 2;
+  return ((base % pes) + pes) % pes;
+}
+
 constexpr int ceil_log2(long long n) { return n <= 1 ? 0 : 1 + ceil_log2((n + 1) / 2); }
 
 // A window's address bits in one of a bank's memories (pe.sv's SA): a sixth of the window, and

@@ -73,9 +73,7 @@ std::string hex(const rtl::Words& w) {
 // Whole window columns belong to the PE of their footprint's base column (inside the volume
 // clamped to nx - 2); outside the volume the interleave simply continues.
 int owner_of(const hw::AxisPosition& x, int nx) {
-  int base = x.weighted >> hw::kDefaultFormats.weight_bits;
-  if (x.in_volume) base = std::min(base, nx - 2);
-  return ((base % P) + P) % P;
+  return rtl::column_owner(x, nx, P, hw::kDefaultFormats.weight_bits);
 }
 
 // A compositing-buffer word: r, g, b, a, then the opacity in front.

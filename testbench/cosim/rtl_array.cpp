@@ -14,6 +14,7 @@
 #include "reference/error.h"
 #include "testbench/array_layout.h"
 #include "testbench/cosim/array_pins.h"
+#include "testbench/cosim/rtl_kernels.h"
 #include "tlm/control_block.h"
 #include "tlm/design_point.h"
 #include "tlm/dram.h"
@@ -57,10 +58,8 @@ std::vector<int> owners_at(const hw::FrameRegisters& regs, int region, int slice
   std::vector<int> owner(static_cast<std::size_t>(r.x.count));
   const int nx = regs.dims[0];
   for (int kx = 0; kx < r.x.count; ++kx) {
-    const hw::AxisPosition& x = positions[static_cast<std::size_t>(kx)];
-    int base = x.weighted >> regs.formats.weight_bits;
-    if (x.in_volume) base = std::min(base, nx - 2);
-    owner[static_cast<std::size_t>(kx)] = ((base % pes) + pes) % pes;
+    owner[static_cast<std::size_t>(kx)] = rtl::column_owner(positions[static_cast<std::size_t>(kx)],
+                                                            nx, pes, regs.formats.weight_bits);
   }
   return owner;
 }
@@ -446,13 +445,7 @@ void check_frame(const hw::FrameRegisters& regs, const RenderOptions& options,
     throw InputError("--rtl array: the RTL slice path takes P voxels a clock; --slice-path " +
                      std::to_string(d.slice_path) + " is not P = " + std::to_string(d.pes));
   }
-  for (const hw::FormatField& field : hw::kFormatFields) {
-    if (regs.formats.*field.member != hw::kDefaultFormats.*field.member) {
-      throw InputError(std::string("--bits: the RTL is built for ") + field.name + " = " +
-                       std::to_string(hw::kDefaultFormats.*field.member) +
-                       " (constraints/formats.json); cosim cannot change it");
-    }
-  }
+  check_rtl_formats(regs.formats);
   const int columns = (regs.dims[0] + d.pes - 1) / d.pes;
   if (columns > kArrayMaxColumns || regs.dims[1] > kArrayMaxRows) {
     throw InputError("--rtl array: each PE's column banks hold " +

@@ -29,6 +29,17 @@ sc_core::sc_signal<T> signal(const std::string& lane, const char* port) {
 
 }  // namespace
 
+void check_rtl_formats(const hw::Formats& formats) {
+  for (const hw::FormatField& field : hw::kFormatFields) {
+    if (formats.*field.member != hw::kDefaultFormats.*field.member) {
+      throw InputError(std::string("--bits: the RTL is built for ") + field.name + " = " +
+                       std::to_string(hw::kDefaultFormats.*field.member) +
+                       " (constraints/formats.json); cosim cannot change it with --bits or "
+                       "--constraints");
+    }
+  }
+}
+
 StageSet parse_stage_set(const std::string& text) {
   StageSet set{};
   if (text == "all") {

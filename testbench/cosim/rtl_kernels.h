@@ -18,6 +18,10 @@ using StageSet = std::array<bool, tlm_model::kStageCount>;
 // "all" or a comma-separated list of stage names; throws InputError naming a bad one.
 StageSet parse_stage_set(const std::string& text);
 
+// The RTL is built for the widths of constraints/formats.json: throws InputError naming the
+// first field `formats` changes.
+void check_rtl_formats(const hw::Formats& formats);
+
 class Lane;
 class Pacer;
 class StepperLane;
