@@ -47,7 +47,9 @@ void run_array_cosim(const CosimArgs& args, const RenderOptions& options,
   opts.pin_rate = args.pin_rate;
   opts.seed = args.seed;
   opts.trace_path = args.trace;
-  opts.bank_fault = args.fault == "bank";
+  opts.fault = args.fault == "bank"   ? cosim::ArrayCosimOptions::Fault::kBank
+               : args.fault == "link" ? cosim::ArrayCosimOptions::Fault::kLink
+                                      : cosim::ArrayCosimOptions::Fault::kNone;
   const Scene scene = load_scene(args.scene.request());
   ThreadPool pool(args.threads);
   const cosim::ArrayCosimResult r = cosim::run_array_cosim(scene, options, formats, opts, pool);
@@ -69,9 +71,13 @@ void run_cosim(const CosimArgs& args) {
   const bool array = args.rtl == "array";
   const cosim::StageSet stages = array ? cosim::StageSet{} : cosim::parse_stage_set(args.rtl);
   if (!args.fault.empty() && !array) throw InputError("--inject-fault needs --rtl array");
-  if (!args.fault.empty() && args.fault != "bank") {
+  if (!args.fault.empty() && args.fault != "bank" && args.fault != "link") {
     throw InputError("--inject-fault '" + args.fault +
-                     "': the RTL array takes bank (one bit of a buffer-bank ray flips)");
+                     "': the RTL array takes bank (one bit of a buffer-bank ray flips) or link "
+                     "(one bit of a migrating ray on the wire from PE 0 to PE 1)");
+  }
+  if (args.fault == "link" && args.pes < 2) {
+    throw InputError("--inject-fault link needs --pes 2 or more: one PE has no links");
   }
   if (!(args.pin_rate > 0 && args.pin_rate <= 1)) throw InputError("--pin-rate must be in (0, 1]");
   if (args.pes < 1 || args.pes > 32) throw InputError("--pes must be in [1, 32]");
@@ -164,7 +170,8 @@ void add_cosim_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of the pin back-pressure")->capture_default_str();
   cmd->add_option("--inject-fault", args->fault,
                   "Verification aid, with --rtl array: bank (one bit of one buffer-bank ray flips "
-                  "near the eye, through the banks' host port)");
+                  "near the eye, through the banks' host port) or link (one bit of the first "
+                  "migrating ray PE 0 sends PE 1 near the eye flips on the wire)");
   cmd->add_option("--out", args->out, "Output image")->capture_default_str();
   cmd->add_option("--baseplane", args->baseplane, "Also write the baseplane image");
   cmd->add_option("--report", args->report, "Cycles per stage, RTL speed and hashes as JSON");

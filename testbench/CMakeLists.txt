@@ -17,6 +17,7 @@ set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.s
                       ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/ray_stepper.sv ${ERP_RTL_DIR}/ray_issuer.sv
                       ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/ray_bank.sv
                       ${ERP_RTL_DIR}/resample_lane.sv ${ERP_RTL_DIR}/column_sender.sv
+                      ${ERP_RTL_DIR}/arrival_slots.sv
                       ${ERP_RTL_DIR}/shader.sv
                       ${ERP_RTL_DIR}/sample_gate.sv
                       ${ERP_RTL_DIR}/compositor.sv)

@@ -133,6 +133,7 @@ class ArrayBench {
     m.ap_start = 0;
     m.region_we = 0;
     m.slices_allowed = 0;
+    m.link_fault = 0;
     m.buffer_select = 1;
     m.buffer_we = 0;
     m.table_we = 0;

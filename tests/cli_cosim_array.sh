@@ -5,7 +5,8 @@
 #   every P the array is verilated for (1 to 4);
 # - the checker cropped to 48x40x36, and a 32^3 crop of the Colin27 MRI, shaded and not;
 # - under random back-pressure on the slice path, which then costs cycles.
-# A bit flipped in a PE's buffer bank near the eye must change the frame.
+# A bit flipped in a PE's buffer bank, or in a ray on a ring wire, near the eye must change the
+# frame.
 # Its frame cycles on the paper view stay where they were measured, and near erp sim's on the
 # same design point; what the verilated array cannot take is refused.
 set -u
@@ -71,30 +72,36 @@ run_ok "paper, slice path at 30%: erp cosim" "$erp" cosim --rtl array --phantom 
 check "paper, slice path at 30%: the stalls cost cycles" test \
   "$(json "$work/paced.json" frame.cycles)" -gt "$(json "$work/paper.2.json" frame.cycles)"
 
-# A bit of one buffer-bank ray flipped near the eye, in the RTL's own bank: the frame changes.
-for pes in 1 3; do
-  run_ok "paper, $pes PE(s), bank fault: erp cosim" "$erp" cosim --rtl array --phantom checker:32 $small \
-    --pes $pes --inject-fault bank --report "$work/fault.$pes.json" --out "$work/fault.$pes.png" &&
-    check "paper, $pes PE(s), bank fault: it fired and the baseplane differs from golden" python3 -c "
+# A bit of one buffer-bank ray flipped near the eye, in the RTL's own bank, or of one migrating
+# ray on the RTL's wire from PE 0 to PE 1: the frame changes.
+for case in bank.1 bank.3 link.2 link.3 link.4; do
+  kind=${case%.*}
+  pes=${case#*.}
+  run_ok "paper, $pes PE(s), $kind fault: erp cosim" "$erp" cosim --rtl array --phantom checker:32 $small \
+    --pes $pes --inject-fault $kind --report "$work/fault.$case.json" --out "$work/fault.$case.png" &&
+    check "paper, $pes PE(s), $kind fault: it fired and the baseplane differs from golden" python3 -c "
 import json, sys
 r = json.load(open(sys.argv[1]))
 g = json.load(open(sys.argv[2]))
 print('    ', r['fault'])
 sys.exit(0 if r['fault']['fired'] and
          r['content_hash']['baseplane_fnv1a64'] != g['content_hash']['baseplane_fnv1a64'] else 1)" \
-      "$work/fault.$pes.json" "$work/paper.golden.json"
+      "$work/fault.$case.json" "$work/paper.golden.json"
 done
 
 # The array's frame cycles on the paper view (ap_start's table load to the baseplane in DRAM) as
 # measured when this was written: a change of the RTL's timing updates them deliberately.
-# And erp sim on the same design point; the README's co-simulation table gives the figures.
-measured=(0 98492 64135 44221 36744)
+measured=(0 98492 60632 42014 35411)
 for pes in 1 2 3 4; do
   check "paper, $pes PE(s): RTL frame cycles within 0.5% of ${measured[$pes]}" python3 -c "
 import json, sys
 c = json.load(open(sys.argv[1]))['frame']['cycles']
 print('    ', c, 'cycles')
 sys.exit(0 if abs(c - $((measured[pes]))) <= 0.005 * $((measured[pes])) else 1)" "$work/paper.$pes.json"
+done
+
+# And erp sim on the same design point; the README's co-simulation table gives the figures.
+for pes in 1 2 3 4; do
   run_ok "paper, $pes PE(s): erp sim" "$erp" sim --phantom checker:32 --pes $pes \
     --report "$work/sim.$pes.json" --out "$work/sim.$pes.png" &&
     check "paper, $pes PE(s): erp sim within 8% of the RTL's cycles" python3 -c "
@@ -109,7 +116,8 @@ O="$work/out/image.png"
 expect_error "front to back" "back to front only" cosim --rtl array --phantom checker:32 --order f2b --out "$O"
 expect_error "a P not verilated" "verilated for 1 to 4 PEs" cosim --rtl array --phantom checker:32 --pes 5 --out "$O"
 expect_error "other widths" "built for alpha_bits" cosim --rtl array --phantom checker:32 --bits alpha_bits=8 --out "$O"
-expect_error "a fault the array does not take" "takes bank" cosim --rtl array --phantom checker:32 --inject-fault link --out "$O"
+expect_error "a fault the array does not take" "takes bank" cosim --rtl array --phantom checker:32 --inject-fault owner --out "$O"
+expect_error "a link fault with one PE" "one PE has no links" cosim --rtl array --phantom checker:32 --pes 1 --inject-fault link --out "$O"
 expect_error "a fault without the array" "needs --rtl array" cosim --rtl all --phantom checker:32 --inject-fault bank --out "$O"
 expect_error "slices beyond the column banks" "column banks hold 128 columns" cosim --rtl array --phantom checker:200 --size 16x16 --out "$O"
 

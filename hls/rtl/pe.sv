@@ -115,7 +115,8 @@ module pe #(
   logic [$clog2(MAX_WINDOW)+8:0] leave;
   logic leave_valid, leave_ready, sender_idle, scan_done, old_has_rays;
   logic [31:0] old_y_first, old_y_last, old_row_base;
-  logic [31:0] send_thirds, send_rows, received;
+  logic [SA-1:0] send_thirds;
+  logic [31:0] send_rows, received;
   logic send_half, quiet;
   logic issuing;
   /* verilator lint_off PINCONNECTEMPTY */
@@ -347,9 +348,10 @@ module pe #(
   logic single_read, write_enable;
   logic [5*F-1:0] write_data;
   // the two senders' reads (0 leftwards, 1 rightwards) and the two arrivals (0 from the left)
-  logic [RA-1:0] send_address[2], arrival_address[2];
-  logic send_wanted[2], granted_left, granted_right, from_left, from_right;
-  logic [5*F-1:0] arrival_data[2];
+  // (scalars, not arrays: the rightward sender's choice depends on the leftward one's)
+  logic [RA-1:0] send_address_left, send_address_right, arrival_address_left, arrival_address_right;
+  logic send_wanted_left, send_wanted_right, granted_left, granted_right, from_left, from_right;
+  logic [5*F-1:0] arrival_data_left, arrival_data_right;
   assign single_address = buffer_select ? buffer_address : ray_head[RA+1:2];
   assign single_read = buffer_select || take_ray;
   assign write_enable = buffer_select ? buffer_we :
@@ -358,32 +360,40 @@ module pe #(
       pending[RA+F:F+1];
   assign write_data = buffer_select ? buffer_wdata : lane_write ? lane_write_data :
       {pending[F:1], composited};
-  // A migrating word may use memory m this clock.
-  function automatic logic read_free(input logic [2:0] m);
-    read_free = !buffer_select && !lane_read && !(single_read && memory_of(single_address) == m);
-  endfunction
-  function automatic logic write_free(input logic [2:0] m);
-    write_free = !buffer_select && lane_idle && !(write_enable && memory_of(write_address) == m);
-  endfunction
   logic [6*(SA+1)-1:0] bank_read_address, bank_write_address;
   logic [5:0] bank_write_enable;
   logic [30*F-1:0] bank_data, bank_write_data;
   logic [24*F-1:0] lane_data;
-  // The leftward sender before the rightward one, where both want one memory.
-  assign granted_left = read_free(memory_of(send_address[0]));
-  assign granted_right = read_free(memory_of(send_address[1])) &&
-      !(send_wanted[0] && granted_left && memory_of(send_address[0]) == memory_of(send_address[1]));
+  // The memories a sender may read this clock: those the others leave free, and for the
+  // rightward sender not the one the leftward sender reads.
+  logic [5:0] send_free_left, send_free_right;
+  logic [2:0] join_memory, left_send_memory;
+  assign join_memory = memory_of(single_address);
+  assign left_send_memory = memory_of(send_address_left);
+  always_comb begin
+    for (int m = 0; m < 6; m++) begin
+      send_free_left[m] = !buffer_select && !lane_read && !(single_read && join_memory == 3'(m));
+    end
+  end
+  always_comb begin
+    for (int m = 0; m < 6; m++) begin
+      send_free_right[m] = send_free_left[m] && !(send_wanted_left && left_send_memory == 3'(m));
+    end
+  end
+  // Each sender reads a memory it was told is free (the rightward one not the leftward one's).
+  assign granted_left = send_free_left[memory_of(send_address_left)];
+  assign granted_right = send_free_right[memory_of(send_address_right)];
   always_comb begin
     for (int m = 0; m < 6; m++) begin
       bank_read_address[m*(SA+1)+:SA+1] = word_of(single_address);
       if (lane_read && !buffer_select) begin
         bank_read_address[m*(SA+1)+:SA+1] = lane_read_address[m*(SA+1)+:SA+1];
       end else if (!(single_read && memory_of(single_address) == 3'(m))) begin
-        if (send_wanted[1] && granted_right && memory_of(send_address[1]) == 3'(m)) begin
-          bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address[1]);
+        if (send_wanted_right && granted_right && memory_of(send_address_right) == 3'(m)) begin
+          bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address_right);
         end
-        if (send_wanted[0] && granted_left && memory_of(send_address[0]) == 3'(m)) begin
-          bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address[0]);
+        if (send_wanted_left && granted_left && memory_of(send_address_left) == 3'(m)) begin
+          bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address_left);
         end
       end
       lane_data[m*4*F+:4*F] = bank_data[m*5*F+:4*F];
@@ -393,15 +403,15 @@ module pe #(
       if (write_enable && memory_of(write_address) == 3'(m)) begin
         bank_write_enable[m] = 1'b1;
       end else begin
-        if (from_right && memory_of(arrival_address[1]) == 3'(m)) begin
+        if (from_right && memory_of(arrival_address_right) == 3'(m)) begin
           bank_write_enable[m] = 1'b1;
-          bank_write_address[m*(SA+1)+:SA+1] = word_of(arrival_address[1]);
-          bank_write_data[m*5*F+:5*F] = arrival_data[1];
+          bank_write_address[m*(SA+1)+:SA+1] = word_of(arrival_address_right);
+          bank_write_data[m*5*F+:5*F] = arrival_data_right;
         end
-        if (from_left && memory_of(arrival_address[0]) == 3'(m)) begin
+        if (from_left && memory_of(arrival_address_left) == 3'(m)) begin
           bank_write_enable[m] = 1'b1;
-          bank_write_address[m*(SA+1)+:SA+1] = word_of(arrival_address[0]);
-          bank_write_data[m*5*F+:5*F] = arrival_data[0];
+          bank_write_address[m*(SA+1)+:SA+1] = word_of(arrival_address_left);
+          bank_write_data[m*5*F+:5*F] = arrival_data_left;
         end
       end
     end
@@ -504,6 +514,8 @@ module pe #(
   logic own_valid[2], own_ready[2], collecting[2], sent[2];
   assign leave_ready = collecting[0] && collecting[1];
   for (genvar d = 0; d < 2; d++) begin : g_sender
+    logic [RA-1:0] address;
+    logic wanted;
     column_sender #(
         .SA(SA),
         .MAX_WINDOW(MAX_WINDOW)
@@ -524,8 +536,9 @@ module pe #(
         .old_has_rays,
         .rows_written,
         .parity(next_parity),
-        .read_wanted(send_wanted[d]),
-        .read_address(send_address[d]),
+        .free(d == 0 ? send_free_left : send_free_right),
+        .read_wanted(wanted),
+        .read_address(address),
         .read_granted(d == 0 ? granted_left : granted_right),
         .bank_data,
         .words_TDATA(own_word[d]),
@@ -533,6 +546,13 @@ module pe #(
         .words_TREADY(own_ready[d]),
         .sent(sent[d])
     );
+    if (d == 0) begin : g_left
+      assign send_address_left = address;
+      assign send_wanted_left = wanted;
+    end else begin : g_right
+      assign send_address_right = address;
+      assign send_wanted_right = wanted;
+    end
   end
   assign sender_idle = sent[0] && sent[1];
 
@@ -575,19 +595,58 @@ module pe #(
   assign to_left_TVALID = pass_left_count != 0 || own_valid[0];
   assign to_right_TDATA = pass_right_count != 0 ? pass_right_head : own_word[1];
   assign to_left_TDATA = pass_left_count != 0 ? pass_left_head : own_word[0];
-  // Only the columns moving into this PE's next slice, each once its memory is free (from the
-  // right only if not the memory the word from the left takes).
-  assign arrival_address[0] = from_left_TDATA[5*F+:RA];
-  assign arrival_address[1] = from_right_TDATA[5*F+:RA];
-  assign arrival_data[0] = from_left_TDATA[5*F-1:0];
-  assign arrival_data[1] = from_right_TDATA[5*F-1:0];
-  assign from_left = from_left_TVALID && !left_through &&
-      from_left_TDATA[Migration-1] == next_parity && write_free(memory_of(arrival_address[0]));
-  assign from_right = from_right_TVALID && !right_through &&
-      from_right_TDATA[Migration-1] == next_parity && write_free(memory_of(arrival_address[1])) &&
-      !(from_left && memory_of(arrival_address[0]) == memory_of(arrival_address[1]));
-  assign from_left_TREADY = left_through ? pass_right_count < 2 : from_left;
-  assign from_right_TREADY = right_through ? pass_left_count < 2 : from_right;
+  // Only the columns moving into this PE's next slice, into the arrival slots of their side;
+  // from there each once its memory is free (from the right only if not the memory the word
+  // from the left takes).
+  logic arriving_left, arriving_right, left_room, right_room;
+  logic [5:0] arrival_free_left, arrival_free_right;
+  assign arriving_left = from_left_TVALID && !left_through &&
+      from_left_TDATA[Migration-1] == next_parity;
+  assign arriving_right = from_right_TVALID && !right_through &&
+      from_right_TDATA[Migration-1] == next_parity;
+  logic [2:0] write_memory, left_arrival_memory;
+  assign write_memory = memory_of(write_address);
+  assign left_arrival_memory = memory_of(arrival_address_left);
+  always_comb begin
+    for (int m = 0; m < 6; m++) begin
+      arrival_free_left[m] = !buffer_select && lane_idle && !(write_enable && write_memory == 3'(m));
+    end
+  end
+  always_comb begin
+    for (int m = 0; m < 6; m++) begin
+      arrival_free_right[m] = arrival_free_left[m] && !(from_left && left_arrival_memory == 3'(m));
+    end
+  end
+  arrival_slots #(
+      .SA(SA)
+  ) left_arrivals (
+      .ap_clk,
+      .ap_rst_n,
+      .in_data(from_left_TDATA[RA+5*F-1:0]),
+      .in_valid(arriving_left),
+      .in_ready(left_room),
+      .free(arrival_free_left),
+      .write(from_left),
+      .write_address(arrival_address_left),
+      .write_data(arrival_data_left)
+  );
+  arrival_slots #(
+      .SA(SA)
+  ) right_arrivals (
+      .ap_clk,
+      .ap_rst_n,
+      .in_data(from_right_TDATA[RA+5*F-1:0]),
+      .in_valid(arriving_right),
+      .in_ready(right_room),
+      .free(arrival_free_right),
+      .write(from_right),
+      .write_address(arrival_address_right),
+      .write_data(arrival_data_right)
+  );
+  assign from_left_TREADY = left_through ? pass_right_count < 2 :
+      from_left_TDATA[Migration-1] == next_parity && left_room;
+  assign from_right_TREADY = right_through ? pass_left_count < 2 :
+      from_right_TDATA[Migration-1] == next_parity && right_room;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       received <= 0;

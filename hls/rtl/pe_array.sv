@@ -11,7 +11,10 @@
 // neighbours tap crossing the ring the same way. The compositing-buffer banks are ports of the
 // array for the host while it is idle: the baseplane is read back through them, and front to
 // back the host loads each region's window (the split is not in the array yet).
-// Per-PE ports are packed, PE p's field at p * width.
+// Per-PE ports are packed, PE p's field at p * width. `link_fault` is for verification only:
+// while it is high, the first migrating ray with a non-zero opacity that PE 0 sends rightwards
+// has bit ACCUM_BITS - 2 of its red flipped on the wire to PE 1 (a forced link word), and
+// `link_fault_fired` rises once that word has been taken.
 module pe_array #(
     parameter int P = 2,
     parameter int MAX_COLUMNS = 256,
@@ -68,7 +71,9 @@ module pe_array #(
     output logic [Word*P-1:0]    buffer_rdata,
     output logic [32*P-1:0]      slices_done,
     output logic [64*P-1:0]      link_words,
-    output logic [32*P-1:0]      far_migrations
+    output logic [32*P-1:0]      far_migrations,
+    input  logic                 link_fault,
+    output logic                 link_fault_fired
 );
   function automatic logic [31:0] columns_of(input int p);
     columns_of = (nx - 32'(p) + 32'(P) - 1) / 32'(P);
@@ -113,6 +118,17 @@ module pe_array #(
   logic [P-1:0] to_left_valid_m, to_left_ready_m, to_right_valid_m, to_right_ready_m;
   logic [Gradient-1:0] gradient[P];
   logic [P-1:0] gradient_valid, gradient_ready;
+  // The forced link word: PE 0's rightward migration wire, as PE 1 sees it.
+  localparam int F = erp_formats_pkg::ACCUM_BITS;
+  logic forcing;
+  assign forcing = P > 1 && link_fault && !link_fault_fired && to_right_valid_m[0] &&
+      to_right[0][3*F+:F] != '0;
+  logic [Migration-1:0] forced_right;
+  assign forced_right = to_right[0] ^ (forcing ? Migration'(1) << (F - 2) : '0);
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) link_fault_fired <= 1'b0;
+    else if (forcing && to_right_ready_m[0]) link_fault_fired <= 1'b1;
+  end
   for (genvar p = 0; p < P; p++) begin : g_pe
     localparam int Left = (p + P - 1) % P, Right = (p + 1) % P;
     logic [15:0] left_data, right_data;
@@ -229,7 +245,7 @@ module pe_array #(
         .to_right_TVALID(to_right_valid_m[p]),
         .to_right_TREADY(to_right_ready_m[p]),
         // the left neighbour's rightward columns, the right neighbour's leftward ones
-        .from_left_TDATA(to_right[Left]),
+        .from_left_TDATA(p == 1 ? forced_right : to_right[Left]),
         .from_left_TVALID(to_right_valid_m[Left]),
         .from_left_TREADY(to_right_ready_m[Left]),
         .from_right_TDATA(to_left[Right]),

@@ -56,7 +56,7 @@ module ray_issuer #(
     output logic [KW+8:0] leave_TDATA,
     output logic          leave_TVALID,
     input  logic          leave_TREADY,
-    output logic [31:0]   send_thirds,  // the window the leaving columns are read from
+    output logic [SA-1:0] send_thirds,  // the window the leaving columns are read from
     output logic [31:0]   send_rows,
     output logic          send_half,
     input  logic          sender_idle,  // the transition's leaving columns are all out
@@ -534,7 +534,7 @@ module ray_issuer #(
       issued < slices_allowed && settled && moved && !lane_started;
   assign ready = running && !active && full[issue] && issued < slices_allowed && moved &&
       (!first_of_region[issue] || lane_finished);
-  assign send_thirds = thirds[scan_old];
+  assign send_thirds = SA'(thirds[scan_old]);
   assign scan_done = scanned && leaving == 0;
   assign old_y_first = y_first[scan_old];
   assign old_y_last = y_last[scan_old];

@@ -41,6 +41,7 @@ class PinsOf final : public ArrayPins {
     model.buffer_address(buffer_address), model.buffer_wdata(buffer_wdata);
     model.buffer_rdata(buffer_rdata), model.slices_done(slices_done_);
     model.link_words(link_words_), model.far_migrations(far_migrations_);
+    model.link_fault(link_fault_), model.link_fault_fired(link_fault_fired_);
   }
   int pes() const override { return P; }
   void clock(bool level) override { clk.write(level); }
@@ -86,6 +87,8 @@ class PinsOf final : public ArrayPins {
   Words slices_done() const override { return PortValue<Counts>::to(slices_done_.read()); }
   Words link_words() const override { return PortValue<Words64>::to(link_words_.read()); }
   Words far_migrations() const override { return PortValue<Counts>::to(far_migrations_.read()); }
+  void link_fault(bool armed) override { link_fault_.write(armed); }
+  bool link_fault_fired() const override { return link_fault_fired_.read(); }
   void trace(sc_core::sc_trace_file* f) const override {
     sc_core::sc_trace(f, clk, "ap_clk");
     sc_core::sc_trace(f, rst_n, "ap_rst_n");
@@ -128,6 +131,7 @@ class PinsOf final : public ArrayPins {
   sc_core::sc_signal<Data> buffer_wdata{"buffer_wdata"}, buffer_rdata{"buffer_rdata"};
   sc_core::sc_signal<Counts> slices_done_{"slices_done"}, far_migrations_{"far_migrations"};
   sc_core::sc_signal<Words64> link_words_{"link_words"};
+  sc_core::sc_signal<bool> link_fault_{"link_fault"}, link_fault_fired_{"link_fault_fired"};
   Model model;
 };
 

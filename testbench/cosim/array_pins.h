@@ -46,6 +46,9 @@ class ArrayPins {
   virtual Words slices_done() const = 0;
   virtual Words link_words() const = 0;
   virtual Words far_migrations() const = 0;
+  // Verification: arms the forced link word (pe_array.sv); whether it has been taken.
+  virtual void link_fault(bool armed) = 0;
+  virtual bool link_fault_fired() const = 0;
   virtual void trace(sc_core::sc_trace_file* f) const = 0;
 };
 

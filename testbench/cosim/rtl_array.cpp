@@ -64,15 +64,18 @@ std::vector<int> owners_at(const hw::FrameRegisters& regs, int region, int slice
   return owner;
 }
 
-struct BankFault {
+struct InjectedFault {
   bool tried = false, fired = false;
-  int slice = -1, pe = -1, ray = -1;  // after which slice, in which PE, which window ray
+  // After which slice, in which PE (the link fault: the sender), which window ray (the bank
+  // fault's).
+  int slice = -1, pe = -1, ray = -1;
 };
 
 struct ArrayCounters {
   long long cycles = 0, clocked = 0, link_words = 0, far_migrations = 0;
   double seconds = 0;
   bool done = false;
+  std::vector<long long> slice_end_cycles;  // per slice, when every PE had composited it
 };
 
 // The adapter: the RTL array where the structural model has its PeArray.
@@ -100,8 +103,8 @@ class RtlArray : public sc_core::sc_module {
     set_stack_size(1 << 20);
   }
   const ArrayCounters& counters() const { return counters_; }
-  const BankFault& fault() const { return fault_; }
-  bool bank_fault_ = false;  // set before the run: one bank bit flips
+  const InjectedFault& fault() const { return fault_; }
+  ArrayCosimOptions::Fault fault_kind_ = ArrayCosimOptions::Fault::kNone;  // set before the run
   void trace(sc_core::sc_trace_file* f) const { pins_->trace(f); }
 
  private:
@@ -229,8 +232,14 @@ class RtlArray : public sc_core::sc_module {
     SlicePath path;
     path.regs = &regs;
     path.base = slice_base;
-    const int fault_slice = bank_fault_ ? bank_fault_slice(regs) : -1;
-    if (fault_slice >= 0) pins_->slices_allowed(static_cast<std::uint32_t>(fault_slice + 1));
+    using Fault = ArrayCosimOptions::Fault;
+    const int fault_slice = fault_kind_ != Fault::kNone ? fault_slice_of(regs) : -1;
+    const bool bank_fault = fault_kind_ == Fault::kBank && fault_slice >= 0;
+    if (bank_fault) pins_->slices_allowed(static_cast<std::uint32_t>(fault_slice + 1));
+    // The link fault is armed a few slices earlier, once slice `link_after` is composited: the
+    // ray it hits has then a few slices to show through, not only the front face's.
+    const int link_after = fault_slice - 3;
+    if (fault_kind_ == Fault::kLink) fault_.slice = link_after;
     long long quiet = 0, last_done = 0;
     pins_->start(true);
     cycle();
@@ -239,9 +248,18 @@ class RtlArray : public sc_core::sc_module {
       const bool moved = step(path);
       if (pins_->done()) break;
       const long long done = slowest_slices();
-      if (fault_slice >= 0 && !fault_.tried && done > fault_slice) {
+      while (static_cast<long long>(counters_.slice_end_cycles.size()) < done) {
+        counters_.slice_end_cycles.push_back(
+            static_cast<long long>((sc_core::sc_time_stamp() - frame_start_) / period_ + 0.5));
+      }
+      if (bank_fault && !fault_.tried && done > fault_slice) {
         flip_bank_bit(regs, fault_slice, path);
         pins_->slices_allowed(static_cast<std::uint32_t>(slices));
+      }
+      // The forced link word: armed from the migration after slice `link_after` on.
+      if (fault_kind_ == Fault::kLink && link_after >= 0 && done > link_after) {
+        pins_->link_fault(!pins_->link_fault_fired());
+        if (pins_->link_fault_fired()) fault_.fired = fault_.tried = true, fault_.pe = 0;
       }
       quiet = moved || done != last_done ? 0 : quiet + 1;
       last_done = done;
@@ -253,9 +271,9 @@ class RtlArray : public sc_core::sc_module {
     pins_->slice(false, path.offered);
   }
 
-  // The bank fault's slice: near the eye (a few before the last), inside a region, so that the
-  // ray it hits stays in its PE into the next slice.
-  static int bank_fault_slice(const hw::FrameRegisters& regs) {
+  // A fault's slice: near the eye (a few before the last), inside a region, so that a ray the
+  // bank fault hits stays in its PE into the next slice, and rays migrate after it.
+  static int fault_slice_of(const hw::FrameRegisters& regs) {
     std::vector<int> region_of;
     for (int step = 0; step < static_cast<int>(regs.regions.size()); ++step) {
       const int region = region_at(regs, step);
@@ -424,7 +442,7 @@ class RtlArray : public sc_core::sc_module {
   Pacer pacer_;
   std::unique_ptr<ArrayPins> pins_;
   ArrayCounters counters_;
-  BankFault fault_;
+  InjectedFault fault_;
 };
 
 std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + to - 1) / to * to; }
@@ -508,7 +526,7 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
   tlm_model::ControlBlock control("control");
   RtlArray array("array", design, layout, control, dram, baseplane_at, opts.pin_rate, opts.seed);
   array.dram.bind(dram.socket);
-  array.bank_fault_ = opts.bank_fault;
+  array.fault_kind_ = opts.fault;
   std::vector<tlm_model::HostFrame> frames;
   frames.push_back(std::move(hf));
   tlm_model::HostDriver host_driver("host", volume, layout, std::move(frames), formats.accum_bits,
@@ -545,7 +563,10 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                    {"volume", {scene.volume.dims[0], scene.volume.dims[1], scene.volume.dims[2]}},
                    {"slice_path_voxels_per_clock", design.slice_path},
                    {"dram", {{"layout", tlm_model::layout_name(design.layout)}}}};
-  rep["frame"] = {{"cycles", c.cycles}, {"seconds", seconds}, {"fps", 1 / seconds}};
+  rep["frame"] = {{"cycles", c.cycles},
+                  {"seconds", seconds},
+                  {"fps", 1 / seconds},
+                  {"slice_end_cycles", c.slice_end_cycles}};
   rep["links"] = {{"words_per_frame", c.link_words},
                   {"columns_past_a_neighbour", c.far_migrations}};
   rep["rtl"] = {{"model", "pe_array"},
@@ -555,9 +576,9 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                 {"wall_seconds", c.seconds},
                 {"cycles_per_second", c.seconds > 0 ? c.clocked / c.seconds : 0.0}};
   rep["content_hash"] = host::content_hash_json(result.frame);
-  if (opts.bank_fault) {
-    const BankFault& f = array.fault();
-    rep["fault"] = {{"kind", "bank"},
+  if (opts.fault != ArrayCosimOptions::Fault::kNone) {
+    const InjectedFault& f = array.fault();
+    rep["fault"] = {{"kind", opts.fault == ArrayCosimOptions::Fault::kBank ? "bank" : "link"},
                     {"fired", f.fired},
                     {"after_slice", f.slice},
                     {"pe", f.pe},

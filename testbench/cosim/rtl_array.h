@@ -22,9 +22,11 @@ struct ArrayCosimOptions {
   double pin_rate = 1;  // each cycle the slice path offers a beat with this probability
   unsigned long long seed = 1;
   std::string trace_path;  // VCD of the array's outer pins, or empty
-  // Verification aid: one bit of one buffer-bank ray flips near the eye (through the banks'
-  // host port, the array held at the slice barrier), so the frame must change.
-  bool bank_fault = false;
+  // Verification aids, near the eye, so the frame must change: one bit of one buffer-bank ray
+  // flips (through the banks' host port, the array held at the slice barrier), or one bit of
+  // one migrating ray on the wire from PE 0 to PE 1 (pe_array.sv's forced link word).
+  enum class Fault { kNone, kBank, kLink };
+  Fault fault = Fault::kNone;
 };
 
 struct ArrayCosimResult {
