@@ -8,6 +8,7 @@
 
 #include "hls/golden/golden.h"
 #include "testbench/axis_words.h"
+#include "tlm/register_map.h"
 
 namespace erp::rtl {
 
@@ -38,9 +39,8 @@ inline Words buffer_address(int memory_bits, int half, int kx, int ky, int colum
   return {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32)};
 }
 
-// A region's registers in field order (ray_issuer.sv): slices, window columns and rows, the x
-// and y steppers' four fields each, the window's first column and row, the shifts.
-constexpr int kRegionFields = 15;
+// A region's registers in field order (tlm/register_map.h).
+using tlm_model::kRegionFields;
 inline std::array<std::int64_t, kRegionFields> region_fields(const hw::RegionRegisters& r,
                                                              int slices) {
   return {slices,

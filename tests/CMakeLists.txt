@@ -54,6 +54,9 @@ endif()
 add_executable(test_register_map test_register_map.cpp)
 target_link_libraries(test_register_map PRIVATE erp_tlm erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_register_map PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+add_executable(test_link_schedule test_link_schedule.cpp)
+target_link_libraries(test_link_schedule PRIVATE erp_tlm erp_warnings GTest::gtest_main)
+gtest_discover_tests(test_link_schedule PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 # The AXI4-Stream TDATA layouts against beats packed by hand.
 add_executable(test_axis_words test_axis_words.cpp)

@@ -7,8 +7,9 @@
 # - under random back-pressure on the slice path, which then costs cycles.
 # A bit flipped in a PE's buffer bank, or in a ray on a ring wire, near the eye must change the
 # frame.
-# Its frame cycles on the paper view stay where they were measured, and near erp sim's on the
-# same design point; what the verilated array cannot take is refused.
+# Its frame cycles on the paper view stay where they were measured, and erp sim's on the same
+# design point are within 1% of them, frame and slice; what the verilated array cannot take is
+# refused.
 set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
@@ -100,16 +101,43 @@ print('    ', c, 'cycles')
 sys.exit(0 if abs(c - $((measured[pes]))) <= 0.005 * $((measured[pes])) else 1)" "$work/paper.$pes.json"
 done
 
-# And erp sim on the same design point; the README's co-simulation table gives the figures.
-for pes in 1 2 3 4; do
-  run_ok "paper, $pes PE(s): erp sim" "$erp" sim --phantom checker:32 --pes $pes \
-    --report "$work/sim.$pes.json" --out "$work/sim.$pes.png" &&
-    check "paper, $pes PE(s): erp sim within 8% of the RTL's cycles" python3 -c "
-import json, sys
-rtl = json.load(open(sys.argv[1]))['frame']['cycles']
-tlm = json.load(open(sys.argv[2]))['frame']['cycles']
-print(f'     RTL {rtl}, TLM {tlm} ({100 * (tlm / rtl - 1):+.1f}%)')
-sys.exit(0 if abs(tlm / rtl - 1) <= 0.08 else 1)" "$work/paper.$pes.json" "$work/sim.$pes.json"
+# erp sim on the same design point: its frame within 1% of the RTL's cycles, and slice by slice
+# (frame.slice_end_cycles, the README's co-simulation table) the median slice within 1% of the
+# RTL's time for it.
+big="--phantom checker:64 --size 128x128"
+# shellcheck disable=SC2086
+run_ok "64^3, 4 PE(s): erp cosim --rtl array" "$erp" cosim --rtl array $big --pes 4 \
+  --report "$work/big.4.json" --out "$work/big.4.png"
+agreement=(
+  "paper.1|1|--phantom checker:32"
+  "paper.2|2|--phantom checker:32"
+  "paper.3|3|--phantom checker:32"
+  "paper.4|4|--phantom checker:32"
+  "box.3|3|--phantom checker:48 --crop 0,0,0,48,40,36"
+  "mri.2|2|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10"
+  "mri-unshaded.4|4|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10 --shading none"
+  "+x.2|2|--phantom checker:32 --eye 52,18,20 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "-y.4|4|--phantom checker:32 --eye 14,-20,18 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
+  "big.4|4|$big"
+)
+for entry in "${agreement[@]}"; do
+  IFS='|' read -r run pes args <<<"$entry"
+  # shellcheck disable=SC2086
+  run_ok "$run: erp sim" "$erp" sim $args --pes "$pes" --report "$work/$run.sim.json" \
+    --out "$work/$run.sim.png" &&
+    check "$run: erp sim within 1% of the RTL's cycles, frame and median slice" python3 -c "
+import json, statistics, sys
+rtl = json.load(open(sys.argv[1]))['frame']
+tlm = json.load(open(sys.argv[2]))['frame']
+def times(ends):
+    return [e - (ends[k - 1] if k else 0) for k, e in enumerate(ends)]
+a, b = times(rtl['slice_end_cycles']), times(tlm['slice_end_cycles'])
+ok = len(a) == len(b) > 0 and min(a) > 0 and min(b) > 0
+median = statistics.median(abs(y - x) / x for x, y in zip(a, b)) if ok else 1
+frame = tlm['cycles'] / rtl['cycles'] - 1
+print(f'     RTL {rtl[\"cycles\"]}, TLM {tlm[\"cycles\"]} ({100 * frame:+.2f}%), {len(a)} slices, '
+      f'median slice {100 * median:.2f}% apart')
+sys.exit(0 if ok and abs(frame) <= 0.01 and median <= 0.01 else 1)" "$work/$run.json" "$work/$run.sim.json"
 done
 
 O="$work/out/image.png"

@@ -121,15 +121,17 @@ for spec in "1 1 single" "1 1 double" "8 8 double" "8 2 double" "4 4 single" "2 
 done
 
 # The timing model's figures do not drift unnoticed: the 64^3 paper view at P = 4 as measured
-# when this was written (a deliberate change of the model updates it; the last one gave the
-# ring the RTL's three channels, made the slice barrier wait for the migration and put the
-# table load before the frame, as the RTL array has them), and more PEs take fewer cycles.
+# when this was written (a deliberate change of the model updates it; the last one took the
+# slice barrier's and the resample lane's clocks, the register load and the row-by-row sending
+# of migrating columns from the RTL array, and let a link's words fill the gaps other
+# messages leave, as the RTL's links pass words through), and more PEs take fewer cycles; the
+# RTL array itself holds erp sim within 1% (tests/cli_cosim_array.sh).
 run_ok "timing: erp sim P=4" "$erp" sim $paper --pes 4 --report "$work/timing.4.json" --out "$work/timing.png"
-check "timing: P=4 within 1% of 235,285 cycles" python3 -c "
+check "timing: P=4 within 1% of 205,361 cycles" python3 -c "
 import json, sys
 c = json.load(open(sys.argv[1]))['frame']['cycles']
 print('    ', c, 'cycles')
-sys.exit(0 if abs(c - 235285) <= 0.01 * 235285 else 1)" "$work/timing.4.json"
+sys.exit(0 if abs(c - 205361) <= 0.01 * 205361 else 1)" "$work/timing.4.json"
 for pes in 1 2; do
   run_ok "timing: erp sim P=$pes" "$erp" sim $paper --pes $pes --report "$work/timing.$pes.json" --out "$work/timing.png"
 done

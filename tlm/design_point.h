@@ -30,7 +30,7 @@ struct DramTiming {
 struct StageTiming {
   int ii = 1;
   int distributor = 2, gradient = 3, stepper = 2, sampler = 5, shader = 51, test = 1,
-      compositor = 2, resampler = 2, sequencer = 1;
+      compositor = 2, resampler = 2, sequencer = 1, lane_turn = 5;
 };
 
 struct DesignPoint {

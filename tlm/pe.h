@@ -79,6 +79,8 @@ struct PeCounters {
   sc_time wait_banks, wait_barrier, wait_downstream, wait_links;
   sc_time waiting() const { return wait_banks + wait_barrier + wait_downstream; }
   sc_time done;  // the PE's last write of the frame
+  // Per slice, when its last ray was composited (before the columns moving into the next).
+  std::vector<sc_time> slice_composited;
   std::map<std::string, long long> high_water_bits;
   sc_time resample;  // the resampler lane at region boundaries and the final combine
   bool bank_fault_fired = false, owner_fault_fired = false;
@@ -119,11 +121,14 @@ class Pe : public sc_core::sc_module {
   void begin_window(const SlicePlan& plan);
   // Between two slices of a region: the columns that change owner, out and in; the stamp of
   // what came in.
+  // Sends ray columns (migrating, or taps) to their PEs, `sent` the rows' write-back.
+  void send_rows(std::map<int, Message> out, Stamp sent);
   Stamp migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
                 tlm_utils::tlm_quantumkeeper& qk);
   // Between regions: the resampler lane's merge (b2f) or split (f2b) into the other bank;
-  // when the new window is ready.
-  sc_time resample(const SlicePlan& before, const SlicePlan& after,
+  // when the new window is ready. The taps a neighbour reads leave as the region's last slice
+  // is written back, `sent` (as migrating columns do).
+  sc_time resample(const SlicePlan& before, const SlicePlan& after, Stamp sent,
                    tlm_utils::tlm_quantumkeeper& qk);
   // Front to back, leaving a region: the opacity in front absorbs the region's part, and the
   // part goes to DRAM.

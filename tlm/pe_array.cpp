@@ -51,12 +51,14 @@ void PeArray::control_thread() {
     job->frame = frame_;
     job->regs = regs_.get();
     job->tables = tables_.get();
-    // The shader's tables load first, an entry a clock through its table port: nothing can be
-    // shaded before, so the frame's units start after.
+    // The shader's tables load first, an entry a clock through its table port, then the
+    // regions' registers a field a clock, then a clock of ap_start: the frame's units start
+    // after.
     const sc_time frame_start = clock_of(qk);
-    const long long table_entries =
-        (1ll << regs_->formats.voxel_bits) + (1ll << regs_->formats.normal_bits);
-    job->start = frame_start + table_entries * period;
+    const long long loads = (1ll << regs_->formats.voxel_bits) +
+                            (1ll << regs_->formats.normal_bits) +
+                            static_cast<long long>(regs_->regions.size()) * kRegionFields + 1;
+    job->start = frame_start + loads * period;
     job->slices = regs_->dims[2];
     job->slice_base = slices_done_;
     job->region_of.resize(static_cast<std::size_t>(job->slices));
@@ -80,7 +82,12 @@ void PeArray::control_thread() {
     dram_.reset_counters();
     ring_->reset_counters();
     distributor_->reset_counters();
-    sequencer_.begin_frame(design_.pes, job->slices, job->start, design_.timing.sequencer * period);
+    std::vector<char> moves(static_cast<std::size_t>(job->slices), 1);
+    for (std::size_t k = 1; k < moves.size(); ++k) {
+      moves[k] = design_.pes > 1 || job->region_of[k] != job->region_of[k - 1];
+    }
+    sequencer_.begin_frame(design_.pes, job->slices, job->start, design_.timing.sequencer * period,
+                           std::move(moves));
     combine_barrier_.begin_frame(design_.pes, design_.timing.sequencer * period);
     job_ = std::move(job);
     fetcher_.begin_frame(regs_.get(), job_->start, job_->slice_base);
@@ -110,6 +117,10 @@ void PeArray::control_thread() {
       c.fault_fired = c.fault_fired || pc.bank_fault_fired || pc.owner_fault_fired;
       c.missing_columns += pc.missing_columns;
       c.stray_columns += pc.stray_columns;
+      c.slice_ends.resize(std::max(c.slice_ends.size(), pc.slice_composited.size()));
+      for (std::size_t k = 0; k < pc.slice_composited.size(); ++k) {
+        c.slice_ends[k] = std::max(c.slice_ends[k], pc.slice_composited[k]);
+      }
     }
     if (on_done) on_done(frame_, c);
     ++frame_;

@@ -37,6 +37,7 @@ struct FrameCounters {
   std::map<std::string, long long> fifo_high_water;  // entries, per stage FIFO
   bool fault_fired = false;
   long long missing_columns = 0, stray_columns = 0;
+  std::vector<sc_time> slice_ends;  // per slice, when the last PE had composited it
 };
 
 class PeArray : public sc_core::sc_module {

@@ -28,6 +28,19 @@ void Pe::begin_window(const SlicePlan& plan) {
   }
 }
 
+void Pe::send_rows(std::map<int, Message> out, Stamp sent) {
+  // A sender per direction sends its columns row by row as the rows are written back: the last
+  // row's words leave after the slice's end, one a clock.
+  long long per_row[2] = {0, 0};
+  for (const auto& [to, m] : out) {
+    per_row[ring_.steps_between(id_, to) > 0] += static_cast<long long>(m.columns.size());
+  }
+  for (auto& [to, m] : out) {
+    const int steps = ring_.steps_between(id_, to);
+    ring_.send(id_, steps, std::move(m), {sent.first, sent.last + cycles(per_row[steps > 0])});
+  }
+}
+
 Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
                   tlm_utils::tlm_quantumkeeper& qk) {
   const FrameJob& job = *job_;
@@ -68,7 +81,7 @@ Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
       }
     }
   }
-  for (auto& [to, m] : out) ring_.send(id_, ring_.steps_between(id_, to), std::move(m), sent);
+  send_rows(std::move(out), sent);
   Stamp in{clock_of(qk), clock_of(qk)};
   for (int q : from) {
     Stamp s;
@@ -93,7 +106,7 @@ Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
   return in;
 }
 
-sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after,
+sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent,
                      tlm_utils::tlm_quantumkeeper& qk) {
   const FrameJob& job = *job_;
   const hw::FrameRegisters& regs = *job.regs;
@@ -133,8 +146,9 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after,
     }
   }
   const sc_time now = clock_of(qk);
+  std::map<int, Message> out;
   for (auto& [to, columns] : send) {
-    Message m;
+    Message& m = out[to];
     m.kind = kind;
     m.slice = after.index;
     for (int c : columns) {
@@ -148,8 +162,8 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after,
         m.columns.back().front.clear();
       }
     }
-    ring_.send(id_, ring_.steps_between(id_, to), std::move(m), {now, now});
   }
+  send_rows(std::move(out), sent);
   // The neighbours' columns, streamed into the lane's line buffers.
   std::map<int, RayColumn> received;
   Stamp in{now, now};
@@ -165,9 +179,10 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after,
     auto it = received.find(c);
     return it == received.end() ? nullptr : &it->second;
   };
-  long long rays = 0;
+  long long own = 0;
   for (int j = 0; j < dst.x.count; ++j) {
     if (after.owner[static_cast<std::size_t>(j)] != id_) continue;
+    ++own;
     RayColumn& out = new_bank.create(j);
     int t[3];
     taps(j, t);
@@ -205,16 +220,19 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after,
         out.front[static_cast<std::size_t>(jy)] = hw::split_filter(w, f).a;
       }
     }
-    rays += dst.y.count;
   }
   const long long slot_bits = design_.ray_bits() + (f2b ? design_.opacity_bits() : 0);
   note_high_water("resampler_line_buffers", 3 * static_cast<long long>(read.size()) * slot_bits);
   note_high_water("compositing_buffer", (old_bank.rays_held() + new_bank.rays_held()) * slot_bits);
   old_bank.reset(0, 0, f2b);
   bank_ = 1 - bank_;
-  const sc_time start = std::max(now, in.first);
-  const sc_time end = std::max(start + cycles(rays * design_.timing.ii), in.last) +
-                      cycles(design_.timing.resampler);
+  // The lane starts once every tap it reads is in; it walks the new window's columns, passing
+  // one it does not own in a clock and filling one it owns a ray a clock plus its turn.
+  const long long clocks =
+      own * (static_cast<long long>(dst.y.count) * design_.timing.ii + design_.timing.lane_turn) +
+      (dst.x.count - own) + design_.timing.resampler;
+  const sc_time start = std::max(now, in.last);
+  const sc_time end = start + cycles(clocks);
   counters_.resample += end - now;
   return end;
 }
@@ -360,8 +378,9 @@ void Pe::compositor_thread() {
     for (int k = 0; k < job.slices; ++k) {
       RayBank& bank = banks_[bank_];
       note_high_water("compositing_buffer", bank.rays_held() * slot_bits);
-      sc_time slice_start = clock_of(qk);
-      bool first = true;
+      // The migration sender reads a row once it is written back: from the first row's end.
+      sc_time first_row = clock_of(qk);
+      bool first = true, first_written = false;
       while (true) {
         Stamp s;
         ColourBurst b = colours_.get(s, qk);
@@ -369,7 +388,6 @@ void Pe::compositor_thread() {
         if (first) {
           if (incoming.first > clock_of(qk)) counters_.wait_links += incoming.first - clock_of(qk);
           advance_to(qk, incoming.first);
-          slice_start = clock_of(qk);
           first = false;
         }
         const std::size_t n = b.colours.size();
@@ -396,31 +414,39 @@ void Pe::compositor_thread() {
           end += cycles(c);
         }
         advance_to(qk, end);
+        if (!first_written) first_row = end + latency, first_written = true;
       }
+      counters_.slice_composited.push_back(clock_of(qk));
       if (incoming.last > clock_of(qk)) counters_.wait_links += incoming.last - clock_of(qk);
       advance_to(qk, incoming.last);
       const sc_time done = clock_of(qk) + latency;
-      if (id_ == 0 && job.on_slice) {
-        qk.sync();
-        job.on_slice(k, counters_.samples);
-      }
+      // Progress (a signal write, so a sync) only after the transition below has been reported:
+      // a PE waiting at the barrier would otherwise resume at this PE's later time.
+      auto report_slice = [&] {
+        if (id_ == 0 && job.on_slice) {
+          qk.sync();
+          job.on_slice(k, counters_.samples);
+        }
+      };
       if (k + 1 == job.slices) {
+        report_slice();
         advance_to(qk, done);
         break;
       }
       PlanPtr next = plans_.get(ps, qk);
       if (next->region == plan->region) {
-        incoming = migrate(*plan, *next, {slice_start, done}, qk);
+        incoming = migrate(*plan, *next, {first_row, done}, qk);
         // One PE moves nothing: its next slice waits for no column.
         sequencer_.moved(k + 1,
                          design_.pes > 1 ? std::max(incoming.last, done) : sc_core::SC_ZERO_TIME);
       } else {
         advance_to(qk, done);
         if (f2b) end_region_f2b(plan->region, qk);
-        const sc_time ready = resample(*plan, *next, qk);
+        const sc_time ready = resample(*plan, *next, {first_row, done}, qk);
         incoming = {ready, ready};
         sequencer_.moved(k + 1, ready);
       }
+      report_slice();
       plan = next;
     }
     sc_time end;

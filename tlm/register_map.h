@@ -11,6 +11,12 @@
 
 namespace erp::tlm_model {
 
+// What the control block loads into the PE array before a frame starts, a word a clock over
+// the array's register ports: the shader tables, then each region's registers in the issuer's
+// field order (ray_issuer.sv): slices, window columns and rows, the x and y steppers' four
+// fields each, the window's first column and row, the shifts.
+constexpr int kRegionFields = 15;
+
 // Byte addresses in the control block.
 constexpr std::uint64_t kRegStart = 0x0000;     // write 1: start the frame
 constexpr std::uint64_t kRegStatus = 0x0004;    // reads 1 while busy, 2 when done

@@ -69,6 +69,14 @@ nlohmann::json pes_json(const FrameCounters& c, const DesignPoint& d, long long 
            {{"banks", banks}, {"barrier", barrier}, {"downstream", downstream}, {"links", links}}}};
 }
 
+// Per slice, cycles from the frame's start to when its last ray was composited on every PE:
+// the timeline erp cosim --rtl array reports from the RTL's slice counters.
+nlohmann::json slice_end_cycles(const FrameCounters& c, const DesignPoint& d) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const sc_time& t : c.slice_ends) out.push_back(cycles_of(t - c.start, d));
+  return out;
+}
+
 }  // namespace
 
 FrameFigures frame_figures(const FrameCounters& c, const DesignPoint& d) {
@@ -170,7 +178,8 @@ nlohmann::json make_report(const SimResult& result, const std::map<std::string, 
                              {"samples_per_cycle", fig.samples_per_cycle},
                              {"bound", fig.bound},
                              {"shares", busy},
-                             {"utilisation", use}}},
+                             {"utilisation", use},
+                             {"slice_end_cycles", slice_end_cycles(w.counters, d)}}},
                            {"memory", memory},
                            {"dram", dram_json(w.counters, fig.fps, sim.target_fps)},
                            {"links", links_json(w.counters, fig.cycles)},

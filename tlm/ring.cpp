@@ -22,8 +22,8 @@ Ring::Ring(sc_core::sc_module_name name, const DesignPoint& design, Deliver deli
       P_(design.pes),
       right_(design.pes),
       left_(design.pes),
-      right_free_(design.pes),
-      left_free_(design.pes),
+      right_schedule_(design.pes),
+      left_schedule_(design.pes),
       right_busy_(design.pes),
       left_busy_(design.pes) {}
 
@@ -91,13 +91,12 @@ void Ring::send(int from, int steps, Message message, Stamp sent) {
   for (int hop = 0; hop < std::abs(steps); ++hop) {
     const int link = dir > 0 ? p : (p - 1 + P_) % P_;
     LinkCounters& c = dir > 0 ? right_[link] : left_[link];
-    sc_time& free = (dir > 0 ? right_free_[link] : left_free_[link])[channel];
+    LinkSchedule& schedule = (dir > 0 ? right_schedule_[link] : left_schedule_[link])[channel];
     sc_time& busy = (dir > 0 ? right_busy_[link] : left_busy_[link])[channel];
-    const sc_time start = std::max(at.first, free);
-    free = start + duration;
+    const LinkSchedule::Span span = schedule.reserve(at.first, clocks, period);
     busy += duration;
     c.words += words, c.bits += bits, c.busy = std::max(c.busy, busy);
-    at = {start + latency, std::max(at.last, start + duration) + latency};
+    at = {span.first + latency, std::max(at.last, span.last) + latency};
     p = (p + dir + P_) % P_;
   }
   max_hop_ = std::max(max_hop_, std::abs(steps));
@@ -125,6 +124,10 @@ void Ring::reset_counters() {
   for (auto& c : left_) c = {};
   for (auto& b : right_busy_) b = {};
   for (auto& b : left_busy_) b = {};
+  for (auto& channels : right_schedule_)
+    for (LinkSchedule& s : channels) s.clear();
+  for (auto& channels : left_schedule_)
+    for (LinkSchedule& s : channels) s.clear();
   max_hop_ = 0;
   fault_fired_ = false;
 }

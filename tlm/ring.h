@@ -3,7 +3,8 @@
 // a link is three channels, as the RTL's link ports are: neighbour voxels a voxel a clock,
 // gradient planes a gradient a clock, and ray columns (migrations and resampler taps)
 // link_bits a clock. A message to a PE further away goes hop by hop, each hop occupying its
-// channel for the message's length and counted in its link's words and cycles. A message to
+// channel for the message's length (in the clocks other messages leave free, link_schedule.h)
+// and counted in its link's words and cycles. A message to
 // the sender itself (P = 1, or a tap a PE already holds) is a local copy.
 
 #include <array>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "tlm/design_point.h"
+#include "tlm/link_schedule.h"
 #include "tlm/pe_messages.h"
 #include "tlm/timed_channel.h"
 
@@ -57,8 +59,9 @@ class Ring : public sc_core::sc_module {
   static constexpr int kChannels = 3;  // voxels, gradients, ray columns
   static int channel_of(MessageKind kind);
   std::vector<LinkCounters> right_, left_;  // link p, rightwards (p -> p+1) and leftwards
-  // Per link and channel: when it is free, and how long it has been busy this frame.
-  std::vector<std::array<sc_time, kChannels>> right_free_, left_free_, right_busy_, left_busy_;
+  // Per link and channel: its clocks reserved, and how long it has been busy this frame.
+  std::vector<std::array<LinkSchedule, kChannels>> right_schedule_, left_schedule_;
+  std::vector<std::array<sc_time, kChannels>> right_busy_, left_busy_;
   int max_hop_ = 0;
   int fault_slice_ = -1;
   bool fault_fired_ = false;

@@ -21,8 +21,12 @@ namespace erp::tlm_model {
 
 class SliceSequencer {
  public:
-  void begin_frame(int pes, int slices, const sc_time& start, const sc_time& latency) {
+  // `moves[k]`: whether the transition into slice k has anything to wait for (a single PE
+  // within a region moves nothing, as the RTL's issuer knows from P).
+  void begin_frame(int pes, int slices, const sc_time& start, const sc_time& latency,
+                   std::vector<char> moves) {
     pes_ = pes, start_ = start, latency_ = latency;
+    moves_ = std::move(moves);
     reported_.assign(slices, 0);
     latest_.assign(slices, sc_core::SC_ZERO_TIME);
     moved_.assign(slices, 0);
@@ -49,11 +53,13 @@ class SliceSequencer {
       }
       return std::max(start_, latest_moved_[0]);
     }
-    while (reported_[slice - 1] < pes_ || moved_[slice] < pes_) {
+    const bool moves = moves_[slice] != 0;
+    while (reported_[slice - 1] < pes_ || (moves && moved_[slice] < pes_)) {
       if (sync_first(qk)) continue;
       sc_core::wait(all_);
     }
-    return std::max(latest_[slice - 1], latest_moved_[slice]) + latency_;
+    return std::max(latest_[slice - 1], moves ? latest_moved_[slice] : sc_core::SC_ZERO_TIME) +
+           latency_;
   }
 
   // After go(slice): when every PE had issued the slice before (plus the latency), the part of
@@ -64,6 +70,7 @@ class SliceSequencer {
   int pes_ = 1;
   sc_time start_, latency_;
   std::vector<int> reported_, moved_;
+  std::vector<char> moves_;
   std::vector<sc_time> latest_, latest_moved_;
   sc_core::sc_event all_;
 };
