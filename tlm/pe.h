@@ -119,10 +119,10 @@ class Pe : public sc_core::sc_module {
   int owner_of(const hw::AxisPosition& x) const;
   // compositor
   void begin_window(const SlicePlan& plan);
-  // Between two slices of a region: the columns that change owner, out and in; the stamp of
-  // what came in.
   // Sends ray columns (migrating, or taps) to their PEs, `sent` the rows' write-back.
   void send_rows(std::map<int, Message> out, Stamp sent);
+  // Between two slices of a region: the columns that change owner, out and in; the stamp of
+  // what came in.
   Stamp migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
                 tlm_utils::tlm_quantumkeeper& qk);
   // Between regions: the resampler lane's merge (b2f) or split (f2b) into the other bank;

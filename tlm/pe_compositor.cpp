@@ -436,9 +436,8 @@ void Pe::compositor_thread() {
       PlanPtr next = plans_.get(ps, qk);
       if (next->region == plan->region) {
         incoming = migrate(*plan, *next, {first_row, done}, qk);
-        // One PE moves nothing: its next slice waits for no column.
-        sequencer_.moved(k + 1,
-                         design_.pes > 1 ? std::max(incoming.last, done) : sc_core::SC_ZERO_TIME);
+        // (One PE moves nothing: the sequencer does not wait for this within a region.)
+        sequencer_.moved(k + 1, std::max(incoming.last, done));
       } else {
         advance_to(qk, done);
         if (f2b) end_region_f2b(plan->region, qk);
