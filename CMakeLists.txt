@@ -73,6 +73,10 @@ erp_generate_parameters(${PROJECT_SOURCE_DIR}/constraints/pipeline.json
                         ${ERP_GENERATED_DIR}/erp/pipeline.h PipelineParams kDefaultPipeline)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS constraints/formats.json
                                                                constraints/pipeline.json)
+include(cmake/RtlSources.cmake)
+erp_generate_rtl_units(${ERP_GENERATED_DIR}/erp/rtl_units.h ray_stepper gradient_unit sampler
+                       shader sample_gate compositor resampler merge_unit split_unit
+                       combine_unit pe link_port distributor)
 
 if(ERP_FUZZ)
   # Everything the harnesses reach is instrumented for coverage; libFuzzer's main links into
@@ -88,6 +92,7 @@ if(ERP_FUZZ)
   return()
 endif()
 add_subdirectory(tlm)
+add_subdirectory(estimate)
 add_subdirectory(app)
 
 if(ERP_BUILD_RTL)

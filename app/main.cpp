@@ -1,7 +1,7 @@
 // erp: rendering, the golden model, phantoms and benchmarks here; the commands that simulate
-// (sim, cosim) and the width search (precision) live in erp-sim beside this executable, which
-// is started in this process's place, so a render does not load SystemC, Verilator or
-// OpenImageIO's libraries at start-up.
+// (sim, cosim), the estimate and the width search (precision) live in erp-sim beside this
+// executable, which is started in this process's place, so a render does not load SystemC,
+// Verilator or OpenImageIO's libraries at start-up.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -20,6 +20,7 @@ namespace {
 constexpr const char* kElsewhere[][2] = {
     {"sim", "Run frames through the structural SystemC model of the array"},
     {"cosim", "Run a frame through the kernels burst by burst, chosen ones as Verilated RTL"},
+    {"estimate", "On-chip memory, DRAM and link traffic, cycles, area and clock of a design point"},
     {"precision", "Find the narrowest widths that keep the image within an error budget"}};
 
 }  // namespace

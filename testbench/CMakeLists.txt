@@ -2,32 +2,6 @@
 # for bit against the golden kernels. Each kernel is verilated once per variant.
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 find_program(YOSYS_PROGRAM yosys REQUIRED)
-set(ERP_FORMATS_SV ${ERP_GENERATED_DIR}/erp/erp_formats_pkg.sv)
-set(ERP_RTL_DIR ${PROJECT_SOURCE_DIR}/hls/rtl)
-# The modules each unit instantiates, submodules first; every Verilator and Yosys run of a unit
-# reads these before the unit itself.
-set(ERP_SUBMODULES_sampler ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv)
-set(ERP_SUBMODULES_merge_unit ${ERP_RTL_DIR}/resampler.sv)
-set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge_unit.sv
-                                ${ERP_RTL_DIR}/compositor.sv)
-set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv
-                               ${ERP_RTL_DIR}/gradient_filter.sv
-                               ${ERP_RTL_DIR}/bank_memory.sv ${ERP_RTL_DIR}/gradient_unit.sv)
-set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
-                      ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/ray_stepper.sv ${ERP_RTL_DIR}/ray_issuer.sv
-                      ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/ray_bank.sv
-                      ${ERP_RTL_DIR}/resample_lane.sv ${ERP_RTL_DIR}/column_sender.sv
-                      ${ERP_RTL_DIR}/arrival_slots.sv
-                      ${ERP_RTL_DIR}/shader.sv
-                      ${ERP_RTL_DIR}/sample_gate.sv
-                      ${ERP_RTL_DIR}/compositor.sv)
-set(ERP_SUBMODULES_pe_array ${ERP_SUBMODULES_pe} ${ERP_RTL_DIR}/pe.sv ${ERP_RTL_DIR}/link_port.sv
-                            ${ERP_RTL_DIR}/distributor.sv)
-# The sources of one unit, in the order the tools read them.
-function(erp_rtl_sources kernel out)
-  set(${out} ${ERP_FORMATS_SV} ${ERP_SUBMODULES_${kernel}} ${ERP_RTL_DIR}/${kernel}.sv PARENT_SCOPE)
-endfunction()
-
 # Co-simulation (erp cosim): every kernel as a Verilated SystemC model behind transactors. One
 # library holds the models and the Verilator runtime, verilated once.
 set(ERP_COSIM_SOURCES cosim/axis_transactor.cpp cosim/rtl_kernels.cpp cosim/array_pins.cpp

@@ -43,6 +43,8 @@ set_tests_properties(hls_interfaces PROPERTIES LABELS "golden;rtl")
 
 add_test(NAME cli_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_sim PROPERTIES LABELS "tlm")
+add_test(NAME cli_estimate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate.sh $<TARGET_FILE:erp>)
+set_tests_properties(cli_estimate PROPERTIES LABELS "estimate")
 if(ERP_BUILD_RTL)
   add_test(NAME cli_cosim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cosim.sh $<TARGET_FILE:erp>)
   set_tests_properties(cli_cosim PROPERTIES LABELS "cosim")

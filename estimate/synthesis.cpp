@@ -1,0 +1,261 @@
+#include "estimate/synthesis.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "host/golden_frame.h"
+#include "reference/error.h"
+
+namespace erp::estimate {
+namespace fs = std::filesystem;
+namespace {
+
+// Bumped whenever the flow below changes what it produces, so old cache entries go unused.
+constexpr const char* kFlowVersion = "erp-estimate-flow-1";
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw InputError("cannot write '" + path.string() + "'");
+}
+
+std::string hex(std::uint64_t v) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+std::uint64_t hash_text(const std::string& text, std::uint64_t seed) {
+  return host::fnv1a(text.data(), text.size(), seed);
+}
+
+// Runs a tool with its output in `log`; false if it could not start or failed.
+bool run_tool(const std::vector<std::string>& argv, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    std::fprintf(stderr, "cannot start %s\n", args[0]);
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+bool on_path(const std::string& tool) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (!dir.empty() && access((fs::path(dir) / tool).c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+void require_tool(const std::string& tool, const std::string& package) {
+  if (!on_path(tool)) {
+    throw InputError("erp estimate needs '" + tool + "' (Debian package " + package +
+                     "; scripts/setup.sh installs it)");
+  }
+}
+
+// The Yosys flow: generic mapping as the kernels' netlists are made
+// (constraints/yosys/synth_memories.ys.in), then flip-flops and gates onto the library's cells.
+// `stat` is taken with the memories still in; the timing netlist leaves them out, so paths
+// into and out of an SRAM macro's pins are not timed.
+std::string yosys_script(const UnitRequest& r, const std::string& package,
+                         const std::string& liberty) {
+  std::ostringstream s;
+  s << "read_verilog -sv " << package;
+  for (const std::string& f : r.sources) s << ' ' << f;
+  s << "\n";
+  if (!r.parameters.empty()) {
+    s << "chparam";
+    for (const auto& [name, value] : r.parameters) s << " -set " << name << ' ' << value;
+    s << ' ' << r.top << "\n";
+  }
+  s << "hierarchy -top " << r.top << "\n"
+    << "proc\nflatten\nopt_expr\nopt_clean\nwreduce\nalumacc\nmemory -nomap\nopt -fast\n"
+    << "techmap\nopt_clean\n"
+    << "dfflibmap -liberty " << liberty << "\n"
+    << "abc -liberty " << liberty << "\n"
+    << "opt_clean\n"
+    << "tee -q -o stat.txt stat -liberty " << liberty << "\n"
+    << "delete t:$mem_v2 t:$mem\n"
+    << "write_verilog -noattr -noexpr timing.v\n";
+  return s.str();
+}
+
+long long stat_number(const std::string& stat, const std::string& label) {
+  const std::regex re(label + R"(:\s+([0-9]+))");
+  std::smatch m;
+  return std::regex_search(stat, m, re) ? std::stoll(m[1]) : -1;
+}
+
+void parse_stat(const std::string& stat, UnitResult& r) {
+  r.cells = stat_number(stat, "Number of cells");
+  const std::regex area(R"(Chip area for module '[^']*':\s+([0-9.eE+-]+))");
+  std::smatch m;
+  if (std::regex_search(stat, m, area)) r.logic_um2 = std::stod(m[1]);
+  // Cell lines: "     NAME    COUNT"; flip-flops are the library's DFF and latch cells.
+  const std::regex cell(R"(\n\s+(\S+)\s+([0-9]+)(?=\n))");
+  for (auto it = std::sregex_iterator(stat.begin(), stat.end(), cell); it != std::sregex_iterator();
+       ++it) {
+    const std::string name = (*it)[1];
+    const long long n = std::stoll((*it)[2]);
+    if (name.rfind("$mem", 0) == 0) {
+      r.memories += n;
+    } else if (name.find("DFF") != std::string::npos || name.find("LAT") != std::string::npos) {
+      r.flip_flops += n;
+    }
+  }
+}
+
+std::string sdc_text(const std::string& sdc_template, double clock_mhz) {
+  char header[160];
+  std::snprintf(header, sizeof header, "set clock_port ap_clk\nset period_ns %.6f\n",
+                1e3 / clock_mhz);
+  return header + sdc_template;
+}
+
+// OpenSTA's "report_checks -format end" line and report_wns/report_tns.
+void parse_timing(const std::string& log, double period_ns, UnitResult& r) {
+  const std::regex end_line(R"(\n(\S+) \(\S+\)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+))");
+  std::smatch m;
+  const std::regex wns(R"(wns\s+(-?[0-9.]+))");
+  if (std::regex_search(log, m, end_line)) {
+    r.critical_endpoint = m[1];
+    r.critical_path_ns = std::stod(m[3]);
+    r.worst_slack_ns = std::stod(m[4]);
+  } else if (std::regex_search(log, m, wns)) {
+    r.worst_slack_ns = std::stod(m[1]);  // no constrained path (a purely combinational unit)
+  } else {
+    throw InputError("cannot read OpenSTA's report");
+  }
+  r.fmax_mhz = 1e3 / (period_ns - r.worst_slack_ns);
+}
+
+}  // namespace
+
+std::string formats_package(const hw::Formats& formats) {
+  std::ostringstream s;
+  s << "// Written by erp estimate from its formats.\npackage erp_formats_pkg;\n";
+  for (const hw::FormatField& field : hw::kFormatFields) {
+    std::string upper = field.name;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    s << "  localparam int " << upper << " = " << formats.*field.member << ";\n";
+  }
+  s << "endpackage\n";
+  return s.str();
+}
+
+std::string default_cache_dir() {
+  if (const char* dir = std::getenv("ERP_CACHE_DIR"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) {
+    return (fs::path(xdg) / "erp").string();
+  }
+  const char* home = std::getenv("HOME");
+  return (fs::path(home && *home ? home : "/tmp") / ".cache" / "erp").string();
+}
+
+UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
+  const std::string package = formats_package(request.formats);
+  const std::string liberty_text = read_text(setup.liberty);
+  // The key covers everything the netlist depends on; the liberty by content, not by path.
+  std::uint64_t key = hash_text(kFlowVersion, 1469598103934665603ull);
+  key = hash_text(yosys_script(request, "pkg", "lib"), key);
+  key = hash_text(package, key);
+  for (const std::string& f : request.sources) key = hash_text(read_text(f), key);
+  key = hash_text(liberty_text, key);
+  const fs::path dir = fs::path(setup.cache_dir) / "synthesis" / (request.top + "-" + hex(key));
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("cannot create the cache folder '" + dir.string() + "'");
+
+  UnitResult result;
+  const fs::path stat_path = dir / "stat.txt", netlist = dir / "timing.v";
+  const fs::path done = dir / "synthesis.json";
+  if (fs::exists(done) && fs::exists(stat_path) && fs::exists(netlist)) {
+    result.cached = true;
+    result.synthesis_seconds =
+        nlohmann::json::parse(read_text(done.string())).value("seconds", 0.0);
+  } else {
+    require_tool("yosys", "yosys");
+    if (setup.progress) {
+      setup.progress("synthesising " + request.top + " with " +
+                     fs::path(setup.liberty).filename().string() + " (cached for next time)");
+    }
+    write_text(dir / "erp_formats_pkg.sv", package);
+    write_text(dir / "synth.ys",
+               yosys_script(request, (dir / "erp_formats_pkg.sv").string(), setup.liberty));
+    const auto start = std::chrono::steady_clock::now();
+    const fs::path log = dir / "yosys.log";
+    // Yosys writes stat.txt and timing.v into its working folder.
+    const bool ok =
+        run_tool({"sh", "-c", "cd '" + dir.string() + "' && exec yosys -q -s synth.ys"}, log);
+    if (!ok || !fs::exists(stat_path) || !fs::exists(netlist)) {
+      throw InputError("Yosys failed on " + request.top + ": see " + log.string());
+    }
+    result.synthesis_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    write_text(done, nlohmann::json{{"seconds", result.synthesis_seconds}}.dump() + "\n");
+  }
+  parse_stat(read_text(stat_path.string()), result);
+  if (result.cells < 0) throw InputError("cannot read Yosys' statistics in " + stat_path.string());
+
+  // Timing, per clock: cheap next to the synthesis, cached beside it all the same.
+  const double period_ns = 1e3 / request.clock_mhz;
+  const std::string sdc = sdc_text(read_text(setup.sdc), request.clock_mhz);
+  const std::string timing_key = hex(hash_text(sdc, key));
+  const fs::path sta_log = dir / ("sta-" + timing_key + ".log");
+  if (!fs::exists(sta_log)) {
+    require_tool("sta", "opensta");
+    write_text(dir / ("sta-" + timing_key + ".sdc"), sdc);
+    std::ostringstream tcl;
+    tcl << "read_liberty " << setup.liberty << "\nread_verilog " << netlist.string()
+        << "\nlink_design " << request.top << "\nsource "
+        << (dir / ("sta-" + timing_key + ".sdc")).string()
+        << "\nreport_checks -path_delay max -digits 3 -format end\nreport_wns -digits 3\n";
+    write_text(dir / ("sta-" + timing_key + ".tcl"), tcl.str());
+    const fs::path partial = dir / ("sta-" + timing_key + ".partial");
+    if (!run_tool({"sta", "-no_splash", "-exit", (dir / ("sta-" + timing_key + ".tcl")).string()},
+                  partial)) {
+      throw InputError("OpenSTA failed on " + request.top + ": see " + partial.string());
+    }
+    fs::rename(partial, sta_log);
+  }
+  parse_timing(read_text(sta_log.string()), period_ns, result);
+  return result;
+}
+
+}  // namespace erp::estimate

@@ -1,0 +1,50 @@
+#pragma once
+// Logic area and timing of one RTL unit in a standard-cell library: Yosys maps the unit
+// (memories kept as $mem cells, i.e. SRAM macros costed apart), OpenSTA times the netlist
+// against constraints/estimate.sdc. Results are cached under a content hash of the flow, the
+// sources, the formats, the parameters and the liberty file, so a repeated estimate reads them
+// back in milliseconds.
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "erp/formats.h"
+
+namespace erp::estimate {
+
+struct SynthesisSetup {
+  std::string liberty;    // a .lib file
+  std::string sdc;        // the SDC template (constraints/estimate.sdc)
+  std::string cache_dir;  // created when missing
+  std::function<void(const std::string& line)> progress;  // one line per first synthesis
+};
+
+struct UnitRequest {
+  std::string top;
+  std::vector<std::string> sources;             // submodules first, then the unit
+  std::map<std::string, long long> parameters;  // chparam on the top
+  hw::Formats formats = hw::kDefaultFormats;
+  double clock_mhz = 200;
+};
+
+struct UnitResult {
+  long long cells = 0, flip_flops = 0, memories = 0;  // memories: $mem cells left as macros
+  double logic_um2 = 0;
+  double worst_slack_ns = 0, critical_path_ns = 0, fmax_mhz = 0;
+  std::string critical_endpoint;
+  bool cached = false;           // the synthesis came from the cache
+  double synthesis_seconds = 0;  // of the run that made it
+};
+
+// Throws InputError if a tool is missing or fails (its log's path in the message).
+UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup);
+
+// The SystemVerilog package of `formats`, as cmake/GenerateFormats.cmake writes it.
+std::string formats_package(const hw::Formats& formats);
+
+// The default cache folder: $ERP_CACHE_DIR, else $XDG_CACHE_HOME/erp, else ~/.cache/erp.
+std::string default_cache_dir();
+
+}  // namespace erp::estimate

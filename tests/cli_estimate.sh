@@ -1,0 +1,160 @@
+#!/usr/bin/env bash
+# `erp estimate`:
+# - its cycles, DRAM bytes and link words are erp sim's on three design points (a cube at
+#   P = 4, a box under an explicit view at P = 3, W = 1 and the bricked layout, and P = 2 with
+#   an hbm2 channel), and --check-sim finds the checker phantom's cycles equal to the
+#   estimate's empty volume's;
+# - every capacity holds its high-water mark on the paper view and the worst case, and the
+#   worst case fills the column banks, neighbour columns, gradient planes and the resampler's
+#   line buffers at least half;
+# - the compositor's area grows with the widths (alpha_bits=8,accum_bits=10 is smaller), a
+#   repeated estimate reads the synthesis back from the cache, and 200 MHz does not close in
+#   osu018 where 50 MHz does;
+# - a three-point sweep writes its JSON and CSV;
+# - bad design points: one line, exit 2, no file.
+set -u
+erp=$1
+source "$(dirname "$0")/lib.sh"
+cache="$work/cache"
+
+# --- agreement with erp sim --------------------------------------------------------------------
+points=(
+  "cube-P4|--volume-size 64 --pes 4|--phantom checker:64 --pes 4"
+  "box-P3-W1-bricked|--volume-size 48,40,36 --pes 3 --slice-path 1 --dram-layout bricked --eye 20,18,-30 --look-at 24,20,18 --fov 60|--phantom checker:48 --crop 0,0,0,48,40,36 --pes 3 --slice-path 1 --dram-layout bricked --eye 20,18,-30 --look-at 24,20,18 --fov 60"
+  "cube-P2-hbm2|--volume-size 32 --pes 2 --dram hbm2 --fps 1000|--phantom checker:32 --pes 2 --fps 1000"
+)
+for point in "${points[@]}"; do
+  IFS='|' read -r name est sim <<<"$point"
+  # shellcheck disable=SC2086
+  run_ok "$name: estimate" "$erp" estimate $est --units none --out "$work/$name.json" || continue
+  # shellcheck disable=SC2086
+  run_ok "$name: sim" "$erp" sim $sim --size 64x64 --out "$work/$name.png" \
+    --report "$work/$name-sim.json" || continue
+  # The same structural model runs underneath: equal, not only within the issue's 2%.
+  same "$name: cycles" "$(json "$work/$name.json" frame.cycles)" \
+    "$(json "$work/$name-sim.json" frame.cycles)"
+  same "$name: bound" "$(json "$work/$name.json" frame.bound)" \
+    "$(json "$work/$name-sim.json" frame.bound)"
+  same "$name: DRAM bytes" "$(json "$work/$name.json" dram.bytes_per_frame)" \
+    "$(json "$work/$name-sim.json" dram.bytes_per_frame)"
+  same "$name: link words" "$(json "$work/$name.json" links.words_per_frame)" \
+    "$(json "$work/$name-sim.json" links.words_per_frame)"
+  same "$name: non-neighbour words" "$(json "$work/$name.json" links.non_neighbour_words)" 0
+done
+same "hbm2: 16 B x 2000 MT/s" "$(json "$work/cube-P2-hbm2.json" design.dram.type)" \
+  "16 B x 2000 MT/s"
+# The channels 1000 frames/s needs, from the frame's bytes and one channel's sustained rate.
+want=$(python3 -c "
+import json, math
+r = json.load(open('$work/cube-P2-hbm2.json'))
+per_channel = r['design']['dram']['sustained_gbytes_per_s'] * 1e9 / r['design']['dram']['channels']
+print(max(1, math.ceil(r['dram']['bytes_per_frame'] * 1000 / per_channel)))")
+same "hbm2: channels needed at 1000 frames/s" "$(json "$work/cube-P2-hbm2.json" dram.channels_needed)" "$want"
+
+run_ok "check-sim" "$erp" estimate --volume-size 48 --pes 2 --units none --check-sim \
+  --out "$work/check.json" &&
+  same "check-sim: the checker phantom's cycles are the estimate's" \
+    "$(json "$work/check.json" check_sim.cycles)" "$(json "$work/check.json" frame.cycles)"
+
+# --- capacities against high-water marks -------------------------------------------------------
+capacity_check() {  # FILE MODE: every capacity holds its mark; MODE half: the listed ones >= 1/2
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+bad = []
+for name, m in r["memory"].items():
+    if m["high_water_bits"] > m["bits_each"]:
+        bad.append(f"{name} {m['high_water_bits']} > {m['bits_each']}")
+    if sys.argv[2] == "half" and name in ("column_banks", "neighbour_columns", "gradient_planes",
+                                          "resampler_line_buffers"):
+        if 2 * m["high_water_bits"] < m["bits_each"]:
+            bad.append(f"{name} {m['high_water_bits']} below half of {m['bits_each']}")
+if bad:
+    print("; ".join(bad))
+sys.exit(1 if bad else 0)
+PY
+}
+run_ok "paper view" "$erp" estimate --volume-size 64 --pes 4 --units none --out "$work/paper.json" &&
+  check "paper view: capacities hold the high-water marks" capacity_check "$work/paper.json" all
+run_ok "worst case" "$erp" estimate --volume-size 64 --pes 4 --units none --view worst-case \
+  --out "$work/worst.json" && {
+  check "worst case: capacities hold the marks, the slice stores and lanes at least half" \
+    capacity_check "$work/worst.json" half
+  check "worst case: at least the paper view's cycles" test "$(json "$work/worst.json" frame.cycles)" \
+    -ge "$(json "$work/paper.json" frame.cycles)"
+}
+
+# --- area and clock (the compositor only: a PE's first synthesis takes many minutes) -----------
+run_ok "compositor at the default widths" "$erp" estimate --volume-size 32 --pes 1 \
+  --units compositor --cache-dir "$cache" --out "$work/wide.json" &&
+  run_ok "compositor, alpha 8 and accum 10 bits" "$erp" estimate --volume-size 32 --pes 1 \
+    --units compositor --bits alpha_bits=8,accum_bits=10 --cache-dir "$cache" \
+    --out "$work/narrow.json" && {
+  wide=$(json "$work/wide.json" area.kernels.compositor.logic_um2)
+  narrow=$(json "$work/narrow.json" area.kernels.compositor.logic_um2)
+  check "narrower widths, smaller compositor ($narrow < $wide um^2)" \
+    awk -v n="$narrow" -v w="$wide" 'BEGIN { exit !(n > 0 && n < w) }'
+  check "compositor: a real netlist (over 1000 cells, over 100 flip-flops)" awk \
+    -v c="$(json "$work/wide.json" area.kernels.compositor.cells)" \
+    -v f="$(json "$work/wide.json" area.kernels.compositor.flip_flops)" \
+    'BEGIN { exit !(c > 1000 && f > 100) }'
+  same "200 MHz does not close in osu018" "$(json "$work/wide.json" clock.closes)" false
+  check "the report says what would close it" grep -q "faster library" "$work/wide.json"
+  same "SRAM area: memory bits times the density" "$(python3 -c "
+import json; r = json.load(open('$work/wide.json'))
+bits = sum(m['bits_total'] for m in r['memory'].values())
+print(abs(r['area']['sram_um2'] - bits * r['area']['sram_um2_per_bit']) < 1e-6 * bits)")" True
+}
+if run_ok "again, from the cache, at 50 MHz" "$erp" estimate --volume-size 32 --pes 1 \
+  --units compositor --clock-mhz 50 --cache-dir "$cache" --out "$work/slow.json"; then
+  same "the synthesis came from the cache" "$(json "$work/slow.json" area.kernels.compositor.cached)" true
+  same "same area from the cache" "$(json "$work/slow.json" area.kernels.compositor.logic_um2)" \
+    "$(json "$work/wide.json" area.kernels.compositor.logic_um2)"
+  same "50 MHz closes" "$(json "$work/slow.json" clock.closes)" true
+  check "fmax the same at either clock (within 1%)" awk \
+    -v a="$(json "$work/slow.json" clock.fmax_mhz)" -v b="$(json "$work/wide.json" clock.fmax_mhz)" \
+    'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a > 50 && a < 200 && d <= 0.01 * b) }'
+fi
+
+# --- a sweep -----------------------------------------------------------------------------------
+if run_ok "sweep pes=1,2,4" "$erp" estimate --volume-size 32 --units none --sweep pes=1,2,4 \
+  --out "$work/sweep.json" --csv "$work/sweep.csv"; then
+  same "sweep: three points" "$(python3 -c "import json; print(len(json.load(open('$work/sweep.json'))['points']))")" 3
+  same "sweep: a header and three rows" "$(wc -l <"$work/sweep.csv")" 4
+  same "sweep: the rows' P" "$(cut -d, -f4 "$work/sweep.csv" | tail -n 3 | tr '\n' ' ')" "1 2 4 "
+  check "sweep: more PEs, fewer cycles" python3 -c "
+import json; c = [p['frame']['cycles'] for p in json.load(open('$work/sweep.json'))['points']]
+raise SystemExit(0 if c[0] > c[1] > c[2] else 1)"
+fi
+
+# The smallest P for 1500 frames/s at the compositor's fmax, against the P = 1..4 cycles of a sweep.
+if run_ok "sweep pes=1,2,3,4 at 32^3" "$erp" estimate --volume-size 32 --units none \
+  --sweep pes=1,2,3,4 --out "$work/sweep4.json" &&
+  run_ok "smallest P for 1500 frames/s" "$erp" estimate --volume-size 32 --pes 4 --fps 1500 \
+    --units compositor --cache-dir "$cache" --out "$work/min.json"; then
+  want=$(python3 -c "
+import json
+fmax = json.load(open('$work/min.json'))['clock']['fmax_mhz']
+c = [p['frame']['cycles'] for p in json.load(open('$work/sweep4.json'))['points']]
+print(next(p + 1 for p in range(4) if fmax * 1e6 / c[p] >= 1500))")
+  same "smallest P for 1500 frames/s at fmax" "$(json "$work/min.json" clock.min_pes_for_target)" "$want"
+fi
+
+# --- bad design points -------------------------------------------------------------------------
+o="--units none --out $work/out/e.json"
+# shellcheck disable=SC2086
+{
+  expect_error "P = 0" "pes" estimate --pes 0 $o
+  expect_error "P = 33" "pes" estimate --pes 33 $o
+  expect_error "volume 0" "volume-size" estimate --volume-size 0 $o
+  expect_error "volume above 4096" "volume-size" estimate --volume-size 64,64,5000 $o
+  expect_error "clock 0" "clock-mhz" estimate --clock-mhz 0 $o
+  expect_error "unknown DRAM" "not a known DRAM" estimate --dram ddr9 $o
+  expect_error "unknown unit" "not a unit" estimate --units compositor,warp_unit --out "$work/out/e.json"
+  expect_error "bad sweep" "sweep" estimate --sweep pes $o
+  expect_error "a sweep point out of range" "pes" estimate --sweep pes=1,40 $o
+  expect_error "half an explicit view" "eye" estimate --eye 1,2,3 $o
+  expect_error "missing liberty" "liberty" estimate --units compositor --liberty /nonexistent.lib \
+    --out "$work/out/e.json"
+}
+finish
