@@ -41,6 +41,18 @@ for point in "${points[@]}"; do
     "$(json "$work/$name-sim.json" links.words_per_frame)"
   same "$name: non-neighbour words" "$(json "$work/$name.json" links.non_neighbour_words)" 0
 done
+# Link words by kind: they add up to the links' words, and every voxel crosses to both
+# neighbours once (x - 1 and x + 1) and its gradient to the left one once.
+by_kind() { python3 -c "
+import json; l = json.load(open('$1'))['links']
+print(sum(l['words_per_frame']) == sum(l['words_per_frame_by_kind'].values()),
+      l['words_per_frame_by_kind']['$2'])"; }
+same "cube-P4: words by kind add up, neighbour voxels 2 x 64^3" \
+  "$(by_kind "$work/cube-P4.json" neighbour_voxels)" "True $((2 * 64 * 64 * 64))"
+same "cube-P4: gradients 64^3" "$(by_kind "$work/cube-P4.json" gradients)" "True $((64 * 64 * 64))"
+check "cube-P4: migrations and merge taps cross the links" python3 -c "
+import json; k = json.load(open('$work/cube-P4.json'))['links']['words_per_frame_by_kind']
+raise SystemExit(0 if k['migration'] > 0 and k['merge_taps'] > 0 and k['split_taps'] == 0 else 1)"
 same "hbm2: 16 B x 2000 MT/s" "$(json "$work/cube-P2-hbm2.json" design.dram.type)" \
   "16 B x 2000 MT/s"
 # The channels 1000 frames/s needs, from the frame's bytes and one channel's sustained rate.

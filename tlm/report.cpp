@@ -36,9 +36,29 @@ nlohmann::json links_json(const FrameCounters& c, long long cycles) {
     bits.push_back(l.bits);
     if (cycles > 0) peak = std::max(peak, static_cast<double>(l.words) / cycles);
   }
+  // By what the words are: per frame over every link, and the busiest link's words a cycle.
+  const std::pair<const char*, std::vector<MessageKind>> kinds[] = {
+      {"neighbour_voxels", {MessageKind::kLeftColumns, MessageKind::kRightColumns}},
+      {"gradients", {MessageKind::kGradients}},
+      {"migration", {MessageKind::kMigration}},
+      {"merge_taps", {MessageKind::kMergeTaps}},
+      {"split_taps", {MessageKind::kSplitTaps}}};
+  nlohmann::json by_kind = nlohmann::json::object(), peak_by_kind = nlohmann::json::object();
+  for (const auto& [name, members] : kinds) {
+    long long total = 0, busiest = 0;
+    for (const LinkCounters& l : c.links) {
+      long long w = 0;
+      for (const MessageKind k : members) w += l.kind_words[static_cast<std::size_t>(k)];
+      total += w, busiest = std::max(busiest, w);
+    }
+    by_kind[name] = total;
+    peak_by_kind[name] = cycles > 0 ? static_cast<double>(busiest) / cycles : 0.0;
+  }
   return {{"words_per_frame", words},
           {"bits_per_frame", bits},
           {"max_words_per_cycle", peak},
+          {"words_per_frame_by_kind", by_kind},
+          {"max_words_per_cycle_by_kind", peak_by_kind},
           {"max_hop", c.max_hop},
           {"non_neighbour_words", c.non_neighbour_words}};
 }

@@ -96,6 +96,7 @@ void Ring::send(int from, int steps, Message message, Stamp sent) {
     const LinkSchedule::Span span = schedule.reserve(at.first, clocks, period);
     busy += duration;
     c.words += words, c.bits += bits, c.busy = std::max(c.busy, busy);
+    c.kind_words[static_cast<std::size_t>(message.kind)] += words;
     at = {span.first + latency, std::max(at.last, span.last) + latency};
     p = (p + dir + P_) % P_;
   }
@@ -108,6 +109,9 @@ std::vector<LinkCounters> Ring::links() const {
   for (std::size_t l = 0; l < out.size(); ++l) {
     out[l].words = right_[l].words + left_[l].words;
     out[l].bits = right_[l].bits + left_[l].bits;
+    for (int k = 0; k < kMessageKinds; ++k) {
+      out[l].kind_words[k] = right_[l].kind_words[k] + left_[l].kind_words[k];
+    }
     out[l].busy = std::max(right_[l].busy, left_[l].busy);
   }
   return out;

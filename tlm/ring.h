@@ -21,6 +21,7 @@ namespace erp::tlm_model {
 
 struct LinkCounters {
   long long words = 0, bits = 0;
+  std::array<long long, kMessageKinds> kind_words{};  // words by MessageKind
   sc_time busy;
 };
 
