@@ -1,10 +1,13 @@
 #include "app/estimate_command.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
+#include "app/estimate_page.h"
 #include "app/frame_progress.h"
 #include "app/model_options.h"
 #include "app/scene_options.h"
@@ -23,7 +26,7 @@ using nlohmann::json;
 struct EstimateArgs {
   ModelOptions model;
   std::string volume_size = "256", view = "paper", eye, look_at, dram, dram_layout, liberty,
-              units = "all", out, csv, cache_dir;
+              units = "all", out, csv, html, cache_dir;
   std::vector<std::string> sweep;
   int pes = -1, slice_path = -1, dram_channels = 0, threads = 0;
   double clock_mhz = -1, fps = 30, fov = 0;
@@ -208,6 +211,7 @@ std::string to_csv(const std::vector<json>& points) {
       {"sram_um2", json::json_pointer("/area/sram_um2")},
       {"total_um2", json::json_pointer("/area/total_um2")},
       {"compositor_um2", json::json_pointer("/area/kernels/compositor/logic_um2")},
+      {"kernels_logic_um2", json::json_pointer("/area/kernels_logic_um2")},
       {"fmax_mhz", json::json_pointer("/clock/fmax_mhz")},
       {"closes", json::json_pointer("/clock/closes")}};
   std::string text;
@@ -221,6 +225,44 @@ std::string to_csv(const std::vector<json>& points) {
     text += "\n";
   }
   return text;
+}
+
+// The summary page in `dir` (written as dir.partial and moved into place when complete): the
+// report and CSV, the plots of scripts/estimate_plots.py (matplotlib) and index.html.
+void write_page(const std::string& dir, const json& out, const std::vector<json>& reports,
+                const std::string& csv) {
+  namespace fs = std::filesystem;
+  const std::string partial = dir + ".partial";
+  fs::remove_all(partial);
+  std::error_code ec;
+  if (!fs::create_directories(partial, ec)) {
+    throw InputError("cannot create the page folder '" + partial + "'");
+  }
+  try {
+    write_json(partial + "/estimate.json", out);
+    write_text(partial + "/estimate.csv", csv);
+    // Debian's own interpreter, which has Debian's matplotlib.
+    const std::string command = "/usr/bin/python3 '" ERP_SCRIPTS_DIR "/estimate_plots.py' '" +
+                                partial + "' 2>'" + partial + "/plots.log'";
+    if (std::system(command.c_str()) != 0) {
+      std::ifstream log(partial + "/plots.log");
+      std::string line, last;
+      while (std::getline(log, line)) {
+        if (!line.empty()) last = line;
+      }
+      throw InputError("scripts/estimate_plots.py failed (" + last +
+                       "); it needs python3-matplotlib: run scripts/setup.sh");
+    }
+    fs::remove(partial + "/plots.log");
+    std::ifstream plots_file(partial + "/plots.json");
+    const json plots = json::parse(plots_file);
+    write_text(partial + "/index.html", estimate_page(reports, plots));
+    fs::remove_all(dir);
+    fs::rename(partial, dir);
+  } catch (...) {
+    fs::remove_all(partial);
+    throw;
+  }
 }
 
 void run(const EstimateArgs& a) {
@@ -258,15 +300,17 @@ void run(const EstimateArgs& a) {
     r.threads = a.threads;
     reports.push_back(estimate::run_estimate(r));
   }
-  json out = points.size() == 1 ? reports[0] : json{{"points", reports}};
-  write_json(a.out, out);
-  if (!a.csv.empty()) {
-    try {
-      write_text(a.csv, to_csv(reports));
-    } catch (...) {
-      std::remove(a.out.c_str());
-      throw;
-    }
+  const json out = points.size() == 1 ? reports[0] : json{{"points", reports}};
+  const std::string csv = to_csv(reports);
+  // Every file or none: the page first (it may fail on a missing matplotlib), then the rest.
+  if (!a.html.empty()) write_page(a.html, out, reports, csv);
+  try {
+    write_json(a.out, out);
+    if (!a.csv.empty()) write_text(a.csv, csv);
+  } catch (...) {
+    std::remove(a.out.c_str());
+    if (!a.html.empty()) std::filesystem::remove_all(a.html);
+    throw;
   }
   for (const json& r : reports) {
     const json& d = r["design"];
@@ -295,8 +339,9 @@ void run(const EstimateArgs& a) {
     }
     std::fprintf(stderr, "%s\n", line.c_str());
   }
-  std::fprintf(stderr, "erp estimate: -> %s%s%s\n", a.out.c_str(), a.csv.empty() ? "" : ", ",
-               a.csv.c_str());
+  std::fprintf(stderr, "erp estimate: -> %s%s%s%s%s\n", a.out.c_str(), a.csv.empty() ? "" : ", ",
+               a.csv.c_str(), a.html.empty() ? "" : ", ",
+               a.html.empty() ? "" : (a.html + "/index.html").c_str());
 }
 
 }  // namespace
@@ -335,6 +380,9 @@ void add_estimate_command(CLI::App& app) {
       ->expected(1, -1);
   cmd->add_option("--out", a->out, "The report (ARCHITECTURE.md's schema) as JSON")->required();
   cmd->add_option("--csv", a->csv, "One row per design point");
+  cmd->add_option("--html", a->html,
+                  "A summary page in this folder: the first design point, a comparison with "
+                  "VolumePro 500 and EM-Cube, the plots (matplotlib) and every point");
   cmd->add_option("--cache-dir", a->cache_dir, "Synthesis cache (default ~/.cache/erp)");
   cmd->add_option("--threads", a->threads, "Threads for the host side")->capture_default_str();
   cmd->callback([a] { run(*a); });

@@ -1,34 +1,12 @@
 #include "app/report_page.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
+#include "app/html_parts.h"
+
 namespace erp::app {
-namespace {
-
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
-std::string figure(const std::string& file, const std::string& caption, int width) {
-  return "<figure><img src=\"" + file + "\" width=\"" + std::to_string(width) + "\" alt=\"" +
-         caption + "\"><figcaption>" + caption + "</figcaption></figure>";
-}
-
-const char* kStyle = R"(<style>
-body { font-family: sans-serif; margin: 2em; max-width: 80em; color: #222; }
-figure { display: inline-block; margin: 0.3em; text-align: center; vertical-align: top; }
-figcaption { font-size: 0.85em; }
-img { image-rendering: pixelated; border: 1px solid #ccc; }
-table { border-collapse: collapse; margin: 1em 0; }
-td, th { border: 1px solid #bbb; padding: 0.2em 0.6em; text-align: right; }
-th { background: #eee; }
-.note { font-size: 0.9em; color: #555; }
-</style>)";
-
-}  // namespace
 
 std::string report_page(const nlohmann::json& r) {
   std::ostringstream h;
@@ -36,7 +14,7 @@ std::string report_page(const nlohmann::json& r) {
   const int shown = std::max(192, std::min(320, 2 * n));
   h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>erp report: ER-Perspective "
        "against a ground truth</title>"
-    << kStyle << "</head><body>\n";
+    << kPageStyle << "</head><body>\n";
   h << "<h1>ER-Perspective against a ground truth</h1>\n<p>Checker phantoms of " << n
     << "^3 voxels, "
     << "images " << 2 * n << " x " << 2 * n

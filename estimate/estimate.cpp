@@ -267,6 +267,10 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
     const bool kernel = std::find(kKernels.begin(), kKernels.end(), name) != kKernels.end();
     area[kernel ? "kernels" : "units"][name] = unit_json(results[name]);
   }
+  double kernels_logic = 0;
+  for (const auto& [name, k] : area["kernels"].items())
+    kernels_logic += k["logic_um2"].get<double>();
+  area["kernels_logic_um2"] = kernels_logic;
   const double sram = sram_um2(report["memory"], r.sram_um2_per_bit);
   area["sram_um2"] = sram;
   area["sram_um2_per_bit"] = r.sram_um2_per_bit;

@@ -152,6 +152,40 @@ print(next(p + 1 for p in range(4) if fmax * 1e6 / c[p] >= 1500))")
   same "smallest P for 1500 frames/s at fmax" "$(json "$work/min.json" clock.min_pes_for_target)" "$want"
 fi
 
+# --- the summary page ---------------------------------------------------------------------------
+P="$work/page"
+if run_ok "page of a four-point sweep" "$erp" estimate --volume-size 32 --units none \
+  --sweep volume=32,48 pes=1,2 --out "$work/page.json" --html "$P"; then
+  check "index.html written, no partial folder left" bash -c "test -s '$P/index.html' && ! test -e '$P.partial'"
+  check "every file the page names exists; the P and volume plots and the comparison are there" python3 -c "
+import os, re, sys
+page = open(sys.argv[1] + '/index.html').read()
+names = re.findall(r'(?:src|href)=\"([^\"]+)\"', page)
+assert len(names) >= 5, names
+for n in names:
+    assert os.path.getsize(os.path.join(sys.argv[1], n)) > 0, n
+for plot in ('fps_vs_pes.png', 'memory_vs_volume.png', 'dram_vs_fps.png'):
+    assert plot in names, plot
+with open(os.path.join(sys.argv[1], 'fps_vs_pes.png'), 'rb') as f:
+    assert f.read(8) == b'\x89PNG\r\n\x1a\n'
+assert 'VolumePro 500' in page and 'EM-Cube' in page
+assert page.count('<tr>') >= 4 + 1 + 15 + 8, page.count('<tr>')
+" "$P"
+  if command -v chromium >/dev/null; then
+    run_ok "headless Chromium screenshot" timeout 120 chromium --headless --no-sandbox --disable-gpu \
+      --hide-scrollbars --window-size=1200,2400 --screenshot="$work/shot.png" "file://$P/index.html"
+    check "screenshot is not blank" python3 -c "
+import subprocess, sys
+out = subprocess.run(['oiiotool', '--stats', sys.argv[1]], capture_output=True, text=True).stdout
+dev = [float(x) for x in out.split('Stats StdDev:')[1].split('(')[0].split()]
+assert max(dev) > 10, dev  # of 255
+" "$work/shot.png"
+  else
+    echo "FAIL chromium missing: install Debian's chromium (scripts/setup.sh does)"
+    failures=$((failures + 1))
+  fi
+fi
+
 # --- bad design points -------------------------------------------------------------------------
 o="--units none --out $work/out/e.json"
 # shellcheck disable=SC2086
