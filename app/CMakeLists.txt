@@ -1,24 +1,23 @@
 # Two executables, one command line: erp (render, bench, phantom) starts erp-sim in its place for
-# sim, cosim and precision (main.cpp says why).
+# sim, cosim, estimate and precision (main.cpp says why).
 add_library(erp_app_common STATIC cli_main.cpp frame_progress.cpp html_parts.cpp
-                                  model_options.cpp scene_options.cpp)
+                                  model_options.cpp plot_script.cpp scene_options.cpp)
 target_include_directories(erp_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(erp_app_common PUBLIC erp_host erp_reference CLI11::CLI11 PRIVATE erp_warnings)
+# The plots (erp report, precision and estimate) are matplotlib scripts in the source tree.
+target_compile_definitions(erp_app_common PRIVATE ERP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 add_executable(erp main.cpp bench_command.cpp phantom_command.cpp render_command.cpp
                    report_command.cpp report_filter.cpp report_page.cpp)
 target_link_libraries(erp PRIVATE erp_app_common erp_warnings)
-# `erp report` draws its plots with scripts/report_plots.py (matplotlib) from the source tree.
-target_compile_definitions(erp PRIVATE ERP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 add_executable(erp-sim sim_main.cpp cosim_command.cpp estimate_command.cpp estimate_page.cpp
                        precision_command.cpp sim_command.cpp)
-target_link_libraries(erp-sim PRIVATE erp_app_common erp_plot erp_tlm erp_estimate erp_warnings)
+target_link_libraries(erp-sim PRIVATE erp_app_common erp_tlm erp_estimate erp_warnings)
 # erp estimate reads its SDC from the source tree; osu018 (Debian qflow-tech-osu018) is its
 # default library.
 target_compile_definitions(erp-sim PRIVATE ERP_CONSTRAINTS_DIR="${PROJECT_SOURCE_DIR}/constraints"
-                           ERP_DEFAULT_LIBERTY="/usr/share/qflow/tech/osu018/osu018_stdcells.lib"
-                           ERP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+                           ERP_DEFAULT_LIBERTY="/usr/share/qflow/tech/osu018/osu018_stdcells.lib")
 if(ERP_BUILD_RTL)
   target_link_libraries(erp-sim PRIVATE erp_cosim)
   target_compile_definitions(erp-sim PRIVATE ERP_HAVE_RTL=1)

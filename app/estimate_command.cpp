@@ -1,7 +1,6 @@
 #include "app/estimate_command.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -10,6 +9,7 @@
 #include "app/estimate_page.h"
 #include "app/frame_progress.h"
 #include "app/model_options.h"
+#include "app/plot_script.h"
 #include "app/scene_options.h"
 #include "estimate/dram_types.h"
 #include "estimate/estimate.h"
@@ -241,19 +241,7 @@ void write_page(const std::string& dir, const json& out, const std::vector<json>
   try {
     write_json(partial + "/estimate.json", out);
     write_text(partial + "/estimate.csv", csv);
-    // Debian's own interpreter, which has Debian's matplotlib.
-    const std::string command = "/usr/bin/python3 '" ERP_SCRIPTS_DIR "/estimate_plots.py' '" +
-                                partial + "' 2>'" + partial + "/plots.log'";
-    if (std::system(command.c_str()) != 0) {
-      std::ifstream log(partial + "/plots.log");
-      std::string line, last;
-      while (std::getline(log, line)) {
-        if (!line.empty()) last = line;
-      }
-      throw InputError("scripts/estimate_plots.py failed (" + last +
-                       "); it needs python3-matplotlib: run scripts/setup.sh");
-    }
-    fs::remove(partial + "/plots.log");
+    run_plot_script("estimate_plots.py", {partial}, partial);
     std::ifstream plots_file(partial + "/plots.json");
     const json plots = json::parse(plots_file);
     write_text(partial + "/index.html", estimate_page(reports, plots));

@@ -3,15 +3,16 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "app/model_options.h"
+#include "app/plot_script.h"
 #include "app/scene_options.h"
 #include "host/formats_text.h"
-#include "host/precision_plot.h"
 #include "host/precision_search.h"
 #include "reference/error.h"
 #include "reference/stats.h"
@@ -95,8 +96,15 @@ void run_precision(const PrecisionArgs& args) {
       {"sweep", sweep},
       {"evaluations", report.evaluations}};
   write_json(args.out + ".json", json);
-  write_text(args.out + ".csv", csv.str());
-  host::write_precision_plot(report, png);
+  try {
+    write_text(args.out + ".csv", csv.str());
+    const std::string folder = std::filesystem::path(args.out).parent_path().string();
+    run_plot_script("precision_plot.py", {args.out}, folder.empty() ? "." : folder);
+  } catch (...) {
+    std::remove((args.out + ".json").c_str());
+    std::remove((args.out + ".csv").c_str());
+    throw;
+  }
 
   std::printf("erp precision on %s: budget PSNR >= %.1f dB, max error <= %d/255 (%d frames)\n",
               scene.source.c_str(), budget.min_psnr_db, budget.max_abs, report.evaluations);

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/cli_main.h"
+#include "app/plot_script.h"
 #include "app/report_filter.h"
 #include "app/report_page.h"
 #include "reference/error.h"
@@ -236,27 +237,6 @@ nlohmann::json study_work(int n) {
   return {{"rows", rows}, {"per_slice", per_slice}};
 }
 
-std::string scripts_dir() { return ERP_SCRIPTS_DIR; }
-
-// Debian's own interpreter, which has Debian's matplotlib (a python3 earlier on PATH may not).
-
-void run_plots(const std::string& dir) {
-  const std::string command = "/usr/bin/python3 '" + scripts_dir() + "/report_plots.py' '" + dir +
-                              "' 2>'" + dir + "/plots.log'";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    // The script's last line says why (a missing matplotlib, most likely).
-    std::ifstream log(dir + "/plots.log");
-    std::string line, last;
-    while (std::getline(log, line)) {
-      if (!line.empty()) last = line;
-    }
-    throw InputError("scripts/report_plots.py failed (" + last +
-                     "); it needs python3-matplotlib: run scripts/setup.sh");
-  }
-  std::filesystem::remove(dir + "/plots.log");
-}
-
 // The fixed-vs-float section: the width search of `erp precision` (in erp-sim beside this
 // executable) on a phantom of half the size, its plot and table read back from its JSON.
 nlohmann::json run_precision(const std::string& dir, int n) {
@@ -318,7 +298,7 @@ void run_report(const ReportArgs& args) {
         {"work", "fig9_work.png"}, {"per_slice", "fig9_per_slice.png"}, {"claim", "claim.png"}};
     write_json(dir + "/report.json", report);
     progress.step("plots (scripts/report_plots.py)");
-    run_plots(dir);
+    run_plot_script("report_plots.py", {dir}, dir);
     progress.step("the page");
     report["seconds"] = progress.seconds();
     write_json(dir + "/report.json", report);
