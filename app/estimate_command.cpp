@@ -310,6 +310,7 @@ void run(const EstimateArgs& a) {
     std::snprintf(text, sizeof text, "%.1f Mbit on chip",
                   r["memory_bits_total"].get<double>() / 1e6);
     line += text;
+    if (r["frame"].is_null()) line += ", cycles and traffic not simulated (above 2^30 voxels)";
     if (!r["frame"].is_null()) {
       std::snprintf(text, sizeof text, ", %lld cycles, %.1f frames/s at %.0f MHz (%s bound)",
                     r["frame"]["cycles"].get<long long>(), r["frame"]["fps"].get<double>(),

@@ -68,6 +68,15 @@ run_ok "check-sim" "$erp" estimate --volume-size 48 --pes 2 --units none --check
   same "check-sim: the checker phantom's cycles are the estimate's" \
     "$(json "$work/check.json" check_sim.cycles)" "$(json "$work/check.json" frame.cycles)"
 
+# Beyond the 2^30 voxels the model holds: the capacities, and no cycles.
+if run_ok "2048^3: memory only" "$erp" estimate --volume-size 2048 --pes 16 --units none \
+  --out "$work/big.json"; then
+  same "2048^3: not simulated, said so" "$(json "$work/big.json" frame)" "None"
+  check "2048^3: the reason given" grep -q "2^30 voxels" "$work/big.json"
+  same "2048^3: column banks, three slices of 2048 x 128 columns of 12 bits" \
+    "$(json "$work/big.json" memory.column_banks.bits_each)" "$((3 * 128 * 2048 * 12))"
+fi
+
 # --- capacities against high-water marks -------------------------------------------------------
 capacity_check() {  # FILE MODE: every capacity holds its mark; MODE half: the listed ones >= 1/2
   python3 - "$1" "$2" <<'PY'
@@ -172,19 +181,7 @@ with open(os.path.join(sys.argv[1], 'fps_vs_pes.png'), 'rb') as f:
 assert 'VolumePro 500' in page and 'EM-Cube' in page
 assert page.count('<tr>') >= 4 + 1 + 15 + 8, page.count('<tr>')
 " "$P"
-  if command -v chromium >/dev/null; then
-    run_ok "headless Chromium screenshot" timeout 120 chromium --headless --no-sandbox --disable-gpu \
-      --hide-scrollbars --window-size=1200,2400 --screenshot="$work/shot.png" "file://$P/index.html"
-    check "screenshot is not blank" python3 -c "
-import subprocess, sys
-out = subprocess.run(['oiiotool', '--stats', sys.argv[1]], capture_output=True, text=True).stdout
-dev = [float(x) for x in out.split('Stats StdDev:')[1].split('(')[0].split()]
-assert max(dev) > 10, dev  # of 255
-" "$work/shot.png"
-  else
-    echo "FAIL chromium missing: install Debian's chromium (scripts/setup.sh does)"
-    failures=$((failures + 1))
-  fi
+  page_screenshot "estimate page" "$P/index.html"
 fi
 
 # --- bad design points -------------------------------------------------------------------------

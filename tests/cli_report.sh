@@ -38,20 +38,7 @@ p = r['precision']
 assert p['defaults']['meets'] and p['joint']['meets'] and p['plot'] == 'precision.png'
 assert all(p['joint']['formats'][k] <= p['defaults']['formats'][k] for k in p['defaults']['formats'])
 " "$R"
-# Chromium draws the page; a blank or failed page gives a screenshot of one colour.
-if command -v chromium >/dev/null; then
-  run_ok "headless Chromium screenshot" timeout 120 chromium --headless --no-sandbox --disable-gpu \
-    --hide-scrollbars --window-size=1200,2400 --screenshot="$work/shot.png" "file://$R/index.html"
-  check "screenshot is not blank" python3 -c "
-import subprocess, sys
-out = subprocess.run(['oiiotool', '--stats', sys.argv[1]], capture_output=True, text=True).stdout
-dev = [float(x) for x in out.split('Stats StdDev:')[1].split('(')[0].split()]
-assert max(dev) > 10, dev  # of 255
-" "$work/shot.png"
-else
-  echo "FAIL chromium missing: install Debian's chromium (scripts/setup.sh does)"
-  failures=$((failures + 1))
-fi
+page_screenshot "report" "$R/index.html"
 
 expect_error "report: size too small" "--volume-size" report --out "$work/out/r" --volume-size 8
 expect_error "report: no --out" "--out" report --volume-size 32

@@ -91,6 +91,27 @@ expect_error() {
   fi
 }
 
+# page_screenshot NAME PAGE: headless Chromium draws the page; a blank or failed page gives a
+# screenshot of one colour.
+page_screenshot() {
+  local name=$1 page=$2
+  if ! command -v chromium >/dev/null; then
+    echo "FAIL $name: chromium missing: install Debian's chromium (scripts/setup.sh does)"
+    cases=$((cases + 1))
+    failures=$((failures + 1))
+    return
+  fi
+  run_ok "$name: headless Chromium screenshot" timeout 120 chromium --headless --no-sandbox \
+    --disable-gpu --hide-scrollbars --window-size=1200,2400 --screenshot="$work/shot.png" \
+    "file://$page" || return
+  check "$name: the screenshot is not blank" python3 -c "
+import subprocess, sys
+out = subprocess.run(['oiiotool', '--stats', sys.argv[1]], capture_output=True, text=True).stdout
+dev = [float(x) for x in out.split('Stats StdDev:')[1].split('(')[0].split()]
+assert max(dev) > 10, dev  # of 255
+" "$work/shot.png"
+}
+
 finish() {
   echo "$((cases - failures)) passed, $failures failed"
   [ "$failures" -eq 0 ] && [ "$cases" -gt 0 ]
