@@ -139,6 +139,7 @@ estimate::EstimateRequest base_request(const EstimateArgs& a) {
     throw InputError("--liberty '" + r.synthesis.liberty + "' cannot be read");
   }
   r.synthesis.sdc = ERP_CONSTRAINTS_DIR "/estimate.sdc";
+  r.synthesis.abc_script = ERP_CONSTRAINTS_DIR "/yosys/abc_map.abc";
   r.synthesis.cache_dir = a.cache_dir.empty() ? estimate::default_cache_dir() : a.cache_dir;
   r.sram_um2_per_bit = r.params.sram_um2_per_bit;
   r.sram_density_source = "constraints/pipeline.json sram_um2_per_bit";

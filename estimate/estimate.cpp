@@ -227,6 +227,8 @@ json unit_json(const UnitResult& u) {
           {"worst_slack_ns", u.worst_slack_ns},
           {"fmax_mhz", u.fmax_mhz},
           {"critical_endpoint", u.critical_endpoint},
+          {"register_path_ns", u.register_path_ns},
+          {"register_fmax_mhz", u.register_fmax_mhz},
           {"synthesis_seconds", u.synthesis_seconds},
           {"cached", u.cached}};
 }
@@ -303,6 +305,15 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
     if (slowest.empty() || u.fmax_mhz < results[slowest].fmax_mhz) slowest = name;
   }
   const UnitResult& s = results[slowest];
+  // Register to register alone: what the logic between flip-flops allows, ports aside.
+  std::string slow_registers;
+  for (const auto& [name, u] : results) {
+    if (u.register_fmax_mhz > 0 &&
+        (slow_registers.empty() ||
+         u.register_fmax_mhz < results[slow_registers].register_fmax_mhz)) {
+      slow_registers = name;
+    }
+  }
   json clock = {{"requested_mhz", d.clock_mhz},
                 {"fmax_mhz", s.fmax_mhz},
                 {"worst_slack_ns", s.worst_slack_ns},
@@ -313,6 +324,11 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
                 {"scope",
                  "register-to-register and port paths of the mapped logic; SRAM macro "
                  "pins are not timed"}};
+  if (!slow_registers.empty()) {
+    clock["register_fmax_mhz"] = results[slow_registers].register_fmax_mhz;
+    clock["register_path_ns"] = results[slow_registers].register_path_ns;
+    clock["register_critical_unit"] = slow_registers;
+  }
   if (s.worst_slack_ns < 0) {
     char advice[320];
     std::snprintf(advice, sizeof advice,

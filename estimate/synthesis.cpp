@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "host/golden_frame.h"
 #include "reference/error.h"
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the flow below changes what it produces, so old cache entries go unused.
-constexpr const char* kFlowVersion = "erp-estimate-flow-1";
+constexpr const char* kFlowVersion = "erp-estimate-flow-2";
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -90,11 +91,12 @@ void require_tool(const std::string& tool, const std::string& package) {
 }
 
 // The Yosys flow: generic mapping as the kernels' netlists are made
-// (constraints/yosys/synth_memories.ys.in), then flip-flops and gates onto the library's cells.
+// (constraints/yosys/synth_memories.ys.in), then flip-flops and gates onto the library's cells,
+// ABC buffering and sizing them (constraints/yosys/abc_map.abc).
 // `stat` is taken with the memories still in; the timing netlist leaves them out, so paths
 // into and out of an SRAM macro's pins are not timed.
 std::string yosys_script(const UnitRequest& r, const std::string& package,
-                         const std::string& liberty) {
+                         const std::string& liberty, const std::string& abc_script) {
   std::ostringstream s;
   s << "read_verilog -sv " << package;
   for (const std::string& f : r.sources) s << ' ' << f;
@@ -108,7 +110,7 @@ std::string yosys_script(const UnitRequest& r, const std::string& package,
     << "proc\nflatten\nopt_expr\nopt_clean\nwreduce\nalumacc\nmemory -nomap\nopt -fast\n"
     << "techmap\nopt_clean\n"
     << "dfflibmap -liberty " << liberty << "\n"
-    << "abc -liberty " << liberty << "\n"
+    << "abc -script " << abc_script << " -liberty " << liberty << "\n"
     << "opt_clean\n"
     << "tee -q -o stat.txt stat -liberty " << liberty << "\n"
     << "delete t:$mem_v2 t:$mem\n"
@@ -148,21 +150,50 @@ std::string sdc_text(const std::string& sdc_template, double clock_mhz) {
   return header + sdc_template;
 }
 
-// OpenSTA's "report_checks -format end" line and report_wns/report_tns.
+// OpenSTA's "report_checks -format end" lines: every path, then register to register only
+// (absent in a unit without registers), and report_wns.
 void parse_timing(const std::string& log, double period_ns, UnitResult& r) {
   const std::regex end_line(R"(\n(\S+) \(\S+\)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+))");
-  std::smatch m;
   const std::regex wns(R"(wns\s+(-?[0-9.]+))");
-  if (std::regex_search(log, m, end_line)) {
-    r.critical_endpoint = m[1];
-    r.critical_path_ns = std::stod(m[3]);
-    r.worst_slack_ns = std::stod(m[4]);
+  std::smatch m;
+  std::vector<std::smatch> ends;
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), end_line);
+       it != std::sregex_iterator(); ++it) {
+    ends.push_back(*it);
+  }
+  if (!ends.empty()) {
+    r.critical_endpoint = ends[0][1];
+    r.critical_path_ns = std::stod(ends[0][3]);
+    r.worst_slack_ns = std::stod(ends[0][4]);
   } else if (std::regex_search(log, m, wns)) {
-    r.worst_slack_ns = std::stod(m[1]);  // no constrained path (a purely combinational unit)
+    r.worst_slack_ns = std::stod(m[1]);  // no constrained path
   } else {
     throw InputError("cannot read OpenSTA's report");
   }
   r.fmax_mhz = 1e3 / (period_ns - r.worst_slack_ns);
+  if (ends.size() > 1) {
+    r.register_path_ns = std::stod(ends[1][3]);
+    r.register_fmax_mhz = 1e3 / (period_ns - std::stod(ends[1][4]));
+  }
+}
+
+// OpenSTA's Verilog reader takes one name per net bit and no concatenations, and the top under
+// its own name (chparam renames it): Yosys rewrites its netlist so, once per synthesis.
+fs::path timing_netlist(const fs::path& dir, const std::string& top, const std::string& liberty) {
+  const fs::path out = dir / "sta_netlist.v";
+  if (fs::exists(out)) return out;
+  std::ostringstream s;
+  s << "read_liberty -lib " << liberty << "\nread_verilog timing.v\nhierarchy -auto-top\n"
+    << "rename -top " << top << "\nsplitnets -ports\nsplitnets\nopt_clean -purge\n"
+    << "write_verilog -noattr -noexpr sta_netlist.partial.v\n";
+  write_text(dir / "sta_netlist.ys", s.str());
+  const fs::path log = dir / "sta_netlist.log";
+  if (!run_tool({"sh", "-c", "cd '" + dir.string() + "' && exec yosys -q -s sta_netlist.ys"},
+                log)) {
+    throw InputError("Yosys failed to write " + top + "'s timing netlist: see " + log.string());
+  }
+  fs::rename(dir / "sta_netlist.partial.v", out);
+  return out;
 }
 
 }  // namespace
@@ -193,7 +224,8 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
   const std::string liberty_text = read_text(setup.liberty);
   // The key covers everything the netlist depends on; the liberty by content, not by path.
   std::uint64_t key = hash_text(kFlowVersion, 1469598103934665603ull);
-  key = hash_text(yosys_script(request, "pkg", "lib"), key);
+  key = hash_text(yosys_script(request, "pkg", "lib", "abc"), key);
+  key = hash_text(read_text(setup.abc_script), key);
   key = hash_text(package, key);
   for (const std::string& f : request.sources) key = hash_text(read_text(f), key);
   key = hash_text(liberty_text, key);
@@ -216,8 +248,8 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
                      fs::path(setup.liberty).filename().string() + " (cached for next time)");
     }
     write_text(dir / "erp_formats_pkg.sv", package);
-    write_text(dir / "synth.ys",
-               yosys_script(request, (dir / "erp_formats_pkg.sv").string(), setup.liberty));
+    write_text(dir / "synth.ys", yosys_script(request, (dir / "erp_formats_pkg.sv").string(),
+                                              setup.liberty, setup.abc_script));
     const auto start = std::chrono::steady_clock::now();
     const fs::path log = dir / "yosys.log";
     // Yosys writes stat.txt and timing.v into its working folder.
@@ -234,24 +266,31 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
   if (result.cells < 0) throw InputError("cannot read Yosys' statistics in " + stat_path.string());
 
   // Timing, per clock: cheap next to the synthesis, cached beside it all the same.
+  const fs::path sta_netlist = timing_netlist(dir, request.top, setup.liberty);
   const double period_ns = 1e3 / request.clock_mhz;
   const std::string sdc = sdc_text(read_text(setup.sdc), request.clock_mhz);
   const std::string timing_key = hex(hash_text(sdc, key));
   const fs::path sta_log = dir / ("sta-" + timing_key + ".log");
   if (!fs::exists(sta_log)) {
     require_tool("sta", "opensta");
-    write_text(dir / ("sta-" + timing_key + ".sdc"), sdc);
+    const fs::path sdc_path = dir / ("sta-" + timing_key + ".sdc");
+    const fs::path tcl_path = dir / ("sta-" + timing_key + ".tcl");
+    write_text(sdc_path, sdc);
     std::ostringstream tcl;
-    tcl << "read_liberty " << setup.liberty << "\nread_verilog " << netlist.string()
-        << "\nlink_design " << request.top << "\nsource "
-        << (dir / ("sta-" + timing_key + ".sdc")).string()
-        << "\nreport_checks -path_delay max -digits 3 -format end\nreport_wns -digits 3\n";
-    write_text(dir / ("sta-" + timing_key + ".tcl"), tcl.str());
+    tcl << "read_liberty " << setup.liberty << "\nread_verilog " << sta_netlist.string()
+        << "\nlink_design " << request.top << "\nsource " << sdc_path.string()
+        << "\nreport_checks -path_delay max -digits 3 -format end\n"
+        << "report_checks -from [all_registers -clock_pins] -to [all_registers -data_pins] "
+           "-path_delay max -digits 3 -format end\n"
+        << "report_wns -digits 3\n";
+    write_text(tcl_path, tcl.str());
     const fs::path partial = dir / ("sta-" + timing_key + ".partial");
-    if (!run_tool({"sta", "-no_splash", "-exit", (dir / ("sta-" + timing_key + ".tcl")).string()},
-                  partial)) {
+    if (!run_tool({"sta", "-no_splash", "-exit", tcl_path.string()}, partial) ||
+        read_text(partial.string()).find("Error:") != std::string::npos) {
       throw InputError("OpenSTA failed on " + request.top + ": see " + partial.string());
     }
+    UnitResult check;
+    parse_timing(read_text(partial.string()), period_ns, check);  // throws on a bad report
     fs::rename(partial, sta_log);
   }
   parse_timing(read_text(sta_log.string()), period_ns, result);

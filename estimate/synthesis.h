@@ -15,9 +15,10 @@
 namespace erp::estimate {
 
 struct SynthesisSetup {
-  std::string liberty;    // a .lib file
-  std::string sdc;        // the SDC template (constraints/estimate.sdc)
-  std::string cache_dir;  // created when missing
+  std::string liberty;     // a .lib file
+  std::string sdc;         // the SDC template (constraints/estimate.sdc)
+  std::string abc_script;  // constraints/yosys/abc_map.abc
+  std::string cache_dir;   // created when missing
   std::function<void(const std::string& line)> progress;  // one line per first synthesis
 };
 
@@ -32,7 +33,9 @@ struct UnitRequest {
 struct UnitResult {
   long long cells = 0, flip_flops = 0, memories = 0;  // memories: $mem cells left as macros
   double logic_um2 = 0;
+  // Every constrained path (ports included), and register to register alone (0: no registers).
   double worst_slack_ns = 0, critical_path_ns = 0, fmax_mhz = 0;
+  double register_path_ns = 0, register_fmax_mhz = 0;
   std::string critical_endpoint;
   bool cached = false;           // the synthesis came from the cache
   double synthesis_seconds = 0;  // of the run that made it
