@@ -174,8 +174,8 @@ double sram_um2(const json& memory, double per_bit) {
 }
 
 // The smallest P whose frame, run through the model with the rest of this design point, reaches
-// the target rate at `fmax_mhz` (the fmax found at this P: a PE's logic barely changes with P).
-// A binary search over [1, 32], cycles falling as P grows; null if 32 PEs do not reach it.
+// the target rate at `fmax_mhz`, the fmax synthesised at this design point's P. A binary search
+// over [1, 32], cycles falling as P grows; null if 32 PEs do not reach it.
 json min_pes(const EstimateRequest& r, double fmax_mhz, int pes, double cycles) {
   const auto reaches = [&](int p) {
     double c = cycles;
@@ -251,7 +251,7 @@ const hw::RtlUnit& rtl_unit(const std::string& name) {
 void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& d, json& report,
                         const json& frame) {
   std::vector<std::string> units = r.units;
-  if (units.size() == 1 && units[0] == "all") units = all_units();
+  if (std::find(units.begin(), units.end(), "all") != units.end()) units = all_units();
   if (units.empty()) return;
   json area = {{"kernels", json::object()}, {"units", json::object()}};
   std::map<std::string, UnitResult> results;
