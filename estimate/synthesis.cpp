@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -118,27 +117,39 @@ std::string yosys_script(const UnitRequest& r, const std::string& package,
   return s.str();
 }
 
-long long stat_number(const std::string& stat, const std::string& label) {
-  const std::regex re(label + R"(:\s+([0-9]+))");
-  std::smatch m;
-  return std::regex_search(stat, m, re) ? std::stoll(m[1]) : -1;
+// The reports are read line by line, word by word (std::regex trips GCC 12's
+// maybe-uninitialized warning under the sanitizers' -O2).
+std::vector<std::string> words_of(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+bool is_number(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size();
 }
 
 void parse_stat(const std::string& stat, UnitResult& r) {
-  r.cells = stat_number(stat, "Number of cells");
-  const std::regex area(R"(Chip area for module '[^']*':\s+([0-9.eE+-]+))");
-  std::smatch m;
-  if (std::regex_search(stat, m, area)) r.logic_um2 = std::stod(m[1]);
-  // Cell lines: "     NAME    COUNT"; flip-flops are the library's DFF and latch cells.
-  const std::regex cell(R"(\n\s+(\S+)\s+([0-9]+)(?=\n))");
-  for (auto it = std::sregex_iterator(stat.begin(), stat.end(), cell); it != std::sregex_iterator();
-       ++it) {
-    const std::string name = (*it)[1];
-    const long long n = std::stoll((*it)[2]);
-    if (name.rfind("$mem", 0) == 0) {
-      r.memories += n;
-    } else if (name.find("DFF") != std::string::npos || name.find("LAT") != std::string::npos) {
-      r.flip_flops += n;
+  r.cells = -1;
+  std::istringstream lines(stat);
+  for (std::string line; std::getline(lines, line);) {
+    const std::vector<std::string> w = words_of(line);
+    double v = 0;
+    if (line.find("Number of cells:") != std::string::npos && is_number(w.back(), v)) {
+      r.cells = static_cast<long long>(v);
+    } else if (line.find("Chip area for module") != std::string::npos && is_number(w.back(), v)) {
+      r.logic_um2 = v;
+    } else if (w.size() == 2 && is_number(w[1], v)) {
+      // A cell line, "NAME COUNT": flip-flops are the library's DFF and latch cells.
+      const long long n = static_cast<long long>(v);
+      if (w[0].rfind("$mem", 0) == 0) {
+        r.memories += n;
+      } else if (w[0].find("DFF") != std::string::npos || w[0].find("LAT") != std::string::npos) {
+        r.flip_flops += n;
+      }
     }
   }
 }
@@ -153,27 +164,38 @@ std::string sdc_text(const std::string& sdc_template, double clock_mhz) {
 // OpenSTA's "report_checks -format end" lines: every path, then register to register only
 // (absent in a unit without registers), and report_wns.
 void parse_timing(const std::string& log, double period_ns, UnitResult& r) {
-  const std::regex end_line(R"(\n(\S+) \(\S+\)\s+(-?[0-9.]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+))");
-  const std::regex wns(R"(wns\s+(-?[0-9.]+))");
-  std::smatch m;
-  std::vector<std::smatch> ends;
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), end_line);
-       it != std::sregex_iterator(); ++it) {
-    ends.push_back(*it);
+  // An end line: "ENDPOINT (CELL or direction) REQUIRED ACTUAL SLACK (MET|VIOLATED)".
+  struct End {
+    std::string endpoint;
+    double actual, slack;
+  };
+  std::vector<End> ends;
+  bool have_wns = false;
+  double wns = 0;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    const std::vector<std::string> w = words_of(line);
+    double required = 0, actual = 0, slack = 0;
+    if (w.size() >= 5 && w[1].front() == '(' && w[1].back() == ')' && is_number(w[2], required) &&
+        is_number(w[3], actual) && is_number(w[4], slack)) {
+      ends.push_back({w[0], actual, slack});
+    } else if (w.size() == 2 && w[0] == "wns" && is_number(w[1], wns)) {
+      have_wns = true;
+    }
   }
   if (!ends.empty()) {
-    r.critical_endpoint = ends[0][1];
-    r.critical_path_ns = std::stod(ends[0][3]);
-    r.worst_slack_ns = std::stod(ends[0][4]);
-  } else if (std::regex_search(log, m, wns)) {
-    r.worst_slack_ns = std::stod(m[1]);  // no constrained path
+    r.critical_endpoint = ends[0].endpoint;
+    r.critical_path_ns = ends[0].actual;
+    r.worst_slack_ns = ends[0].slack;
+  } else if (have_wns) {
+    r.worst_slack_ns = wns;  // no constrained path
   } else {
     throw InputError("cannot read OpenSTA's report");
   }
   r.fmax_mhz = 1e3 / (period_ns - r.worst_slack_ns);
   if (ends.size() > 1) {
-    r.register_path_ns = std::stod(ends[1][3]);
-    r.register_fmax_mhz = 1e3 / (period_ns - std::stod(ends[1][4]));
+    r.register_path_ns = ends[1].actual;
+    r.register_fmax_mhz = 1e3 / (period_ns - ends[1].slack);
   }
 }
 
