@@ -99,8 +99,10 @@ std::string estimate_page(const std::vector<json>& points, const json& plots) {
     << "<tr><td style=\"text-align:left\">volume</td><td>" << volume_text(d) << " x "
     << d["formats"]["voxel_bits"].get<int>()
     << " bit</td><td>256^3</td><td>256^3 x 16 bit</td></tr>\n"
-    << "<tr><td style=\"text-align:left\">frames/s</td><td>" << or_dash(fps, 1, 1)
-    << "</td><td>30</td><td>30</td></tr>\n"
+    << "<tr><td style=\"text-align:left\">frames/s at " << fixed(d["clock_mhz"].get<double>(), 0)
+    << " MHz</td><td>" << or_dash(fps, 1, 1) << "</td><td>30</td><td>30</td></tr>\n"
+    << "<tr><td style=\"text-align:left\">frames/s at the fmax found</td><td>"
+    << or_dash(at(r, "/clock/fps_at_fmax"), 1, 1) << "</td><td>&mdash;</td><td>&mdash;</td></tr>\n"
     << "<tr><td style=\"text-align:left\">M samples/s</td><td>" << rate
     << "</td><td>500</td><td>&mdash;</td></tr>\n</table>\n";
 

@@ -266,8 +266,10 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
   } else {
     require_tool("yosys", "yosys");
     if (setup.progress) {
+      // A PE takes tens of minutes the first time: say so, and how to skip it.
       setup.progress("synthesising " + request.top + " with " +
-                     fs::path(setup.liberty).filename().string() + " (cached for next time)");
+                     fs::path(setup.liberty).filename().string() +
+                     " (once: cached for next time; --units none skips area and clock)");
     }
     write_text(dir / "erp_formats_pkg.sv", package);
     write_text(dir / "synth.ys", yosys_script(request, (dir / "erp_formats_pkg.sv").string(),
