@@ -24,17 +24,10 @@ namespace {
 
 using nlohmann::json;
 
-Vec3 centre_of(const std::array<int, 3>& v) { return {0.5 * v[0], 0.5 * v[1], 0.5 * v[2]}; }
-
-// The paper's view (phantom.h) for any box: the eye a quarter of the depth before the -z face,
-// on the axis through the centre, 127 degrees.
 ViewSpec paper_view_of(const std::array<int, 3>& v) {
+  const PaperView p = paper_view(v);
   ViewSpec s;
-  const Vec3 c = centre_of(v);
-  s.eye = {c.x, c.y, -0.25 * v[2]};
-  s.look_at = c;
-  s.up = {0, -1, 0};
-  s.fov_deg = 127;
+  s.eye = p.eye, s.look_at = p.look_at, s.up = p.up, s.fov_deg = p.fov_deg;
   return s;
 }
 

@@ -90,9 +90,11 @@ Volume make_phantom(const std::string& spec) {
   return v;
 }
 
-PaperView paper_view(int n) {
-  const double c = 0.5 * n;
-  return {{c, c, -0.25 * n}, {c, c, 0.5 * n}, {0, -1, 0}, 127.0};
+PaperView paper_view(int n) { return paper_view({n, n, n}); }
+
+PaperView paper_view(const std::array<int, 3>& d) {
+  const Vec3 c{0.5 * d[0], 0.5 * d[1], 0.5 * d[2]};
+  return {{c.x, c.y, -0.25 * d[2]}, c, {0, -1, 0}, 127.0};
 }
 
 }  // namespace erp

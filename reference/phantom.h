@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "reference/vec3.h"
@@ -27,5 +28,8 @@ struct PaperView {
   double fov_deg;
 };
 PaperView paper_view(int n);
+// The same for a box of `dims` voxels: the eye a quarter of the depth before the -z face, on the
+// axis through the centre.
+PaperView paper_view(const std::array<int, 3>& dims);
 
 }  // namespace erp
