@@ -26,7 +26,7 @@ module column_sender #(
     input  logic [KW+7:0]       leave_data,
     output logic                collecting,
     input  logic                scan_done,
-    // the old window and the slice the columns leave
+    // the old window and the slice the columns leave, as they stand at scan_done
     input  logic [31:0]         rows,
     input  logic [SA-1:0]       thirds,  // ceil(columns / 3): a row pair's words
     input  logic                half,
@@ -36,11 +36,14 @@ module column_sender #(
     input  logic                old_has_rays,
     input  logic [31:0]         rows_written,
     input  logic                parity,
-    // the bank: a read wanted, granted this clock; the six memories' words the clock after
-    input  logic [5:0]          free,  // the memories (row parity, column mod 3) free to read
+    // the bank: the six memories (row parity, column mod 3) free to read this clock, less the
+    // one another sender reads (`taken`, known late in the clock); a read wanted is a read made,
+    // its words the clock after
+    input  logic [5:0]          free,
+    input  logic                taken_valid,
+    input  logic [2:0]          taken,
     output logic                read_wanted,
     output logic [RA-1:0]       read_address,
-    input  logic                read_granted,
     input  logic [6*Word-1:0]   bank_data,
     output logic [9+RA+Word-1:0] words_TDATA,
     output logic                words_TVALID,
@@ -61,17 +64,24 @@ module column_sender #(
   logic [PW-1:0] count[3];
   assign collecting = state == Collect;
 
+  // The old window, latched at scan_done, so that the pair order below comes from registers.
   // `sending` counts the row pairs sent; `pair` is the one it stands for: the pairs before the
   // slice's run, those after it, then those of the run in order.
-  logic [31:0] sending, pair, pairs, pairs_before, pairs_after;
+  logic [31:0] rows_l, y_first_l, y_last_l, written_base_l;  // written_base: row_base - y_first
+  logic has_rays_l;
+  logic [31:0] pairs_l, run_start_l, after_end_l, after_start_l;
+  logic [31:0] pairs, pairs_before, pairs_after;
   assign pairs = (rows + 1) >> 1;
   assign pairs_before = old_has_rays ? old_y_first >> 1 : pairs;
   assign pairs_after = old_has_rays ? pairs - 1 - (old_y_last >> 1) : 0;
-  always_comb begin
-    if (sending < pairs_before) pair = sending;
-    else if (sending < pairs_before + pairs_after) pair = (old_y_last >> 1) + 1 + (sending - pairs_before);
-    else pair = pairs_before + (sending - pairs_before - pairs_after);
-  end
+  function automatic logic [31:0] pair_of(input logic [31:0] s, input logic [31:0] run_start,
+                                          input logic [31:0] after_end,
+                                          input logic [31:0] after_start);
+    if (s < run_start) pair_of = s;
+    else if (s < after_end) pair_of = after_start + (s - run_start);
+    else pair_of = run_start + (s - after_end);
+  endfunction
+  logic [31:0] sending, pair;
   logic [SA-1:0] base;  // the pair's first word
   assign base = SA'(pair) * thirds;
   // Per row of the pair: there, and final (outside the rows the slice composites, or written
@@ -81,65 +91,76 @@ module column_sender #(
   always_comb begin
     for (int p = 0; p < 2; p++) begin
       row[p] = 2 * pair + 32'(p);
-      row_ready[p] = row[p] < rows && (!old_has_rays || row[p] < old_y_first ||
-          row[p] > old_y_last || rows_written > old_row_base + (row[p] - old_y_first));
+      row_ready[p] = row[p] < rows_l && (!has_rays_l || row[p] < y_first_l ||
+          row[p] > y_last_l || rows_written > written_base_l + row[p]);
     end
   end
-  // Per row of the pair and part: the next listed column.
-  logic [PW-1:0] at[2][3];
-  logic [KW+7:0] entry[2][3];
+  // Per row of the pair and part (candidate c = 3 * row + part, the memory it is read from):
+  // the next listed column, its words left, and its bank address.
+  logic [PW-1:0] at[6], left[6];
+  logic [KW+7:0] entry[6];
+  logic [RA-1:0] address_of[6];
+  logic readable[6];
   always_comb begin
-    for (int p = 0; p < 2; p++) begin
-      entry[p][0] = part0[at[p][0][IW-1:0]];
-      entry[p][1] = part1[at[p][1][IW-1:0]];
-      entry[p][2] = part2[at[p][2][IW-1:0]];
+    for (int c = 0; c < 6; c++) begin
+      case (c % 3)
+        0: entry[c] = part0[at[c][IW-1:0]];
+        1: entry[c] = part1[at[c][IW-1:0]];
+        default: entry[c] = part2[at[c][IW-1:0]];
+      endcase
+      address_of[c] = {half, c >= 3, 2'(c % 3), base + SA'(entry[c][KW-1:0])};
+      readable[c] = row_ready[c / 3] && left[c] != '0 && free[c];
     end
   end
-  // A word of the pair left to send whose memory is free: its row's parity and part. Of those,
-  // the one with the most words left, so that the pair's last words are not all in one memory
-  // (the one the join may be reading).
-  logic pick_odd;
-  logic [1:0] pick;
-  logic pickable;
-  logic [PW-1:0] most_left, words_left;
+  // The candidate to read: of those readable, the one with the most words left (so that the
+  // pair's last words are not all in one memory, the one the join may be reading), the lowest
+  // first on a tie. Picked by a tree, and once per memory `taken` may name, so that the late
+  // `taken` only selects among finished picks. A candidate as a word: readable, words left,
+  // index.
+  localparam int CW = 1 + PW + 3;
+  function automatic logic [CW-1:0] better(input logic [CW-1:0] a, input logic [CW-1:0] b);
+    better = b[CW-1] && (!a[CW-1] || b[CW-2:3] > a[CW-2:3]) ? b : a;
+  endfunction
+  function automatic logic [CW-1:0] pick_without(input logic [6*CW-1:0] c, input int skip);
+    logic [CW-1:0] k[6];
+    for (int i = 0; i < 6; i++) begin
+      k[i] = c[i*CW+:CW];
+      if (i == skip) k[i][CW-1] = 1'b0;
+    end
+    pick_without = better(better(better(k[0], k[1]), better(k[2], k[3])), better(k[4], k[5]));
+  endfunction
+  logic [6*CW-1:0] candidates;
+  logic [CW-1:0] pick_free, pick_taken[6], picked_one;
   always_comb begin
-    pick_odd = 1'b0;
-    pick = 2'd0;
-    pickable = 1'b0;
-    most_left = '0;
-    for (int p = 0; p < 2; p++) begin
-      for (int m = 0; m < 3; m++) begin
-        words_left = count[m] - at[p][m];
-        if (row_ready[p] && words_left != '0 && free[3*p+m] && words_left > most_left) begin
-          pick_odd = p[0];
-          pick = 2'(m);
-          pickable = 1'b1;
-          most_left = words_left;
-        end
-      end
+    for (int c = 0; c < 6; c++) candidates[c*CW+:CW] = {readable[c], left[c], 3'(c)};
+    pick_free = pick_without(candidates, 6);
+    for (int m = 0; m < 6; m++) pick_taken[m] = pick_without(candidates, m);
+    picked_one = pick_free;
+    if (taken_valid) begin
+      for (int m = 0; m < 6; m++) if (taken == 3'(m)) picked_one = pick_taken[m];
     end
   end
-  logic [KW+7:0] picked;
-  assign picked = entry[pick_odd][pick];
-  assign read_address = {half, pick_odd, pick, base + SA'(picked[KW-1:0])};
+  logic [2:0] pick;
+  assign pick = picked_one[2:0];
+  logic [7:0] picked_to;  // the PE the picked column moves to
+  assign picked_to = entry[pick][KW+:8];
+  assign read_address = address_of[pick];
   logic [2:0] queued;
   logic read_valid;
-  assign read_wanted = state == Send && pickable && queued + 3'(read_valid) < 3'd3;
+  assign read_wanted = state == Send && picked_one[CW-1] && queued + 3'(read_valid) < 3'd3;
   logic reading;
-  assign reading = read_wanted && read_granted;
-  // This read is the pair's last: every other row and part is through (a row past the window's
-  // last has nothing to send).
-  logic pair_complete;
+  assign reading = read_wanted;
+  // Were candidate c read now, it would be the pair's last: every other row and part is through
+  // (a row past the window's last has nothing to send).
+  logic complete_if[6], pair_complete;
   always_comb begin
-    pair_complete = 1'b1;
-    for (int p = 0; p < 2; p++) begin
-      for (int m = 0; m < 3; m++) begin
-        if (row[p] < rows && (p[0] == pick_odd && 2'(m) == pick ? at[p][m] + PW'(1) != count[m] :
-                              at[p][m] != count[m])) begin
-          pair_complete = 1'b0;
-        end
+    for (int c = 0; c < 6; c++) begin
+      complete_if[c] = 1'b1;
+      for (int o = 0; o < 6; o++) begin
+        if (row[o / 3] < rows_l && left[o] != (o == c ? PW'(1) : PW'(0))) complete_if[c] = 1'b0;
       end
     end
+    pair_complete = complete_if[pick];
   end
 
   logic [2:0] memory;
@@ -148,8 +169,8 @@ module column_sender #(
   logic tag;
   always_ff @(posedge ap_clk) begin
     if (reading) begin
-      memory <= (read_address[SA+2] ? 3'd3 : 3'd0) + 3'(read_address[SA+:2]);
-      to <= picked[KW+:8];
+      memory <= pick;
+      to <= picked_to;
       address <= read_address;
       tag <= parity;
     end
@@ -193,17 +214,35 @@ module column_sender #(
           count[part] <= count[part] + PW'(1);
         end else if (scan_done) begin
           state <= count[0] == 0 && count[1] == 0 && count[2] == 0 ? Sent : Send;
-          for (int p = 0; p < 2; p++) for (int m = 0; m < 3; m++) at[p][m] <= '0;
+          for (int c = 0; c < 6; c++) begin
+            at[c] <= '0;
+            left[c] <= count[c%3];
+          end
           sending <= 0;
+          pair <= pair_of(0, pairs_before, pairs_before + pairs_after, (old_y_last >> 1) + 1);
+          rows_l <= rows;
+          y_first_l <= old_y_first;
+          y_last_l <= old_y_last;
+          written_base_l <= old_row_base - old_y_first;
+          has_rays_l <= old_has_rays;
+          pairs_l <= pairs;
+          run_start_l <= pairs_before;
+          after_end_l <= pairs_before + pairs_after;
+          after_start_l <= (old_y_last >> 1) + 1;
         end
         Send:
         if (reading) begin
           if (pair_complete) begin
-            for (int p = 0; p < 2; p++) for (int m = 0; m < 3; m++) at[p][m] <= '0;
+            for (int c = 0; c < 6; c++) begin
+              at[c] <= '0;
+              left[c] <= count[c%3];
+            end
             sending <= sending + 1;
-            if (sending + 1 == pairs) state <= Sent;
+            pair <= pair_of(sending + 1, run_start_l, after_end_l, after_start_l);
+            if (sending + 1 == pairs_l) state <= Sent;
           end else begin
-            at[pick_odd][pick] <= at[pick_odd][pick] + PW'(1);
+            at[pick] <= at[pick] + PW'(1);
+            left[pick] <= left[pick] - PW'(1);
           end
         end
         default: ;

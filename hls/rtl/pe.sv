@@ -350,7 +350,7 @@ module pe #(
   // the two senders' reads (0 leftwards, 1 rightwards) and the two arrivals (0 from the left)
   // (scalars, not arrays: the rightward sender's choice depends on the leftward one's)
   logic [RA-1:0] send_address_left, send_address_right, arrival_address_left, arrival_address_right;
-  logic send_wanted_left, send_wanted_right, granted_left, granted_right, from_left, from_right;
+  logic send_wanted_left, send_wanted_right, from_left, from_right;
   logic [5*F-1:0] arrival_data_left, arrival_data_right;
   assign single_address = buffer_select ? buffer_address : ray_head[RA+1:2];
   assign single_read = buffer_select || take_ray;
@@ -365,34 +365,27 @@ module pe #(
   logic [30*F-1:0] bank_data, bank_write_data;
   logic [24*F-1:0] lane_data;
   // The memories a sender may read this clock: those the others leave free, and for the
-  // rightward sender not the one the leftward sender reads.
-  logic [5:0] send_free_left, send_free_right;
+  // rightward sender not the one the leftward sender reads. A sender reads only a memory it was
+  // told is free, so a read it wants is granted.
+  logic [5:0] send_free;
   logic [2:0] join_memory, left_send_memory;
   assign join_memory = memory_of(single_address);
   assign left_send_memory = memory_of(send_address_left);
   always_comb begin
     for (int m = 0; m < 6; m++) begin
-      send_free_left[m] = !buffer_select && !lane_read && !(single_read && join_memory == 3'(m));
+      send_free[m] = !buffer_select && !lane_read && !(single_read && join_memory == 3'(m));
     end
   end
-  always_comb begin
-    for (int m = 0; m < 6; m++) begin
-      send_free_right[m] = send_free_left[m] && !(send_wanted_left && left_send_memory == 3'(m));
-    end
-  end
-  // Each sender reads a memory it was told is free (the rightward one not the leftward one's).
-  assign granted_left = send_free_left[memory_of(send_address_left)];
-  assign granted_right = send_free_right[memory_of(send_address_right)];
   always_comb begin
     for (int m = 0; m < 6; m++) begin
       bank_read_address[m*(SA+1)+:SA+1] = word_of(single_address);
       if (lane_read && !buffer_select) begin
         bank_read_address[m*(SA+1)+:SA+1] = lane_read_address[m*(SA+1)+:SA+1];
       end else if (!(single_read && memory_of(single_address) == 3'(m))) begin
-        if (send_wanted_right && granted_right && memory_of(send_address_right) == 3'(m)) begin
+        if (send_wanted_right && memory_of(send_address_right) == 3'(m)) begin
           bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address_right);
         end
-        if (send_wanted_left && granted_left && memory_of(send_address_left) == 3'(m)) begin
+        if (send_wanted_left && memory_of(send_address_left) == 3'(m)) begin
           bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address_left);
         end
       end
@@ -536,10 +529,11 @@ module pe #(
         .old_has_rays,
         .rows_written,
         .parity(next_parity),
-        .free(d == 0 ? send_free_left : send_free_right),
+        .free(send_free),
+        .taken_valid(d == 1 && send_wanted_left),
+        .taken(left_send_memory),
         .read_wanted(wanted),
         .read_address(address),
-        .read_granted(d == 0 ? granted_left : granted_right),
         .bank_data,
         .words_TDATA(own_word[d]),
         .words_TVALID(own_valid[d]),
