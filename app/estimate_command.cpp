@@ -26,7 +26,7 @@ using nlohmann::json;
 struct EstimateArgs {
   ModelOptions model;
   std::string volume_size = "256", view = "paper", eye, look_at, dram, dram_layout, liberty,
-              units = "all", out, csv, html, cache_dir;
+              sram_timing, units = "all", out, csv, html, cache_dir;
   std::vector<std::string> sweep;
   int pes = -1, slice_path = -1, dram_channels = 0, threads = 0;
   double clock_mhz = -1, fps = 30, fov = 0;
@@ -138,8 +138,14 @@ estimate::EstimateRequest base_request(const EstimateArgs& a) {
   if (!r.units.empty() && !std::ifstream(r.synthesis.liberty)) {
     throw InputError("--liberty '" + r.synthesis.liberty + "' cannot be read");
   }
+  r.synthesis.sram_timing =
+      a.sram_timing.empty() ? ERP_CONSTRAINTS_DIR "/sram_timing.lib" : a.sram_timing;
+  if (!r.units.empty() && !std::ifstream(r.synthesis.sram_timing)) {
+    throw InputError("--sram-timing '" + r.synthesis.sram_timing + "' cannot be read");
+  }
   r.synthesis.sdc = ERP_CONSTRAINTS_DIR "/estimate.sdc";
   r.synthesis.abc_script = ERP_CONSTRAINTS_DIR "/yosys/abc_map.abc";
+  r.synthesis.sram_map = ERP_CONSTRAINTS_DIR "/yosys/sram_timing_map.v";
   r.synthesis.cache_dir = a.cache_dir.empty() ? estimate::default_cache_dir() : a.cache_dir;
   r.sram_um2_per_bit = r.params.sram_um2_per_bit;
   r.sram_density_source = "constraints/pipeline.json sram_um2_per_bit";
@@ -353,6 +359,9 @@ void add_estimate_command(CLI::App& app) {
   cmd->add_option("--dram-channels", a->dram_channels, "DRAM channels (default constraints/)");
   cmd->add_option("--dram-layout", a->dram_layout, "linear or bricked");
   cmd->add_option("--liberty", a->liberty, "Standard-cell library (default osu018, 180 nm)");
+  cmd->add_option("--sram-timing", a->sram_timing,
+                  "The SRAM macros' pin timing, a liberty of the cells of "
+                  "constraints/sram_timing.lib (default: that file, 180 nm)");
   cmd->add_option("--units", a->units,
                   "RTL units to synthesise: all (the design's area and clock), none, or a list")
       ->capture_default_str();

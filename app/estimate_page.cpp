@@ -1,6 +1,9 @@
 #include "app/estimate_page.h"
 
+#include <algorithm>
+#include <map>
 #include <sstream>
+#include <vector>
 
 #include "app/html_parts.h"
 
@@ -23,6 +26,42 @@ const json& at(const json& r, const char* pointer) {
   static const json missing;
   const json::json_pointer p(pointer);
   return r.contains(p) ? r.at(p) : missing;
+}
+
+// Each unit synthesised, slowest first, with its slowest register-to-register paths: where
+// pipelining would raise the clock.
+std::string clock_table(const json& area) {
+  std::vector<std::pair<double, std::string>> order;
+  std::map<std::string, const json*> units;
+  for (const char* group : {"kernels", "units"}) {
+    if (!area.contains(group)) continue;
+    for (const auto& [name, u] : area[group].items()) {
+      order.emplace_back(u["fmax_mhz"].get<double>(), name);
+      units[name] = &u;
+    }
+  }
+  if (order.empty()) return "";
+  std::sort(order.begin(), order.end());
+  std::ostringstream h;
+  h << "<h2>Where the clock goes</h2>\n<table><tr><th>unit</th><th>fmax (MHz)</th><th>register "
+       "to register (MHz)</th><th style=\"text-align:left\">slowest register paths (ns, "
+       "cells)</th></tr>\n";
+  for (const auto& [fmax, name] : order) {
+    const json& u = *units[name];
+    h << "<tr><td style=\"text-align:left\">" << name << "</td><td>" << fixed(fmax, 0)
+      << "</td><td>" << or_dash(u["register_fmax_mhz"], 1, 0)
+      << "</td><td style=\"text-align:left\">";
+    int shown = 0;
+    for (const json& p : u.value("worst_paths", json::array())) {
+      if (shown++ == 3) break;
+      h << (shown > 1 ? "<br>" : "") << p["from"].get<std::string>() << " &rarr; "
+        << p["to"].get<std::string>() << " (" << fixed(p["ns"].get<double>(), 2) << ", "
+        << p["cells"].get<int>() << ")";
+    }
+    h << "</td></tr>\n";
+  }
+  h << "</table>\n";
+  return h.str();
 }
 
 }  // namespace
@@ -73,6 +112,7 @@ std::string estimate_page(const std::vector<json>& points, const json& plots) {
   if (at(r, "/clock/to_close").is_string()) {
     h << "<p>" << at(r, "/clock/to_close").get<std::string>() << "</p>\n";
   }
+  if (at(r, "/area").is_object()) h << clock_table(r["area"]);
 
   h << "<h2>On-chip memory</h2>\n<table><tr><th>structure</th><th>instances</th><th>bits "
        "each</th><th>Mbit total</th><th>high-water mark (bits)</th></tr>\n";

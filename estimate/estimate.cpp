@@ -211,6 +211,14 @@ std::map<std::string, long long> unit_parameters(const std::string& unit,
   return {};
 }
 
+json paths_json(const std::vector<TimingPath>& paths) {
+  json list = json::array();
+  for (const auto& p : paths) {
+    list.push_back({{"from", p.from}, {"to", p.to}, {"ns", p.ns}, {"cells", p.cells}});
+  }
+  return list;
+}
+
 json unit_json(const UnitResult& u) {
   return {{"cells", u.cells},
           {"flip_flops", u.flip_flops},
@@ -220,8 +228,11 @@ json unit_json(const UnitResult& u) {
           {"worst_slack_ns", u.worst_slack_ns},
           {"fmax_mhz", u.fmax_mhz},
           {"critical_endpoint", u.critical_endpoint},
+          {"critical_from", u.critical_from},
+          {"critical_to", u.critical_to},
           {"register_path_ns", u.register_path_ns},
           {"register_fmax_mhz", u.register_fmax_mhz},
+          {"worst_paths", paths_json(u.worst_paths)},
           {"synthesis_seconds", u.synthesis_seconds},
           {"cached", u.cached}};
 }
@@ -315,21 +326,24 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
                 {"critical_endpoint", s.critical_endpoint},
                 {"critical_path_ns", s.critical_path_ns},
                 {"scope",
-                 "register-to-register and port paths of the mapped logic; SRAM macro "
-                 "pins are not timed"}};
+                 "register-to-register and port paths of the mapped logic, an SRAM macro's "
+                 "pins timed as constraints/sram_timing.lib (or --sram-timing) models them"}};
   if (!slow_registers.empty()) {
     clock["register_fmax_mhz"] = results[slow_registers].register_fmax_mhz;
     clock["register_path_ns"] = results[slow_registers].register_path_ns;
     clock["register_critical_unit"] = slow_registers;
   }
+  clock["critical_from"] = s.critical_from;
+  clock["critical_to"] = s.critical_to;
   if (s.worst_slack_ns < 0) {
-    char advice[320];
+    const std::string path = "path from " + s.critical_from + " to " + s.critical_to;
+    char advice[640];
     std::snprintf(advice, sizeof advice,
-                  "%.0f MHz does not close: %s's path to %s takes %.2f ns against a %.2f ns "
-                  "period. Split that path over %d pipeline stages, or give a faster library "
-                  "with --liberty FILE.",
-                  d.clock_mhz, slowest.c_str(), s.critical_endpoint.c_str(), s.critical_path_ns,
-                  d.period_ns(), static_cast<int>(std::ceil(s.critical_path_ns / d.period_ns())));
+                  "%.0f MHz does not close: %s's %s takes %.2f ns against a %.2f ns period. "
+                  "Split that path over %d pipeline stages (area.*.worst_paths lists the next "
+                  "ones), or give a faster library with --liberty FILE.",
+                  d.clock_mhz, slowest.c_str(), path.c_str(), s.critical_path_ns, d.period_ns(),
+                  static_cast<int>(std::ceil(s.critical_path_ns / d.period_ns())));
     clock["to_close"] = advice;
   }
   if (!frame.is_null()) {

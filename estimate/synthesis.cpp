@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,8 +22,11 @@ namespace erp::estimate {
 namespace fs = std::filesystem;
 namespace {
 
+// The register-to-register paths a unit's report lists.
+constexpr std::size_t kWorstPaths = 8;
+
 // Bumped whenever the flow below changes what it produces, so old cache entries go unused.
-constexpr const char* kFlowVersion = "erp-estimate-flow-2";
+constexpr const char* kFlowVersion = "erp-estimate-flow-3";
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -92,10 +96,12 @@ void require_tool(const std::string& tool, const std::string& package) {
 // The Yosys flow: generic mapping as the kernels' netlists are made
 // (constraints/yosys/synth_memories.ys.in), then flip-flops and gates onto the library's cells,
 // ABC buffering and sizing them (constraints/yosys/abc_map.abc).
-// `stat` is taken with the memories still in; the timing netlist leaves them out, so paths
-// into and out of an SRAM macro's pins are not timed.
+// `stat` is taken with the memories still in as $mem cells (costed apart); the timing
+// netlist has each memory's pins as the SRAM timing cells instead
+// (constraints/yosys/sram_timing_map.v), so paths into and out of a macro are timed.
 std::string yosys_script(const UnitRequest& r, const std::string& package,
-                         const std::string& liberty, const std::string& abc_script) {
+                         const std::string& liberty, const std::string& abc_script,
+                         const std::string& sram_timing, const std::string& sram_map) {
   std::ostringstream s;
   s << "read_verilog -sv " << package;
   for (const std::string& f : r.sources) s << ' ' << f;
@@ -112,7 +118,8 @@ std::string yosys_script(const UnitRequest& r, const std::string& package,
     << "abc -script " << abc_script << " -liberty " << liberty << "\n"
     << "opt_clean\n"
     << "tee -q -o stat.txt stat -liberty " << liberty << "\n"
-    << "delete t:$mem_v2 t:$mem\n"
+    << "read_liberty -lib " << sram_timing << "\n"
+    << "techmap -map " << sram_map << " t:$mem_v2\n"
     << "write_verilog -noattr -noexpr timing.v\n";
   return s.str();
 }
@@ -161,8 +168,60 @@ std::string sdc_text(const std::string& sdc_template, double clock_mhz) {
   return header + sdc_template;
 }
 
+// What OpenSTA reports once the design and the SDC are in: the worst path of all, the worst
+// register to register (absent in a unit without registers), the worst negative slack. Then
+// "erp_worst FROM TO" for the worst path of all, and one "erp_path FROM TO NS CELLS" line per
+// register endpoint, slowest first. A register is named by the net its Q drives (the RTL
+// register's name, a bit of it), an SRAM timing cell by its own name, a port by its name.
+constexpr const char* kTimingScript = R"(report_checks -path_delay max -digits 3 -format end
+report_checks -from [all_registers -clock_pins] -to [all_registers -data_pins] -path_delay max -digits 3 -format end
+report_wns -digits 3
+proc erp_register {pin} {
+  set cell [get_full_name [get_cells -of_objects $pin]]
+  set q [get_pins -quiet $cell/Q]
+  if {$q == ""} { return $cell }
+  return [get_full_name [get_nets -of_objects $q]]
+}
+proc erp_ends {pins} {
+  set first [lindex $pins end]
+  if {[get_full_name $first] == $::clock_port} {
+    set from [erp_register [lindex $pins end-1]]
+  } else {
+    set from [get_full_name $first]
+  }
+  set last [lindex $pins 0]
+  if {[$last is_top_level_port]} { set to [get_full_name $last] } else { set to [erp_register $last] }
+  return "$from $to"
+}
+foreach end [find_timing_paths -path_delay max -group_count 1 -endpoint_count 1] {
+  puts "erp_worst [erp_ends [[$end path] pins]]"
+}
+foreach end [find_timing_paths -from [all_registers -clock_pins] -to [all_registers -data_pins] -path_delay max -group_count 4000 -endpoint_count 1 -sort_by_slack] {
+  set pins [[$end path] pins]
+  puts "erp_path [erp_ends $pins] [format %.3f [expr {[$end data_arrival_time] * 1e9}]] [expr {([llength $pins] - 4) / 2}]"
+}
+)";
+
+// An SRAM timing cell's name (constraints/yosys/sram_timing_map.v) as its memory's:
+// "bank.write_port[0].data[3].pin" -> "bank (SRAM)".
+std::string memory_of(const std::string& name) {
+  for (const char* port : {".write_port[", ".read_port["}) {
+    const std::size_t at = name.find(port);
+    if (at != std::string::npos) return name.substr(0, at) + " (SRAM)";
+  }
+  return name;
+}
+
+// A register's name without its bit: "a.b[3]" -> "a.b".
+std::string register_of(const std::string& bit) {
+  const std::string name = memory_of(bit);
+  if (name.empty() || name.back() != ']') return name;
+  const std::size_t open = name.rfind('[');
+  return open == std::string::npos ? name : name.substr(0, open);
+}
+
 // OpenSTA's "report_checks -format end" lines: every path, then register to register only
-// (absent in a unit without registers), and report_wns.
+// (absent in a unit without registers), and report_wns; then the erp_path lines.
 void parse_timing(const std::string& log, double period_ns, UnitResult& r) {
   // An end line: "ENDPOINT (CELL or direction) REQUIRED ACTUAL SLACK (MET|VIOLATED)".
   struct End {
@@ -176,8 +235,18 @@ void parse_timing(const std::string& log, double period_ns, UnitResult& r) {
   for (std::string line; std::getline(lines, line);) {
     const std::vector<std::string> w = words_of(line);
     double required = 0, actual = 0, slack = 0;
-    if (w.size() >= 5 && w[1].front() == '(' && w[1].back() == ')' && is_number(w[2], required) &&
-        is_number(w[3], actual) && is_number(w[4], slack)) {
+    if (w.size() == 3 && w[0] == "erp_worst") {
+      r.critical_from = register_of(w[1]);
+      r.critical_to = register_of(w[2]);
+    } else if (w.size() == 5 && w[0] == "erp_path" && is_number(w[3], actual) &&
+               is_number(w[4], required)) {
+      TimingPath path{register_of(w[1]), register_of(w[2]), actual, static_cast<int>(required)};
+      const bool seen = std::any_of(r.worst_paths.begin(), r.worst_paths.end(), [&](auto& q) {
+        return q.from == path.from && q.to == path.to;
+      });
+      if (!seen && r.worst_paths.size() < kWorstPaths) r.worst_paths.push_back(path);
+    } else if (w.size() >= 5 && w[1].front() == '(' && w[1].back() == ')' &&
+               is_number(w[2], required) && is_number(w[3], actual) && is_number(w[4], slack)) {
       ends.push_back({w[0], actual, slack});
     } else if (w.size() == 2 && w[0] == "wns" && is_number(w[1], wns)) {
       have_wns = true;
@@ -201,11 +270,12 @@ void parse_timing(const std::string& log, double period_ns, UnitResult& r) {
 
 // OpenSTA's Verilog reader takes one name per net bit and no concatenations, and the top under
 // its own name (chparam renames it): Yosys rewrites its netlist so, once per synthesis.
-fs::path timing_netlist(const fs::path& dir, const std::string& top, const std::string& liberty) {
+fs::path timing_netlist(const fs::path& dir, const std::string& top, const SynthesisSetup& setup) {
   const fs::path out = dir / "sta_netlist.v";
   if (fs::exists(out)) return out;
   std::ostringstream s;
-  s << "read_liberty -lib " << liberty << "\nread_verilog timing.v\nhierarchy -auto-top\n"
+  s << "read_liberty -lib " << setup.liberty << "\nread_liberty -lib " << setup.sram_timing
+    << "\nread_verilog timing.v\nhierarchy -auto-top\n"
     << "rename -top " << top << "\nsplitnets -ports\nsplitnets\nopt_clean -purge\n"
     << "write_verilog -noattr -noexpr sta_netlist.partial.v\n";
   write_text(dir / "sta_netlist.ys", s.str());
@@ -246,8 +316,9 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
   const std::string liberty_text = read_text(setup.liberty);
   // The key covers everything the netlist depends on; the liberty by content, not by path.
   std::uint64_t key = hash_text(kFlowVersion, 1469598103934665603ull);
-  key = hash_text(yosys_script(request, "pkg", "lib", "abc"), key);
+  key = hash_text(yosys_script(request, "pkg", "lib", "abc", "sram", "map"), key);
   key = hash_text(read_text(setup.abc_script), key);
+  key = hash_text(read_text(setup.sram_map), key);
   key = hash_text(package, key);
   for (const std::string& f : request.sources) key = hash_text(read_text(f), key);
   key = hash_text(liberty_text, key);
@@ -272,8 +343,9 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
                      " (once: cached for next time; --units none skips area and clock)");
     }
     write_text(dir / "erp_formats_pkg.sv", package);
-    write_text(dir / "synth.ys", yosys_script(request, (dir / "erp_formats_pkg.sv").string(),
-                                              setup.liberty, setup.abc_script));
+    write_text(dir / "synth.ys",
+               yosys_script(request, (dir / "erp_formats_pkg.sv").string(), setup.liberty,
+                            setup.abc_script, setup.sram_timing, setup.sram_map));
     const auto start = std::chrono::steady_clock::now();
     const fs::path log = dir / "yosys.log";
     // Yosys writes stat.txt and timing.v into its working folder.
@@ -290,10 +362,12 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
   if (result.cells < 0) throw InputError("cannot read Yosys' statistics in " + stat_path.string());
 
   // Timing, per clock: cheap next to the synthesis, cached beside it all the same.
-  const fs::path sta_netlist = timing_netlist(dir, request.top, setup.liberty);
+  const fs::path sta_netlist = timing_netlist(dir, request.top, setup);
   const double period_ns = 1e3 / request.clock_mhz;
   const std::string sdc = sdc_text(read_text(setup.sdc), request.clock_mhz);
-  const std::string timing_key = hex(hash_text(sdc, key));
+  // The SRAM model only times the netlist: a new one reruns OpenSTA, not Yosys.
+  const std::string timing_key =
+      hex(hash_text(read_text(setup.sram_timing), hash_text(kTimingScript, hash_text(sdc, key))));
   const fs::path sta_log = dir / ("sta-" + timing_key + ".log");
   if (!fs::exists(sta_log)) {
     require_tool("sta", "opensta");
@@ -301,12 +375,10 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
     const fs::path tcl_path = dir / ("sta-" + timing_key + ".tcl");
     write_text(sdc_path, sdc);
     std::ostringstream tcl;
-    tcl << "read_liberty " << setup.liberty << "\nread_verilog " << sta_netlist.string()
-        << "\nlink_design " << request.top << "\nsource " << sdc_path.string()
-        << "\nreport_checks -path_delay max -digits 3 -format end\n"
-        << "report_checks -from [all_registers -clock_pins] -to [all_registers -data_pins] "
-           "-path_delay max -digits 3 -format end\n"
-        << "report_wns -digits 3\n";
+    tcl << "read_liberty " << setup.liberty << "\nread_liberty " << setup.sram_timing
+        << "\nread_verilog " << sta_netlist.string() << "\nlink_design " << request.top
+        << "\nsource " << sdc_path.string() << "\n"
+        << kTimingScript;
     write_text(tcl_path, tcl.str());
     const fs::path partial = dir / ("sta-" + timing_key + ".partial");
     if (!run_tool({"sta", "-no_splash", "-exit", tcl_path.string()}, partial) ||

@@ -1,7 +1,8 @@
 #pragma once
 // Logic area and timing of one RTL unit in a standard-cell library: Yosys maps the unit
-// (memories kept as $mem cells, i.e. SRAM macros costed apart), OpenSTA times the netlist
-// against constraints/estimate.sdc. Results are cached under a content hash of the flow, the
+// (memories kept as $mem cells, i.e. SRAM macros costed apart, and timed by their pins'
+// model in constraints/sram_timing.lib), OpenSTA times the netlist against
+// constraints/estimate.sdc. Results are cached under a content hash of the flow, the
 // sources, the formats, the parameters and the liberty file, so a repeated estimate reads them
 // back in milliseconds.
 
@@ -15,10 +16,12 @@
 namespace erp::estimate {
 
 struct SynthesisSetup {
-  std::string liberty;     // a .lib file
-  std::string sdc;         // the SDC template (constraints/estimate.sdc)
-  std::string abc_script;  // constraints/yosys/abc_map.abc
-  std::string cache_dir;   // created when missing
+  std::string liberty;      // a .lib file
+  std::string sdc;          // the SDC template (constraints/estimate.sdc)
+  std::string abc_script;   // constraints/yosys/abc_map.abc
+  std::string sram_timing;  // the SRAM macros' pin timing (constraints/sram_timing.lib)
+  std::string sram_map;     // constraints/yosys/sram_timing_map.v
+  std::string cache_dir;    // created when missing
   std::function<void(const std::string& line)> progress;  // one line per first synthesis
 };
 
@@ -30,13 +33,24 @@ struct UnitRequest {
   double clock_mhz = 200;
 };
 
+// A register-to-register path, by the registers' RTL names (a memory's pins as the memory).
+struct TimingPath {
+  std::string from, to;
+  double ns = 0;
+  int cells = 0;  // logic between the two
+};
+
 struct UnitResult {
   long long cells = 0, flip_flops = 0, memories = 0;  // memories: $mem cells left as macros
   double logic_um2 = 0;
   // Every constrained path (ports included), and register to register alone (0: no registers).
   double worst_slack_ns = 0, critical_path_ns = 0, fmax_mhz = 0;
   double register_path_ns = 0, register_fmax_mhz = 0;
-  std::string critical_endpoint;
+  std::string critical_endpoint;           // the netlist's pin
+  std::string critical_from, critical_to;  // the worst path's ends: registers, SRAMs or ports
+  // The slowest register-to-register paths, one per pair of registers (bits aside), slowest
+  // first: where pipelining would raise fmax.
+  std::vector<TimingPath> worst_paths;
   bool cached = false;           // the synthesis came from the cache
   double synthesis_seconds = 0;  // of the run that made it
 };

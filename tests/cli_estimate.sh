@@ -122,6 +122,17 @@ run_ok "compositor at the default widths" "$erp" estimate --volume-size 32 --pes
     'BEGIN { exit !(c > 1000 && f > 100) }'
   same "200 MHz does not close in osu018" "$(json "$work/wide.json" clock.closes)" false
   check "the report says what would close it" grep -q "faster library" "$work/wide.json"
+  # The slowest paths are named by RTL registers the compositor has.
+  check "the advice names the path's registers" python3 -c "
+import json, sys; c = json.load(open('$work/wide.json'))['clock']
+sys.exit(not ('path from ' + c['critical_from'] + ' to ' + c['critical_to']) in c['to_close'])"
+  check "every listed path runs between registers of compositor.sv" python3 -c "
+import json, re, sys
+paths = json.load(open('$work/wide.json'))['area']['kernels']['compositor']['worst_paths']
+rtl = open('$here/../hls/rtl/compositor.sv').read()
+names = {re.split(r'[\[.]', p[e])[0] for p in paths for e in ('from', 'to')}
+print(sorted(names))
+sys.exit(len(paths) < 3 or any(re.search(r'\b' + n + r'\b', rtl) is None for n in names))"
   same "SRAM area: memory bits times the density" "$(python3 -c "
 import json; r = json.load(open('$work/wide.json'))
 bits = sum(m['bits_total'] for m in r['memory'].values())
@@ -136,6 +147,22 @@ if run_ok "again, from the cache, at 50 MHz" "$erp" estimate --volume-size 32 --
   check "fmax the same at either clock (within 1%)" awk \
     -v a="$(json "$work/slow.json" clock.fmax_mhz)" -v b="$(json "$work/wide.json" clock.fmax_mhz)" \
     'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a > 50 && a < 200 && d <= 0.01 * b) }'
+fi
+
+# The sampler's bank is a memory: its pins are timed by constraints/sram_timing.lib, so an SRAM
+# 2 ns slower to read (--sram-timing) lengthens the sampler's critical path, through the bank,
+# by 2 ns, and reruns only OpenSTA.
+sed 's/values ("2.5")/values ("4.5")/' "$here/../constraints/sram_timing.lib" > "$work/slow_sram.lib"
+if run_ok "sampler" "$erp" estimate --volume-size 64 --pes 2 --units sampler --cache-dir "$cache" \
+  --out "$work/sampler.json" &&
+  run_ok "sampler with a slower SRAM" "$erp" estimate --volume-size 64 --pes 2 --units sampler \
+    --cache-dir "$cache" --sram-timing "$work/slow_sram.lib" --out "$work/sampler_slow.json"; then
+  check "sampler: one memory, left a macro" test "$(json "$work/sampler.json" area.kernels.sampler.memories)" -ge 1
+  same "the slower SRAM reuses the synthesis" "$(json "$work/sampler_slow.json" area.kernels.sampler.cached)" true
+  check "a 2 ns slower SRAM read, a 2 ns longer critical path" awk \
+    -v a="$(json "$work/sampler.json" clock.critical_path_ns)" \
+    -v b="$(json "$work/sampler_slow.json" clock.critical_path_ns)" \
+    'BEGIN { d = b - a; print a, b; exit !(d > 1.95 && d < 2.05) }'
 fi
 
 # --- a sweep -----------------------------------------------------------------------------------
@@ -164,8 +191,8 @@ fi
 
 # --- the summary page ---------------------------------------------------------------------------
 P="$work/page"
-if run_ok "page of a four-point sweep" "$erp" estimate --volume-size 32 --units none \
-  --sweep volume=32,48 pes=1,2 --out "$work/page.json" --html "$P"; then
+if run_ok "page of a four-point sweep" "$erp" estimate --volume-size 32 --units compositor \
+  --cache-dir "$cache" --sweep volume=32,48 pes=1,2 --out "$work/page.json" --html "$P"; then
   check "index.html written, no partial folder left" bash -c "test -s '$P/index.html' && ! test -e '$P.partial'"
   check "every file the page names exists; the P and volume plots and the comparison are there" python3 -c "
 import os, re, sys
@@ -179,6 +206,7 @@ for plot in ('fps_vs_pes.png', 'memory_vs_volume.png', 'dram_vs_fps.png'):
 with open(os.path.join(sys.argv[1], 'fps_vs_pes.png'), 'rb') as f:
     assert f.read(8) == b'\x89PNG\r\n\x1a\n'
 assert 'VolumePro 500' in page and 'EM-Cube' in page
+assert 'Where the clock goes' in page and re.search(r's1_product(\\[\\d+\\])* &rarr;', page)
 assert page.count('<tr>') >= 4 + 1 + 15 + 8, page.count('<tr>')
 " "$P"
   page_screenshot "estimate page" "$P/index.html"
@@ -200,5 +228,7 @@ o="--units none --out $work/out/e.json"
   expect_error "half an explicit view" "eye" estimate --eye 1,2,3 $o
   expect_error "missing liberty" "liberty" estimate --units compositor --liberty /nonexistent.lib \
     --out "$work/out/e.json"
+  expect_error "missing SRAM timing" "sram-timing" estimate --units compositor \
+    --sram-timing /nonexistent.lib --out "$work/out/e.json"
 }
 finish
