@@ -17,7 +17,7 @@ near() { check "$1: $2 within 2% of $3" awk -v g="$2" -v w="$3" 'BEGIN { d = g -
 expected=(
   "ray_stepper 3662 292"
   "sampler 13135 313"
-  "shader 173578 14078"
+  "shader 175290 14897"
   "compositor 7534 202"
   "resampler 2957 134"
   "gradient_unit 316 43"

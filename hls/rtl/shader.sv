@@ -87,24 +87,45 @@ module shader (
     end
   end
 
-  // ---------------------------------------------------------------- stage 2: length^2 and N.L
+  // ---------------------------------------------------------------- stage 2: the products
+  // (a stage of their own: multiplies and the sums behind them do not fit one clock)
+  logic p2_valid;
+  logic [63:0] p2_entry;
+  logic signed [63:0] p2_square[3], p2_lit[3];
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) p2_valid <= 1'b0;
+    else if (advance) p2_valid <= s1_valid;
+  end
+  always_ff @(posedge ap_clk) begin
+    if (advance) begin
+      p2_entry <= s1_entry;
+      p2_square[0] <= s1_g[0] * s1_g[0];
+      p2_square[1] <= s1_g[1] * s1_g[1];
+      p2_square[2] <= s1_g[2] * s1_g[2];
+      p2_lit[0] <= s1_g[0] * 64'(light_x);
+      p2_lit[1] <= s1_g[1] * 64'(light_y);
+      p2_lit[2] <= s1_g[2] * 64'(light_z);
+    end
+  end
+
+  // ---------------------------------------------------------------- stage 3: length^2 and N.L
   logic s2_valid;
   logic [63:0] s2_entry, s2_length2, s2_dot;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) s2_valid <= 1'b0;
-    else if (advance) s2_valid <= s1_valid;
+    else if (advance) s2_valid <= p2_valid;
   end
   always_ff @(posedge ap_clk) begin
     if (advance) begin
       logic signed [63:0] dot;
-      s2_entry <= s1_entry;
-      s2_length2 <= 64'(s1_g[0] * s1_g[0]) + 64'(s1_g[1] * s1_g[1]) + 64'(s1_g[2] * s1_g[2]);
-      dot = s1_g[0] * 64'(light_x) + s1_g[1] * 64'(light_y) + s1_g[2] * 64'(light_z);
+      s2_entry <= p2_entry;
+      s2_length2 <= 64'(p2_square[0]) + 64'(p2_square[1]) + 64'(p2_square[2]);
+      dot = p2_lit[0] + p2_lit[1] + p2_lit[2];
       s2_dot <= dot < 0 ? 64'(-dot) : 64'(dot);
     end
   end
 
-  // ---------------------------------------------------------------- stage 3: even normalising shift
+  // ---------------------------------------------------------------- stage 4: even normalising shift
   logic [6:0] top;
   always_comb begin
     top = 0;
@@ -165,27 +186,44 @@ module shader (
   logic [79:0] ds_s_div[Quotient+1];
   /* verilator lint_on UNUSEDSIGNAL */
   logic [N+1:0] ds_n_q[Quotient+1], ds_s_q[Quotient+1];
+  // The shifts first, a stage of their own; then the operands.
+  logic dp_valid, dp_zero;
+  logic [63:0] dp_entry, dp_root;
+  logic [79:0] dp_dot, dp_reference, dp_strength_num;
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) dp_valid <= 1'b0;
+    else if (advance) dp_valid <= rs_valid[Roots];
+  end
   always_ff @(posedge ap_clk) begin
     if (advance) begin
-      logic [79:0] numerator, denominator, reference, strength_num;
-      numerator = (80'(rs_dot[Roots]) << rs_half_shift[Roots]) * 80'(NMax);
-      denominator = 80'(rs_root[Roots]) << LightFrac;
+      logic [79:0] reference;
       reference = 80'(fade_length) << rs_half_shift[Roots];
-      strength_num = (80'(rs_root[Roots]) << N) + (reference >> 1);
-      ds_entry[0] <= rs_entry[Roots];
-      ds_zero[0] <= rs_zero[Roots];
-      ds_n_rem[0] <= numerator + (denominator >> 1);
+      dp_entry <= rs_entry[Roots];
+      dp_zero <= rs_zero[Roots];
+      dp_root <= rs_root[Roots];
+      dp_dot <= 80'(rs_dot[Roots]) << rs_half_shift[Roots];
+      dp_reference <= reference;
+      dp_strength_num <= (80'(rs_root[Roots]) << N) + (reference >> 1);
+    end
+  end
+  always_ff @(posedge ap_clk) begin
+    if (advance) begin
+      logic [79:0] denominator;
+      denominator = 80'(dp_root) << LightFrac;
+      ds_entry[0] <= dp_entry;
+      ds_zero[0] <= dp_zero;
+      ds_n_rem[0] <= dp_dot * 80'(NMax) + (denominator >> 1);
       ds_n_div[0] <= denominator;
       ds_n_q[0] <= '0;
-      ds_s_rem[0] <= strength_num;
-      ds_s_div[0] <= reference;
+      ds_s_rem[0] <= dp_strength_num;
+      ds_s_div[0] <= dp_reference;
       ds_s_q[0] <= '0;
-      ds_s_full[0] <= (strength_num >> (N + 1)) >= reference;
+      ds_s_full[0] <= (dp_strength_num >> (N + 1)) >= dp_reference;
     end
   end
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) ds_valid <= '0;
-    else if (advance) ds_valid <= {ds_valid[Quotient-1:0], rs_valid[Roots]};
+    else if (advance) ds_valid <= {ds_valid[Quotient-1:0], dp_valid};
   end
   for (genvar j = 0; j < Quotient; j++) begin : g_divide
     localparam int Bit = Quotient - 1 - j;
