@@ -365,7 +365,8 @@ void add_estimate_command(CLI::App& app) {
   cmd->add_option("--units", a->units,
                   "RTL units to synthesise: all (the design's area and clock), none, or a list")
       ->capture_default_str();
-  cmd->add_option("--view", a->view, "paper, or worst-case (an orbit and the eyes beyond +-y)")
+  cmd->add_option("--view", a->view,
+                  "paper, or worst-case (an orbit, the eyes beyond +-y and the 8 corners)")
       ->capture_default_str();
   cmd->add_option("--eye", a->eye, "An explicit view's eye X,Y,Z (voxels)");
   cmd->add_option("--look-at", a->look_at, "An explicit view's look-at point X,Y,Z");

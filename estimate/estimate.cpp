@@ -32,7 +32,9 @@ ViewSpec paper_view_of(const std::array<int, 3>& v) {
 }
 
 // The views --view worst-case takes the worst of: an orbit round the up axis (every 45
-// degrees: the four side faces and the diagonals between them) and the eyes beyond -y and +y.
+// degrees: the four side faces and the diagonals between them), the eyes beyond -y and +y, and
+// the eyes beyond the eight corners (on the diagonals, as far beyond the corner as the face
+// eyes are beyond their faces): they see the widest ray windows.
 struct ViewRun {
   ViewSpec view;
   int orbit = 1;
@@ -46,6 +48,16 @@ std::vector<ViewRun> views_of(const EstimateRequest& r) {
     ViewSpec v = paper;
     v.eye = {v.look_at.x, side * r.volume[1], v.look_at.z};
     v.up = {0, 0, 1};
+    runs.push_back({v, 1});
+  }
+  const double beyond = 0.5 + 0.25 / std::sqrt(3.0);
+  for (int corner = 0; corner < 8; ++corner) {
+    ViewSpec v = paper;
+    const double c[3] = {v.look_at.x, v.look_at.y, v.look_at.z};
+    double e[3];
+    for (int a = 0; a < 3; ++a) e[a] = c[a] + ((corner >> a) & 1 ? 1 : -1) * beyond * r.volume[a];
+    v.eye = {e[0], e[1], e[2]};
+    v.up = {0, 1, 0};
     runs.push_back({v, 1});
   }
   return runs;

@@ -5,8 +5,7 @@
 #   an hbm2 channel), and --check-sim finds the checker phantom's cycles equal to the
 #   estimate's empty volume's;
 # - every capacity holds its high-water mark on the paper view and the worst case, and the
-#   worst case fills every structure but the compositing buffer and the stage FIFOs at least
-#   half;
+#   worst case fills every structure at least half;
 # - the compositor's area grows with the widths (alpha_bits=8,accum_bits=10 is smaller), a
 #   repeated estimate reads the synthesis back from the cache, and 200 MHz does not close in
 #   osu018 where 50 MHz does;
@@ -78,7 +77,7 @@ if run_ok "2048^3: memory only" "$erp" estimate --volume-size 2048 --pes 16 --un
 fi
 
 # --- capacities against high-water marks -------------------------------------------------------
-capacity_check() {  # FILE MODE: every capacity holds its mark; MODE half: the listed ones >= 1/2
+capacity_check() {  # FILE MODE: every capacity holds its mark; MODE half: each also >= 1/2
   python3 - "$1" "$2" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -86,11 +85,8 @@ bad = []
 for name, m in r["memory"].items():
     if m["high_water_bits"] > m["bits_each"]:
         bad.append(f"{name} {m['high_water_bits']} > {m['bits_each']}")
-    # The compositing buffer (sized for 2.5 rays a voxel along each axis) and the stage FIFOs
-    # (a full lane of bursts) reach about a half and a third on these views.
-    if sys.argv[2] == "half" and name not in ("compositing_buffer", "stage_fifos"):
-        if 2 * m["high_water_bits"] < m["bits_each"]:
-            bad.append(f"{name} {m['high_water_bits']} below half of {m['bits_each']}")
+    if sys.argv[2] == "half" and 2 * m["high_water_bits"] < m["bits_each"]:
+        bad.append(f"{name} {m['high_water_bits']} below half of {m['bits_each']}")
 if bad:
     print("; ".join(bad))
 sys.exit(1 if bad else 0)
@@ -100,7 +96,7 @@ run_ok "paper view" "$erp" estimate --volume-size 64 --pes 4 --units none --out 
   check "paper view: capacities hold the high-water marks" capacity_check "$work/paper.json" all
 run_ok "worst case" "$erp" estimate --volume-size 64 --pes 4 --units none --view worst-case \
   --out "$work/worst.json" && {
-  check "worst case: capacities hold the marks, all but two structures at least half" \
+  check "worst case: capacities hold the marks, every structure at least half full" \
     capacity_check "$work/worst.json" half
   check "worst case: at least the paper view's cycles" test "$(json "$work/worst.json" frame.cycles)" \
     -ge "$(json "$work/paper.json" frame.cycles)"

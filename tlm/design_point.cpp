@@ -104,10 +104,14 @@ std::map<std::string, Capacity> capacities(const DesignPoint& d) {
   c["compositing_buffer"] = {P, 2 * bank_rays * ray_slot};
   // Three source rows of a lane's columns and their two x neighbours.
   c["resampler_line_buffers"] = {P, 3 * (lane_columns + 2) * ray_slot};
-  // Three FIFOs per PE (stepper -> sampler -> shader -> compositor), fifo_depth scanline
-  // bursts of a PE's share of a row; the widest beat carries a sample and its gradient.
-  const long long beat = std::max<long long>(d.voxel_bits() + 3LL * 32, d.ray_bits()) + 32;
-  c["stage_fifos"] = {3 * P, static_cast<long long>(d.fifo_depth) * lane_columns * beat};
+  // The FIFOs between a PE's stages, fifo_depth scanline bursts of a PE's share of a row each,
+  // with the beats the PE's FIFOs carry: the ray's two positions (stepper -> sampler); a sample
+  // and its gradient (sampler -> shader); a colour and the transparency flag (shader ->
+  // compositor).
+  const long long burst_beats = static_cast<long long>(d.fifo_depth) * lane_columns;
+  c["row_fifos"] = {P, burst_beats * kRowBeatBits};
+  c["sample_fifos"] = {P, burst_beats * d.sample_beat_bits()};
+  c["colour_fifos"] = {P, burst_beats * d.colour_beat_bits()};
   c["shader_tables"] = {
       P, (1LL << d.formats.voxel_bits) * (3LL * d.formats.colour_bits + d.formats.alpha_bits) +
              (1LL << d.formats.normal_bits) * 2LL * d.formats.reflectance_bits};

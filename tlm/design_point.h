@@ -29,7 +29,7 @@ struct DramTiming {
 
 struct StageTiming {
   int ii = 1;
-  int distributor = 2, gradient = 3, stepper = 2, sampler = 5, shader = 51, test = 1,
+  int distributor = 2, gradient = 3, stepper = 2, sampler = 5, shader = 53, test = 1,
       compositor = 2, resampler = 2, sequencer = 1, lane_turn = 5;
 };
 
@@ -56,7 +56,16 @@ struct DesignPoint {
   int opacity_bits() const { return formats.accum_bits; }       // front to back: in front
   int dram_voxel_bytes() const { return (formats.voxel_bits + 7) / 8; }
   int ray_bytes() const { return (ray_bits() + 7) / 8; }
+  // The beats of the FIFOs between a PE's stages (besides the row FIFO's kRowBeatBits): a
+  // sample and its gradient; a colour and the transparency flag.
+  int sample_beat_bits() const {
+    return voxel_bits() + 3 * (gradient_bits() + formats.gradient_frac_bits);
+  }
+  int colour_beat_bits() const { return ray_bits() + 1; }
 };
+
+// A row FIFO beat: the ray's two positions.
+constexpr int kRowBeatBits = 64;
 
 // Builds the design point of `params` for a volume; `pes` and `slice_path` (0: from params,
 // W 0 means P) and the rest as given. Throws InputError for values out of range.
@@ -71,7 +80,8 @@ struct Capacity {
 
 // Every on-chip structure's capacity for a design point (rule 5), by name: column_banks,
 // neighbour_columns, gradient_planes, neighbour_gradients, compositing_buffer,
-// resampler_line_buffers, stage_fifos, shader_tables, slab_buffer (bricked only).
+// resampler_line_buffers, row_fifos, sample_fifos, colour_fifos, shader_tables, slab_buffer
+// (bricked only).
 std::map<std::string, Capacity> capacities(const DesignPoint& d);
 
 // The largest ray window per axis the compositing buffer is sized for, for an axis of n voxels.

@@ -15,23 +15,20 @@ Pe::Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ri
       sequencer_(sequencer),
       combine_barrier_(combine_barrier),
       period_(design.period_ns(), sc_core::SC_NS),
-      // A scanline beat: the ray's two positions; a sample and its gradient; a colour and the
-      // transparency flag.
       rows_("rows", design.fifo_depth,
-            [this](const RowBurst& b) {
-              return b.end ? 0 : static_cast<long long>(b.plan->own.size()) * 64;
+            [](const RowBurst& b) {
+              return b.end ? 0 : static_cast<long long>(b.plan->own.size()) * kRowBeatBits;
             }),
       samples_("samples", design.fifo_depth,
                [this](const SampleBurst& b) {
-                 return static_cast<long long>(b.samples.size()) *
-                        (design_.voxel_bits() + (b.gradients.empty()
-                                                     ? 0
-                                                     : 3LL * (design_.gradient_bits() +
-                                                              design_.formats.gradient_frac_bits)));
+                 // Unshaded, the beat carries no gradient.
+                 const long long beat =
+                     b.gradients.empty() ? design_.voxel_bits() : design_.sample_beat_bits();
+                 return static_cast<long long>(b.samples.size()) * beat;
                }),
       colours_("colours", design.fifo_depth,
                [this](const ColourBurst& b) {
-                 return static_cast<long long>(b.colours.size()) * (design_.ray_bits() + 1);
+                 return static_cast<long long>(b.colours.size()) * design_.colour_beat_bits();
                }),
       plans_("plans", 4) {
   SC_THREAD(load_thread);

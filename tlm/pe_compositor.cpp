@@ -459,8 +459,9 @@ void Pe::compositor_thread() {
     }
     advance_to(qk, end);
     counters_.done = end;
-    note_high_water("stage_fifos", std::max({rows_.high_water_bits(), samples_.high_water_bits(),
-                                             colours_.high_water_bits()}));
+    note_high_water("row_fifos", rows_.high_water_bits());
+    note_high_water("sample_fifos", samples_.high_water_bits());
+    note_high_water("colour_fifos", colours_.high_water_bits());
     done_.publish(0, end);
     qk.sync();
   }
