@@ -8,7 +8,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev libdeflate-dev libpng-dev libhwy-dev
   libsystemc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  verilator yosys opensta qflow-tech-osu018
+  verilator yosys opensta qflow-tech-osu018 qflow-tech-osu035
   clang libfuzzer-14-dev python3 python3-matplotlib chromium
   mricron-data fonts-dejavu-core
 )

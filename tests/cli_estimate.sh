@@ -7,8 +7,8 @@
 # - every capacity holds its high-water mark on the paper view and the worst case, and the
 #   worst case fills every structure at least half;
 # - the compositor's area grows with the widths (alpha_bits=8,accum_bits=10 is smaller), a
-#   repeated estimate reads the synthesis back from the cache, and 200 MHz does not close in
-#   osu018 where 50 MHz does;
+#   repeated estimate reads the synthesis back from the cache, 200 MHz does not close in
+#   osu018 where 50 MHz does, and --liberty osu035 gives a larger, slower compositor;
 # - a three-point sweep writes its JSON and CSV;
 # - bad design points: one line, exit 2, no file.
 set -u
@@ -143,6 +143,21 @@ if run_ok "again, from the cache, at 50 MHz" "$erp" estimate --volume-size 32 --
   check "fmax the same at either clock (within 1%)" awk \
     -v a="$(json "$work/slow.json" clock.fmax_mhz)" -v b="$(json "$work/wide.json" clock.fmax_mhz)" \
     'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a > 50 && a < 200 && d <= 0.01 * b) }'
+fi
+
+# --liberty: the same compositor in another real library, osu035 (0.35 um, Debian's
+# qflow-tech-osu035), is a new synthesis, larger and slower: about (0.35 / 0.18)^2 the area.
+osu035=/usr/share/qflow/tech/osu035/osu035_stdcells.lib
+if run_ok "compositor in osu035" "$erp" estimate --volume-size 32 --pes 1 --units compositor \
+  --liberty "$osu035" --cache-dir "$cache" --out "$work/osu035.json"; then
+  same "osu035: a synthesis of its own" "$(json "$work/osu035.json" area.kernels.compositor.cached)" false
+  same "osu035: the report names the library" "$(json "$work/osu035.json" area.liberty)" "$osu035"
+  check "osu035: 3 to 5 times osu018's area" awk \
+    -v a="$(json "$work/osu035.json" area.kernels.compositor.logic_um2)" \
+    -v b="$(json "$work/wide.json" area.kernels.compositor.logic_um2)" \
+    'BEGIN { print a / b; exit !(a > 3 * b && a < 5 * b) }'
+  check "osu035: a lower fmax" awk -v a="$(json "$work/osu035.json" clock.fmax_mhz)" \
+    -v b="$(json "$work/wide.json" clock.fmax_mhz)" 'BEGIN { print a, b; exit !(a > 0 && a < b) }'
 fi
 
 # The sampler's bank is a memory: its pins are timed by constraints/sram_timing.lib, so an SRAM
