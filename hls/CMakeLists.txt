@@ -6,6 +6,7 @@ add_library(erp_hls
   compositor/compositor.cpp
   golden/engine.cpp
   golden/golden.cpp
+  golden/ray_row_sampler.cpp
   gradient_unit/gradient_unit.cpp
   merge_unit/merge_unit.cpp
   ray_stepper/ray_stepper.cpp
@@ -17,7 +18,7 @@ add_library(erp_hls
 )
 target_include_directories(erp_hls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ERP_GENERATED_DIR}
                                           ${PROJECT_SOURCE_DIR})
-target_link_libraries(erp_hls PRIVATE erp_warnings)
+target_link_libraries(erp_hls PRIVATE erp_warnings PkgConfig::HWY)
 
 # C-simulation testbenches, one per kernel (CTest label "golden"): the exit status is the
 # verdict. Each runs again under a fresh seed with the label "random" (not part of the default

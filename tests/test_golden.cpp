@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <random>
 
+#include "hls/golden/ray_row_sampler.h"
 #include "host/golden_frame.h"
 #include "host/registers.h"
 #include "reference/frame.h"
@@ -293,6 +295,46 @@ TEST(FixedHelpers, FastSquareRootAndHighestBitEqualTheBoundedLoops) {
   }
   EXPECT_EQ(hw::highest_bit(0), hw::highest_bit_steps(0));
   EXPECT_EQ(hw::isqrt(~std::uint64_t{0}), hw::isqrt_steps(~std::uint64_t{0}));
+}
+
+// The vector-wide row sampling of the C simulation equals the sampler's scalar bilinear, sample
+// for sample, and lists the same visible rays, at every weight width, for 16-bit voxels at full
+// scale, edge taps (weight = one), row lengths off the vector width and a sparse alpha table.
+TEST(FixedHelpers, VectorRowSamplingEqualsTheScalarKernel) {
+  std::mt19937 random(11);
+  auto tables = std::make_unique<hw::ShaderTables>();
+  for (auto& entry : tables->rgba) entry[3] = random() % 3 == 0 ? 0 : random() & 0xFFFF;
+  const int nx = 97;
+  std::vector<std::uint16_t> rows(2 * nx);
+  for (int weight_bits = 2; weight_bits <= 16; ++weight_bits) {
+    hw::Formats f = hw::kDefaultFormats;
+    f.weight_bits = weight_bits;
+    const std::int32_t one = 1 << weight_bits;
+    for (int trial = 0; trial < 40; ++trial) {
+      for (auto& v : rows) v = trial % 4 == 0 ? 0xFFFF : random() & 0xFFFF;
+      const int n = 1 + random() % 80;
+      std::vector<std::int32_t> index(n), weight(n), samples(n), visible(n);
+      for (int k = 0; k < n; ++k) {
+        index[k] = random() % (nx - 1);
+        weight[k] = random() % 8 == 0 ? one : static_cast<std::int32_t>(random() % one);
+      }
+      const std::int32_t wy = trial % 5 == 0 ? one : static_cast<std::int32_t>(random() % one);
+      const std::size_t count =
+          hw::sample_ray_row(rows.data(), nx, index.data(), weight.data(), wy, weight_bits,
+                             tables->rgba, samples.data(), visible.data(), n);
+      std::vector<std::int32_t> want_visible;
+      for (int k = 0; k < n; ++k) {
+        const std::uint16_t* at = rows.data() + index[k];
+        const std::uint32_t want =
+            hw::sample_voxels(at[0], at[1], at[nx], at[nx + 1], weight[k], wy, f);
+        ASSERT_EQ(static_cast<std::uint32_t>(samples[k]), want)
+            << "weight_bits " << weight_bits << " ray " << k;
+        if (tables->rgba[want][3] != 0) want_visible.push_back(k);
+      }
+      visible.resize(count);
+      ASSERT_EQ(visible, want_visible) << "weight_bits " << weight_bits;
+    }
+  }
 }
 
 // The golden output is frozen: speed work on the C simulation must leave every bit where it

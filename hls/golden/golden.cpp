@@ -1,5 +1,7 @@
 #include "golden.h"
 
+#include "ray_row_sampler.h"
+
 namespace erp::hw {
 namespace {
 
@@ -71,11 +73,13 @@ long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
   // of the visible ones only, in the same ray order. The arithmetic is the kernels' own; only
   // the data-dependent branch per sample goes. Per thread, as row bands run concurrently.
   thread_local std::vector<AxisTap> x_taps;
-  thread_local std::vector<std::int32_t> rays, samples, visible;
+  thread_local std::vector<std::int32_t> rays, samples, visible, tap_index, tap_weight;
   x_taps.resize(columns);
   rays.resize(columns);
   samples.resize(columns);
   visible.resize(columns);
+  tap_index.resize(columns);
+  tap_weight.resize(columns);
 composite_x_taps:
   for (int k = 0; k < columns; ++k) x_taps[k] = axis_tap(work.x[first + k].weighted, nx, f);
   long long taken = 0;
@@ -90,21 +94,16 @@ composite_row_loop:
   composite_active_loop:
     for (int k = 0; k < columns; ++k) {
       rays[active] = k;
+      tap_index[active] = x_taps[k].index;
+      tap_weight[active] = x_taps[k].weight;
       active += !f2b || opacity_through(in_front[ray_row + k], buffer[ray_row + k].a, f) <
                             regs.termination_opacity;
     }
-    int shaded = 0;
-  composite_sample_loop:
-    for (int n = 0; n < active; ++n) {
-#pragma HLS PIPELINE II = 1
-      const AxisTap tx = x_taps[rays[n]];
-      const std::uint16_t* at = top + tx.index;
-      const std::uint32_t sample =
-          sample_voxels(at[0], at[1], at[nx], at[nx + 1], tx.weight, ty.weight, f);
-      samples[n] = static_cast<std::int32_t>(sample);
-      visible[shaded] = n;
-      shaded += tables.rgba[sample][3] != 0;  // transparent: nothing to shade or add
-    }
+    // The sampler's bilinear on every active ray, and the visible ones listed (transparent:
+    // nothing to shade or add): the kernel's arithmetic, vector-wide (ray_row_sampler.h).
+    const int shaded = static_cast<int>(sample_ray_row(top, nx, tap_index.data(), tap_weight.data(),
+                                                       ty.weight, f.weight_bits, tables.rgba,
+                                                       samples.data(), visible.data(), active));
     taken += active;
     if (record) {
       for (int n = 0; n < active; ++n) {
