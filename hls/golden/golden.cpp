@@ -42,20 +42,28 @@ void gradient_rows(const VoxelMemory& v, int z, int row_begin, int row_end, Slic
   const std::uint16_t* before = v.slice(z > 0 ? z - 1 : z);
   const std::uint16_t* after = v.slice(z < nz - 1 ? z + 1 : z);
   const bool z_border = z == 0 || z == nz - 1;
+  // gradient_component() of every voxel, one component a loop over the row so that each
+  // vectorises: the x borders (one-sided) apart, y and z the same for the whole row.
 gradient_y:
   for (int y = row_begin; y < row_end; ++y) {
-    const int y0 = y > 0 ? y - 1 : y, y1 = y < ny - 1 ? y + 1 : y;
+    const std::size_t row = static_cast<std::size_t>(y) * nx;
+    const std::uint16_t* r = here + row;
+    const std::uint16_t* r0 = here + static_cast<std::size_t>(y > 0 ? y - 1 : y) * nx;
+    const std::uint16_t* r1 = here + static_cast<std::size_t>(y < ny - 1 ? y + 1 : y) * nx;
+    const std::uint16_t* b = before + row;
+    const std::uint16_t* a = after + row;
+    std::int32_t* gx = work.gx.data() + row;
+    std::int32_t* gy = work.gy.data() + row;
+    std::int32_t* gz = work.gz.data() + row;
     const bool y_border = y == 0 || y == ny - 1;
+    gx[0] = gradient_component(r[0], r[nx > 1 ? 1 : 0], true);
   gradient_x:
+    for (int x = 1; x < nx - 1; ++x) gx[x] = gradient_component(r[x - 1], r[x + 1], false);
+    if (nx > 1) gx[nx - 1] = gradient_component(r[nx - 2], r[nx - 1], true);
+  gradient_yz:
     for (int x = 0; x < nx; ++x) {
-#pragma HLS PIPELINE II = 1
-      const int x0 = x > 0 ? x - 1 : x, x1 = x < nx - 1 ? x + 1 : x;
-      const std::size_t i = static_cast<std::size_t>(y) * nx + x;
-      const std::size_t row = static_cast<std::size_t>(y) * nx;
-      work.gx[i] = gradient_component(here[row + x0], here[row + x1], x == 0 || x == nx - 1);
-      work.gy[i] = gradient_component(here[static_cast<std::size_t>(y0) * nx + x],
-                                      here[static_cast<std::size_t>(y1) * nx + x], y_border);
-      work.gz[i] = gradient_component(before[i], after[i], z_border);
+      gy[x] = gradient_component(r0[x], r1[x], y_border);
+      gz[x] = gradient_component(b[x], a[x], z_border);
     }
   }
 }
