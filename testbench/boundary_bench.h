@@ -5,6 +5,7 @@
 // of a 32^3 Colin27 crop) over random rays, each through ap_ctrl_hs with random TVALID/TREADY
 // stalls on both streams, every output ray against the golden filter of the whole window.
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -61,6 +62,19 @@ inline std::vector<hw::Rgba16> random_rays(std::mt19937_64& rng, std::size_t n, 
   return rays;
 }
 
+// The grid positions a unit may walk for a boundary: the box holding the source window, the
+// destination window and the destination's gathering grid (2 * (first + j) - shift, one ray
+// either side). Windows far apart leave a wide empty gap to walk, a step a clock.
+inline long long walk_area(const Boundary& b) {
+  auto span = [](hw::WindowAxis s, hw::WindowAxis d, int shift) {
+    const int lo = std::min({s.first, d.first, 2 * d.first - shift - 1});
+    const int hi =
+        std::max({s.first + s.count, d.first + d.count, 2 * (d.first + d.count) - shift + 1});
+    return static_cast<long long>(hi - lo + 1);
+  };
+  return span(b.sx, b.dx, b.shift_x) * span(b.sy, b.dy, b.shift_y);
+}
+
 // Sets a unit's boundary registers and pulses ap_start for one clock.
 template <typename Model>
 void start_boundary(Harness<Model>& h, const Boundary& b) {
@@ -104,7 +118,8 @@ class BoundaryBench {
     const double p_valid = 0.3 + 0.7 * coin(rng_), p_ready = 0.3 + 0.7 * coin(rng_);
     std::size_t sent = 0, received = 0;
     bool done = false;
-    const long long limit = r.cycles + 60ll * (src.size() + 9 * want.size()) + 200;
+    const long long limit =
+        r.cycles + 60ll * (src.size() + 9 * want.size()) + 4 * walk_area(b) + 200;
     while (!done && r.cycles < limit) {
       const bool offer = sent < src.size() && coin(rng_) < p_valid;
       m.source_TVALID = offer;

@@ -26,7 +26,8 @@ bool run_combine(rtl::Harness<MODEL>& h, std::mt19937_64& rng, const char* name,
   const double p_valid = 0.3 + 0.7 * coin(rng), p_ready = 0.3 + 0.7 * coin(rng);
   std::size_t sent_behind = 0, sent_front = 0, received = 0;
   bool done = false;
-  const long long limit = r.cycles + 60ll * (behind.size() + 9 * want.size()) + 200;
+  const long long limit =
+      r.cycles + 60ll * (behind.size() + 9 * want.size()) + 4 * rtl::walk_area(b) + 200;
   while (!done && r.cycles < limit) {
     const bool offer_behind = sent_behind < behind.size() && coin(rng) < p_valid;
     const bool offer_front = sent_front < front.size() && coin(rng) < p_valid;
