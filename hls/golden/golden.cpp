@@ -81,15 +81,22 @@ long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
   // of the visible ones only, in the same ray order. The arithmetic is the kernels' own; only
   // the data-dependent branch per sample goes. Per thread, as row bands run concurrently.
   thread_local std::vector<AxisTap> x_taps;
-  thread_local std::vector<std::int32_t> rays, samples, visible, tap_index, tap_weight;
+  thread_local std::vector<std::int32_t> rays, samples, visible, tap_index, tap_weight,
+      active_index, active_weight;
   x_taps.resize(columns);
   rays.resize(columns);
   samples.resize(columns);
   visible.resize(columns);
   tap_index.resize(columns);
   tap_weight.resize(columns);
+  active_index.resize(columns);
+  active_weight.resize(columns);
 composite_x_taps:
-  for (int k = 0; k < columns; ++k) x_taps[k] = axis_tap(work.x[first + k].weighted, nx, f);
+  for (int k = 0; k < columns; ++k) {
+    x_taps[k] = axis_tap(work.x[first + k].weighted, nx, f);
+    tap_index[k] = x_taps[k].index;
+    tap_weight[k] = x_taps[k].weight;
+  }
   long long taken = 0;
 composite_row_loop:
   for (int row = row_begin; row < row_end; ++row) {
@@ -97,21 +104,27 @@ composite_row_loop:
     const AxisTap ty = axis_tap(work.y[ky].weighted, ny, f);
     const std::size_t ray_row = static_cast<std::size_t>(ky) * region.x.count + first;
     const std::uint16_t* top = slice + static_cast<std::size_t>(ty.index) * nx;
-    // Front to back, rays past the termination opacity take no sample.
+    // Front to back, rays past the termination opacity take no sample: their taps are left
+    // out of the row's. Back to front every ray samples, with the slice's taps as they are.
     int active = 0;
+    const std::int32_t* index = tap_index.data();
+    const std::int32_t* weight = tap_weight.data();
   composite_active_loop:
     for (int k = 0; k < columns; ++k) {
       rays[active] = k;
-      tap_index[active] = x_taps[k].index;
-      tap_weight[active] = x_taps[k].weight;
+      if (f2b) {
+        active_index[active] = tap_index[k];
+        active_weight[active] = tap_weight[k];
+      }
       active += !f2b || opacity_through(in_front[ray_row + k], buffer[ray_row + k].a, f) <
                             regs.termination_opacity;
     }
+    if (f2b) index = active_index.data(), weight = active_weight.data();
     // The sampler's bilinear on every active ray, and the visible ones listed (transparent:
     // nothing to shade or add): the kernel's arithmetic, vector-wide (ray_row_sampler.h).
-    const int shaded = static_cast<int>(sample_ray_row(top, nx, tap_index.data(), tap_weight.data(),
-                                                       ty.weight, f.weight_bits, tables.rgba,
-                                                       samples.data(), visible.data(), active));
+    const int shaded =
+        static_cast<int>(sample_ray_row(top, nx, index, weight, ty.weight, f.weight_bits,
+                                        tables.rgba, samples.data(), visible.data(), active));
     taken += active;
     if (record) {
       for (int n = 0; n < active; ++n) {
