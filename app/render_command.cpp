@@ -120,7 +120,11 @@ void run_render(const RenderArgs& args) {
   TransferFunction::from_spec(scene.tf);  // fail on a bad --tf before starting threads
   ThreadPool pool(args.threads);
   host::GoldenFrame golden;
-  if (fixed) golden = host::render_golden_frame(scene, options, formats, pool);
+  nlohmann::json content_hash;  // hashed before the frame leaves `golden`
+  if (fixed) {
+    golden = host::render_golden_frame(scene, options, formats, pool);
+    if (!args.stats.empty()) content_hash = host::content_hash_json(golden);
+  }
   const Frame frame = fixed ? std::move(golden.frame) : render_frame(scene, options, pool);
 
   nlohmann::json stats;
@@ -128,7 +132,7 @@ void run_render(const RenderArgs& args) {
     stats = render_stats(args, scene, frame, pool.size(), seconds_since(start));
     if (fixed) {
       stats["formats"] = host::formats_json(formats);
-      stats["content_hash"] = host::content_hash_json(golden);
+      stats["content_hash"] = content_hash;
     }
   }
   write_frame_outputs(frame, args.out, args.baseplane, args.stats, stats);

@@ -1,12 +1,14 @@
 # The golden model: Vitis-style kernels and their untimed composition. No floating point in
-# their arithmetic (outside the testbenches, only the C simulation's square root starts from a
-# double estimate, then corrects it to the exact integer the synthesised loop computes).
+# their arithmetic (outside the testbenches, only the C simulation's square roots and its
+# vector-wide divisions start from a double estimate, then correct it to the exact integer the
+# synthesised logic computes).
 add_library(erp_hls
   combine_unit/combine_unit.cpp
   compositor/compositor.cpp
   golden/engine.cpp
   golden/golden.cpp
   golden/ray_row_sampler.cpp
+  golden/ray_row_shader.cpp
   gradient_unit/gradient_unit.cpp
   merge_unit/merge_unit.cpp
   ray_stepper/ray_stepper.cpp

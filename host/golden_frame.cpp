@@ -33,7 +33,7 @@ void render_region(hw::FrameEngine& engine, SliceRing& ring, int index, ThreadPo
     const int z = engine.slice_at(index, n);
     if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
     hw::prepare_slice(r, sx, sy, regs.formats, z, work);
-    ring.hold(z, regs.shader.phong);
+    ring.hold(z, regs.shader.phong, record ? nullptr : &pool);
     const hw::VoxelMemory& volume = ring.memory();
     SliceStat stat{z, index, work.columns(), work.rows(), 0};
     if (work.rows() > 0 && work.columns() > 0) {
@@ -82,6 +82,11 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   t = std::chrono::steady_clock::now();
   hw::FrameEngine engine(regs, *tables, ring.memory());
   engine.set_record(record);
+  engine.set_row_runner([&pool](int rows, const std::function<void(int, int)>& body) {
+    pool.parallel_for(rows, [&](long long begin, long long end, int) {
+      body(static_cast<int>(begin), static_cast<int>(end));
+    });
+  });
   RenderResult& result = f.result;
   hw::SliceWork work;
   // The gradient rows and the ray rows, each thread keeping to its own slice after slice.
@@ -111,17 +116,26 @@ void finish_golden_frame(GoldenFrame& g, const FrameSetup& setup, const hw::Form
   RenderResult& result = f.result;
   result.plan = setup.plan;
   f.camera = setup.camera;
-  g.baseplane_hash = fnv1a(g.baseplane_words.data(), g.baseplane_words.size() * sizeof(hw::Rgba16));
   const Region& front = setup.plan.regions[0];
   result.baseplane = RayBuffer(front.x, front.y);
   const float scale = 1.0f / static_cast<float>(std::int64_t{1} << formats.accum_bits);
-  for (std::size_t k = 0; k < g.baseplane_words.size(); ++k) {
-    const hw::Rgba16& w = g.baseplane_words[k];
-    result.baseplane.rays[k] = {w.r * scale, w.g * scale, w.b * scale, w.a * scale};
-  }
+  pool.parallel_for(
+      static_cast<long long>(g.baseplane_words.size()), [&](long long begin, long long end, int) {
+        for (long long k = begin; k < end; ++k) {
+          const hw::Rgba16& w = g.baseplane_words[k];
+          result.baseplane.rays[k] = {w.r * scale, w.g * scale, w.b * scale, w.a * scale};
+        }
+      });
   f.image = warp_to_image(result.baseplane, result.plan, f.camera, pool, filter);
-  const auto rgb = to_rgb8(f.image);
-  g.image_hash = fnv1a(rgb.data(), rgb.size());
+}
+
+std::uint64_t GoldenFrame::baseplane_hash() const {
+  return fnv1a(baseplane_words.data(), baseplane_words.size() * sizeof(hw::Rgba16));
+}
+
+std::uint64_t GoldenFrame::image_hash() const {
+  const auto rgb = to_rgb8(frame.image);
+  return fnv1a(rgb.data(), rgb.size());
 }
 
 nlohmann::json content_hash_json(const GoldenFrame& g) {
@@ -130,7 +144,8 @@ nlohmann::json content_hash_json(const GoldenFrame& g) {
     std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
     return std::string(text);
   };
-  return {{"baseplane_fnv1a64", hex(g.baseplane_hash)}, {"image_rgb8_fnv1a64", hex(g.image_hash)}};
+  return {{"baseplane_fnv1a64", hex(g.baseplane_hash())},
+          {"image_rgb8_fnv1a64", hex(g.image_hash())}};
 }
 
 }  // namespace erp::host

@@ -16,9 +16,11 @@ namespace erp::host {
 
 struct GoldenFrame {
   Frame frame;  // baseplane as floats (word / 2^accum_bits), image, stats, times
-  std::vector<hw::Rgba16> baseplane_words;
-  std::uint64_t baseplane_hash = 0;  // FNV-1a over the baseplane words
-  std::uint64_t image_hash = 0;      // FNV-1a over the 8-bit RGB image
+  LargeVector<hw::Rgba16> baseplane_words;
+  // The content hashes, computed when asked for (a frame that is only timed or displayed does
+  // not pay for them): FNV-1a over the baseplane words, and over the 8-bit RGB image.
+  std::uint64_t baseplane_hash() const;
+  std::uint64_t image_hash() const;
   // With a record: the registers and tables the frame ran with, for replays.
   std::shared_ptr<hw::FrameRegisters> registers;
   std::shared_ptr<hw::ShaderTables> tables;
@@ -30,7 +32,7 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
                                 hw::StageRecord* record = nullptr);
 
 // From baseplane words (already in g.baseplane_words) to the frame: the float baseplane
-// (word / 2^accum_bits), the reference warp, and both content hashes.
+// (word / 2^accum_bits) and the reference warp.
 void finish_golden_frame(GoldenFrame& g, const FrameSetup& setup, const hw::Formats& formats,
                          ThreadPool& pool, WarpFilter filter = WarpFilter::kFootprintTent);
 

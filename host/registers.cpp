@@ -173,11 +173,20 @@ SliceRing::SliceRing(const RenderVolume& volume, const hw::Formats& formats)
   memory_.words.resize(static_cast<std::size_t>(3) * volume.dims[0] * volume.dims[1]);
 }
 
-void SliceRing::hold(int z, bool neighbours) {
-  const std::size_t n = static_cast<std::size_t>(volume_.dims[0]) * volume_.dims[1];
+void SliceRing::hold(int z, bool neighbours, ThreadPool* pool) {
+  const std::size_t nx = static_cast<std::size_t>(volume_.dims[0]);
+  const std::size_t code_bytes = voxel_bytes(volume_.type());
   for (int s = neighbours ? z - 1 : z; s <= (neighbours ? z + 1 : z); ++s) {
     if (s < 0 || s >= volume_.dims[2] || held_[s % 3] == s) continue;
-    map_codes(volume_.type(), volume_.slice_bytes(s), n, words_, memory_.slice(s));
+    auto rows = [&](long long begin, long long end, int) {
+      map_codes(volume_.type(), volume_.slice_bytes(s) + begin * nx * code_bytes,
+                (end - begin) * nx, words_, memory_.slice(s) + begin * nx);
+    };
+    if (pool) {
+      pool->parallel_for(volume_.dims[1], rows);
+    } else {
+      rows(0, volume_.dims[1], 0);
+    }
     held_[s % 3] = s;
   }
 }

@@ -40,8 +40,9 @@ hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& f
 class SliceRing {
  public:
   SliceRing(const RenderVolume& volume, const hw::Formats& formats);
-  // Makes slice z resident, and z - 1 and z + 1 (those inside the volume) when `neighbours`.
-  void hold(int z, bool neighbours);
+  // Makes slice z resident, and z - 1 and z + 1 (those inside the volume) when `neighbours`;
+  // rows of a new slice spread over `pool`'s threads when one is given.
+  void hold(int z, bool neighbours, ThreadPool* pool = nullptr);
   const hw::VoxelMemory& memory() const { return memory_; }
 
  private:

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "hls/golden/ray_row_sampler.h"
+#include "hls/golden/ray_row_shader.h"
 #include "host/golden_frame.h"
 #include "host/registers.h"
 #include "reference/frame.h"
@@ -141,12 +142,12 @@ TEST(Golden, SameBytesForAnyThreadCountAndRun) {
     for (int threads : {1, 2, 3}) {
       ThreadPool pool(threads);
       const auto again = host::render_golden_frame(s, opt, hw::kDefaultFormats, pool);
-      EXPECT_EQ(again.baseplane_hash, first.baseplane_hash) << threads;
-      EXPECT_EQ(again.image_hash, first.image_hash) << threads;
+      EXPECT_EQ(again.baseplane_hash(), first.baseplane_hash()) << threads;
+      EXPECT_EQ(again.image_hash(), first.image_hash()) << threads;
       EXPECT_TRUE(again.baseplane_words.size() == first.baseplane_words.size());
     }
     std::printf("%s baseplane hash %016llx\n", order_name(o).c_str(),
-                static_cast<unsigned long long>(first.baseplane_hash));
+                static_cast<unsigned long long>(first.baseplane_hash()));
   }
 }
 
@@ -300,28 +301,53 @@ TEST(FixedHelpers, FastSquareRootAndHighestBitEqualTheBoundedLoops) {
 // The vector-wide row sampling of the C simulation equals the sampler's scalar bilinear, sample
 // for sample, and lists the same visible rays, at every weight width, for 16-bit voxels at full
 // scale, edge taps (weight = one), row lengths off the vector width and a sparse alpha table.
+// Both ways of reading the rows (gathers for scattered taps; loads and permutes for taps that
+// rise by at most a voxel, as a region's rays do) and both alpha tests (the table, or its opaque
+// runs) against the scalar kernel, at every weight width.
 TEST(FixedHelpers, VectorRowSamplingEqualsTheScalarKernel) {
   std::mt19937 random(11);
-  auto tables = std::make_unique<hw::ShaderTables>();
-  for (auto& entry : tables->rgba) entry[3] = random() % 3 == 0 ? 0 : random() & 0xFFFF;
+  auto scattered = std::make_unique<hw::ShaderTables>();
+  for (auto& entry : scattered->rgba) entry[3] = random() % 3 == 0 ? 0 : random() & 0xFFFF;
+  // Three opaque runs, one at each end of the table.
+  auto ranged = std::make_unique<hw::ShaderTables>();
+  for (int i = 0; i < hw::kMaxTableEntries; ++i) {
+    const bool opaque = i <= 3000 || (i >= 20000 && i < 20001) || i >= 60000;
+    ranged->rgba[i][3] = opaque ? static_cast<std::uint16_t>(1 + random() % 0xFFFF) : 0;
+  }
+  const hw::AlphaRuns table_only = hw::alpha_runs(scattered->rgba, hw::kMaxTableEntries);
+  const hw::AlphaRuns runs = hw::alpha_runs(ranged->rgba, hw::kMaxTableEntries);
+  ASSERT_EQ(table_only.count, -1);
+  ASSERT_EQ(runs.count, 3);
+  EXPECT_EQ(runs.lo[1], 20000);
+  EXPECT_EQ(runs.hi[1], 20000);
+  EXPECT_EQ(runs.hi[2], hw::kMaxTableEntries - 1);
   const int nx = 97;
   std::vector<std::uint16_t> rows(2 * nx);
   for (int weight_bits = 2; weight_bits <= 16; ++weight_bits) {
     hw::Formats f = hw::kDefaultFormats;
     f.weight_bits = weight_bits;
     const std::int32_t one = 1 << weight_bits;
-    for (int trial = 0; trial < 40; ++trial) {
-      for (auto& v : rows) v = trial % 4 == 0 ? 0xFFFF : random() & 0xFFFF;
+    for (int trial = 0; trial < 80; ++trial) {
+      const bool dense = trial % 2 == 1, with_runs = trial % 4 >= 2;
+      const hw::ShaderTables& tables = with_runs ? *ranged : *scattered;
+      for (auto& v : rows) v = trial % 8 == 0 ? 0xFFFF : random() & 0xFFFF;
       const int n = 1 + random() % 80;
       std::vector<std::int32_t> index(n), weight(n), samples(n), visible(n);
+      // Dense taps start anywhere and step 0 or 1 voxel, so they run into the right edge too.
+      int tap = static_cast<int>(random() % (nx - 1));
       for (int k = 0; k < n; ++k) {
-        index[k] = random() % (nx - 1);
+        if (dense) {
+          tap = std::min(tap + static_cast<int>(random() % 2), nx - 2);
+          index[k] = tap;
+        } else {
+          index[k] = random() % (nx - 1);
+        }
         weight[k] = random() % 8 == 0 ? one : static_cast<std::int32_t>(random() % one);
       }
       const std::int32_t wy = trial % 5 == 0 ? one : static_cast<std::int32_t>(random() % one);
-      const std::size_t count =
-          hw::sample_ray_row(rows.data(), nx, index.data(), weight.data(), wy, weight_bits,
-                             tables->rgba, samples.data(), visible.data(), n);
+      const std::size_t count = hw::sample_ray_row(
+          rows.data(), nx, index.data(), weight.data(), wy, weight_bits, tables.rgba,
+          with_runs ? runs : table_only, samples.data(), visible.data(), n);
       std::vector<std::int32_t> want_visible;
       for (int k = 0; k < n; ++k) {
         const std::uint16_t* at = rows.data() + index[k];
@@ -329,10 +355,183 @@ TEST(FixedHelpers, VectorRowSamplingEqualsTheScalarKernel) {
             hw::sample_voxels(at[0], at[1], at[nx], at[nx + 1], weight[k], wy, f);
         ASSERT_EQ(static_cast<std::uint32_t>(samples[k]), want)
             << "weight_bits " << weight_bits << " ray " << k;
-        if (tables->rgba[want][3] != 0) want_visible.push_back(k);
+        if (tables.rgba[want][3] != 0) want_visible.push_back(k);
       }
       visible.resize(count);
       ASSERT_EQ(visible, want_visible) << "weight_bits " << weight_bits;
+    }
+  }
+}
+
+// The batch shading against shade_sample, sample by sample, over formats at their edges (the
+// accumulator narrower and wider than colour times alpha, every normal width), random tables and
+// registers, random gradients of every magnitude, and two gradients chosen for the two places a
+// double estimate must be corrected: (536870909, 34606, 44985) has the squared length 2^58 - 2,
+// whose double rounds up to 2^58 (the highest bit), and (23170^2, 23170, 23170) has
+// 4 (r^2 - 1), r = 23170^2 + 1, under the square root, whose double root is 2r, one too many.
+TEST(FixedHelpers, VectorShadingEqualsTheScalarKernel) {
+  std::mt19937_64 random(23);
+  auto tables = std::make_unique<hw::ShaderTables>();
+  struct Widths {
+    int normal, colour, alpha, accum, reflectance;
+  };
+  const Widths widths[] = {{10, 12, 12, 16, 12}, {3, 4, 4, 24, 4},    {14, 16, 16, 6, 16},
+                           {9, 8, 12, 10, 7},    {12, 16, 4, 24, 16}, {5, 6, 16, 8, 12}};
+  const std::int32_t edges[][3] = {{536870909, 34606, 44985},
+                                   {536848900, 23170, 23170},
+                                   {0, 0, 0},
+                                   {1, 0, 0},
+                                   {0, -1, 0},
+                                   {-536870912, 536870911, -536870912},
+                                   {3, -4, 12}};
+  long long checked = 0;
+  for (const Widths& w : widths) {
+    hw::Formats f = hw::kDefaultFormats;
+    f.normal_bits = w.normal, f.colour_bits = w.colour, f.alpha_bits = w.alpha;
+    f.accum_bits = w.accum, f.reflectance_bits = w.reflectance;
+    for (int i = 0; i < (1 << f.voxel_bits); ++i) {
+      for (int c = 0; c < 3; ++c) tables->rgba[i][c] = random() & hw::full_scale(f.colour_bits);
+      tables->rgba[i][3] = 1 + random() % hw::full_scale(f.alpha_bits);
+    }
+    for (int i = 0; i < (1 << f.normal_bits); ++i) {
+      for (int c = 0; c < 2; ++c) {
+        tables->reflectance[i][c] = random() & hw::full_scale(f.reflectance_bits);
+      }
+    }
+    for (int trial = 0; trial < 60; ++trial) {
+      hw::ShaderRegisters regs;
+      const bool unit_scale = trial % 3 == 0;
+      double light[3] = {0, 0, 0};
+      if (trial % 4 == 1) {
+        light[trial % 3] = trial % 8 < 4 ? 1.0 : -1.0;
+      } else {
+        double length = 0;
+        for (double& l : light) l = static_cast<double>(random() % 2001) / 1000.0 - 1.0;
+        for (double l : light) length += l * l;
+        for (double& l : light) l /= length > 0 ? std::sqrt(length) : 1.0;
+      }
+      for (int a = 0; a < 3; ++a) {
+        regs.light[a] = static_cast<std::int32_t>(std::lround(light[a] * (1 << 14)));
+        regs.anisotropy[a] =
+            unit_scale ? 1 << 15 : static_cast<std::int32_t>(1 + random() % (1 << 15));
+      }
+      regs.fade_length = trial % 5 == 0 ? 1 : static_cast<std::int64_t>(1 + random() % (1 << 20));
+      const int n = 1 + static_cast<int>(random() % 70);
+      std::vector<std::int32_t> sample(n), gradient[3];
+      for (auto& g : gradient) g.resize(n);
+      for (int k = 0; k < n; ++k) {
+        sample[k] = static_cast<std::int32_t>(random() % (1 << f.voxel_bits));
+        const int magnitude = static_cast<int>(random() % 30);  // up to 2^29: 16-bit voxels
+        for (int c = 0; c < 3; ++c) {
+          const std::int64_t span = std::int64_t{1} << magnitude;
+          gradient[c][k] =
+              static_cast<std::int32_t>(static_cast<std::int64_t>(random() % (2 * span)) - span);
+          if (unit_scale && k < 7) gradient[c][k] = edges[k][c];
+        }
+      }
+      std::vector<std::uint32_t> colour[4];
+      for (auto& c : colour) c.resize(n);
+      hw::ShadeBatch batch;
+      batch.sample = sample.data();
+      for (int c = 0; c < 3; ++c) batch.gradient[c] = gradient[c].data();
+      for (int c = 0; c < 4; ++c) batch.colour[c] = colour[c].data();
+      hw::shade_ray_row(batch, *tables, regs, f, static_cast<std::size_t>(n));
+      for (int k = 0; k < n; ++k) {
+        const std::int32_t g[3] = {gradient[0][k], gradient[1][k], gradient[2][k]};
+        const hw::Rgba16 want =
+            hw::shade_sample(static_cast<std::uint32_t>(sample[k]), g, *tables, regs, f);
+        const std::uint32_t got[4] = {colour[0][k], colour[1][k], colour[2][k], colour[3][k]};
+        const std::uint32_t expected[4] = {want.r, want.g, want.b, want.a};
+        for (int c = 0; c < 4; ++c) {
+          ASSERT_EQ(got[c], expected[c])
+              << "normal_bits " << w.normal << " accum_bits " << w.accum << " sample " << k
+              << " channel " << c << " gradient " << g[0] << "," << g[1] << "," << g[2];
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 6 * 60);
+}
+
+// The batch shader's corrected double estimates against the exact integers, on the values where
+// a double rounds across the answer: around powers of two (the highest bit), squares (the root)
+// and multiples (the quotient) above 2^53, and random values of every magnitude.
+TEST(FixedHelpers, VectorIntegerStepsEqualTheExactOnes) {
+  std::mt19937_64 random(31);
+  std::vector<std::uint64_t> x, den;
+  auto add = [&](std::uint64_t value, std::uint64_t divisor) {
+    if (value == 0 || value >= (std::uint64_t{1} << 62) || divisor == 0) return;
+    // The shader's quotients stay far below 2^50 (the domain of the estimate).
+    if (value / divisor >= (std::uint64_t{1} << 50)) divisor = (value >> 50) + 1 + divisor % 7;
+    x.push_back(value);
+    den.push_back(divisor);
+  };
+  for (int b = 1; b < 62; ++b) {
+    const std::uint64_t p = std::uint64_t{1} << b;
+    for (std::uint64_t d :
+         {std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3}, std::uint64_t{40}}) {
+      add(p - d, 3), add(p + d, p / 3 + 1);
+    }
+  }
+  for (std::uint64_t r = (std::uint64_t{1} << 26) + 5; r < (std::uint64_t{1} << 31);
+       r += r / 7 + 1) {
+    add(r * r - 1, r), add(r * r, r), add(r * r + 1, r + 1), add((r + 1) * (r + 1) - 1, r);
+  }
+  for (int b = 20; b < 40; ++b) {
+    const std::uint64_t d = (std::uint64_t{1} << b) + random() % 1000;
+    const std::uint64_t q = (std::uint64_t{1} << (61 - b)) - random() % 1000;
+    add(q * d - 1, d), add(q * d, d), add(q * d + d - 1, d);
+  }
+  for (int i = 0; i < 3000; ++i) {
+    add(random() >> (2 + random() % 60), 1 + (random() >> (2 + random() % 61)));
+  }
+  const std::size_t n = x.size();
+  std::vector<std::int64_t> top(n);
+  std::vector<std::uint64_t> root(n), quotient(n);
+  hw::shading_integer_steps(x.data(), den.data(), top.data(), root.data(), quotient.data(), n);
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_EQ(top[k], hw::highest_bit(x[k])) << x[k];
+    ASSERT_EQ(root[k], hw::isqrt_steps(x[k])) << x[k];
+    ASSERT_EQ(quotient[k], x[k] / den[k]) << x[k] << " / " << den[k];
+  }
+  EXPECT_GT(n, 3000u);
+}
+
+// Front to back, the rays that still sample and their taps, against opacity_through ray by ray,
+// for every buffer width (the vector path holds to 16 bits, the scalar one past it).
+TEST(FixedHelpers, VectorLiveRaysEqualTheScalarTest) {
+  std::mt19937 random(5);
+  for (int accum_bits = 6; accum_bits <= 24; ++accum_bits) {
+    hw::Formats f = hw::kDefaultFormats;
+    f.accum_bits = accum_bits;
+    const std::uint32_t max = static_cast<std::uint32_t>(hw::full_scale(accum_bits));
+    for (int trial = 0; trial < 30; ++trial) {
+      const int n = 1 + random() % 100;
+      std::vector<std::uint32_t> in_front(n);
+      std::vector<hw::Rgba16> buffer(n);
+      std::vector<std::int32_t> index(n), weight(n), rays(n), live_index(n), live_weight(n);
+      for (int k = 0; k < n; ++k) {
+        in_front[k] = trial % 6 == 0 ? max : random() % (max + 1);
+        buffer[k].a = trial % 7 == 0 ? max : random() % (max + 1);
+        buffer[k].r = random();  // the other channels must not matter
+        index[k] = static_cast<std::int32_t>(random() % 4096);
+        weight[k] = static_cast<std::int32_t>(random() % 4097);
+      }
+      const std::uint32_t termination = trial % 5 == 0 ? max + 1 : random() % (max + 2);
+      const std::size_t count =
+          hw::live_ray_taps(in_front.data(), buffer.data(), termination, f, index.data(),
+                            weight.data(), rays.data(), live_index.data(), live_weight.data(), n);
+      std::size_t want = 0;
+      for (int k = 0; k < n; ++k) {
+        if (hw::opacity_through(in_front[k], buffer[k].a, f) >= termination) continue;
+        ASSERT_LT(want, count) << "accum_bits " << accum_bits;
+        ASSERT_EQ(rays[want], k) << "accum_bits " << accum_bits;
+        ASSERT_EQ(live_index[want], index[k]);
+        ASSERT_EQ(live_weight[want], weight[k]);
+        ++want;
+      }
+      ASSERT_EQ(count, want) << "accum_bits " << accum_bits;
     }
   }
 }
@@ -390,8 +589,8 @@ TEST(Golden, ContentHashesAreThoseOfTheFrozenEngine) {
     RenderOptions opt;
     opt.method = p.method, opt.order = p.order, opt.shading = p.shading;
     const auto g = host::render_golden_frame(load_scene(req), opt, hw::kDefaultFormats, pool);
-    EXPECT_EQ(g.baseplane_hash, p.baseplane) << p.what;
-    EXPECT_EQ(g.image_hash, p.image) << p.what;
+    EXPECT_EQ(g.baseplane_hash(), p.baseplane) << p.what;
+    EXPECT_EQ(g.image_hash(), p.image) << p.what;
   }
 }
 

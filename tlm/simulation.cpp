@@ -174,7 +174,8 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   for (std::size_t f = 0; f < host_side.size(); ++f) {
     SimFrame sf;
     sf.view = orbit_view(scene.view, static_cast<int>(f), sim.orbit);
-    sf.frame.baseplane_words = host_driver.baseplanes()[f];
+    sf.frame.baseplane_words.assign(host_driver.baseplanes()[f].begin(),
+                                    host_driver.baseplanes()[f].end());
     finish_golden_frame(sf.frame, host_side[f].setup, formats, pool);
     sf.frame.frame.result.samples = counters[f].samples;
     sf.counters = counters[f];

@@ -33,7 +33,7 @@ class StagedFrame : public sc_core::sc_module {
     SC_THREAD(run);
   }
 
-  std::vector<hw::Rgba16> baseplane;
+  LargeVector<hw::Rgba16> baseplane;
   long long samples = 0, table_cycles = 0;
   sc_core::sc_time end;
   const StageTallies& tallies() const { return runner_.tallies(); }
@@ -140,7 +140,7 @@ StagedResult run_staged_frame(const Scene& scene, const RenderOptions& options,
   if (trace) sc_core::sc_close_vcd_trace_file(trace);
 
   host::GoldenFrame& g = result.frame;
-  g.baseplane_words = frame.baseplane;
+  g.baseplane_words = std::move(frame.baseplane);
   finish_golden_frame(g, setup, formats, pool);
   g.frame.result.samples = frame.samples;
   result.tallies = frame.tallies();

@@ -11,7 +11,10 @@ std::size_t window_size(const RegionRegisters& r) {
 
 FrameEngine::FrameEngine(const FrameRegisters& regs, const ShaderTables& tables,
                          const VoxelMemory& volume)
-    : regs_(regs), tables_(tables), volume_(volume) {
+    : regs_(regs),
+      tables_(tables),
+      volume_(volume),
+      alpha_runs_(alpha_runs(tables.rgba, 1 << regs.formats.voxel_bits)) {
   if (regs_.front_to_back) parts_.resize(regs_.regions.size());
 }
 
@@ -25,6 +28,14 @@ int FrameEngine::slice_at(int region, int n) const {
   return regs_.front_to_back ? r.slice_first + n : r.slice_last - n;
 }
 
+void FrameEngine::for_rows(int rows, const std::function<void(int, int)>& body) const {
+  if (run_rows_ && !record_) {
+    run_rows_(rows, body);
+  } else {
+    body(0, rows);
+  }
+}
+
 void FrameEngine::merge(const Rgba16* src, const RegionRegisters& back, Rgba16* dst,
                         const RegionRegisters& front, std::vector<MergeWindow>* recorded) {
   if (merge_) {
@@ -33,43 +44,59 @@ void FrameEngine::merge(const Rgba16* src, const RegionRegisters& back, Rgba16* 
     merge_(windows, dst);
     return;
   }
-  bartlett_merge(src, back.x, back.y, back.shift_x, back.shift_y, dst, front.x, front.y,
-                 regs_.formats, recorded);
+  if (recorded) {
+    bartlett_merge(src, back.x, back.y, back.shift_x, back.shift_y, dst, front.x, front.y,
+                   regs_.formats, recorded);
+    return;
+  }
+  for_rows(front.y.count, [&](int begin, int end) {
+    bartlett_merge_rows(src, back.x, back.y, back.shift_x, back.shift_y, dst, front.x, front.y,
+                        begin, end, regs_.formats);
+  });
 }
 
 void FrameEngine::begin_region(int region) {
   const RegionRegisters& r = regs_.regions[region];
   const Formats& f = regs_.formats;
-  std::vector<Rgba16> next(window_size(r));
   resampled_rays_ = 0;
   if (!regs_.front_to_back) {
+    // The two windows of a boundary take turns in two allocations, which keep their pages
+    // (windows shrink towards the front); the merge writes every ray of the new one.
+    LargeVector<Rgba16> next = std::move(spare_);
     if (current_ >= 0) {
+      next.resize(window_size(r));
       const RegionRegisters& back = regs_.regions[current_];
       merge(buffer_.data(), back, next.data(), r, record_ ? &record_->merge_in : nullptr);
       if (record_) record_->merge_out.insert(record_->merge_out.end(), next.begin(), next.end());
       resampled_rays_ = static_cast<long long>(next.size());
+    } else {
+      next.assign(window_size(r), Rgba16{});
     }
+    spare_ = std::move(buffer_);
     buffer_ = std::move(next);
   } else {
-    std::vector<Rgba16> split(window_size(r));
+    LargeVector<Rgba16> split(window_size(r));
     if (current_ >= 0) {
       const RegionRegisters& front = regs_.regions[current_];
-      std::vector<Rgba16> opacity(in_front_.size());
+      LargeVector<Rgba16> opacity(in_front_.size());
       for (std::size_t k = 0; k < opacity.size(); ++k) opacity[k].a = in_front_[k];
-      bilinear_split(opacity.data(), front.x, front.y, r.shift_x, r.shift_y, split.data(), r.x, r.y,
-                     f);
+      for_rows(r.y.count, [&](int begin, int end) {
+        bilinear_split_rows(opacity.data(), front.x, front.y, r.shift_x, r.shift_y, split.data(),
+                            r.x, r.y, begin, end, f);
+      });
       resampled_rays_ = static_cast<long long>(split.size());
     }
     in_front_.resize(split.size());
     for (std::size_t k = 0; k < split.size(); ++k) in_front_[k] = split[k].a;
-    buffer_ = std::move(next);
+    buffer_.assign(window_size(r), Rgba16{});
   }
   current_ = region;
 }
 
 long long FrameEngine::composite(const SliceWork& work, int row_begin, int row_end) {
   return composite_rows(regs_, tables_, regs_.regions[current_], volume_, work, row_begin, row_end,
-                        buffer_.data(), regs_.front_to_back ? in_front_.data() : nullptr, record_);
+                        buffer_.data(), regs_.front_to_back ? in_front_.data() : nullptr,
+                        alpha_runs_, record_);
 }
 
 void FrameEngine::end_region() {
@@ -77,20 +104,25 @@ void FrameEngine::end_region() {
   for (std::size_t k = 0; k < buffer_.size(); ++k) {
     in_front_[k] = opacity_through(in_front_[k], buffer_[k].a, regs_.formats);
   }
-  parts_[current_] = buffer_;
+  parts_[current_] = std::move(buffer_);
+  buffer_.clear();
 }
 
-std::vector<Rgba16> FrameEngine::finish() {
+LargeVector<Rgba16> FrameEngine::finish() {
   if (!regs_.front_to_back) return std::move(buffer_);
   // Each region over the Bartlett merge of the regions behind it, from the back.
   const Formats& f = regs_.formats;
   for (int i = regions() - 1; i >= 1; --i) {
     const RegionRegisters &back = regs_.regions[i], &front = regs_.regions[i - 1];
-    std::vector<Rgba16> behind(window_size(front));
+    LargeVector<Rgba16> behind(window_size(front));
     merge(parts_[i].data(), back, behind.data(), front, nullptr);
-    for (std::size_t k = 0; k < behind.size(); ++k) {
-      parts_[i - 1][k] = composite_b2f(behind[k], parts_[i - 1][k], f);
-    }
+    Rgba16* part = parts_[i - 1].data();
+    for_rows(front.y.count, [&](int begin, int end) {
+      const std::size_t row = static_cast<std::size_t>(front.x.count);
+      for (std::size_t k = begin * row; k < end * row; ++k) {
+        part[k] = composite_b2f(behind[k], part[k], f);
+      }
+    });
   }
   return std::move(parts_[0]);
 }

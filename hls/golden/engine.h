@@ -15,6 +15,9 @@ class FrameEngine {
  public:
   // A resampler other than the golden one (an RTL model): one merged ray per window.
   using MergeKernel = std::function<void(const std::vector<MergeWindow>& windows, Rgba16* rays)>;
+  // Calls body(begin, end) over bands covering rows [0, rows), perhaps concurrently: how a host
+  // spreads each region boundary's resampling over its threads.
+  using RowRunner = std::function<void(int rows, const std::function<void(int, int)>& body)>;
 
   FrameEngine(const FrameRegisters& regs, const ShaderTables& tables, const VoxelMemory& volume);
 
@@ -33,13 +36,15 @@ class FrameEngine {
   // Leaves the region (front to back: folds its part into the opacity in front).
   void end_region();
   // The baseplane (region 0's window): the buffer, or the front-to-back parts combined.
-  std::vector<Rgba16> finish();
+  LargeVector<Rgba16> finish();
 
   const FrameRegisters& registers() const { return regs_; }
   // Keep every kernel's streams in `record` (composite must then run single-threaded).
   void set_record(StageRecord* record) { record_ = record; }
   // Run every Bartlett merge through `merge` instead of the golden filter.
   void set_merge_kernel(MergeKernel merge) { merge_ = std::move(merge); }
+  // Resample row bands through `run` (without one, or with a record, a band is the window).
+  void set_row_runner(RowRunner run) { run_rows_ = std::move(run); }
   // The current region's compositing buffer and, front to back, the opacity in front of it,
   // for drivers that run the per-sample kernels themselves.
   Rgba16* buffer() { return buffer_.data(); }
@@ -52,16 +57,21 @@ class FrameEngine {
   const FrameRegisters& regs_;
   const ShaderTables& tables_;
   const VoxelMemory& volume_;
+  const AlphaRuns alpha_runs_;
   int current_ = -1;
-  std::vector<Rgba16> buffer_;              // current region's window
-  std::vector<std::uint32_t> in_front_;     // front to back: opacity in front
-  std::vector<std::vector<Rgba16>> parts_;  // front to back: each region's own part
+  // Windows of megabytes, read and written once a slice: on huge pages (large_pages.h).
+  LargeVector<Rgba16> buffer_;              // current region's window
+  LargeVector<Rgba16> spare_;               // back to front: the window before, reused
+  LargeVector<std::uint32_t> in_front_;     // front to back: opacity in front
+  std::vector<LargeVector<Rgba16>> parts_;  // front to back: each region's own part
   long long resampled_rays_ = 0;
   StageRecord* record_ = nullptr;
   MergeKernel merge_;
+  RowRunner run_rows_;
 
   void merge(const Rgba16* src, const RegionRegisters& back, Rgba16* dst,
              const RegionRegisters& front, std::vector<MergeWindow>* recorded);
+  void for_rows(int rows, const std::function<void(int, int)>& body) const;
 };
 
 }  // namespace erp::hw

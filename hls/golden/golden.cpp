@@ -1,6 +1,7 @@
 #include "golden.h"
 
 #include "ray_row_sampler.h"
+#include "ray_row_shader.h"
 
 namespace erp::hw {
 namespace {
@@ -71,7 +72,8 @@ gradient_y:
 long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
                          const RegionRegisters& region, const VoxelMemory& volume,
                          const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
-                         const std::uint32_t* in_front, StageRecord* record) {
+                         const std::uint32_t* in_front, const AlphaRuns& alpha,
+                         StageRecord* record) {
   const Formats& f = regs.formats;
   const int nx = volume.dims[0], ny = volume.dims[1];
   const std::uint16_t* slice = volume.slice(work.z);
@@ -82,7 +84,8 @@ long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
   // the data-dependent branch per sample goes. Per thread, as row bands run concurrently.
   thread_local std::vector<AxisTap> x_taps;
   thread_local std::vector<std::int32_t> rays, samples, visible, tap_index, tap_weight,
-      active_index, active_weight;
+      active_index, active_weight, shade_sample_in, shade_gradient[3];
+  thread_local std::vector<std::uint32_t> shade_colour[4];
   x_taps.resize(columns);
   rays.resize(columns);
   samples.resize(columns);
@@ -98,6 +101,9 @@ composite_x_taps:
     tap_weight[k] = x_taps[k].weight;
   }
   long long taken = 0;
+  // Back to front every ray of a row samples: ray n is column n.
+composite_ray_loop:
+  for (int k = 0; k < columns && !f2b; ++k) rays[k] = k;
 composite_row_loop:
   for (int row = row_begin; row < row_end; ++row) {
     const int ky = work.y_first + row;
@@ -106,25 +112,20 @@ composite_row_loop:
     const std::uint16_t* top = slice + static_cast<std::size_t>(ty.index) * nx;
     // Front to back, rays past the termination opacity take no sample: their taps are left
     // out of the row's. Back to front every ray samples, with the slice's taps as they are.
-    int active = 0;
+    int active = columns;
     const std::int32_t* index = tap_index.data();
     const std::int32_t* weight = tap_weight.data();
-  composite_active_loop:
-    for (int k = 0; k < columns; ++k) {
-      rays[active] = k;
-      if (f2b) {
-        active_index[active] = tap_index[k];
-        active_weight[active] = tap_weight[k];
-      }
-      active += !f2b || opacity_through(in_front[ray_row + k], buffer[ray_row + k].a, f) <
-                            regs.termination_opacity;
+    if (f2b) {
+      active = static_cast<int>(live_ray_taps(
+          in_front + ray_row, buffer + ray_row, regs.termination_opacity, f, tap_index.data(),
+          tap_weight.data(), rays.data(), active_index.data(), active_weight.data(), columns));
+      index = active_index.data(), weight = active_weight.data();
     }
-    if (f2b) index = active_index.data(), weight = active_weight.data();
     // The sampler's bilinear on every active ray, and the visible ones listed (transparent:
     // nothing to shade or add): the kernel's arithmetic, vector-wide (ray_row_sampler.h).
-    const int shaded =
-        static_cast<int>(sample_ray_row(top, nx, index, weight, ty.weight, f.weight_bits,
-                                        tables.rgba, samples.data(), visible.data(), active));
+    const int shaded = static_cast<int>(sample_ray_row(top, nx, index, weight, ty.weight,
+                                                       f.weight_bits, tables.rgba, alpha,
+                                                       samples.data(), visible.data(), active));
     taken += active;
     if (record) {
       for (int n = 0; n < active; ++n) {
@@ -133,24 +134,42 @@ composite_row_loop:
         record->slices.back().samples.push_back(static_cast<std::uint16_t>(samples[n]));
       }
     }
+    // Phong shading of the row's visible samples as one batch (ray_row_shader.h): their
+    // interpolated gradients first, then the shader's integers vector-wide.
+    const bool phong = regs.shader.phong;
+    if (phong) {
+      shade_sample_in.resize(shaded);
+      for (auto* v : {&shade_gradient[0], &shade_gradient[1], &shade_gradient[2]})
+        v->resize(shaded);
+      for (auto& c : shade_colour) c.resize(shaded);
+    composite_gradient_loop:
+      for (int v = 0; v < shaded; ++v) {
+        const int n = visible[v];
+        const AxisTap tx = x_taps[rays[n]];
+        const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
+        const std::int32_t* g[3] = {work.gx.data(), work.gy.data(), work.gz.data()};
+        for (int c = 0; c < 3; ++c) {
+          shade_gradient[c][v] = sample_gradient(g[c][at], g[c][at + 1], g[c][at + nx],
+                                                 g[c][at + nx + 1], tx.weight, ty.weight, f);
+        }
+        shade_sample_in[v] = samples[n];
+      }
+      ShadeBatch batch;
+      batch.sample = shade_sample_in.data();
+      for (int c = 0; c < 3; ++c) batch.gradient[c] = shade_gradient[c].data();
+      for (int c = 0; c < 4; ++c) batch.colour[c] = shade_colour[c].data();
+      shade_ray_row(batch, tables, regs.shader, f, static_cast<std::size_t>(shaded));
+    }
   composite_shade_loop:
     for (int v = 0; v < shaded; ++v) {
 #pragma HLS PIPELINE II = 1
       const int n = visible[v];
-      const AxisTap tx = x_taps[rays[n]];
       const std::size_t ray = ray_row + rays[n];
       const std::uint32_t sample = static_cast<std::uint32_t>(samples[n]);
-      std::int32_t gradient[3] = {0, 0, 0};
-      if (regs.shader.phong) {
-        const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
-        const std::vector<std::int32_t>* g[3] = {&work.gx, &work.gy, &work.gz};
-        for (int c = 0; c < 3; ++c) {
-          const std::int32_t* s = g[c]->data();
-          gradient[c] = sample_gradient(s[at], s[at + 1], s[at + nx], s[at + nx + 1], tx.weight,
-                                        ty.weight, f);
-        }
-      }
-      const Rgba16 colour = shade_sample(sample, gradient, tables, regs.shader, f);
+      const std::int32_t flat[3] = {0, 0, 0};
+      const Rgba16 colour = phong ? Rgba16{shade_colour[0][v], shade_colour[1][v],
+                                           shade_colour[2][v], shade_colour[3][v]}
+                                  : shade_sample(sample, flat, tables, regs.shader, f);
       const Rgba16 partial = buffer[ray];
       if (f2b) {
         buffer[ray] = composite_f2b(buffer[ray], colour, f);
@@ -160,7 +179,7 @@ composite_row_loop:
       if (record) {
         ShaderRequest q;
         q.sample = static_cast<std::uint16_t>(sample);
-        for (int c = 0; c < 3; ++c) q.gradient[c] = gradient[c];
+        for (int c = 0; c < 3; ++c) q.gradient[c] = phong ? shade_gradient[c][v] : 0;
         record->shader_in.push_back(q);
         record->shader_out.push_back(colour);
         if (!f2b) {

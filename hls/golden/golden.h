@@ -12,6 +12,7 @@
 #include "../resampler/resampler.h"
 #include "../sampler/sampler.h"
 #include "../shader/shader.h"
+#include "ray_row_sampler.h"
 #include "reference/large_pages.h"
 
 namespace erp::hw {
@@ -100,10 +101,11 @@ void gradient_rows(const VoxelMemory& volume, int z, int row_begin, int row_end,
 // Samples rows [row_begin, row_end) of the in-volume window into the region's compositing
 // buffer (window-indexed). Front to back, the buffer holds the region's own part of each ray
 // and `in_front` the opacity in front of the region; rays past the termination opacity are
-// skipped. Returns the samples taken.
+// skipped. `alpha` lists the table's opaque runs (alpha_runs()). Returns the samples taken.
 long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
                          const RegionRegisters& region, const VoxelMemory& volume,
                          const SliceWork& work, int row_begin, int row_end, Rgba16* buffer,
-                         const std::uint32_t* in_front, StageRecord* record = nullptr);
+                         const std::uint32_t* in_front, const AlphaRuns& alpha,
+                         StageRecord* record = nullptr);
 
 }  // namespace erp::hw

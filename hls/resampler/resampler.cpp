@@ -36,8 +36,16 @@ void merge_windows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int sh
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
                     Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f,
                     std::vector<MergeWindow>* windows) {
+  bartlett_merge_rows(src, src_x, src_y, shift_x, shift_y, dst, dst_x, dst_y, 0, dst_y.count, f,
+                      windows);
+}
+
+void bartlett_merge_rows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x,
+                         int shift_y, Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y,
+                         int row_begin, int row_end, const Formats& f,
+                         std::vector<MergeWindow>* windows) {
 merge_rows:
-  for (int jy = 0; jy < dst_y.count; ++jy) {
+  for (int jy = row_begin; jy < row_end; ++jy) {
     const int cy = 2 * (dst_y.first + jy) - shift_y;
   merge_rays:
     for (int jx = 0; jx < dst_x.count; ++jx) {
@@ -61,8 +69,14 @@ void resampler(hls::stream<MergeWindow>& windows, hls::stream<Rgba16>& rays) {
 
 void bilinear_split(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
                     Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f) {
+  bilinear_split_rows(src, src_x, src_y, shift_x, shift_y, dst, dst_x, dst_y, 0, dst_y.count, f);
+}
+
+void bilinear_split_rows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x,
+                         int shift_y, Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y,
+                         int row_begin, int row_end, const Formats& f) {
 split_rows:
-  for (int ky = 0; ky < dst_y.count; ++ky) {
+  for (int ky = row_begin; ky < row_end; ++ky) {
     int py[2];
     split_parents(dst_y.first + ky, shift_y, py);
   split_rays:

@@ -79,10 +79,19 @@ void merge_windows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int sh
 void bartlett_merge(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
                     Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f,
                     std::vector<MergeWindow>* windows = nullptr);
+// Rows [row_begin, row_end) of bartlett_merge's dst alone: row bands may run concurrently.
+void bartlett_merge_rows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x,
+                         int shift_y, Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y,
+                         int row_begin, int row_end, const Formats& f,
+                         std::vector<MergeWindow>* windows = nullptr);
 
 // Region i-1 (src) -> region i (dst): ray k of dst continues ray (k + shift) / 2 of src when
 // k + shift is even and averages the two around it otherwise, per axis.
 void bilinear_split(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x, int shift_y,
                     Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y, const Formats& f);
+// Rows [row_begin, row_end) of bilinear_split's dst alone.
+void bilinear_split_rows(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x,
+                         int shift_y, Rgba16* dst, WindowAxis dst_x, WindowAxis dst_y,
+                         int row_begin, int row_end, const Formats& f);
 
 }  // namespace erp::hw

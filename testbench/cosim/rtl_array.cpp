@@ -549,7 +549,8 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
   }
 
   ArrayCosimResult result;
-  result.frame.baseplane_words = host_driver.baseplanes()[0];
+  result.frame.baseplane_words.assign(host_driver.baseplanes()[0].begin(),
+                                      host_driver.baseplanes()[0].end());
   finish_golden_frame(result.frame, setup, formats, pool);
   result.cycles = c.cycles;
   result.rtl_cycles = c.clocked;

@@ -1,0 +1,206 @@
+// Highway compiles this file once per target (foreach_target.h) and dispatches at run time.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "hls/golden/ray_row_shader.cpp"
+#include "hls/golden/ray_row_shader.h"
+
+// clang-format off
+#include <hwy/foreach_target.h>
+#include <hwy/highway.h>
+// clang-format on
+
+HWY_BEFORE_NAMESPACE();
+namespace erp::hw {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// round_shift() lane-wise: x / 2^s rounded half up (arithmetic shift) for s > 0, x * 2^-s else.
+template <class D, class V>
+V RoundShift(D d, V x, int s) {
+  if (s <= 0) return hn::ShiftLeftSame(x, -s);
+  return hn::ShiftRightSame(hn::Add(x, hn::Set(d, std::int64_t{1} << (s - 1))), s);
+}
+
+// saturate_unsigned() lane-wise: clamp to [0, 2^bits - 1].
+template <class D, class V>
+V Saturate(D d, V x, int bits) {
+  return hn::Min(hn::Max(x, hn::Zero(d)), hn::Set(d, full_scale(bits)));
+}
+
+// num / den, truncated, for 0 <= num < 2^62, 0 < den and a quotient below 2^50 (the shader's
+// stay below 2^32): the quotient of the doubles is within one of it (each operand and the
+// division round by 2^-53 relative), and the integer remainder puts it right.
+template <class D, class V>
+V Divide(D d, V num, V den) {
+  const hn::RebindToFloat<D> df;
+  const auto one = hn::Set(d, 1);
+  auto q = hn::ConvertTo(d, hn::Div(hn::ConvertTo(df, num), hn::ConvertTo(df, den)));
+  const auto rem = hn::Sub(num, hn::Mul(q, den));
+  q = hn::IfThenElse(hn::Lt(rem, hn::Zero(d)), hn::Sub(q, one), q);
+  return hn::IfThenElse(hn::Gt(rem, hn::Sub(den, one)), hn::Add(q, one), q);
+}
+
+// highest_bit() lane-wise for 0 < x < 2^63: the double's exponent, less one where rounding
+// carried into the next power of two.
+template <class D, class V>
+V HighestBit(D d, V x) {
+  const hn::RebindToFloat<D> df;
+  const auto one = hn::Set(d, 1);
+  const auto top =
+      hn::Sub(hn::ShiftRight<52>(hn::BitCast(d, hn::ConvertTo(df, x))), hn::Set(d, 1023));
+  return hn::IfThenElse(hn::Gt(one << top, x), hn::Sub(top, one), top);
+}
+
+// isqrt() lane-wise for 0 <= x < 2^63: the double root is within one of floor(sqrt(x)).
+template <class D, class V>
+V SquareRoot(D d, V x) {
+  const hn::RebindToFloat<D> df;
+  const auto one = hn::Set(d, 1), limit = hn::Set(d, 0xFFFFFFFFll);
+  auto root = hn::Min(hn::ConvertTo(d, hn::Sqrt(hn::ConvertTo(df, x))), limit);
+  root = hn::IfThenElse(hn::Gt(hn::Mul(root, root), x), hn::Sub(root, one), root);
+  const auto next = hn::Add(root, one);
+  return hn::IfThenElse(hn::And(hn::Lt(root, limit), hn::Not(hn::Gt(hn::Mul(next, next), x))), next,
+                        root);
+}
+
+// 32-bit words of a table at the lanes' indices (the lanes hold 64-bit integers).
+template <class D, class V>
+V GatherWords(D d, const std::uint32_t* table, V index) {
+  const hn::Rebind<std::uint32_t, D> du32;
+  const hn::RebindToUnsigned<D> du;
+  const hn::RebindToSigned<decltype(du32)> di32;
+  const auto at = hn::BitCast(di32, hn::TruncateTo(du32, hn::BitCast(du, index)));
+  return hn::BitCast(d, hn::PromoteTo(du, hn::GatherIndex(du32, table, at)));
+}
+
+// Layout: 64-bit lanes throughout, as the scalar kernel's products are 64-bit; inputs and
+// outputs are 32-bit arrays, widened and narrowed at the ends. Each step is the scalar one of
+// shader.h (scaled_gradient, normal_terms, shading_terms, shade_sample), in that order.
+void ShadeRayRow(const ShadeBatch& batch, const ShaderTables& tables, const ShaderRegisters& regs,
+                 const Formats& f, std::size_t n) {
+  const hn::ScalableTag<std::int64_t> d;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  const hn::Rebind<std::int32_t, decltype(d)> d32;
+  const hn::Rebind<std::uint32_t, decltype(d)> du32;
+  const std::size_t lanes = hn::Lanes(d);
+  const int nb = f.normal_bits;
+  const auto zero = hn::Zero(d), one = hn::Set(d, 1);
+  const auto v_max = hn::Set(d, full_scale(nb)), v_full = hn::Set(d, std::int64_t{1} << nb);
+  const auto low16 = hn::Set(d, 0xFFFF);
+  const auto* reflectance = reinterpret_cast<const std::uint32_t*>(&tables.reflectance[0][0]);
+  const auto* rgba = reinterpret_cast<const std::int64_t*>(&tables.rgba[0][0]);
+  const int to_accum = f.colour_bits + f.alpha_bits - f.accum_bits;
+  std::size_t k = 0;
+  for (; k + lanes <= n; k += lanes) {
+    auto scaled = [&](int axis) {
+      const auto g = hn::PromoteTo(d, hn::LoadU(d32, batch.gradient[axis] + k));
+      return RoundShift(d, hn::Mul(g, hn::Set(d, regs.anisotropy[axis])), kAnisotropyFracBits);
+    };
+    const auto gx = scaled(0), gy = scaled(1), gz = scaled(2);
+    // normal_terms: the squared length shifted up by an even amount to fill 61-62 bits.
+    const auto length2 = hn::Add(hn::Add(hn::Mul(gx, gx), hn::Mul(gy, gy)), hn::Mul(gz, gz));
+    const auto flat = hn::Eq(length2, zero);
+    const auto safe = hn::IfThenElse(flat, one, length2);
+    const auto top = HighestBit(d, safe);
+    const auto shift = hn::IfThenElseZero(hn::Lt(top, hn::Set(d, 61)),
+                                          hn::And(hn::Sub(hn::Set(d, 61), top), hn::Set(d, ~1)));
+    const auto half_shift = hn::ShiftRight<1>(shift);
+    const auto root = SquareRoot(d, safe << shift);
+    auto dot = hn::Add(
+        hn::Add(hn::Mul(gx, hn::Set(d, regs.light[0])), hn::Mul(gy, hn::Set(d, regs.light[1]))),
+        hn::Mul(gz, hn::Set(d, regs.light[2])));
+    dot = hn::IfThenElse(hn::Lt(dot, zero), hn::Neg(dot), dot);
+    const auto numerator = hn::Mul((dot << half_shift), v_max);
+    const auto denominator = hn::ShiftLeft<kLightFracBits>(root);
+    auto ndotl = Divide(d, hn::Add(numerator, hn::ShiftRight<1>(denominator)), denominator);
+    ndotl = hn::IfThenElseZero(hn::Not(flat), hn::Min(ndotl, v_max));
+    const auto reference = (hn::Set(d, regs.fade_length) << half_shift);
+    auto strength =
+        Divide(d, hn::Add(hn::ShiftLeftSame(root, nb), hn::ShiftRight<1>(reference)), reference);
+    strength = hn::IfThenElseZero(hn::Not(flat), hn::Min(strength, v_full));
+    // shading_terms: the shade table's index.
+    const auto weak = hn::Sub(v_full, strength);
+    const auto facing = hn::Add(ndotl, RoundShift(d, hn::Mul(hn::Sub(v_max, ndotl), weak), nb));
+    // shade_sample: the tables (a reflectance word is shade low, highlight high; an RGBA entry
+    // is one 64-bit word, red lowest).
+    const auto shade = hn::And(GatherWords(d, reflectance, facing), low16);
+    const auto highlight_entry = hn::ShiftRight<16>(GatherWords(d, reflectance, ndotl));
+    const auto highlight = RoundShift(d, hn::Mul(highlight_entry, strength), nb);
+    const auto sample = hn::PromoteTo(d, hn::LoadU(d32, batch.sample + k));
+    const auto entry = hn::GatherIndex(d, rgba, sample);
+    const auto alpha = hn::BitCast(d, hn::ShiftRight<48>(hn::BitCast(du, entry)));
+    const auto lit_highlight = hn::ShiftLeftSame(highlight, f.colour_bits);
+    auto store = [&](int channel, decltype(zero) value) {
+      hn::StoreU(hn::TruncateTo(du32, hn::BitCast(du, value)), du32, batch.colour[channel] + k);
+    };
+    for (int c = 0; c < 3; ++c) {
+      const auto base = hn::And(hn::ShiftRightSame(entry, 16 * c), low16);
+      const auto lit = Saturate(
+          d, RoundShift(d, hn::Add(hn::Mul(base, shade), lit_highlight), f.reflectance_bits),
+          f.colour_bits);
+      store(c, Saturate(d, RoundShift(d, hn::Mul(lit, alpha), to_accum), f.accum_bits));
+    }
+    store(3, Saturate(d, RoundShift(d, alpha, f.alpha_bits - f.accum_bits), f.accum_bits));
+  }
+  for (; k < n; ++k) {
+    const std::int32_t gradient[3] = {batch.gradient[0][k], batch.gradient[1][k],
+                                      batch.gradient[2][k]};
+    const Rgba16 c =
+        shade_sample(static_cast<std::uint32_t>(batch.sample[k]), gradient, tables, regs, f);
+    batch.colour[0][k] = c.r, batch.colour[1][k] = c.g, batch.colour[2][k] = c.b;
+    batch.colour[3][k] = c.a;
+  }
+}
+
+// The integer steps alone, over arrays (for tests of their corrections).
+void IntegerSteps(const std::uint64_t* x, const std::uint64_t* den, std::int64_t* top,
+                  std::uint64_t* root, std::uint64_t* quotient, std::size_t n) {
+  const hn::ScalableTag<std::int64_t> d;
+  const std::size_t lanes = hn::Lanes(d);
+  std::size_t k = 0;
+  for (; k + lanes <= n; k += lanes) {
+    const auto v_x = hn::LoadU(d, reinterpret_cast<const std::int64_t*>(x + k));
+    const auto v_den = hn::LoadU(d, reinterpret_cast<const std::int64_t*>(den + k));
+    hn::StoreU(HighestBit(d, v_x), d, top + k);
+    hn::StoreU(SquareRoot(d, v_x), d, reinterpret_cast<std::int64_t*>(root + k));
+    hn::StoreU(Divide(d, v_x, v_den), d, reinterpret_cast<std::int64_t*>(quotient + k));
+  }
+  // The tail through a full vector padded with harmless operands.
+  constexpr std::size_t kMostLanes = 32;  // 2048-bit vectors
+  std::int64_t pad_x[kMostLanes], pad_den[kMostLanes], out_top[kMostLanes];
+  std::uint64_t out_root[kMostLanes], out_q[kMostLanes];
+  if (k == n || lanes > kMostLanes) return;
+  for (std::size_t i = 0; i < lanes; ++i) {
+    pad_x[i] = k + i < n ? static_cast<std::int64_t>(x[k + i]) : 1;
+    pad_den[i] = k + i < n ? static_cast<std::int64_t>(den[k + i]) : 1;
+  }
+  hn::StoreU(HighestBit(d, hn::LoadU(d, pad_x)), d, out_top);
+  hn::StoreU(SquareRoot(d, hn::LoadU(d, pad_x)), d, reinterpret_cast<std::int64_t*>(out_root));
+  hn::StoreU(Divide(d, hn::LoadU(d, pad_x), hn::LoadU(d, pad_den)), d,
+             reinterpret_cast<std::int64_t*>(out_q));
+  for (std::size_t i = 0; k + i < n; ++i) {
+    top[k + i] = out_top[i], root[k + i] = out_root[i], quotient[k + i] = out_q[i];
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace erp::hw
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace erp::hw {
+
+HWY_EXPORT(ShadeRayRow);
+HWY_EXPORT(IntegerSteps);
+
+void shading_integer_steps(const std::uint64_t* x, const std::uint64_t* den, std::int64_t* top,
+                           std::uint64_t* root, std::uint64_t* quotient, std::size_t n) {
+  HWY_DYNAMIC_DISPATCH(IntegerSteps)(x, den, top, root, quotient, n);
+}
+
+void shade_ray_row(const ShadeBatch& batch, const ShaderTables& tables, const ShaderRegisters& regs,
+                   const Formats& f, std::size_t n) {
+  HWY_DYNAMIC_DISPATCH(ShadeRayRow)(batch, tables, regs, f, n);
+}
+
+}  // namespace erp::hw
+#endif
