@@ -120,7 +120,8 @@ std::string yosys_script(const UnitRequest& r, const std::string& package,
     << "tee -q -o stat.txt stat -liberty " << liberty << "\n"
     << "read_liberty -lib " << sram_timing << "\n";
   // A memory's initial contents are a SIZE x WIDTH parameter, which the timing cells do not
-  // need and which Yosys cannot elaborate past 2^24 bits (a PE's buffer at P = 1 holds 2^24.3).
+  // need and which Yosys cannot elaborate past 2^24 bits (one of the PE's memories at 256^3,
+  // P = 1, holds 2^24.3).
   s << "setparam -set INIT 1'x t:$mem_v2\n"
     << "techmap -map " << sram_map << " t:$mem_v2\n"
     << "write_verilog -noattr -noexpr timing.v\n";

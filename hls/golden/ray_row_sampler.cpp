@@ -92,7 +92,10 @@ std::size_t SampleRayRow(const std::uint16_t* top, int nx, const std::int32_t* i
       live = hn::RebindMask(di, hn::Ne(hn::ShiftRight<16>(entry), hn::Zero(du)));
     }
     const auto rays = hn::Add(hn::Iota(di, 0), hn::Set(di, static_cast<std::int32_t>(k)));
-    count += hn::CompressStore(rays, live, di, visible + count);
+    // Compress in a register and store the whole vector (count <= k leaves room): a compressing
+    // store to memory is microcoded on some CPUs (AMD Zen 4), and took a tenth of the frame.
+    hn::StoreU(hn::Compress(rays, live), di, visible + count);
+    count += hn::CountTrue(di, live);
   }
 #endif
   const Formats f = [&] {
@@ -138,9 +141,11 @@ std::size_t LiveRayTaps(const std::uint32_t* in_front, const Rgba16* buffer,
       const auto opacity = hn::BitCast(di, hn::Min(hn::Add(front, over), max));
       const auto live = hn::Lt(opacity, v_termination);
       const auto ray = hn::Add(hn::Iota(di, 0), hn::Set(di, static_cast<std::int32_t>(k)));
-      hn::CompressStore(ray, live, di, rays + count);
-      hn::CompressStore(hn::LoadU(di, index + k), live, di, live_index + count);
-      count += hn::CompressStore(hn::LoadU(di, weight + k), live, di, live_weight + count);
+      // Compressed in registers, stored whole (count <= k leaves room), as SampleRayRow does.
+      hn::StoreU(hn::Compress(ray, live), di, rays + count);
+      hn::StoreU(hn::Compress(hn::LoadU(di, index + k), live), di, live_index + count);
+      hn::StoreU(hn::Compress(hn::LoadU(di, weight + k), live), di, live_weight + count);
+      count += hn::CountTrue(di, live);
     }
   }
   for (; k < n; ++k) {
