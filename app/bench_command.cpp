@@ -1,6 +1,7 @@
 #include "app/bench_command.h"
 
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -142,7 +143,7 @@ void run_bench(const BenchArgs& args) {
   std::printf("%5s %-6s %7s %-6s %-13s %12s %10s %10s %10s %11s\n", "N", "view", "threads", "model",
               "method", "samples", "render ms", "frame ms", "ns/sample", "Msamples/s");
   nlohmann::json rows = nlohmann::json::array();
-  std::vector<std::string> speedups;
+  std::vector<std::string> speedups, ratios;
   for (int n : sizes) {
     SceneRequest scene_request;
     scene_request.phantom = "checker:" + std::to_string(n);
@@ -152,8 +153,9 @@ void run_bench(const BenchArgs& args) {
     const ViewSpec paper = scene.view;
     for (const std::string& view : views) {
       scene.view = bench_view(paper, view, n);
+      std::map<std::string, std::vector<Timing>> by_variant;  // frame times per thread count
       for (const Variant& v : variants) {
-        std::vector<Timing> by_threads;
+        std::vector<Timing>& by_threads = by_variant[v.name];
         for (auto& pool : pools) {
           const Timing t = time_variant(scene, v, *pool, args.repeat);
           by_threads.push_back(t);
@@ -185,11 +187,28 @@ void run_bench(const BenchArgs& args) {
           speedups.push_back(line);
         }
       }
+      // The golden model against the float one, where both ran.
+      for (const Variant& v : variants) {
+        if (!v.fixed) continue;
+        const auto fl = by_variant.find(v.name.substr(std::string("fixed-").size()));
+        if (fl == by_variant.end()) continue;
+        for (std::size_t k = 0; k < pools.size(); ++k) {
+          char line[160];
+          std::snprintf(line, sizeof line, "%5d %-6s %-13s %d thread(s): frame %.2fx the float %s",
+                        n, view.c_str(), v.name.c_str(), pools[k]->size(),
+                        by_variant[v.name][k].frame_s / fl->second[k].frame_s, fl->first.c_str());
+          ratios.push_back(line);
+        }
+      }
     }
   }
   if (!speedups.empty()) {
     std::printf("speed-up (frame time of the first thread count over each other):\n");
     for (const std::string& line : speedups) std::printf("%s\n", line.c_str());
+  }
+  if (!ratios.empty()) {
+    std::printf("golden against float (fixed frame time over the float one's):\n");
+    for (const std::string& line : ratios) std::printf("%s\n", line.c_str());
   }
   if (!args.json.empty()) write_json(args.json, {{"results", rows}});
 }

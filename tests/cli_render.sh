@@ -129,6 +129,17 @@ assert all(len(c) == 1 for c in counts.values()), counts
 assert {r['threads'] for r in rows} == {1, 2}
 " "$work/bench.json"
 check "bench: speed-up lines printed" grep -q "2 vs 1 threads: render" "$work/bench.txt"
+check "bench: golden-over-float ratio per size, view and thread count, from the rows" python3 -c "
+import json, re, sys
+rows = json.load(open(sys.argv[1]))['results']
+frame = {(r['volume_size'], r['view'], r['threads'], r['method']): r['frame_ms'] for r in rows}
+lines = [l for l in open(sys.argv[2]) if 'the float er' in l]
+assert len(lines) == 2 * 3 * 2, lines
+for l in lines:
+    n, view, method, threads, ratio = re.match(r' *(\d+) (\S+) +(\S+) +(\d+) thread\(s\): frame ([0-9.]+)x', l).groups()
+    want = frame[(int(n), view, int(threads), method)] / frame[(int(n), view, int(threads), 'er')]
+    assert abs(float(ratio) - want) < 0.006, (l, want)
+" "$work/bench.json" "$work/bench.txt"
 run_ok "render the bench's 32^3 +x view" "$erp" render --phantom checker:32 --size 64x64 \
   --eye 40,16,16 --look-at 16,16,16 --fov 127 --out "$work/bx.png" --stats "$work/bx.json"
 same "bench samples are the render's" "$(json "$work/bx.json" samples.total)" \
