@@ -84,6 +84,34 @@ def series_plot(rows, x_key, y_key, series_key, xlabel, ylabel, title, path, y_s
     return path
 
 
+def area_plot(rows, series_key, path):
+    """Area against P. With one series and synthesised logic, its two parts are drawn beside the
+    total: the logic grows with P, the SRAM (the same rays, split over more PEs) hardly does."""
+    names = {series_key(r) for r in rows}
+    with_logic = all((number(r["logic_um2"]) or 0) > 0 for r in rows)
+    if len(names) != 1 or not with_logic:
+        return series_plot(rows, "pes", "total_um2", series_key, "PEs (P)", "area (mm^2)",
+                           "Logic + SRAM area against P", path, 1e-6, True)
+    pts = sorted(((number(r["pes"]), r) for r in rows), key=lambda t: t[0])
+    if len({p for p, _ in pts}) < 2:
+        return None
+    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    xs = [p for p, _ in pts]
+    for key, label in [("total_um2", "logic + SRAM"), ("sram_um2", "SRAM (estimate)"),
+                       ("logic_um2", "logic (synthesised)")]:
+        ax.plot(xs, [number(r[key]) * 1e-6 for _, r in pts], "o-", label=label)
+    ax.set_xscale("log", base=2)
+    ax.set_xticks(xs, [f"{x:g}" for x in xs])
+    ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+    ax.set_xlabel("PEs (P)")
+    ax.set_ylabel("area (mm^2)")
+    name = next(iter(names))
+    where = volume_label(pts[0][1]) + ("" if name == "this design point" else f", {name}")
+    ax.set_title(f"Area against P ({where})", fontsize=10)
+    save(fig, ax, path)
+    return path
+
+
 def main(folder):
     with open(f"{folder}/estimate.csv") as f:
         rows = list(csv.DictReader(f))
@@ -102,8 +130,7 @@ def main(folder):
         "Frames per second at the design clock, from the model's cycles per frame.",
         "a sweep over pes")
     add("area_vs_pes",
-        series_plot(rows, "pes", "total_um2", series_of(rows, ["pes", "slice_path"]), "PEs (P)", "area (mm^2)",
-                    "Logic + SRAM area against P", f"{folder}/area_vs_pes.png", 1e-6, True),
+        area_plot(rows, series_of(rows, ["pes", "slice_path"]), f"{folder}/area_vs_pes.png"),
         "Logic (Yosys onto the liberty) and SRAM (bits x density) area.",
         "a sweep over pes with --units all")
     add("memory_vs_volume",

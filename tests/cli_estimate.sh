@@ -221,6 +221,30 @@ assert 'Where the clock goes' in page and re.search(r's1_product(\\[\\d+\\])* &r
 assert page.count('<tr>') >= 4 + 1 + 15 + 8, page.count('<tr>')
 " "$P"
   page_screenshot "estimate page" "$P/index.html"
+  # With the PE synthesised (16 minutes here, so not in this test), the area plot draws the
+  # logic and SRAM beside their total: the plot script on the page's rows, given logic figures.
+  area_parts_plot() {
+    mkdir -p "$work/area" || return 1
+    python3 - "$P/estimate.csv" "$work/area/estimate.csv" <<'PY' || return 1
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r['volume_x'] == '32']
+for r in rows:
+    r['logic_um2'] = str(1e6 * float(r['pes']))
+    r['total_um2'] = str(float(r['sram_um2']) + float(r['logic_um2']))
+with open(sys.argv[2], 'w', newline='') as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
+PY
+    /usr/bin/python3 "$(dirname "$0")/../scripts/estimate_plots.py" "$work/area" || return 1
+    python3 - "$work/area" <<'PY'
+import json, sys
+drawn = {d['name'] for d in json.load(open(sys.argv[1] + '/plots.json'))['drawn']}
+assert 'area_vs_pes' in drawn, drawn
+assert open(sys.argv[1] + '/area_vs_pes.png', 'rb').read(8) == b'\x89PNG\r\n\x1a\n'
+PY
+  }
+  check "area against P with synthesised logic: its parts drawn" area_parts_plot
 fi
 
 # --- bad design points -------------------------------------------------------------------------
