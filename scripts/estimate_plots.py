@@ -69,6 +69,11 @@ def series_plot(rows, x_key, y_key, series_key, xlabel, ylabel, title, path, y_s
     groups = {k: sorted(v) for k, v in groups.items() if len({p[0] for p in v}) > 1}
     if not groups:
         return None
+    return line_plot(groups, xlabel, ylabel, title, path, log_x)
+
+
+def line_plot(groups, xlabel, ylabel, title, path, log_x=False):
+    """One line of (x, y) points per named group, the x values as ticks."""
     fig, ax = plt.subplots(figsize=(6.0, 4.0))
     for name, pts in sorted(groups.items()):
         ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=name)
@@ -95,21 +100,12 @@ def area_plot(rows, series_key, path):
     pts = sorted(((number(r["pes"]), r) for r in rows), key=lambda t: t[0])
     if len({p for p, _ in pts}) < 2:
         return None
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
-    xs = [p for p, _ in pts]
-    for key, label in [("total_um2", "logic + SRAM"), ("sram_um2", "SRAM (estimate)"),
-                       ("logic_um2", "logic (synthesised)")]:
-        ax.plot(xs, [number(r[key]) * 1e-6 for _, r in pts], "o-", label=label)
-    ax.set_xscale("log", base=2)
-    ax.set_xticks(xs, [f"{x:g}" for x in xs])
-    ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
-    ax.set_xlabel("PEs (P)")
-    ax.set_ylabel("area (mm^2)")
+    groups = {label: [(p, number(r[key]) * 1e-6) for p, r in pts]
+              for key, label in [("total_um2", "logic + SRAM"), ("sram_um2", "SRAM (estimate)"),
+                                 ("logic_um2", "logic (synthesised)")]}
     name = next(iter(names))
     where = volume_label(pts[0][1]) + ("" if name == "this design point" else f", {name}")
-    ax.set_title(f"Area against P ({where})", fontsize=10)
-    save(fig, ax, path)
-    return path
+    return line_plot(groups, "PEs (P)", "area (mm^2)", f"Area against P ({where})", path, True)
 
 
 def main(folder):

@@ -82,11 +82,9 @@ long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
   // C simulation takes each row in two passes: every ray's sample, then shading and compositing
   // of the visible ones only, in the same ray order. The arithmetic is the kernels' own; only
   // the data-dependent branch per sample goes. Per thread, as row bands run concurrently.
-  thread_local std::vector<AxisTap> x_taps;
   thread_local std::vector<std::int32_t> rays, samples, visible, tap_index, tap_weight,
       active_index, active_weight, shade_sample_in, shade_gradient[3];
   thread_local std::vector<std::uint32_t> shade_colour[4];
-  x_taps.resize(columns);
   rays.resize(columns);
   samples.resize(columns);
   visible.resize(columns);
@@ -96,9 +94,9 @@ long long composite_rows(const FrameRegisters& regs, const ShaderTables& tables,
   active_weight.resize(columns);
 composite_x_taps:
   for (int k = 0; k < columns; ++k) {
-    x_taps[k] = axis_tap(work.x[first + k].weighted, nx, f);
-    tap_index[k] = x_taps[k].index;
-    tap_weight[k] = x_taps[k].weight;
+    const AxisTap tx = axis_tap(work.x[first + k].weighted, nx, f);
+    tap_index[k] = tx.index;
+    tap_weight[k] = tx.weight;
   }
   long long taken = 0;
   // Back to front every ray of a row samples: ray n is column n.
@@ -142,15 +140,15 @@ composite_row_loop:
       for (auto* v : {&shade_gradient[0], &shade_gradient[1], &shade_gradient[2]})
         v->resize(shaded);
       for (auto& c : shade_colour) c.resize(shaded);
+      const std::int32_t* g[3] = {work.gx.data(), work.gy.data(), work.gz.data()};
     composite_gradient_loop:
       for (int v = 0; v < shaded; ++v) {
         const int n = visible[v];
-        const AxisTap tx = x_taps[rays[n]];
-        const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tx.index;
-        const std::int32_t* g[3] = {work.gx.data(), work.gy.data(), work.gz.data()};
+        const std::size_t at = static_cast<std::size_t>(ty.index) * nx + tap_index[rays[n]];
+        const std::int32_t wx = tap_weight[rays[n]];
         for (int c = 0; c < 3; ++c) {
           shade_gradient[c][v] = sample_gradient(g[c][at], g[c][at + 1], g[c][at + nx],
-                                                 g[c][at + nx + 1], tx.weight, ty.weight, f);
+                                                 g[c][at + nx + 1], wx, ty.weight, f);
         }
         shade_sample_in[v] = samples[n];
       }
