@@ -10,10 +10,17 @@ namespace erp {
 // An RGBA float image, premultiplied over black, row 0 at the top.
 struct Image {
   int width = 0, height = 0;
-  LargeVector<float> rgba;  // 4 floats per pixel
+  UninitialisedLargeVector<float> rgba;  // 4 floats per pixel
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0.0f) {}
+  // Pixels left unset, for an image whose every pixel is written next (by rows over threads).
+  static Image unset(int w, int h) {
+    Image image;
+    image.width = w, image.height = h;
+    image.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+    return image;
+  }
   float* pixel(int x, int y) { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
   const float* pixel(int x, int y) const {
     return &rgba[(static_cast<std::size_t>(y) * width + x) * 4];

@@ -23,48 +23,69 @@ Rgba half_sum(const Rgba& a, const Rgba& b) {
 
 int floor_half(int v) { return v >= 0 ? v / 2 : -((-v + 1) / 2); }
 
-void run_rows(ThreadPool* pool, int rows, const std::function<void(int)>& row) {
+void run_rows(ThreadPool* pool, int rows, const std::function<void(int)>& row,
+              const ThreadPool::Balance* along = nullptr) {
   if (pool == nullptr) {
     for (int r = 0; r < rows; ++r) row(r);
     return;
   }
-  pool->parallel_for(rows, [&](long long b, long long e, int) {
+  auto part = [&](long long b, long long e, int) {
     for (long long r = b; r < e; ++r) row(static_cast<int>(r));
-  });
+  };
+  if (along != nullptr) {
+    pool->parallel_for_along(rows, *along, part);
+  } else {
+    pool->parallel_for(rows, part);
+  }
 }
 
 }  // namespace
+
+RayBuffer::RayBuffer(const Lattice& lx, const Lattice& ly, ThreadPool* pool) : x(lx), y(ly) {
+  rays.resize(static_cast<std::size_t>(lx.count()) * ly.count());
+  const std::size_t row = static_cast<std::size_t>(nx());
+  run_rows(pool, ny(), [&](int iy) { std::fill_n(&rays[iy * row], row, Rgba{}); });
+}
 
 // Both passes go row by row (x fastest, as the buffers are laid out): the x pass filters each
 // row of the back window onto the front's columns, the y pass combines whole filtered rows.
 // Rays and rows outside the source window read as empty.
 RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const Region& front,
                          ThreadPool* pool) {
+  RayBuffer out, scratch;
+  bartlett_merge_into(back, back_region, front, out, scratch, pool);
+  return out;
+}
+
+void bartlett_merge_into(const RayBuffer& back, const Region& back_region, const Region& front,
+                         RayBuffer& out, RayBuffer& tmp, ThreadPool* pool,
+                         const ThreadPool::Balance* along) {
   const int sx = back_region.continuation_shift_x, sy = back_region.continuation_shift_y;
   const Rgba empty{};
-  RayBuffer tmp(front.x, back.y);
+  tmp.reshape(front.x, back.y);
   const int bx = back.nx();
-  run_rows(pool, back.ny(), [&](int iy) {
+  auto filter_x = [&](int iy) {
     const Rgba* in = &back.rays[static_cast<std::size_t>(iy) * bx];
     auto ray = [&](int ix) -> const Rgba& { return ix >= 0 && ix < bx ? in[ix] : empty; };
-    Rgba* out = &tmp.at_local(0, iy);
+    Rgba* row = &tmp.at_local(0, iy);
     for (int jx = 0; jx < tmp.nx(); ++jx) {
       const int ix = 2 * (front.x.lo + jx) - sx - back.x.lo;
-      out[jx] = bartlett(ray(ix - 1), ray(ix), ray(ix + 1));
+      row[jx] = bartlett(ray(ix - 1), ray(ix), ray(ix + 1));
     }
-  });
-  RayBuffer out(front.x, front.y);
+  };
+  run_rows(pool, back.ny(), filter_x, along);
+  out.reshape(front.x, front.y);
   const std::vector<Rgba> empty_row(static_cast<std::size_t>(out.nx()));
   auto tmp_row = [&](int iy) {
     return iy >= 0 && iy < tmp.ny() ? &tmp.at_local(0, iy) : empty_row.data();
   };
-  run_rows(pool, out.ny(), [&](int jy) {
+  auto filter_y = [&](int jy) {
     const int iy = 2 * (front.y.lo + jy) - sy - tmp.y.lo;
     const Rgba *l = tmp_row(iy - 1), *c = tmp_row(iy), *r = tmp_row(iy + 1);
     Rgba* o = &out.at_local(0, jy);
     for (int jx = 0; jx < out.nx(); ++jx) o[jx] = bartlett(l[jx], c[jx], r[jx]);
-  });
-  return out;
+  };
+  run_rows(pool, out.ny(), filter_y, along);
 }
 
 // Row by row as the merge: child k continues parent (k + shift) / 2 when k + shift is even and
@@ -73,7 +94,8 @@ RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const
 RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region, ThreadPool* pool) {
   const int sx = back_region.continuation_shift_x, sy = back_region.continuation_shift_y;
   const Rgba empty{};
-  RayBuffer tmp(back_region.x, front.y);
+  RayBuffer tmp, out;
+  tmp.reshape(back_region.x, front.y);
   const int fx = front.nx();
   run_rows(pool, front.ny(), [&](int iy) {
     const Rgba* in = &front.rays[static_cast<std::size_t>(iy) * fx];
@@ -88,7 +110,7 @@ RayBuffer bilinear_split(const RayBuffer& front, const Region& back_region, Thre
       out[kx] = (twice & 1) == 0 ? ray(half) : half_sum(ray(half), ray(half + 1));
     }
   });
-  RayBuffer out(back_region.x, back_region.y);
+  out.reshape(back_region.x, back_region.y);
   const std::vector<Rgba> empty_row(static_cast<std::size_t>(out.nx()));
   auto tmp_row = [&](int jy) {
     const int iy = jy - tmp.y.lo;

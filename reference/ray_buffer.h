@@ -13,11 +13,18 @@ namespace erp {
 // x fastest. Ray (kx, ky) of the lattice lives at (kx - x.lo, ky - y.lo).
 struct RayBuffer {
   Lattice x, y;
-  LargeVector<Rgba> rays;
+  UninitialisedLargeVector<Rgba> rays;
 
   RayBuffer() = default;
-  RayBuffer(const Lattice& lx, const Lattice& ly)
-      : x(lx), y(ly), rays(static_cast<std::size_t>(lx.count()) * ly.count()) {}
+  // Every ray empty; the rows are cleared over `pool` when given, which also spreads the first
+  // touch of the pages over the threads that will fill them.
+  RayBuffer(const Lattice& lx, const Lattice& ly, ThreadPool* pool = nullptr);
+  // The window of (lx, ly), its rays left as they are: for a buffer written whole next. Reusing
+  // one buffer's storage region after region spares zeroing and faulting in a fresh one.
+  void reshape(const Lattice& lx, const Lattice& ly) {
+    x = lx, y = ly;
+    rays.resize(static_cast<std::size_t>(lx.count()) * ly.count());
+  }
   int nx() const { return x.count(); }
   int ny() const { return y.count(); }
   Rgba& at_local(int ix, int iy) { return rays[static_cast<std::size_t>(iy) * nx() + ix]; }
@@ -42,6 +49,13 @@ BaseplaneDifference compare_baseplanes(const RayBuffer& a, const RayBuffer& b);
 // Rows are spread over `pool` when given.
 RayBuffer bartlett_merge(const RayBuffer& back, const Region& back_region, const Region& front,
                          ThreadPool* pool = nullptr);
+// The same into `out`, with `scratch` for the filtered rows between the passes; both are
+// reshaped, so buffers kept from a larger region are filled without being allocated again. With
+// `along`, the rows are split over the pool as that balance splits its rows (a renderer's split
+// of its ray buffers), so each thread filters the rays it holds.
+void bartlett_merge_into(const RayBuffer& back, const Region& back_region, const Region& front,
+                         RayBuffer& out, RayBuffer& scratch, ThreadPool* pool = nullptr,
+                         const ThreadPool::Balance* along = nullptr);
 
 // Region boundary, front to back: every ray of `back` (region i) either continues a ray of
 // `front` (region i-1) or starts between two (four) of them and takes their bilinear average;

@@ -59,10 +59,10 @@ class RenderVolume {
   RenderVolume(const Volume& volume, Window window, const AxisFrame& frame, ThreadPool& pool);
 
   std::array<int, 3> dims{0, 0, 0};  // render frame
-  // Slice z's intensities, dims[0] * dims[1] floats, x fastest; rows split over `pool` by
-  // `balance` if given.
-  void slice(int z, float* out, ThreadPool* pool = nullptr,
-             ThreadPool::Balance* balance = nullptr) const;
+  // Slice z's intensities, dims[0] * dims[1] floats, x fastest.
+  void slice(int z, float* out) const { slice_rows(z, 0, dims[1], out); }
+  // Only rows [row_begin, row_end) of it, each at its place in `out` (a whole slice's plane).
+  void slice_rows(int z, int row_begin, int row_end, float* out) const;
   float at(int x, int y, int z) const;
   // Slice z's stored codes, x fastest, for the golden model's words.
   const std::uint8_t* slice_bytes(int z) const;
@@ -71,9 +71,9 @@ class RenderVolume {
 
  private:
   VoxelType type_ = VoxelType::kUint8;
-  const std::uint8_t* source_ = nullptr;  // the volume's own bytes (a z-major view)
-  bool reversed_ = false;                 // slice z is the volume's nz - 1 - z
-  LargeVector<std::uint8_t> transposed_;  // or the render frame's copy
+  const std::uint8_t* source_ = nullptr;               // the volume's own bytes (a z-major view)
+  bool reversed_ = false;                              // slice z is the volume's nz - 1 - z
+  UninitialisedLargeVector<std::uint8_t> transposed_;  // or the render frame's copy
   std::vector<float> table_;
 };
 

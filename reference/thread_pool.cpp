@@ -50,8 +50,10 @@ void ThreadPool::run_chunks(const std::function<void(long long, long long, int)>
   if (balance_ != nullptr) {
     const auto start = std::chrono::steady_clock::now();
     if (bounds_[id] < bounds_[id + 1]) body(bounds_[id], bounds_[id + 1], id);
-    balance_->seconds_[id] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (learning_ != nullptr) {
+      learning_->seconds_[id] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
     return;
   }
   while (true) {
@@ -74,12 +76,9 @@ void ThreadPool::parallel_for(long long n,
   dispatch(body);
 }
 
-void ThreadPool::parallel_for(long long n, Balance& balance,
-                              const std::function<void(long long, long long, int)>& body) {
-  if (n <= 0) return;
+bool ThreadPool::split(long long n, const Balance& balance) {
   if (workers_.empty() || n == 1 || static_cast<int>(balance.share_.size()) != size()) {
-    body(0, n, 0);
-    return;
+    return false;
   }
   const int threads = size();
   bounds_.assign(static_cast<std::size_t>(threads) + 1, n);
@@ -90,10 +89,38 @@ void ThreadPool::parallel_for(long long n, Balance& balance,
     bounds_[t] =
         std::clamp(static_cast<long long>(std::llround(cumulative * n)), bounds_[t - 1], n);
   }
+  return true;
+}
+
+void ThreadPool::parallel_for_along(long long n, const Balance& balance,
+                                    const std::function<void(long long, long long, int)>& body) {
+  if (n <= 0) return;
+  if (!split(n, balance)) {
+    body(0, n, 0);
+    return;
+  }
   balance_ = &balance;
   n_ = n;
   dispatch(body);
   balance_ = nullptr;
+}
+
+void ThreadPool::parallel_for(long long n, Balance& balance,
+                              const std::function<void(long long, long long, int)>& body) {
+  if (n <= 0) return;
+  if (!split(n, balance)) {
+    body(0, n, 0);
+    return;
+  }
+  balance_ = learning_ = &balance;
+  n_ = n;
+  dispatch(body);
+  balance_ = learning_ = nullptr;
+  rebalance(balance);
+}
+
+void ThreadPool::rebalance(Balance& balance) const {
+  const int threads = size();
   // Each part's speed (its share over its time) sets its next share; halfway there, so that
   // one noisy call does not swing the split.
   double total_rate = 0;

@@ -42,20 +42,29 @@ class ThreadPool {
   };
   void parallel_for(long long n, Balance& balance,
                     const std::function<void(long long, long long, int)>& body);
+  // Split where `balance` would split now, and left as it is: for a pass over the same data
+  // between two balanced loops (a ray buffer's rows), so each thread works on the rows it holds.
+  void parallel_for_along(long long n, const Balance& balance,
+                          const std::function<void(long long, long long, int)>& body);
 
  private:
   void worker_loop(int id);
   // Runs chunks until none is left, or thread id's part under a balance.
   void run_chunks(const std::function<void(long long, long long, int)>& body, int id);
   void dispatch(const std::function<void(long long, long long, int)>& body);
+  // Part bounds of [0, n) by the balance's shares, into bounds_; false when it has no split.
+  bool split(long long n, const Balance& balance);
+  // New shares from the parts' times in the last call.
+  void rebalance(Balance& balance) const;
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(long long, long long, int)>* body_ = nullptr;
   long long n_ = 0, chunk_ = 1;
-  Balance* balance_ = nullptr;
-  std::vector<long long> bounds_;  // part t is [bounds_[t], bounds_[t + 1]) under a balance
+  const Balance* balance_ = nullptr;  // parts from bounds_ while set
+  Balance* learning_ = nullptr;       // and each part's time recorded in it
+  std::vector<long long> bounds_;     // part t is [bounds_[t], bounds_[t + 1]) under a balance
   std::atomic<long long> next_{0};
   std::atomic<long long> generation_{0};
   std::atomic<int> pending_{0}, sleeping_{0};

@@ -66,11 +66,13 @@ const char* warp_filter_name(WarpFilter filter) {
 Image warp_to_image(const RayBuffer& baseplane, const RenderPlan& plan, const Camera& cam,
                     ThreadPool& pool, WarpFilter filter) {
   const Homography h = baseplane_homography(plan, cam);
-  Image image(cam.width, cam.height);
+  // Cleared row by row by the thread that warps it: a pixel no ray reaches stays empty.
+  Image image = Image::unset(cam.width, cam.height);
   const int nx = baseplane.nx(), ny = baseplane.ny();
   const bool gaussian = filter == WarpFilter::kGaussian;
   pool.parallel_for(cam.height, [&](long long y0, long long y1, int) {
     for (long long py = y0; py < y1; ++py) {
+      std::fill_n(image.pixel(0, static_cast<int>(py)), 4 * cam.width, 0.0f);
       for (int px = 0; px < cam.width; ++px) {
         // The homography maps pixel index (px, py) to its centre's ray, as
         // Camera::pixel_direction does; px + 1/2 here would shift the image by half a pixel.

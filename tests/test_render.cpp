@@ -95,6 +95,17 @@ TEST(Render, OutputIdenticalForAnyThreadCount) {
     for (int threads : {2, 3, 5}) {
       const Frame many = render(s, Method::kEr, o, threads);
       EXPECT_EQ(many.result.samples, one.result.samples);
+      // Each slice's count, in processing order: the threads' counts of a slice add up to it.
+      ASSERT_EQ(many.result.slices.size(), one.result.slices.size());
+      for (std::size_t k = 0; k < one.result.slices.size(); ++k) {
+        const SliceStat &a = many.result.slices[k], &b = one.result.slices[k];
+        EXPECT_EQ(a.z, b.z) << "slice " << k;
+        EXPECT_EQ(a.samples, b.samples) << "slice " << a.z << ", " << threads << " threads";
+        // Back to front every in-volume ray of a slice takes its sample.
+        if (o == Order::kBackToFront) {
+          EXPECT_EQ(a.samples, a.columns * a.rows) << "slice " << a.z;
+        }
+      }
       EXPECT_TRUE(many.image.rgba == one.image.rgba) << threads << " threads";
       EXPECT_TRUE(many.result.baseplane.rays.size() == one.result.baseplane.rays.size());
     }

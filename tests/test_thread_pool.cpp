@@ -1,5 +1,6 @@
-// The thread pool's two ways of splitting a loop: every index exactly once, and under a balance
-// one contiguous part per thread, in thread order, whose split follows the work.
+// The thread pool's ways of splitting a loop: every index exactly once, under a balance one
+// contiguous part per thread, in thread order, whose split follows the work, and along a
+// balance the same parts without moving them.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -70,6 +71,39 @@ TEST(ThreadPool, BalanceGivesLessToTheSlowerPart) {
   }
   EXPECT_EQ(first.begin, 0);
   EXPECT_LT(first.end, n / 2);
+}
+
+TEST(ThreadPool, AlongSplitsWhereTheBalanceDoesAndLeavesItAsItIs) {
+  // Skew the balance (thread 0's indices cost more), then a loop along it must get the parts
+  // the next balanced loop gets, and must not move them: it is timed by nobody.
+  ThreadPool pool(2);
+  ThreadPool::Balance balance(pool.size());
+  const long long n = 200;
+  auto skewed = [&](long long b, long long e, int) {
+    for (long long i = b; i < e; ++i) {
+      if (i < n / 2) std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+  };
+  for (int call = 0; call < 4; ++call) pool.parallel_for(n, balance, skewed);
+  std::vector<Part> along(2), next(2);
+  for (int call = 0; call < 3; ++call) {
+    std::vector<std::atomic<int>> hits(static_cast<std::size_t>(n));
+    pool.parallel_for_along(n, balance, [&](long long b, long long e, int worker) {
+      along[worker] = {b, e};
+      // Uneven on purpose: were this timed, the split would move.
+      if (worker == 1) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      for (long long i = b; i < e; ++i) ++hits[i];
+    });
+    for (long long i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "call " << call;
+  }
+  pool.parallel_for(n, balance, [&](long long b, long long e, int worker) {
+    next[worker] = {b, e};
+  });
+  EXPECT_LT(along[0].end, n / 2) << "the skewed split";
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_EQ(along[t].begin, next[t].begin) << "thread " << t;
+    EXPECT_EQ(along[t].end, next[t].end) << "thread " << t;
+  }
 }
 
 }  // namespace
