@@ -7,6 +7,7 @@ add_library(erp_hls
   compositor/compositor.cpp
   golden/engine.cpp
   golden/golden.cpp
+  golden/merge_rows.cpp
   golden/ray_row_sampler.cpp
   golden/ray_row_shader.cpp
   gradient_unit/gradient_unit.cpp

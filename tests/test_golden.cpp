@@ -9,6 +9,7 @@
 #include <optional>
 #include <random>
 
+#include "hls/golden/merge_rows.h"
 #include "hls/golden/ray_row_sampler.h"
 #include "hls/golden/ray_row_shader.h"
 #include "host/golden_frame.h"
@@ -500,6 +501,47 @@ TEST(FixedHelpers, VectorIntegerStepsEqualTheExactOnes) {
 
 // Front to back, the rays that still sample and their taps, against opacity_through ray by ray,
 // for every buffer width (the vector path holds to 16 bits, the scalar one past it).
+// The golden frame's separable merge equals the resampler kernel's nine-tap windows, ray for
+// ray: windows at every offset against the source (centres inside, at and beyond its edges,
+// either continuation shift), bands of rows, values up to full scale.
+TEST(FixedHelpers, SeparableMergeEqualsTheKernel) {
+  std::mt19937 rng(77);
+  std::printf("seed 77\n");
+  for (int trial = 0; trial < 400; ++trial) {
+    hw::Formats f = hw::kDefaultFormats;
+    f.accum_bits = std::uniform_int_distribution<int>(8, 30)(rng);
+    std::uniform_int_distribution<int> count(1, 24), offset(-20, 20), shift(0, 1);
+    const hw::WindowAxis src_x{offset(rng), count(rng)}, src_y{offset(rng), count(rng)};
+    const hw::WindowAxis dst_x{offset(rng), count(rng)}, dst_y{offset(rng), count(rng)};
+    const int shift_x = shift(rng), shift_y = shift(rng);
+    std::vector<hw::Rgba16> src(static_cast<std::size_t>(src_x.count) * src_y.count);
+    const std::uint32_t max = static_cast<std::uint32_t>(hw::full_scale(f.accum_bits));
+    std::uniform_int_distribution<std::uint32_t> value(0, max);
+    for (hw::Rgba16& r : src) {
+      // A quarter of the rays at full scale, where a wrong sum would saturate.
+      const bool full = (rng() & 3) == 0;
+      r = {full ? max : value(rng), value(rng), full ? max : value(rng), value(rng)};
+    }
+    const std::size_t n = static_cast<std::size_t>(dst_x.count) * dst_y.count;
+    std::vector<hw::Rgba16> want(n), got(n, hw::Rgba16{1, 1, 1, 1});
+    hw::bartlett_merge_rows(src.data(), src_x, src_y, shift_x, shift_y, want.data(), dst_x, dst_y,
+                            0, dst_y.count, f);
+    // Two bands, split at a random row, as two threads would write them.
+    const int cut = std::uniform_int_distribution<int>(0, dst_y.count)(rng);
+    hw::bartlett_merge_rows_separable(src.data(), src_x, src_y, shift_x, shift_y, got.data(), dst_x,
+                                      dst_y, 0, cut, f);
+    hw::bartlett_merge_rows_separable(src.data(), src_x, src_y, shift_x, shift_y, got.data(), dst_x,
+                                      dst_y, cut, dst_y.count, f);
+    for (std::size_t k = 0; k < n; ++k) {
+      ASSERT_TRUE(got[k].r == want[k].r && got[k].g == want[k].g && got[k].b == want[k].b &&
+                  got[k].a == want[k].a)
+          << "trial " << trial << " ray " << k << " of " << dst_x.count << "x" << dst_y.count
+          << ": " << got[k].r << "," << got[k].g << "," << got[k].b << "," << got[k].a
+          << " against " << want[k].r << "," << want[k].g << "," << want[k].b << "," << want[k].a;
+    }
+  }
+}
+
 TEST(FixedHelpers, VectorLiveRaysEqualTheScalarTest) {
   std::mt19937 random(5);
   for (int accum_bits = 6; accum_bits <= 24; ++accum_bits) {

@@ -1,5 +1,7 @@
 #include "engine.h"
 
+#include "merge_rows.h"
+
 namespace erp::hw {
 namespace {
 
@@ -50,8 +52,8 @@ void FrameEngine::merge(const Rgba16* src, const RegionRegisters& back, Rgba16* 
     return;
   }
   for_rows(front.y.count, [&](int begin, int end) {
-    bartlett_merge_rows(src, back.x, back.y, back.shift_x, back.shift_y, dst, front.x, front.y,
-                        begin, end, regs_.formats);
+    bartlett_merge_rows_separable(src, back.x, back.y, back.shift_x, back.shift_y, dst, front.x,
+                                  front.y, begin, end, regs_.formats);
   });
 }
 
