@@ -1,6 +1,6 @@
 #include "host/golden_frame.h"
 
-#include <array>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -18,10 +18,28 @@ std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t hash) {
 
 namespace {
 
+// The voxel rows each thread's gradient pass computes: from the first voxel row under the first
+// ray row of its part of the composite (`ray_parts`), so that each thread computes the gradient
+// rows it then samples (and the rows of the incoming slice it quantises) in its own cache.
+std::vector<long long> voxel_parts(const std::vector<long long>& ray_parts,
+                                   const hw::SliceWork& work, int ny, int weight_bits) {
+  std::vector<long long> parts(ray_parts.size(), ny);
+  parts[0] = 0;
+  for (std::size_t t = 1; t + 1 < ray_parts.size(); ++t) {
+    long long row = ny;
+    if (ray_parts[t] < work.rows()) {
+      const int weighted = work.y[work.y_first + ray_parts[t]].weighted;
+      row = std::min(weighted >> weight_bits, ny - 2);
+    }
+    parts[t] = std::clamp<long long>(row, parts[t - 1], ny);
+  }
+  return parts;
+}
+
 // Every slice of one region in processing order: positions, gradients and rows across threads.
 void render_region(hw::FrameEngine& engine, SliceRing& ring, int index, ThreadPool& pool,
                    hw::SliceWork& work, std::vector<SliceStat>& stats, long long& samples,
-                   hw::StageRecord* record, std::array<ThreadPool::Balance, 2>& balance) {
+                   hw::StageRecord* record, ThreadPool::Balance& balance) {
   const hw::FrameRegisters& regs = engine.registers();
   const hw::RegionRegisters& r = regs.regions[index];
   hw::AxisStepper sx(r.step_x), sy(r.step_y);
@@ -33,16 +51,30 @@ void render_region(hw::FrameEngine& engine, SliceRing& ring, int index, ThreadPo
     const int z = engine.slice_at(index, n);
     if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
     hw::prepare_slice(r, sx, sy, regs.formats, z, work);
-    ring.hold(z, regs.shader.phong, record ? nullptr : &pool);
     const hw::VoxelMemory& volume = ring.memory();
+    const bool sampled = work.rows() > 0 && work.columns() > 0;
+    // The neighbour the walk reaches next comes in row by row inside the gradient pass.
+    const int next = regs.front_to_back ? z + 1 : z - 1;
+    const bool incoming = regs.shader.phong && sampled && !record && next >= 0 &&
+                          next < volume.dims[2] && !ring.holds(next);
+    ring.hold_except(z, regs.shader.phong, incoming ? next : -1, record ? nullptr : &pool);
     SliceStat stat{z, index, work.columns(), work.rows(), 0};
-    if (work.rows() > 0 && work.columns() > 0) {
+    if (sampled) {
       if (regs.shader.phong) {
         const std::size_t n_voxels = static_cast<std::size_t>(volume.dims[0]) * volume.dims[1];
         work.gx.resize(n_voxels), work.gy.resize(n_voxels), work.gz.resize(n_voxels);
-        pool.parallel_for(volume.dims[1], balance[0], [&](long long b, long long e, int) {
+        const std::vector<long long> parts = voxel_parts(pool.parts(work.rows(), balance), work,
+                                                         volume.dims[1], regs.formats.weight_bits);
+        auto gradient = [&](long long b, long long e, int) {
+          if (incoming) ring.quantise_rows(next, static_cast<int>(b), static_cast<int>(e));
           hw::gradient_rows(volume, z, static_cast<int>(b), static_cast<int>(e), work);
-        });
+        };
+        if (record) {
+          gradient(0, volume.dims[1], 0);
+        } else {
+          pool.parallel_for_parts(parts, gradient);
+        }
+        if (incoming) ring.mark_held(next);
       }
       if (record) {
         const std::size_t n_voxels = static_cast<std::size_t>(volume.dims[0]) * volume.dims[1];
@@ -54,7 +86,7 @@ void render_region(hw::FrameEngine& engine, SliceRing& ring, int index, ThreadPo
         stat.samples = engine.composite(work, 0, static_cast<int>(work.rows()));
       } else {
         std::vector<long long> taken(pool.size(), 0);
-        pool.parallel_for(work.rows(), balance[1], [&](long long b, long long e, int worker) {
+        pool.parallel_for(work.rows(), balance, [&](long long b, long long e, int worker) {
           taken[worker] += engine.composite(work, static_cast<int>(b), static_cast<int>(e));
         });
         for (long long t : taken) stat.samples += t;
@@ -89,9 +121,9 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   });
   RenderResult& result = f.result;
   hw::SliceWork work;
-  // The gradient rows and the ray rows, each thread keeping to its own slice after slice.
-  std::array<ThreadPool::Balance, 2> balance{ThreadPool::Balance(pool.size()),
-                                             ThreadPool::Balance(pool.size())};
+  // The ray rows, each thread keeping to its own slice after slice (and the voxel rows under
+  // them).
+  ThreadPool::Balance balance(pool.size());
   for (int step = 0; step < engine.regions(); ++step) {
     const int region = engine.region_at(step);
     engine.begin_region(region);

@@ -16,7 +16,7 @@ namespace erp::host {
 
 struct GoldenFrame {
   Frame frame;  // baseplane as floats (word / 2^accum_bits), image, stats, times
-  LargeVector<hw::Rgba16> baseplane_words;
+  hw::RayWindow baseplane_words;
   // The content hashes, computed when asked for (a frame that is only timed or displayed does
   // not pay for them): FNV-1a over the baseplane words, and over the 8-bit RGB image.
   std::uint64_t baseplane_hash() const;

@@ -174,21 +174,28 @@ SliceRing::SliceRing(const RenderVolume& volume, const hw::Formats& formats)
 }
 
 void SliceRing::hold(int z, bool neighbours, ThreadPool* pool) {
+  hold_except(z, neighbours, -1, pool);
+}
+
+void SliceRing::hold_except(int z, bool neighbours, int later, ThreadPool* pool) {
+  for (int s = neighbours ? z - 1 : z; s <= (neighbours ? z + 1 : z); ++s) {
+    if (s < 0 || s >= volume_.dims[2] || holds(s) || s == later) continue;
+    if (pool) {
+      pool->parallel_for(volume_.dims[1], [&](long long begin, long long end, int) {
+        quantise_rows(s, static_cast<int>(begin), static_cast<int>(end));
+      });
+    } else {
+      quantise_rows(s, 0, volume_.dims[1]);
+    }
+    mark_held(s);
+  }
+}
+
+void SliceRing::quantise_rows(int z, int row_begin, int row_end) {
   const std::size_t nx = static_cast<std::size_t>(volume_.dims[0]);
   const std::size_t code_bytes = voxel_bytes(volume_.type());
-  for (int s = neighbours ? z - 1 : z; s <= (neighbours ? z + 1 : z); ++s) {
-    if (s < 0 || s >= volume_.dims[2] || held_[s % 3] == s) continue;
-    auto rows = [&](long long begin, long long end, int) {
-      map_codes(volume_.type(), volume_.slice_bytes(s) + begin * nx * code_bytes,
-                (end - begin) * nx, words_, memory_.slice(s) + begin * nx);
-    };
-    if (pool) {
-      pool->parallel_for(volume_.dims[1], rows);
-    } else {
-      rows(0, volume_.dims[1], 0);
-    }
-    held_[s % 3] = s;
-  }
+  map_codes(volume_.type(), volume_.slice_bytes(z) + row_begin * nx * code_bytes,
+            (row_end - row_begin) * nx, words_, memory_.slice(z) + row_begin * nx);
 }
 
 hw::VoxelMemory quantise_volume(const RenderVolume& volume, const hw::Formats& f) {

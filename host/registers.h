@@ -43,6 +43,13 @@ class SliceRing {
   // Makes slice z resident, and z - 1 and z + 1 (those inside the volume) when `neighbours`;
   // rows of a new slice spread over `pool`'s threads when one is given.
   void hold(int z, bool neighbours, ThreadPool* pool = nullptr);
+  // The same, but for slice `later` (a neighbour of z, or none when outside the volume), left
+  // for the caller to bring in with quantise_rows() and mark_held(): the gradient pass reads
+  // only the rows of that slice each thread quantises itself.
+  void hold_except(int z, bool neighbours, int later, ThreadPool* pool = nullptr);
+  bool holds(int z) const { return z >= 0 && held_[z % 3] == z; }
+  void quantise_rows(int z, int row_begin, int row_end);
+  void mark_held(int z) { held_[z % 3] = z; }
   const hw::VoxelMemory& memory() const { return memory_; }
 
  private:

@@ -47,7 +47,7 @@ ThreadPool::Balance::Balance(int threads)
       seconds_(share_.size(), 0.0) {}
 
 void ThreadPool::run_chunks(const std::function<void(long long, long long, int)>& body, int id) {
-  if (balance_ != nullptr) {
+  if (by_parts_) {
     const auto start = std::chrono::steady_clock::now();
     if (bounds_[id] < bounds_[id + 1]) body(bounds_[id], bounds_[id + 1], id);
     if (learning_ != nullptr) {
@@ -76,46 +76,56 @@ void ThreadPool::parallel_for(long long n,
   dispatch(body);
 }
 
-bool ThreadPool::split(long long n, const Balance& balance) {
-  if (workers_.empty() || n == 1 || static_cast<int>(balance.share_.size()) != size()) {
-    return false;
-  }
+bool ThreadPool::splits(long long n, const Balance& balance) const {
+  return !workers_.empty() && n > 1 && static_cast<int>(balance.share_.size()) == size();
+}
+
+std::vector<long long> ThreadPool::parts(long long n, const Balance& balance) const {
   const int threads = size();
-  bounds_.assign(static_cast<std::size_t>(threads) + 1, n);
-  bounds_[0] = 0;
+  std::vector<long long> bounds(static_cast<std::size_t>(threads) + 1, n);
+  bounds[0] = 0;
+  if (!splits(n, balance)) return bounds;
   double cumulative = 0;
   for (int t = 1; t < threads; ++t) {
     cumulative += balance.share_[t - 1];
-    bounds_[t] =
-        std::clamp(static_cast<long long>(std::llround(cumulative * n)), bounds_[t - 1], n);
+    bounds[t] = std::clamp(static_cast<long long>(std::llround(cumulative * n)), bounds[t - 1], n);
   }
-  return true;
+  return bounds;
+}
+
+void ThreadPool::parallel_for_parts(const std::vector<long long>& bounds,
+                                    const std::function<void(long long, long long, int)>& body) {
+  if (workers_.empty() || bounds.size() != workers_.size() + 2) {
+    if (bounds.size() >= 2 && bounds.front() < bounds.back())
+      body(bounds.front(), bounds.back(), 0);
+    return;
+  }
+  bounds_ = bounds;
+  by_parts_ = true;
+  dispatch(body);
+  by_parts_ = false;
 }
 
 void ThreadPool::parallel_for_along(long long n, const Balance& balance,
                                     const std::function<void(long long, long long, int)>& body) {
   if (n <= 0) return;
-  if (!split(n, balance)) {
+  if (!splits(n, balance)) {
     body(0, n, 0);
     return;
   }
-  balance_ = &balance;
-  n_ = n;
-  dispatch(body);
-  balance_ = nullptr;
+  parallel_for_parts(parts(n, balance), body);
 }
 
 void ThreadPool::parallel_for(long long n, Balance& balance,
                               const std::function<void(long long, long long, int)>& body) {
   if (n <= 0) return;
-  if (!split(n, balance)) {
+  if (!splits(n, balance)) {
     body(0, n, 0);
     return;
   }
-  balance_ = learning_ = &balance;
-  n_ = n;
-  dispatch(body);
-  balance_ = learning_ = nullptr;
+  learning_ = &balance;
+  parallel_for_parts(parts(n, balance), body);
+  learning_ = nullptr;
   rebalance(balance);
 }
 

@@ -46,14 +46,21 @@ class ThreadPool {
   // between two balanced loops (a ray buffer's rows), so each thread works on the rows it holds.
   void parallel_for_along(long long n, const Balance& balance,
                           const std::function<void(long long, long long, int)>& body);
+  // Where `balance` would split [0, n) now: size() + 1 bounds, part t = [bounds[t], bounds[t+1]).
+  std::vector<long long> parts(long long n, const Balance& balance) const;
+  // Thread t runs part t of the given bounds (size() + 1 of them, ascending), if not empty: for
+  // a loop over other indices that follow a balanced loop's parts (the voxel rows under its ray
+  // rows).
+  void parallel_for_parts(const std::vector<long long>& bounds,
+                          const std::function<void(long long, long long, int)>& body);
 
  private:
   void worker_loop(int id);
   // Runs chunks until none is left, or thread id's part under a balance.
   void run_chunks(const std::function<void(long long, long long, int)>& body, int id);
   void dispatch(const std::function<void(long long, long long, int)>& body);
-  // Part bounds of [0, n) by the balance's shares, into bounds_; false when it has no split.
-  bool split(long long n, const Balance& balance);
+  // Whether the balance splits a loop of n over the threads (else one call runs it all).
+  bool splits(long long n, const Balance& balance) const;
   // New shares from the parts' times in the last call.
   void rebalance(Balance& balance) const;
 
@@ -62,9 +69,9 @@ class ThreadPool {
   std::condition_variable start_, done_;
   const std::function<void(long long, long long, int)>* body_ = nullptr;
   long long n_ = 0, chunk_ = 1;
-  const Balance* balance_ = nullptr;  // parts from bounds_ while set
-  Balance* learning_ = nullptr;       // and each part's time recorded in it
-  std::vector<long long> bounds_;     // part t is [bounds_[t], bounds_[t + 1]) under a balance
+  bool by_parts_ = false;          // each thread runs its part of bounds_
+  Balance* learning_ = nullptr;    // and records the part's time in it
+  std::vector<long long> bounds_;  // part t is [bounds_[t], bounds_[t + 1]) under a balance
   std::atomic<long long> next_{0};
   std::atomic<long long> generation_{0};
   std::atomic<int> pending_{0}, sleeping_{0};

@@ -33,7 +33,7 @@ class StagedFrame : public sc_core::sc_module {
     SC_THREAD(run);
   }
 
-  LargeVector<hw::Rgba16> baseplane;
+  hw::RayWindow baseplane;
   long long samples = 0, table_cycles = 0;
   sc_core::sc_time end;
   const StageTallies& tallies() const { return runner_.tallies(); }

@@ -1,5 +1,7 @@
 #include "engine.h"
 
+#include <algorithm>
+
 #include "merge_rows.h"
 
 namespace erp::hw {
@@ -60,37 +62,46 @@ void FrameEngine::merge(const Rgba16* src, const RegionRegisters& back, Rgba16* 
 void FrameEngine::begin_region(int region) {
   const RegionRegisters& r = regs_.regions[region];
   const Formats& f = regs_.formats;
+  const std::size_t n = window_size(r), row = static_cast<std::size_t>(r.x.count);
   resampled_rays_ = 0;
+  auto clear = [&](RayWindow& window) {
+    window.resize(n);
+    for_rows(r.y.count, [&](int begin, int end) {
+      std::fill(window.begin() + begin * row, window.begin() + end * row, Rgba16{});
+    });
+  };
   if (!regs_.front_to_back) {
     // The two windows of a boundary take turns in two allocations, which keep their pages
     // (windows shrink towards the front); the merge writes every ray of the new one.
-    LargeVector<Rgba16> next = std::move(spare_);
+    RayWindow next = std::move(spare_);
     if (current_ >= 0) {
-      next.resize(window_size(r));
+      next.resize(n);
       const RegionRegisters& back = regs_.regions[current_];
       merge(buffer_.data(), back, next.data(), r, record_ ? &record_->merge_in : nullptr);
       if (record_) record_->merge_out.insert(record_->merge_out.end(), next.begin(), next.end());
       resampled_rays_ = static_cast<long long>(next.size());
     } else {
-      next.assign(window_size(r), Rgba16{});
+      clear(next);
     }
     spare_ = std::move(buffer_);
     buffer_ = std::move(next);
   } else {
-    LargeVector<Rgba16> split(window_size(r));
+    in_front_.resize(n);
     if (current_ >= 0) {
       const RegionRegisters& front = regs_.regions[current_];
       LargeVector<Rgba16> opacity(in_front_.size());
       for (std::size_t k = 0; k < opacity.size(); ++k) opacity[k].a = in_front_[k];
+      RayWindow split(n);
       for_rows(r.y.count, [&](int begin, int end) {
         bilinear_split_rows(opacity.data(), front.x, front.y, r.shift_x, r.shift_y, split.data(),
                             r.x, r.y, begin, end, f);
+        for (std::size_t k = begin * row; k < end * row; ++k) in_front_[k] = split[k].a;
       });
       resampled_rays_ = static_cast<long long>(split.size());
+    } else {
+      std::fill(in_front_.begin(), in_front_.end(), 0u);
     }
-    in_front_.resize(split.size());
-    for (std::size_t k = 0; k < split.size(); ++k) in_front_[k] = split[k].a;
-    buffer_.assign(window_size(r), Rgba16{});
+    clear(buffer_);
   }
   current_ = region;
 }
@@ -103,20 +114,24 @@ long long FrameEngine::composite(const SliceWork& work, int row_begin, int row_e
 
 void FrameEngine::end_region() {
   if (!regs_.front_to_back) return;
-  for (std::size_t k = 0; k < buffer_.size(); ++k) {
-    in_front_[k] = opacity_through(in_front_[k], buffer_[k].a, regs_.formats);
-  }
+  const RegionRegisters& r = regs_.regions[current_];
+  const std::size_t row = static_cast<std::size_t>(r.x.count);
+  for_rows(r.y.count, [&](int begin, int end) {
+    for (std::size_t k = begin * row; k < end * row; ++k) {
+      in_front_[k] = opacity_through(in_front_[k], buffer_[k].a, regs_.formats);
+    }
+  });
   parts_[current_] = std::move(buffer_);
   buffer_.clear();
 }
 
-LargeVector<Rgba16> FrameEngine::finish() {
+RayWindow FrameEngine::finish() {
   if (!regs_.front_to_back) return std::move(buffer_);
   // Each region over the Bartlett merge of the regions behind it, from the back.
   const Formats& f = regs_.formats;
   for (int i = regions() - 1; i >= 1; --i) {
     const RegionRegisters &back = regs_.regions[i], &front = regs_.regions[i - 1];
-    LargeVector<Rgba16> behind(window_size(front));
+    RayWindow behind(window_size(front));
     merge(parts_[i].data(), back, behind.data(), front, nullptr);
     Rgba16* part = parts_[i - 1].data();
     for_rows(front.y.count, [&](int begin, int end) {

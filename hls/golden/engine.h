@@ -36,7 +36,7 @@ class FrameEngine {
   // Leaves the region (front to back: folds its part into the opacity in front).
   void end_region();
   // The baseplane (region 0's window): the buffer, or the front-to-back parts combined.
-  LargeVector<Rgba16> finish();
+  RayWindow finish();
 
   const FrameRegisters& registers() const { return regs_; }
   // Keep every kernel's streams in `record` (composite must then run single-threaded).
@@ -60,10 +60,10 @@ class FrameEngine {
   const AlphaRuns alpha_runs_;
   int current_ = -1;
   // Windows of megabytes, read and written once a slice: on huge pages (large_pages.h).
-  LargeVector<Rgba16> buffer_;              // current region's window
-  LargeVector<Rgba16> spare_;               // back to front: the window before, reused
-  LargeVector<std::uint32_t> in_front_;     // front to back: opacity in front
-  std::vector<LargeVector<Rgba16>> parts_;  // front to back: each region's own part
+  RayWindow buffer_;                                  // current region's window
+  RayWindow spare_;                                   // back to front: the window before, reused
+  UninitialisedLargeVector<std::uint32_t> in_front_;  // front to back: opacity in front
+  std::vector<RayWindow> parts_;                      // front to back: each region's own part
   long long resampled_rays_ = 0;
   StageRecord* record_ = nullptr;
   MergeKernel merge_;

@@ -55,6 +55,10 @@ struct VoxelMemory {
 
 // What one slice needs: positions of every window ray along each axis, the in-volume window
 // (first/last index into those), and the gradient slice when shading.
+// A compositing window's rays. Left unset when allocated or grown: the frame engine writes every
+// ray of a window it allocates (clearing it where a window starts empty), over the host's threads.
+using RayWindow = UninitialisedLargeVector<Rgba16>;
+
 struct SliceWork {
   int z = 0;
   std::vector<AxisPosition> x, y;
