@@ -106,5 +106,29 @@ TEST(ThreadPool, AlongSplitsWhereTheBalanceDoesAndLeavesItAsItIs) {
   }
 }
 
+TEST(ThreadPool, GivenPartsGoToTheirThreadsAndEmptyOnesAreNotCalled) {
+  ThreadPool pool(3);
+  const std::vector<long long> bounds{0, 40, 40, 100};  // thread 1's part is empty
+  std::vector<Part> parts(3);
+  std::vector<std::atomic<int>> hits(100);
+  pool.parallel_for_parts(bounds, [&](long long b, long long e, int worker) {
+    parts[worker] = {b, e};
+    for (long long i = b; i < e; ++i) ++hits[i];
+  });
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(hits[i].load(), 1) << i;
+  EXPECT_EQ(parts[0].begin, 0);
+  EXPECT_EQ(parts[0].end, 40);
+  EXPECT_EQ(parts[1].begin, -1) << "an empty part is not called";
+  EXPECT_EQ(parts[2].begin, 40);
+  EXPECT_EQ(parts[2].end, 100);
+  // One thread runs the whole range in one call, whatever the bounds of other threads.
+  ThreadPool one(1);
+  std::vector<Part> whole;
+  one.parallel_for_parts({0, 100}, [&](long long b, long long e, int) { whole.push_back({b, e}); });
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(whole[0].begin, 0);
+  EXPECT_EQ(whole[0].end, 100);
+}
+
 }  // namespace
 }  // namespace erp
