@@ -59,13 +59,12 @@ class HugeBlockCache {
     std::mutex mutex;
     std::vector<Block> blocks;
     std::size_t kept = 0;
-    ~State() {
-      for (Block& b : blocks) std::free(b.p);
-    }
   };
+  // Never destroyed: a large buffer with static storage may be freed after any destructor here
+  // would have run. What it keeps at exit is the process's to release.
   static State& state() {
-    static State s;
-    return s;
+    static State* s = new State;
+    return *s;
   }
 };
 

@@ -71,7 +71,7 @@ class ThreadPool {
   long long n_ = 0, chunk_ = 1;
   bool by_parts_ = false;          // each thread runs its part of bounds_
   Balance* learning_ = nullptr;    // and records the part's time in it
-  std::vector<long long> bounds_;  // part t is [bounds_[t], bounds_[t + 1]) under a balance
+  std::vector<long long> bounds_;  // part t is [bounds_[t], bounds_[t + 1]) while by_parts_
   std::atomic<long long> next_{0};
   std::atomic<long long> generation_{0};
   std::atomic<int> pending_{0}, sleeping_{0};
