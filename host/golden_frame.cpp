@@ -22,14 +22,13 @@ namespace {
 // ray row of its part of the composite (`ray_parts`), so that each thread computes the gradient
 // rows it then samples (and the rows of the incoming slice it quantises) in its own cache.
 std::vector<long long> voxel_parts(const std::vector<long long>& ray_parts,
-                                   const hw::SliceWork& work, int ny, int weight_bits) {
+                                   const hw::SliceWork& work, int ny, const hw::Formats& f) {
   std::vector<long long> parts(ray_parts.size(), ny);
   parts[0] = 0;
   for (std::size_t t = 1; t + 1 < ray_parts.size(); ++t) {
     long long row = ny;
     if (ray_parts[t] < work.rows()) {
-      const int weighted = work.y[work.y_first + ray_parts[t]].weighted;
-      row = std::min(weighted >> weight_bits, ny - 2);
+      row = hw::axis_tap(work.y[work.y_first + ray_parts[t]].weighted, ny, f).index;
     }
     parts[t] = std::clamp<long long>(row, parts[t - 1], ny);
   }
@@ -63,8 +62,8 @@ void render_region(hw::FrameEngine& engine, SliceRing& ring, int index, ThreadPo
       if (regs.shader.phong) {
         const std::size_t n_voxels = static_cast<std::size_t>(volume.dims[0]) * volume.dims[1];
         work.gx.resize(n_voxels), work.gy.resize(n_voxels), work.gz.resize(n_voxels);
-        const std::vector<long long> parts = voxel_parts(pool.parts(work.rows(), balance), work,
-                                                         volume.dims[1], regs.formats.weight_bits);
+        const std::vector<long long> parts =
+            voxel_parts(pool.parts(work.rows(), balance), work, volume.dims[1], regs.formats);
         auto gradient = [&](long long b, long long e, int) {
           if (incoming) ring.quantise_rows(next, static_cast<int>(b), static_cast<int>(e));
           hw::gradient_rows(volume, z, static_cast<int>(b), static_cast<int>(e), work);

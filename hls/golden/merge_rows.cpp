@@ -13,7 +13,6 @@ struct FilteredRow {
   int source_row = 0;               // the lattice row it was filtered from
 };
 
-int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
 int ceil_half(int v) { return -floor_half(-v); }
 
 void filter_row(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift_x,
@@ -25,9 +24,6 @@ void filter_row(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift
   const Rgba16* row = src + static_cast<std::size_t>(iy) * src_x.count;
   // Local index of destination column jx's centre tap: 2 jx + centre0.
   const int centre0 = 2 * dst_x.first - shift_x - src_x.first;
-  auto tap = [&](int ix, const Rgba16*& ray) {
-    ray = ix >= 0 && ix < src_x.count ? &row[ix] : nullptr;
-  };
   // Columns whose three taps all lie in the window: 1 <= 2 jx + centre0 <= count - 2.
   const int inner_lo = std::clamp(ceil_half(1 - centre0), 0, dst_x.count);
   const int inner_hi = std::clamp(floor_half(src_x.count - 2 - centre0) + 1, inner_lo, dst_x.count);
@@ -35,9 +31,8 @@ void filter_row(const Rgba16* src, WindowAxis src_x, WindowAxis src_y, int shift
   auto edge = [&](int jx) {
     const int c = 2 * jx + centre0;
     for (int d = -1; d <= 1; ++d) {
-      const Rgba16* ray = nullptr;
-      tap(c + d, ray);
-      if (ray == nullptr) continue;
+      if (c + d < 0 || c + d >= src_x.count) continue;
+      const Rgba16* ray = &row[c + d];
       const std::uint64_t w = d == 0 ? 2 : 1;
       std::uint64_t* s = sum + 4 * jx;
       s[0] += w * ray->r, s[1] += w * ray->g, s[2] += w * ray->b, s[3] += w * ray->a;

@@ -22,6 +22,9 @@ inline std::int64_t saturate_unsigned(std::int64_t x, int bits) {
 
 inline std::int64_t full_scale(int bits) { return (std::int64_t{1} << bits) - 1; }
 
+// floor(v / 2) for any sign (C++ division truncates towards zero).
+inline int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
+
 // floor(sqrt(x)), two bits per step, 32 bounded steps: a fully pipelinable square root.
 inline std::uint64_t isqrt_steps(std::uint64_t x) {
   std::uint64_t root = 0;

@@ -59,7 +59,7 @@ inline Rgba16 split_filter(const SplitWindow& w, const Formats& f) {
 // The parents along one axis of split child k: (k + shift) / 2 twice, or floor and floor + 1.
 inline void split_parents(int k, int shift, int out[2]) {
   const int twice = k + shift;
-  out[0] = twice >= 0 ? twice / 2 : -((1 - twice) / 2);
+  out[0] = floor_half(twice);
   out[1] = (twice & 1) ? out[0] + 1 : out[0];
 }
 
