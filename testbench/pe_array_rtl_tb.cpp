@@ -3,16 +3,16 @@
 // shaded and unshaded, back to front and front to back. The bench writes the region registers,
 // starts the frame (ap_ctrl_hs) and plays the slice path (each slice row by row, P voxels a
 // beat). Within a region the slices stream back to back and the PEs move the ray columns that
-// change owner between slices themselves, over one hop or several. Back to front the PEs'
-// resample lanes clear the first window and merge each region's window into the next; front to
-// back the split is not in the array yet, so at each later region's start the bench loads the
-// golden window into every PE's buffer bank through its port. The slice barrier
+// change owner between slices themselves, over one hop or several. The PEs' resample lanes
+// clear the first window and then merge (back to front) or split (front to back: the opacity
+// in front of each ray of the next region) each region's window into the next, with the old
+// columns they tap arriving over the ring. The slice barrier
 // (slices_allowed) holds the PEs at every region's end: every window ray must then equal the
-// golden one in the PE that owns its column on the last slice, and the last window is the
-// baseplane.
+// golden one in the PE that owns its column on the last slice (front to back: the region's
+// part and the opacity in front of it), and back to front the last window is the baseplane.
 // Then, without stalls, one PE must keep to the overlapped schedule: per slice max(load, rays)
 // and a few clocks of drain, so the column banks' slots hide the load and the gradient unit,
-// and per region its lane's walk (three old columns down every new one).
+// and per region its lane's walk (three old columns down every new one back to front).
 #include <algorithm>
 #include <deque>
 #include <filesystem>
@@ -92,7 +92,7 @@ rtl::Words buffer_address(int half, std::size_t ray, int columns) {
 
 // One PE's resample lane filling window `to` (all of it: the PE owns every column) from `from`
 // (the frame's start: clearing it). Per new column: finding it, then one new ray a clock (after
-// one more row pair to start the walk), and the filter's drain.
+// one more row pair to start a merge's walk), and the filter's drain.
 long long lane_clocks(const hw::RegionRegisters* from, const hw::RegionRegisters& to) {
   constexpr long long kPerColumn = 6, kClearPerColumn = 2;
   const long long rows = to.y.count;
@@ -183,9 +183,7 @@ class ArrayBench {
     for (int step = 0; step < engine.regions(); ++step) {
       const int region = engine.region_at(step);
       const hw::RegionRegisters& r = regs.regions[region];
-      if (step == 0 || !regs.front_to_back) {
-        bound += lane_clocks(step == 0 ? nullptr : &regs.regions[engine.region_at(step - 1)], r);
-      }
+      bound += lane_clocks(step == 0 ? nullptr : &regs.regions[engine.region_at(step - 1)], r);
       hw::AxisStepper sx(r.step_x), sy(r.step_y);
       for (int n = 0; n < engine.slice_count(region); ++n) {
         Slice s;
@@ -261,24 +259,6 @@ class ArrayBench {
       m.buffer_select = 1;
       return true;
     };
-    // The window into every PE's bank at once, in the region's half.
-    auto load_buffers = [&](const hw::RegionRegisters& r, int half) {
-      const hw::Rgba16* buffer = engine.buffer();
-      const std::uint32_t* front = engine.in_front();
-      rtl::Words address(words_of(kAddressBits * P), 0), data(words_of(kWordWidth * P), 0);
-      m.buffer_we = (1u << P) - 1;
-      for (std::size_t i = 0; i < static_cast<std::size_t>(r.x.count) * r.y.count; ++i) {
-        const rtl::Words word = buffer_word(buffer[i], front ? front[i] : 0);
-        for (int p = 0; p < P; ++p) {
-          put_bits(address, kAddressBits * p, buffer_address(half, i, r.x.count), kAddressBits);
-          put_bits(data, kWordWidth * p, word, kWordWidth);
-        }
-        rtl::write_port(m.buffer_address, address);
-        rtl::write_port(m.buffer_wdata, data);
-        h.tick();
-      }
-      m.buffer_we = 0;
-    };
     // Ray i of every PE's bank, in the region's half.
     auto read_rays = [&](int half, std::size_t i, int columns) {
       rtl::Words address(words_of(kAddressBits * P), 0);
@@ -321,7 +301,6 @@ class ArrayBench {
         return fail();
       }
       engine.begin_region(region);
-      if (regs.front_to_back && step > 0) load_buffers(r, step & 1);
       const std::size_t first = at;
       std::vector<int> last_owner(static_cast<std::size_t>(r.x.count), 0);
       hw::AxisStepper sx(r.step_x), sy(r.step_y);
@@ -452,6 +431,12 @@ int main(int argc, char** argv) {
     side.fov_deg = 60;
     views.push_back({face.name, side, face.order});
   }
+  // An eye between voxels: the regions' ray shifts differ (a split takes the new region's).
+  SceneRequest between = checker;
+  between.eye = Vec3{15.7, 14.6, -9.3};
+  between.look_at = Vec3{15.5, 15.5, 15.5};
+  between.fov_deg = 90;
+  views.push_back({"checker:32 eye between voxels f2b", between, Order::kFrontToBack});
   // Not a cube: every axis a different length.
   SceneRequest box;
   box.phantom = "checker:48";

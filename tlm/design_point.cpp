@@ -56,6 +56,7 @@ DesignPoint make_design_point(const hw::PipelineParams& p, const hw::Formats& fo
   t.resampler = static_cast<int>(p.resampler_latency);
   t.sequencer = static_cast<int>(p.sequencer_latency);
   t.lane_turn = static_cast<int>(p.lane_column_turn);
+  t.split_turn = static_cast<int>(p.split_column_turn);
   d.clock_mhz = p.clock_mhz;
   d.window_rays_per_axis = p.window_rays_per_axis;
   return d;

@@ -228,9 +228,9 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent
   bank_ = 1 - bank_;
   // The lane starts once every tap it reads is in; it walks the new window's columns, passing
   // one it does not own in a clock and filling one it owns a ray a clock plus its turn.
-  const long long clocks =
-      own * (static_cast<long long>(dst.y.count) * design_.timing.ii + design_.timing.lane_turn) +
-      (dst.x.count - own) + design_.timing.resampler;
+  const long long clocks = own * (static_cast<long long>(dst.y.count) * design_.timing.ii +
+                                  design_.timing.column_turn(f2b)) +
+                           (dst.x.count - own) + design_.timing.resampler;
   const sc_time start = std::max(now, in.last);
   const sc_time end = start + cycles(clocks);
   counters_.resample += end - now;

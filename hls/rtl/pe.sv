@@ -6,6 +6,7 @@
 //        -> join with the ray's partial from the buffer bank -> sample_gate
 //        -> compositor -> back into the buffer bank
 //   resample_lane between regions: the old window's half of the bank into the new one's
+//   (merged back to front, split front to back)
 // A ray beat carries the ray's bank address; the address travels beside the samples in a
 // queue as deep as the column banks and the shader hold, so the stages keep their own
 // handshakes. The slice's end beat follows its rays through the queue: once every ray of the
@@ -229,7 +230,7 @@ module pe #(
       .owner(lane_owner),
       .read_enable(lane_read),
       .read_address(lane_read_address),
-      .read_data(lane_data),
+      .read_data(bank_data),
       .write_enable(lane_write),
       .write_address(lane_write_address),
       .write_data(lane_write_data)
@@ -363,7 +364,6 @@ module pe #(
   logic [6*(SA+1)-1:0] bank_read_address, bank_write_address;
   logic [5:0] bank_write_enable;
   logic [30*F-1:0] bank_data, bank_write_data;
-  logic [24*F-1:0] lane_data;
   // The memories a sender may read this clock: those the others leave free, and for the
   // rightward sender not the one the leftward sender reads. A sender reads only a memory it was
   // told is free, so a read it wants is granted.
@@ -389,7 +389,6 @@ module pe #(
           bank_read_address[m*(SA+1)+:SA+1] = word_of(send_address_left);
         end
       end
-      lane_data[m*4*F+:4*F] = bank_data[m*5*F+:4*F];
       bank_write_enable[m] = 1'b0;
       bank_write_address[m*(SA+1)+:SA+1] = word_of(write_address);
       bank_write_data[m*5*F+:5*F] = write_data;

@@ -6,11 +6,11 @@
 // rays from the region registers, written into every PE at once. Control is ap_ctrl_hs: a frame
 // is done when every PE has written back every slice. `slices_allowed` is the slice barrier:
 // no PE issues a slice at or beyond it. Between slices of a region the ray columns that change
-// owner move over the ring to the neighbour that owns them next; between regions (back to
-// front) each PE's resample lane merges the old window into the new one, the old columns its
-// neighbours tap crossing the ring the same way. The compositing-buffer banks are ports of the
-// array for the host while it is idle: the baseplane is read back through them, and front to
-// back the host loads each region's window (the split is not in the array yet).
+// owner move over the ring to the neighbour that owns them next; between regions each PE's
+// resample lane merges (back to front) or splits (front to back) the old window into the new
+// one, the old columns its neighbours tap crossing the ring the same way. The
+// compositing-buffer banks are ports of the array for the host while it is idle: the baseplane
+// is read back through them (front to back the region parts do not leave the array yet).
 // Per-PE ports are packed, PE p's field at p * width. `link_fault` is for verification only:
 // while it is high, the first migrating ray with a non-zero opacity that PE 0 sends rightwards
 // has bit ACCUM_BITS - 2 of its red flipped on the wire to PE 1 (a forced link word), and

@@ -13,12 +13,15 @@
 // shorter) for the PE's sender, counts the rays arriving, and issues the next slice once every
 // column is out and in. A column whose next owner is not a neighbour takes several hops, and
 // is counted in `far_migrations`.
-// Between regions (back to front) the resample lane merges the old window into the new one:
-// the issuer lists the old window's columns this PE holds that a neighbour's new columns tap
-// (each new column j reads the old columns around its centre 2 (x_first' + j) - shift - x_first,
-// so an old column feeds at most two), counts the columns it must receive itself, and starts
-// the lane once they are in; the region's first slice issues once the lane is done. At the
-// frame's start the lane clears the first window. A ray's buffer address (ray_bank.sv): the
+// Between regions the resample lane merges (back to front) or splits (front to back) the old
+// window into the new one: the issuer lists the old window's columns this PE holds that a
+// neighbour's new columns tap, counts the columns it must receive itself, and starts the lane
+// once they are in; the region's first slice issues once the lane is done. A merge's new column
+// j reads the old columns around its centre 2 (x_first' + j) - shift - x_first, so an old
+// column feeds at most two; a split's new column its parents (x_first' + j + shift') / 2 and
+// the one after when that is odd, so an old column t feeds the three around 2 (x_first + t) -
+// shift' - x_first' (shift' the new region's). At the frame's start the lane clears the first
+// window. A ray's buffer address (ray_bank.sv): the
 // region's parity (the lane reads one half and writes the other), the row's parity, the
 // column mod 3, then (row >> 1) * ceil(columns / 3) + column / 3.
 // Region registers, written before ap_start, one field per write: 0 slices, 1 window columns,
@@ -49,7 +52,7 @@ module ray_issuer #(
     input  logic [3:0]    region_field,
     input  logic [63:0]   region_data,
     input  logic [31:0]   slices_allowed,
-    input  logic          merging,  // back to front: the lane merges between regions
+    input  logic          merging,  // back to front: the lane merges between regions, else splits
     input  logic          settled,  // every ray issued is written back
     output logic [31:0]   issued,  // slices issued this frame
     // migration: the columns leaving ({rightwards, next owner, column}), the current window
@@ -223,48 +226,68 @@ module ray_issuer #(
   logic [31:0] scan, scan_end, expected;
   logic [7:0] was_owner, next_owner;
   logic [KW-1:0] scan_column;
-  // At a boundary each old column t is looked at twice, once for each new column that may tap
-  // it: j = (t + offset + look) >> 1, offset = x_first + shift_x - 2 x_first' (the second look
-  // is the same column when t + offset is even).
-  logic signed [31:0] tap_offset, tapped_by, old_column;
+  // At a boundary each old column t is looked at once for each new column that may tap it
+  // (`look`): a merge's j = (t + offset + look) >> 1, offset = x_first + shift - 2 x_first'
+  // (the second look is the same column when t + offset is even); a split's
+  // j = 2 t + offset' + look - 1, offset' = 2 x_first - shift' - x_first'.
+  logic signed [31:0] tap_offset, split_offset, tapped_by, old_column;
+  logic [31:0] scan_column_at;  // the old column being looked at
+  logic [1:0] look, looks;
   logic tap_second, tapped_valid;
   always_comb begin
-    old_column = boundary ? $signed(scan >> 1) : $signed(scan);
+    old_column = $signed(scan_column_at);
     tap_offset = $signed(field[region_of[scan_old]][11][31:0]) +
                  $signed(field[region_of[scan_old]][13][31:0]) -
                  2 * $signed(field[region_of[scan_new]][11][31:0]);
-    tapped_by = (old_column + tap_offset + $signed({31'b0, scan[0]})) >>> 1;
+    split_offset = 2 * $signed(field[region_of[scan_old]][11][31:0]) -
+                   $signed(field[region_of[scan_new]][13][31:0]) -
+                   $signed(field[region_of[scan_new]][11][31:0]);
+    tapped_by = merging ? (old_column + tap_offset + $signed({30'b0, look})) >>> 1 :
+                          2 * old_column + split_offset + $signed({30'b0, look}) - 1;
   end
   logic parity;  // of t + offset
   assign parity = old_column[0] ^ tap_offset[0];
   always_ff @(posedge ap_clk) begin
     was_owner <= owners[scan_old][old_column[KW-1:0]];
-    next_owner <= owners[scan_new][boundary ? tapped_by[KW-1:0] : scan[KW-1:0]];
+    next_owner <= owners[scan_new][boundary ? tapped_by[KW-1:0] : old_column[KW-1:0]];
     scan_column <= old_column[KW-1:0];
-    tap_second <= boundary && scan[0];
+    tap_second <= look != 0;
     tapped_valid <= !boundary || (tapped_by >= 0 && tapped_by < $signed(count_x[scan_new]) &&
-                                  !(scan[0] && !parity));
+                                  !(merging && look == 1 && !parity));
   end
-  // Whether the first look at this old column sent it (and where) or needs it here.
-  logic first_sent, first_needed, send_column, need_column;
-  logic [7:0] first_to;
+  // Whether an earlier look at this old column sent it (and where, at most two places) or
+  // needs it here.
+  logic sent_once, sent_twice, needed, send_column, need_column;
+  logic [7:0] sent_to[2];
   assign send_column = tapped_valid && was_owner == 8'(ID) && next_owner != 8'(ID) &&
-      !(tap_second && first_sent && first_to == next_owner);
+      !(tap_second && ((sent_once && sent_to[0] == next_owner) ||
+                       (sent_twice && sent_to[1] == next_owner)));
   assign need_column = tapped_valid && was_owner != 8'(ID) && next_owner == 8'(ID) &&
-      !(tap_second && first_needed);
+      !(tap_second && needed);
   always_ff @(posedge ap_clk) begin
-    if (scan_valid && !tap_second) begin
-      first_sent <= send_column;
-      first_to <= next_owner;
-      first_needed <= need_column;
+    if (scan_valid) begin
+      if (!tap_second) begin
+        sent_once <= send_column;
+        sent_twice <= 1'b0;
+        sent_to[0] <= next_owner;
+        needed <= need_column;
+      end else begin
+        if (send_column && !sent_once) begin
+          sent_once <= 1'b1;
+          sent_to[0] <= next_owner;
+        end else if (send_column) begin
+          sent_twice <= 1'b1;
+          sent_to[1] <= next_owner;
+        end
+        needed <= needed || need_column;
+      end
     end
   end
   // The slice to scan into: the one collected behind the active slice, or the next one once the
-  // active slice is done. Front to back a region's window arrives from outside.
+  // active slice is done.
   logic scan_start;
-  assign scan_start = P > 1 && !scanning && !scanned && (active ?
-      full[next_of(issue)] && (merging || !first_of_region[next_of(issue)]) :
-      held && full[issue] && (merging || !first_of_region[issue]));
+  assign scan_start = P > 1 && !scanning && !scanned &&
+      (active ? full[next_of(issue)] : held && full[issue]);
   // The columns leaving, queued for the PE's sender.
   logic [KW+8:0] leaving_head;
   // Rightwards when the next owner is at most half the ring away that way.
@@ -460,14 +483,27 @@ module ray_issuer #(
       if (scan_start) begin
         scanning <= 1'b1;
         scan <= 0;
+        scan_column_at <= 0;
+        look <= 0;
+        looks <= !(active ? first_of_region[next_of(issue)] : first_of_region[issue]) ? 2'd1 :
+            merging ? 2'd2 : 2'd3;
         scan_old <= active ? issue : previous_of(issue);
         scan_new <= active ? next_of(issue) : issue;
         boundary <= active ? first_of_region[next_of(issue)] : first_of_region[issue];
         scan_end <= (active ? first_of_region[next_of(issue)] : first_of_region[issue]) ?
-            2 * count_x[active ? issue : previous_of(issue)] : count_x[active ? next_of(issue) : issue];
+            (merging ? 2 : 3) * count_x[active ? issue : previous_of(issue)] :
+            count_x[active ? next_of(issue) : issue];
       end
       scan_valid <= scanning && scan < scan_end && leaving < 2;
-      if (scanning && scan < scan_end && leaving < 2) scan <= scan + 1;
+      if (scanning && scan < scan_end && leaving < 2) begin
+        scan <= scan + 1;
+        if (look + 1 == looks) begin
+          look <= 0;
+          scan_column_at <= scan_column_at + 1;
+        end else begin
+          look <= look + 1;
+        end
+      end
       if (scan_valid) begin
         if (send_column) begin
           if (next_owner != 8'((ID + 1) % P) && next_owner != 8'((ID + P - 1) % P)) begin
@@ -525,10 +561,10 @@ module ray_issuer #(
   end
   assign ap_idle = !running;
   assign issuing = active;
-  // The columns of the transition into the next slice are out and in (front to back a
-  // region's window comes from outside); a region's first slice also waits for the lane.
+  // The columns of the transition into the next slice are out and in; a region's first slice
+  // also waits for the lane.
   logic moved, lane_started, lane_finished;
-  assign moved = !held || P == 1 || (first_of_region[issue] && !merging) ||
+  assign moved = !held || P == 1 ||
       (scanned && leaving == 0 && sender_idle && received == expected);
   assign lane_start = running && !active && full[issue] && first_of_region[issue] &&
       issued < slices_allowed && settled && moved && !lane_started;
@@ -546,8 +582,10 @@ module ray_issuer #(
   assign lane_clear = !held;
   assign lane_src_x_first = $signed(field[region_of[previous_of(issue)]][11][31:0]);
   assign lane_src_y_first = $signed(field[region_of[previous_of(issue)]][12][31:0]);
-  assign lane_shift_x = $signed(field[region_of[previous_of(issue)]][13][31:0]);
-  assign lane_shift_y = $signed(field[region_of[previous_of(issue)]][14][31:0]);
+  // The shift is the farther region's (against the nearer): the old window's back to front,
+  // the new one's front to back.
+  assign lane_shift_x = $signed(field[region_of[merging ? previous_of(issue) : issue]][13][31:0]);
+  assign lane_shift_y = $signed(field[region_of[merging ? previous_of(issue) : issue]][14][31:0]);
   assign lane_src_x_count = $signed(count_x[previous_of(issue)]);
   assign lane_src_y_count = $signed(count_y[previous_of(issue)]);
   assign lane_src_thirds = thirds[previous_of(issue)];

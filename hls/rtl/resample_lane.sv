@@ -6,9 +6,14 @@
 // sent over the ring into the same addresses). The bank's six memories (row parity, column
 // mod 3) hold those six rays apart. Rows c_y and c_y + 1 with the row c_y - 1 read the clock
 // before make the 3x3 window of the filter (the resampler module); old rays outside the old
-// window are empty. At the frame's start (clear) it writes the first window's columns empty.
-// Front to back the window comes from outside and the lane is done at once. The lane owns the
-// bank's ports while it runs, between the last slice of one region and the first of the next.
+// window are empty. Front to back new ray (j, jy) starts empty, with the opacity in front of
+// it split from the old region's: its parents along x are (x_first' + j + shift_x) / 2 and,
+// when that is odd, the column after (shift_x is the new region's); along y likewise. The lane
+// reads the parents' row pair a clock (the pair moves on after each odd child row), takes each
+// parent's opacity through the old region (its opacity in front and its own, the region's
+// part) and writes (sum of the four + 2) >> 2 as the new ray's opacity in front. At the
+// frame's start (clear) it writes the first window's columns empty. The lane owns the bank's
+// ports while it runs, between the last slice of one region and the first of the next.
 // Started by ap_ctrl_hs; ap_done once the last column is written.
 // A buffer address: region half, row parity, column mod 3, then
 // (row >> 1) * ceil(columns / 3) + column / 3 in SA bits.
@@ -45,13 +50,14 @@ module resample_lane #(
     // the bank's six memories: addresses, and the words a clock later
     output logic                                     read_enable,
     output logic [6*(SA+1)-1:0]                      read_address,
-    input  logic [24*erp_formats_pkg::ACCUM_BITS-1:0] read_data,
+    input  logic [30*erp_formats_pkg::ACCUM_BITS-1:0] read_data,
     output logic                                     write_enable,
     output logic [SA+3:0]                            write_address,
     output logic [5*erp_formats_pkg::ACCUM_BITS-1:0] write_data
 );
   localparam int F = erp_formats_pkg::ACCUM_BITS;
   localparam int R = 4 * F;  // one ray, without the opacity in front
+  localparam int B = 5 * F;  // a bank word: the ray, then the opacity in front
 
   typedef enum logic [2:0] {
     Idle,
@@ -63,18 +69,23 @@ module resample_lane #(
   state_t state;
   assign ap_idle = state == Idle;
 
-  logic clearing;
   logic [31:0] column, column_third;  // the new column, column / 3
   logic [1:0] column_mod;
   assign owner_column = column[KW-1:0];
 
-  // The old columns around the new column's centre: in the window, / 3 and mod 3.
-  logic signed [31:0] centre, tap_column[3];
+  // The old columns the new column reads: back to front the three around its centre, front
+  // to back its one or two parents (the third tap reads the second again, unused).
+  logic clearing, splitting;
+  logic signed [31:0] centre, twice_x, tap_column[3];
   logic [KW:0] tap_index[3];
   always_comb begin
     centre = 2 * (dst_x_first + $signed(column)) - shift_x - src_x_first;
+    twice_x = dst_x_first + $signed(column) + shift_x;
     for (int k = 0; k < 3; k++) begin
       tap_column[k] = centre - 1 + k;
+      if (front_to_back) begin
+        tap_column[k] = (twice_x >>> 1) + $signed({31'b0, k != 0 && twice_x[0]}) - src_x_first;
+      end
       tap_index[k] = tap_column[k][KW:0];
     end
   end
@@ -82,19 +93,23 @@ module resample_lane #(
   logic [1:0] tap_mod[3];
   logic [KW:0] tap_third[3];
 
-  // The walk: row pairs (a, a + 1), a = c_y(0) - 2 + 2 i for i = 0 .. rows; a's parity is the
-  // same all the way, and `pair_base` is (a >> 1) * ceil(old columns / 3).
+  // The walk: row pairs (a, a + 1). Back to front a = c_y(0) - 2 + 2 i for i = 0 .. rows, so
+  // a's parity is the same all the way; front to back a = (y_first' + jy + shift_y) / 2 -
+  // y_first for child row jy, moving on a row after each odd child. `pair_base` is
+  // (a >> 1) * ceil(old columns / 3).
   logic signed [31:0] first_pair, pair_row, pair_base, first_base;
   logic [31:0] pairs_left, written, write_base;
-  logic pair_odd;
+  logic pair_odd, first_odd, child_odd, first_child_odd;
   // The first pair's row and base, the same for every new column.
   always_ff @(posedge ap_clk) begin
     if (ap_start && state == Idle) begin
-      logic signed [31:0] a;
-      a = 2 * dst_y_first - shift_y - src_y_first - 2;
+      logic signed [31:0] a, twice_y;
+      twice_y = dst_y_first + shift_y;
+      a = front_to_back ? (twice_y >>> 1) - src_y_first : 2 * dst_y_first - shift_y - src_y_first - 2;
       first_pair <= a;
       first_base <= (a >>> 1) * $signed(src_thirds);
-      pair_odd <= a[0];
+      first_odd <= a[0];
+      first_child_odd <= twice_y[0];
     end
   end
 
@@ -117,8 +132,8 @@ module resample_lane #(
     end
   end
 
-  // A clock later: the pair's six rays, empty outside the old window.
-  logic got_valid, got_first;
+  // A clock later: the pair's six words, empty outside the old window.
+  logic got_valid, got_first, got_child_odd;
   logic got_row_valid[2], got_tap_valid[3];
   logic got_odd;
   logic [1:0] got_mod[3];
@@ -131,29 +146,54 @@ module resample_lane #(
     end
     got_odd <= pair_odd;
     got_first <= pair_row == first_pair;
+    got_child_odd <= child_odd;
   end
-  logic [R-1:0] got[2][3], above[3];  // rows a and a + 1; row a - 1
+  logic [B-1:0] got[2][3];  // rows a and a + 1
+  logic [R-1:0] above[3];  // row a - 1
   always_comb begin
     for (int r = 0; r < 2; r++) begin
       for (int k = 0; k < 3; k++) begin
         logic [2:0] m;
         m = (got_odd ^ r[0] ? 3'd3 : 3'd0) + 3'(got_mod[k]);
-        got[r][k] = got_row_valid[r] && got_tap_valid[k] ? read_data[32'(m)*R+:R] : '0;
+        got[r][k] = got_row_valid[r] && got_tap_valid[k] ? read_data[32'(m)*B+:B] : '0;
       end
     end
   end
   always_ff @(posedge ap_clk) begin
     if (got_valid) begin
-      for (int k = 0; k < 3; k++) above[k] <= got[1][k];
+      for (int k = 0; k < 3; k++) above[k] <= got[1][k][R-1:0];
     end
   end
   logic [36*F-1:0] taps;
   always_comb begin
     for (int k = 0; k < 3; k++) begin
       taps[k*R+:R] = above[k];
-      taps[(3+k)*R+:R] = got[0][k];
-      taps[(6+k)*R+:R] = got[1][k];
+      taps[(3+k)*R+:R] = got[0][k][R-1:0];
+      taps[(6+k)*R+:R] = got[1][k][R-1:0];
     end
+  end
+
+  // Front to back: each parent's opacity through the old region, registered, then the split.
+  // An even child row reads its parent row twice.
+  logic [F-1:0] through[4];
+  for (genvar t = 0; t < 4; t++) begin : g_through
+    logic [2*F-1:0] parent;  // its own opacity, then the opacity in front
+    assign parent = got[t >= 2 && got_child_odd ? 1 : 0][t % 2][3*F+:2*F];
+    opacity_through opacity (
+        .front(parent[F+:F]),
+        .own(parent[F-1:0]),
+        .through(through[t])
+    );
+  end
+  logic split_valid;
+  logic [F-1:0] split_through[4];
+  logic [F+1:0] split_sum;
+  always_ff @(posedge ap_clk) begin
+    for (int t = 0; t < 4; t++) split_through[t] <= through[t];
+  end
+  always_comb begin
+    split_sum = 2;
+    for (int t = 0; t < 4; t++) split_sum = split_sum + (F + 2)'(split_through[t]);
   end
 
   logic [R-1:0] merged;
@@ -163,7 +203,7 @@ module resample_lane #(
       .ap_clk,
       .ap_rst_n,
       .windows_TDATA(taps),
-      .windows_TVALID(got_valid && !got_first),
+      .windows_TVALID(got_valid && !got_first && !splitting),
       .windows_TREADY(),
       .rays_TDATA(merged),
       .rays_TVALID(merged_valid),
@@ -173,22 +213,33 @@ module resample_lane #(
 
   // New ray (column, jy) at {dst half, jy parity, column mod 3, (jy >> 1) * thirds + column / 3}.
   logic [31:0] row;
-  assign write_enable = state == Clear || merged_valid;
+  assign write_enable = state == Clear || merged_valid || split_valid;
   assign write_address = {dst_half, row[0], column_mod, SA'(write_base + column_third)};
-  assign write_data = state == Clear ? '0 : {F'(0), merged};
+  assign write_data = state == Clear ? '0 : splitting ? {split_sum[F+1:2], R'(0)} : {F'(0), merged};
 
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       state <= Idle;
       ap_done <= 1'b0;
       got_valid <= 1'b0;
+      split_valid <= 1'b0;
     end else begin
       ap_done <= 1'b0;
       got_valid <= reading;
+      split_valid <= got_valid && splitting;
       if (reading) begin
         pairs_left <= pairs_left - 1;
-        pair_row <= pair_row + 2;
-        pair_base <= pair_base + $signed(src_thirds);
+        if (!splitting) begin
+          pair_row <= pair_row + 2;
+          pair_base <= pair_base + $signed(src_thirds);
+        end else begin
+          child_odd <= !child_odd;
+          if (child_odd) begin
+            pair_row <= pair_row + 1;
+            pair_odd <= !pair_odd;
+            if (pair_odd) pair_base <= pair_base + $signed(src_thirds);
+          end
+        end
       end
       if (write_enable) begin
         row <= row + 1;
@@ -199,11 +250,11 @@ module resample_lane #(
         Idle:
         if (ap_start) begin
           clearing <= clear;
+          splitting <= !clear && front_to_back;
           column <= 0;
           column_third <= 0;
           column_mod <= 0;
-          state <= !clear && front_to_back ? Idle : Find;
-          ap_done <= !clear && front_to_back;
+          state <= Find;
         end
         Find:
         if ($signed(column) == dst_x_count) begin
@@ -224,7 +275,9 @@ module resample_lane #(
           end
           pair_row <= first_pair;
           pair_base <= first_base;
-          pairs_left <= 32'(dst_y_count) + 1;
+          pair_odd <= first_odd;
+          child_odd <= first_child_odd;
+          pairs_left <= 32'(dst_y_count) + (splitting ? 0 : 1);
           state <= clearing ? Clear : Walk;
         end
         Clear:

@@ -18,10 +18,6 @@ module sample_gate (
     input  logic                                      colours_TREADY
 );
   localparam int F = erp_formats_pkg::ACCUM_BITS;
-  localparam logic [F:0] One = {1'b1, {F{1'b0}}};
-  localparam logic [F+1:0] Max = {2'b00, {F{1'b1}}};
-  localparam logic [2*F:0] Half = {{(F + 1) {1'b0}}, 1'b1, {(F - 1) {1'b0}}};
-
   logic advance;
   assign advance = !colours_TVALID || colours_TREADY;
   assign beats_TREADY = advance;
@@ -30,16 +26,15 @@ module sample_gate (
   assign in_front = beats_TDATA[4*F+:F];
   assign own = beats_TDATA[5*F+:F];
   logic transparent, terminated;
-  /* verilator lint_off UNUSEDSIGNAL */  // the low F bits are what rounding drops
-  logic [2*F:0] biased;
-  /* verilator lint_on UNUSEDSIGNAL */
-  logic [F+1:0] through;
+  logic [F-1:0] through;
+  opacity_through opacity (
+      .front(in_front),
+      .own,
+      .through
+  );
   always_comb begin
     transparent = beats_TDATA[4*F-1:0] == '0;
-    biased = {{F{1'b0}}, One - {1'b0, in_front}} * {{(F + 1) {1'b0}}, own} + Half;
-    through = {2'b00, in_front} + {1'b0, biased[2*F:F]};
-    if (through > Max) through = Max;
-    terminated = front_to_back && {{(30 - F) {1'b0}}, through} >= termination_opacity;
+    terminated = front_to_back && {{(32 - F) {1'b0}}, through} >= termination_opacity;
   end
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin

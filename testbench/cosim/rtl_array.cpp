@@ -452,8 +452,8 @@ void check_frame(const hw::FrameRegisters& regs, const RenderOptions& options,
                  const tlm_model::DesignPoint& d, const hw::PipelineParams& params) {
   if (options.order != Order::kBackToFront) {
     throw InputError(
-        "--rtl array renders back to front only (--order b2f): the front-to-back split between "
-        "regions is not in the RTL array yet");
+        "--rtl array renders back to front only (--order b2f): front to back the region parts "
+        "do not leave the RTL array and their combine is not in it yet");
   }
   if (d.pes < 1 || d.pes > kArrayMaxPes) {
     throw InputError("--rtl array is verilated for 1 to " + std::to_string(kArrayMaxPes) +
