@@ -21,9 +21,9 @@
 // column feeds at most two; a split's new column its parents (x_first' + j + shift') / 2 and
 // the one after when that is odd, so an old column t feeds the three around 2 (x_first + t) -
 // shift' - x_first' (shift' the new region's). At the frame's start the lane clears the first
-// window. A ray's buffer address (ray_bank.sv): the
-// region's parity (the lane reads one half and writes the other), the row's parity, the
-// column mod 3, then (row >> 1) * ceil(columns / 3) + column / 3.
+// window. A ray's buffer address (ray_bank.sv): the region's parity (the lane reads one half
+// and writes the other), the row's parity, the column mod 3, then
+// (row >> 1) * ceil(columns / 3) + column / 3.
 // Region registers, written before ap_start, one field per write: 0 slices, 1 window columns,
 // 2 window rows, 3..6 the x stepper's first position, first spacing, position step and spacing
 // step, 7..10 the y stepper's, 11 and 12 the window's first column and row, 13 and 14 the shift
@@ -255,8 +255,8 @@ module ray_issuer #(
     tapped_valid <= !boundary || (tapped_by >= 0 && tapped_by < $signed(count_x[scan_new]) &&
                                   !(merging && look == 1 && !parity));
   end
-  // Whether an earlier look at this old column sent it (and where, at most two places) or
-  // needs it here.
+  // Whether an earlier look at this old column sent it (and where: a split's third look need
+  // only check the first two places) or needs it here.
   logic sent_once, sent_twice, needed, send_column, need_column;
   logic [7:0] sent_to[2];
   assign send_column = tapped_valid && was_owner == 8'(ID) && next_owner != 8'(ID) &&

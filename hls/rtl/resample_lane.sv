@@ -105,7 +105,8 @@ module resample_lane #(
     if (ap_start && state == Idle) begin
       logic signed [31:0] a, twice_y;
       twice_y = dst_y_first + shift_y;
-      a = front_to_back ? (twice_y >>> 1) - src_y_first : 2 * dst_y_first - shift_y - src_y_first - 2;
+      a = front_to_back ? (twice_y >>> 1) - src_y_first :
+                          2 * dst_y_first - shift_y - src_y_first - 2;
       first_pair <= a;
       first_base <= (a >>> 1) * $signed(src_thirds);
       first_odd <= a[0];
