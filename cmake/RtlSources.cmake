@@ -21,7 +21,8 @@ set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.s
                       ${ERP_RTL_DIR}/sample_gate.sv
                       ${ERP_RTL_DIR}/compositor.sv)
 set(ERP_SUBMODULES_pe_array ${ERP_SUBMODULES_pe} ${ERP_RTL_DIR}/pe.sv ${ERP_RTL_DIR}/link_port.sv
-                            ${ERP_RTL_DIR}/distributor.sv)
+                            ${ERP_RTL_DIR}/distributor.sv ${ERP_RTL_DIR}/merge_unit.sv
+                            ${ERP_RTL_DIR}/combine_unit.sv)
 
 function(erp_rtl_sources kernel out)
   set(${out} ${ERP_FORMATS_SV} ${ERP_SUBMODULES_${kernel}} ${ERP_RTL_DIR}/${kernel}.sv PARENT_SCOPE)

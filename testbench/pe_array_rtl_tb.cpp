@@ -10,9 +10,11 @@
 // (slices_allowed) holds the PEs at every region's end: every window ray must then equal the
 // golden one in the PE that owns its column on the last slice (front to back: the region's
 // part and the opacity in front of it), and back to front the last window is the baseplane.
-// Then, without stalls, one PE must keep to the overlapped schedule: per slice max(load, rays)
-// and a few clocks of drain, so the column banks' slots hide the load and the gradient unit,
-// and per region its lane's walk (three old columns down every new one back to front).
+// Front to back the array's combine unit then merges the parts from the back, fed column by
+// column under random stalls, into the golden baseplane. Then, without stalls, one PE must keep to
+// the overlapped schedule: per slice max(load, rays) and a few clocks of drain, so the column
+// banks' slots hide the load and the gradient unit, and per region its lane's walk (three old
+// columns down every new one back to front).
 #include <algorithm>
 #include <deque>
 #include <filesystem>
@@ -137,6 +139,9 @@ class ArrayBench {
     m.buffer_select = 1;
     m.buffer_we = 0;
     m.table_we = 0;
+    m.combine_start = 0;
+    m.behind_TVALID = m.front_TVALID = 0;
+    m.combined_TREADY = 0;
     h.reset();
     m.nx = nx, m.ny = ny;
     m.front_to_back = regs.front_to_back;
@@ -288,6 +293,8 @@ class ArrayBench {
     };
 
     std::size_t at = 0;
+    // Front to back: each region's part, column by column (as it lies in DRAM).
+    std::vector<std::vector<hw::Rgba16>> parts(static_cast<std::size_t>(engine.regions()));
     for (int step = 0; step < engine.regions(); ++step) {
       const int region = engine.region_at(step);
       const hw::RegionRegisters& r = regs.regions[region];
@@ -343,7 +350,14 @@ class ArrayBench {
             [&](int p) { return std::make_pair(p == owner ? want : rtl::Words{}, "owned"); },
             slices[at - 1].z);
       }
+      if (regs.front_to_back) {
+        parts[static_cast<std::size_t>(region)] = by_columns(engine.buffer(), r);
+      }
       engine.end_region();
+    }
+    if (regs.front_to_back &&
+        !combine(h, regs, parts, engine.finish(), valid, cycles, compared, mismatches)) {
+      return fail();
     }
     // The frame is done: ap_done was pulsed and the array is idle.
     for (int i = 0; i < 4 && !m.ap_idle; ++i) h.tick();
@@ -385,6 +399,84 @@ class ArrayBench {
   rtl::BenchResult& result() { return result_; }
 
  private:
+  static std::vector<hw::Rgba16> by_columns(const hw::Rgba16* rays, const hw::RegionRegisters& r) {
+    std::vector<hw::Rgba16> out;
+    out.reserve(static_cast<std::size_t>(r.x.count) * r.y.count);
+    for (int kx = 0; kx < r.x.count; ++kx) {
+      for (int ky = 0; ky < r.y.count; ++ky) {
+        out.push_back(rays[static_cast<std::size_t>(ky) * r.x.count + kx]);
+      }
+    }
+    return out;
+  }
+
+  // The array's combine unit from the back over the (golden) parts, column by column, each
+  // boundary's result the next one's back part, under random stalls on its three streams: the
+  // last result must be the golden baseplane. False if the unit stops.
+  bool combine(rtl::Harness<MODEL>& h, const hw::FrameRegisters& regs,
+               const std::vector<std::vector<hw::Rgba16>>& parts, const hw::RayWindow& baseplane,
+               double valid, long long& cycles, long long& compared, long long& mismatches) {
+    MODEL& m = *h.model;
+    const int bits = regs.formats.accum_bits;
+    std::uniform_real_distribution<double> coin(0, 1);
+    std::vector<hw::Rgba16> behind = parts.back();
+    for (int i = static_cast<int>(parts.size()) - 1; i >= 1; --i) {
+      const std::vector<hw::Rgba16>& front = parts[static_cast<std::size_t>(i - 1)];
+      std::vector<hw::Rgba16> combined;
+      m.combine_region = static_cast<std::uint32_t>(i);
+      m.combine_start = 1;
+      h.tick();
+      m.combine_start = 0;
+      ++cycles;
+      std::size_t sent_behind = 0, sent_front = 0;
+      const long long limit = cycles + 4000000;
+      while (!m.combine_done) {
+        if (cycles > limit) {
+          std::printf("%s: FAIL: the combine unit stopped at boundary %d\n", BENCH_NAME, i);
+          return false;
+        }
+        m.behind_TVALID = sent_behind < behind.size() && coin(rng_) < valid;
+        if (m.behind_TVALID)
+          rtl::write_port(m.behind_TDATA, rtl::pack_rgba(behind[sent_behind], bits));
+        m.front_TVALID = sent_front < front.size() && coin(rng_) < valid;
+        if (m.front_TVALID) rtl::write_port(m.front_TDATA, rtl::pack_rgba(front[sent_front], bits));
+        m.combined_TREADY = coin(rng_) < valid;
+        m.eval();
+        const bool took_behind = m.behind_TVALID && m.behind_TREADY;
+        const bool took_front = m.front_TVALID && m.front_TREADY;
+        const bool gave = m.combined_TVALID && m.combined_TREADY;
+        if (gave) combined.push_back(rtl::unpack_rgba(rtl::read_port(m.combined_TDATA, 2), bits));
+        h.tick();
+        ++cycles;
+        sent_behind += took_behind;
+        sent_front += took_front;
+      }
+      m.behind_TVALID = m.front_TVALID = 0;
+      if (combined.size() != front.size() || sent_behind != behind.size() ||
+          sent_front != front.size()) {
+        std::printf("%s: combine at boundary %d took %zu and %zu rays and gave %zu, not %zu\n",
+                    BENCH_NAME, i, sent_behind, sent_front, combined.size(), front.size());
+        ++mismatches;
+        return true;
+      }
+      behind = std::move(combined);
+    }
+    const hw::RegionRegisters& r = regs.regions[0];
+    const std::vector<hw::Rgba16> want = by_columns(baseplane.data(), r);
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      const hw::Rgba16 &a = behind[k], &b = want[k];
+      if (a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a) continue;
+      if (mismatches++ < 5) {
+        std::printf(
+            "%s: combined ray %zu (column %zu, row %zu) differs from the golden baseplane\n",
+            BENCH_NAME, k, k / static_cast<std::size_t>(r.y.count),
+            k % static_cast<std::size_t>(r.y.count));
+      }
+    }
+    compared += static_cast<long long>(want.size());
+    return true;
+  }
+
   bool fail() {
     ++result_.mismatches;
     return false;

@@ -120,11 +120,12 @@ agreement=(
   "-y.4|4|--phantom checker:32 --eye 14,-20,18 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
   "big.4|4|$big"
 )
-for entry in "${agreement[@]}"; do
-  IFS='|' read -r run pes args <<<"$entry"
-  # shellcheck disable=SC2086
-  run_ok "$run: erp sim" "$erp" sim $args --pes "$pes" --report "$work/$run.sim.json" \
-    --out "$work/$run.sim.png" &&
+# agrees RUN ARGS...: erp sim on RUN's design point, its frame within 1% of the RTL's cycles
+# and its median slice within 1% of the RTL's time for it.
+agrees() {
+  local run=$1
+  shift
+  run_ok "$run: erp sim" "$erp" sim "$@" --report "$work/$run.sim.json" --out "$work/$run.sim.png" &&
     check "$run: erp sim within 1% of the RTL's cycles, frame and median slice" python3 -c "
 import json, statistics, sys
 rtl = json.load(open(sys.argv[1]))['frame']
@@ -138,10 +139,57 @@ frame = tlm['cycles'] / rtl['cycles'] - 1
 print(f'     RTL {rtl[\"cycles\"]}, TLM {tlm[\"cycles\"]} ({100 * frame:+.2f}%), {len(a)} slices, '
       f'median slice {100 * median:.2f}% apart')
 sys.exit(0 if ok and abs(frame) <= 0.01 and median <= 0.01 else 1)" "$work/$run.json" "$work/$run.sim.json"
+}
+for entry in "${agreement[@]}"; do
+  IFS='|' read -r run pes args <<<"$entry"
+  # shellcheck disable=SC2086
+  agrees "$run" $args --pes "$pes"
+done
+
+# Front to back: each region's part leaves the banks through the host port at the slice barrier
+# after the region, and at the frame's end the combine unit in the array merges the parts from
+# the back, in DRAM. The frame is the golden frame byte for byte: the paper view with every P,
+# each other face once, the box and the shaded Colin27 crop; erp sim is within 1% of each.
+f2b_views=(
+  "f2b-paper|1 2 3 4|--phantom checker:32"
+  "f2b--x|2|--phantom checker:32 --eye -20,14,12 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "f2b-+x|2|--phantom checker:32 --eye 52,18,20 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "f2b--y|4|--phantom checker:32 --eye 14,-20,18 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
+  "f2b-+y|3|--phantom checker:32 --eye 18,52,14 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
+  "f2b-+z|4|--phantom checker:32 --eye 14,18,52 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "f2b-box|3|--phantom checker:48 --crop 0,0,0,48,40,36"
+  "f2b-mri|2|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10"
+)
+for entry in "${f2b_views[@]}"; do
+  IFS='|' read -r name pes_list args <<<"$entry"
+  # shellcheck disable=SC2086
+  golden "$name" $args $small --order f2b
+  for pes in $pes_list; do
+    run="$name.$pes"
+    # shellcheck disable=SC2086
+    run_ok "$run: erp cosim --rtl array --order f2b" "$erp" cosim --rtl array $args $small \
+      --order f2b --pes "$pes" --report "$work/$run.json" --out "$work/$run.png" &&
+      equals_golden "$name" "$run" &&
+      agrees "$run" $args $small --order f2b --pes "$pes"
+  done
+done
+# Back-pressure front to back, on the slice path and the combine unit's three streams.
+run_ok "f2b paper, 30% pin rate: erp cosim" "$erp" cosim --rtl array --phantom checker:32 $small \
+  --order f2b --pes 2 --pin-rate 0.3 --seed 5 --report "$work/f2b-paced.json" \
+  --out "$work/f2b-paced.png" && equals_golden f2b-paper f2b-paced
+check "f2b paper, 30% pin rate: the stalls cost cycles" test \
+  "$(json "$work/f2b-paced.json" frame.cycles)" -gt "$(json "$work/f2b-paper.2.json" frame.cycles)"
+# The paper view's frame cycles front to back as measured when the combine unit came in.
+measured=(0 143538 102067 81638 74056)
+for pes in 1 2 3 4; do
+  check "f2b paper, $pes PE(s): RTL frame cycles within 0.5% of ${measured[$pes]}" python3 -c "
+import json, sys
+c = json.load(open(sys.argv[1]))['frame']['cycles']
+print('    ', c, 'cycles')
+sys.exit(0 if abs(c - $((measured[pes]))) <= 0.005 * $((measured[pes])) else 1)" "$work/f2b-paper.$pes.json"
 done
 
 O="$work/out/image.png"
-expect_error "front to back" "back to front only" cosim --rtl array --phantom checker:32 --order f2b --out "$O"
 expect_error "a P not verilated" "verilated for 1 to 4 PEs" cosim --rtl array --phantom checker:32 --pes 5 --out "$O"
 expect_error "other widths" "built for alpha_bits" cosim --rtl array --phantom checker:32 --bits alpha_bits=8 --out "$O"
 expect_error "a fault the array does not take" "takes bank" cosim --rtl array --phantom checker:32 --inject-fault owner --out "$O"

@@ -1,6 +1,7 @@
 # The SystemC TLM-2.0 models: the structural model of the array (erp sim) and the burst-by-burst
 # co-simulation frame (erp cosim).
 add_library(erp_tlm
+  combine_unit.cpp
   control_block.cpp
   design_point.cpp
   distributor.cpp

@@ -57,6 +57,7 @@ DesignPoint make_design_point(const hw::PipelineParams& p, const hw::Formats& fo
   t.sequencer = static_cast<int>(p.sequencer_latency);
   t.lane_turn = static_cast<int>(p.lane_column_turn);
   t.split_turn = static_cast<int>(p.split_column_turn);
+  t.combine = static_cast<int>(p.combine_latency);
   d.clock_mhz = p.clock_mhz;
   d.window_rays_per_axis = p.window_rays_per_axis;
   return d;

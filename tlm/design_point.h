@@ -30,7 +30,7 @@ struct DramTiming {
 struct StageTiming {
   int ii = 1;
   int distributor = 2, gradient = 3, stepper = 2, sampler = 5, shader = 53, test = 1,
-      compositor = 2, resampler = 2, sequencer = 1, lane_turn = 5, split_turn = 3;
+      compositor = 2, resampler = 2, sequencer = 1, lane_turn = 5, split_turn = 3, combine = 5;
   // The resample lane's clocks per new column it fills, beyond a ray a clock.
   int column_turn(bool front_to_back) const { return front_to_back ? split_turn : lane_turn; }
 };
@@ -44,7 +44,7 @@ struct DesignPoint {
   DramLayout layout = DramLayout::kLinear;
   int brick = 8;
   DramTiming dram;
-  int link_bits = 64, link_latency = 2;
+  int link_bits = 80, link_latency = 2;
   int fifo_depth = 4;
   StageTiming timing;
   double clock_mhz = 200;

@@ -36,4 +36,20 @@ struct FrameJob {
   int z_of(int index) const { return regs->front_to_back ? index : slices - 1 - index; }
 };
 
+// Each region's part (and the baseplane, region 0's) in DRAM from `first`, column by column,
+// each on a burst boundary; the last entry is where they end.
+inline std::vector<std::uint64_t> part_bases(const hw::FrameRegisters& regs, std::uint64_t first,
+                                             int ray_bytes, int burst_bytes) {
+  const auto burst = static_cast<std::uint64_t>(burst_bytes);
+  std::vector<std::uint64_t> bases;
+  std::uint64_t at = first;
+  for (const hw::RegionRegisters& r : regs.regions) {
+    bases.push_back(at);
+    at += static_cast<std::uint64_t>(r.x.count) * r.y.count * static_cast<std::uint64_t>(ray_bytes);
+    at = (at + burst - 1) / burst * burst;
+  }
+  bases.push_back(at);
+  return bases;
+}
+
 }  // namespace erp::tlm_model

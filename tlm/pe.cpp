@@ -5,7 +5,7 @@
 namespace erp::tlm_model {
 
 Pe::Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ring,
-       SliceSequencer& sequencer, Barrier& combine_barrier)
+       SliceSequencer& sequencer, Barrier& part_barrier)
     : sc_core::sc_module(name),
       dram("dram"),
       shares("shares", 1),
@@ -13,7 +13,7 @@ Pe::Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ri
       design_(design),
       ring_(ring),
       sequencer_(sequencer),
-      combine_barrier_(combine_barrier),
+      part_barrier_(part_barrier),
       period_(design.period_ns(), sc_core::SC_NS),
       rows_("rows", design.fifo_depth,
             [](const RowBurst& b) {

@@ -82,7 +82,7 @@ struct PeCounters {
   // Per slice, when its last ray was composited (before the columns moving into the next).
   std::vector<sc_time> slice_composited;
   std::map<std::string, long long> high_water_bits;
-  sc_time resample;  // the resampler lane at region boundaries and the final combine
+  sc_time resample;  // the resampler lane at region boundaries
   bool bank_fault_fired = false, owner_fault_fired = false;
   long long missing_columns = 0, stray_columns = 0;  // only after an injected fault
 };
@@ -96,7 +96,7 @@ class Pe : public sc_core::sc_module {
 
   SC_HAS_PROCESS(Pe);
   Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ring,
-     SliceSequencer& sequencer, Barrier& combine_barrier);
+     SliceSequencer& sequencer, Barrier& part_barrier);
 
   void begin_frame(const FrameJob* job);
   const PeCounters& counters() const { return counters_; }
@@ -130,11 +130,15 @@ class Pe : public sc_core::sc_module {
   // is written back, `sent` (as migrating columns do).
   sc_time resample(const SlicePlan& before, const SlicePlan& after, Stamp sent,
                    tlm_utils::tlm_quantumkeeper& qk);
+  // A window out of the bank, a ray a clock, to DRAM as it is read: when the last ray was read
+  // and when the write is done.
+  struct PartOut {
+    sc_time read, written;
+  };
+  PartOut write_columns(int region, tlm_utils::tlm_quantumkeeper& qk);
   // Front to back, leaving a region: the opacity in front absorbs the region's part, and the
-  // part goes to DRAM.
-  sc_time end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk);
-  sc_time write_columns(int region, tlm_utils::tlm_quantumkeeper& qk);
-  sc_time combine(tlm_utils::tlm_quantumkeeper& qk);
+  // part goes to DRAM; `read` is when every PE's part has left the banks.
+  PartOut end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk);
   sc_time dram_access(tlm::tlm_command command, std::vector<Gather::Run> runs,
                       std::vector<unsigned char>& bytes, tlm_utils::tlm_quantumkeeper& qk);
   void note_high_water(const char* structure, long long bits);
@@ -144,7 +148,7 @@ class Pe : public sc_core::sc_module {
   const DesignPoint& design_;
   Ring& ring_;
   SliceSequencer& sequencer_;
-  Barrier& combine_barrier_;
+  Barrier& part_barrier_;
   const sc_time period_;
   const FrameJob* job_ = nullptr;
   int frame_seen_ = -1;

@@ -13,7 +13,8 @@ PeArray::PeArray(sc_core::sc_module_name name, const DesignPoint& design,
       control_(control),
       dram_(dram),
       stream_("slice_stream", 1),
-      fetcher_("fetcher", design, layout, stream_) {
+      fetcher_("fetcher", design, layout, stream_),
+      combine_("combine", design) {
   ring_ = std::make_unique<Ring>(
       "ring", design, [this](int to, long long key, int from, Message&& m, Stamp s) {
         pes_[static_cast<std::size_t>(to)]->mailbox.deliver(key, from, std::move(m), s);
@@ -22,12 +23,13 @@ PeArray::PeArray(sc_core::sc_module_name name, const DesignPoint& design,
   std::vector<TimedSignal*> banks_free;
   for (int p = 0; p < design.pes; ++p) {
     pes_.push_back(std::make_unique<Pe>(("pe" + std::to_string(p)).c_str(), p, design, *ring_,
-                                        sequencer_, combine_barrier_));
+                                        sequencer_, part_barrier_));
     pes_.back()->dram.bind(dram.socket);
     ports.push_back(&pes_.back()->shares);
     banks_free.push_back(&pes_.back()->bank_free);
   }
   fetcher_.dram.bind(dram.socket);
+  combine_.dram.bind(dram.socket);
   distributor_ = std::make_unique<Distributor>("distributor", design, stream_, ports, banks_free);
   fetcher_.set_path(&distributor_->ready_for);
   SC_THREAD(control_thread);
@@ -88,17 +90,20 @@ void PeArray::control_thread() {
     }
     sequencer_.begin_frame(design_.pes, job->slices, job->start, design_.timing.sequencer * period,
                            std::move(moves));
-    combine_barrier_.begin_frame(design_.pes, design_.timing.sequencer * period);
+    part_barrier_.begin_frame(design_.pes, sc_core::SC_ZERO_TIME);
     job_ = std::move(job);
     fetcher_.begin_frame(regs_.get(), job_->start, job_->slice_base);
     for (auto& pe : pes_) pe->begin_frame(job_.get());
     sc_time end = job_->start;
     for (auto& pe : pes_) end = std::max(end, pe->await_done(qk));
+    sc_time combine_busy;
+    if (regs_->front_to_back) end = combine_.combine(*job_, end, qk, combine_busy);
     advance_to(qk, end);
     qk.sync();
     FrameCounters c;
     c.start = frame_start;
     c.end = end;
+    c.combine = combine_busy;
     c.dram = dram_.counters();
     c.fetcher = fetcher_.counters();
     c.distributor = distributor_->counters();

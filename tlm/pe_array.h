@@ -12,6 +12,7 @@
 #include <systemc>
 #include <vector>
 
+#include "tlm/combine_unit.h"
 #include "tlm/control_block.h"
 #include "tlm/distributor.h"
 #include "tlm/dram.h"
@@ -38,6 +39,7 @@ struct FrameCounters {
   bool fault_fired = false;
   long long missing_columns = 0, stray_columns = 0;
   std::vector<sc_time> slice_ends;  // per slice, when the last PE had composited it
+  sc_time combine;                  // front to back: the combine unit's walks
 };
 
 class PeArray : public sc_core::sc_module {
@@ -69,7 +71,8 @@ class PeArray : public sc_core::sc_module {
   SliceFetcher fetcher_;
   std::unique_ptr<Ring> ring_;
   SliceSequencer sequencer_;
-  Barrier combine_barrier_;
+  Barrier part_barrier_;  // front to back: every PE's region part out before the lanes start
+  CombineUnit combine_;
   std::vector<std::unique_ptr<Pe>> pes_;
   std::unique_ptr<Distributor> distributor_;
   std::unique_ptr<FrameJob> job_;

@@ -1,6 +1,6 @@
 // The PE's compositor: its compositing-buffer banks, the ray columns that move between PEs,
-// its resampler lane between regions, and the frame's end (baseplane or region parts to DRAM,
-// the front-to-back combine).
+// its resampler lane between regions, and the frame's end (the baseplane or the region parts to
+// DRAM).
 #include <algorithm>
 #include <set>
 
@@ -237,7 +237,7 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent
   return end;
 }
 
-sc_time Pe::write_columns(int region, tlm_utils::tlm_quantumkeeper& qk) {
+Pe::PartOut Pe::write_columns(int region, tlm_utils::tlm_quantumkeeper& qk) {
   RayBank& bank = banks_[bank_];
   const sc_time start = clock_of(qk);
   const int bits = job_->regs->formats.accum_bits, bytes = design_.ray_bytes();
@@ -257,10 +257,10 @@ sc_time Pe::write_columns(int region, tlm_utils::tlm_quantumkeeper& qk) {
   }
   // The columns leave the bank a ray a clock, streaming to DRAM as they are read.
   const sc_time read = start + cycles(static_cast<long long>(held.size()) * bank.rows());
-  return std::max(read, dram_access(tlm::TLM_WRITE_COMMAND, std::move(runs), data, qk));
+  return {read, std::max(read, dram_access(tlm::TLM_WRITE_COMMAND, std::move(runs), data, qk))};
 }
 
-sc_time Pe::end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk) {
+Pe::PartOut Pe::end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk) {
   RayBank& bank = banks_[bank_];
   const hw::Formats& f = job_->regs->formats;
   for (int kx = 0; kx < bank.columns(); ++kx) {
@@ -270,81 +270,14 @@ sc_time Pe::end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk) {
       c->front[k] = hw::opacity_through(c->front[k], c->rays[k].a, f);
     }
   }
-  return write_columns(region, qk);
-}
-
-sc_time Pe::combine(tlm_utils::tlm_quantumkeeper& qk) {
-  // Front to back, from the back: region i-1's part under the merge of region i's, lane by lane
-  // (new column j on lane j mod P), reading and writing the parts in DRAM.
-  const FrameJob& job = *job_;
-  const hw::FrameRegisters& regs = *job.regs;
-  const hw::Formats& f = regs.formats;
-  const int bits = f.accum_bits, bytes = design_.ray_bytes(), P = design_.pes;
-  sc_time t = clock_of(qk);
-  const int regions = static_cast<int>(regs.regions.size());
-  for (int i = regions - 1; i >= 1; --i) {
-    advance_to(qk, combine_barrier_.await(i + 1, qk));
-    const hw::RegionRegisters &src = regs.regions[i], &dst = regs.regions[i - 1];
-    std::vector<int> mine;
-    for (int j = id_; j < dst.x.count; j += P) mine.push_back(j);
-    std::vector<Gather::Run> runs;
-    for (int j : mine) {
-      const int c = merge_centre(src, dst, j);
-      for (int t3 = std::max(0, c - 1); t3 <= std::min(src.x.count - 1, c + 1); ++t3) {
-        runs.push_back({job.part_base[i] + static_cast<std::uint64_t>(t3) * src.y.count * bytes,
-                        static_cast<std::uint32_t>(src.y.count * bytes)});
-      }
-      runs.push_back({job.part_base[i - 1] + static_cast<std::uint64_t>(j) * dst.y.count * bytes,
-                      static_cast<std::uint32_t>(dst.y.count * bytes)});
-    }
-    std::vector<unsigned char> in;
-    const sc_time read_done = dram_access(tlm::TLM_READ_COMMAND, runs, in, qk);
-    std::vector<Gather::Run> write_runs;
-    std::vector<unsigned char> out;
-    std::size_t at = 0;
-    long long rays = 0;
-    for (int j : mine) {
-      const int c = merge_centre(src, dst, j);
-      const unsigned char* cols[3] = {nullptr, nullptr, nullptr};
-      for (int t3 = std::max(0, c - 1); t3 <= std::min(src.x.count - 1, c + 1); ++t3) {
-        cols[t3 - (c - 1)] = &in[at];
-        at += static_cast<std::size_t>(src.y.count) * bytes;
-      }
-      const unsigned char* front = &in[at];
-      at += static_cast<std::size_t>(dst.y.count) * bytes;
-      write_runs.push_back(
-          {job.part_base[i - 1] + static_cast<std::uint64_t>(j) * dst.y.count * bytes,
-           static_cast<std::uint32_t>(dst.y.count * bytes)});
-      const std::size_t base = out.size();
-      out.resize(base + static_cast<std::size_t>(dst.y.count) * bytes);
-      for (int jy = 0; jy < dst.y.count; ++jy) {
-        const int cy = 2 * (dst.y.first + jy) - src.shift_y - src.y.first;
-        hw::MergeWindow w;
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = 0; dx < 3; ++dx) {
-            const int row = cy + dy;
-            hw::Rgba16& tap = w.tap[(dy + 1) * 3 + dx];
-            tap = {};
-            if (cols[dx] && row >= 0 && row < src.y.count) {
-              tap = unpack_ray(cols[dx] + static_cast<std::size_t>(row) * bytes, bits);
-            }
-          }
-        }
-        const hw::Rgba16 behind = hw::bartlett_filter(w, f);
-        const hw::Rgba16 part = unpack_ray(front + static_cast<std::size_t>(jy) * bytes, bits);
-        pack_ray(hw::composite_b2f(behind, part, f), bits,
-                 &out[base + static_cast<std::size_t>(jy) * bytes], bytes);
-      }
-      rays += dst.y.count;
-    }
-    const sc_time lane_start = clock_of(qk);
-    advance_to(qk, read_done);
-    advance_to(qk, clock_of(qk) + cycles(rays * design_.timing.ii + design_.timing.resampler));
-    counters_.resample += clock_of(qk) - lane_start;
-    t = dram_access(tlm::TLM_WRITE_COMMAND, std::move(write_runs), out, qk);
-    combine_barrier_.arrive(i, t);
-  }
-  return t;
+  // The part leaves through the bank's read port once every PE has finished the region, and
+  // the resample lane, which needs that port, starts once every PE's part has left.
+  part_barrier_.arrive(2 * region, clock_of(qk));
+  advance_to(qk, part_barrier_.await(2 * region, qk));
+  PartOut out = write_columns(region, qk);
+  part_barrier_.arrive(2 * region + 1, out.read);
+  out.read = part_barrier_.await(2 * region + 1, qk);
+  return out;
 }
 
 void Pe::compositor_thread() {
@@ -440,23 +373,24 @@ void Pe::compositor_thread() {
         sequencer_.moved(k + 1, std::max(incoming.last, done));
       } else {
         advance_to(qk, done);
-        if (f2b) end_region_f2b(plan->region, qk);
-        const sc_time ready = resample(*plan, *next, {first_row, done}, qk);
+        Stamp taps_from{first_row, done};
+        if (f2b) {
+          // The bank's read port is the part's until it has left: the split's taps go after.
+          const sc_time out = end_region_f2b(plan->region, qk).read;
+          advance_to(qk, out);
+          taps_from = {out, out};
+        }
+        const sc_time ready = resample(*plan, *next, taps_from, qk);
         incoming = {ready, ready};
         sequencer_.moved(k + 1, ready);
       }
       report_slice();
       plan = next;
     }
-    sc_time end;
-    if (!f2b) {
-      end = write_columns(0, qk);
-    } else {
-      const sc_time written = end_region_f2b(plan->region, qk);
-      combine_barrier_.arrive(static_cast<int>(regs.regions.size()),
-                              std::max(written, clock_of(qk)));
-      end = combine(qk);
-    }
+    // The frame's result in DRAM: back to front the baseplane, front to back the last part
+    // (the combine unit beside the PEs takes the parts from there).
+    const sc_time end =
+        f2b ? end_region_f2b(plan->region, qk).written : write_columns(0, qk).written;
     advance_to(qk, end);
     counters_.done = end;
     note_high_water("row_fifos", rows_.high_water_bits());

@@ -107,7 +107,8 @@ FrameFigures frame_figures(const FrameCounters& c, const DesignPoint& d) {
   f.samples_per_cycle = f.cycles > 0 ? static_cast<double>(c.samples) / f.cycles : 0;
   // The bound: the largest share of the frame of what the PEs spent it on: issuing rays
   // (compute), waiting for their banks (the slice path: DRAM or the load itself, whichever of
-  // the two was busier), for rays over the ring (link), or in the resampler.
+  // the two was busier), for rays over the ring (link), or in the resampler (the PEs' lanes, then
+  // front to back the combine unit).
   const double frame = (c.end - c.start).to_seconds();
   sc_time compute, banks, links, resample;
   for (const PeCounters& p : c.pes) {
@@ -119,7 +120,7 @@ FrameFigures frame_figures(const FrameCounters& c, const DesignPoint& d) {
   f.busy["compute"] = compute.to_seconds() / frame;
   f.busy[dram_busy > load_busy ? "dram" : "slice_load"] = banks.to_seconds() / frame;
   f.busy["link"] = links.to_seconds() / frame;
-  f.busy["resample"] = resample.to_seconds() / frame;
+  f.busy["resample"] = (resample + c.combine).to_seconds() / frame;
   f.bound = "compute";
   for (const auto& [name, share] : f.busy) {
     if (share > f.busy[f.bound]) f.bound = name;

@@ -81,8 +81,24 @@ void Ring::send(int from, int steps, Message message, Stamp sent) {
   const long long bits = bits_of(message);
   const sc_time period(design_.period_ns(), sc_core::SC_NS);
   const int channel = channel_of(message.kind);
-  const long long clocks = channel == 2 ? (bits + design_.link_bits - 1) / design_.link_bits
-                                        : static_cast<long long>(words);
+  // The ray channel carries whole rays (front to back each with its opacity in front): as many
+  // a clock as fit the link side by side, or one over several clocks when it is wider than the
+  // link. The voxel and gradient channels take a word a clock.
+  long long clocks = words;
+  if (channel == 2) {
+    long long rays = 0, rays_with_front = 0;
+    for (const RayColumn& c : message.columns) {
+      (c.front.empty() ? rays : rays_with_front) +=
+          static_cast<long long>(std::max(c.rays.size(), c.front.size()));
+    }
+    auto clocks_for = [&](long long n, long long word_bits) {
+      const long long link = design_.link_bits;
+      if (word_bits <= link) return (n + link / word_bits - 1) / (link / word_bits);
+      return n * ((word_bits + link - 1) / link);
+    };
+    clocks = clocks_for(rays, design_.ray_bits()) +
+             clocks_for(rays_with_front, design_.ray_bits() + design_.opacity_bits());
+  }
   const sc_time duration = clocks * period;
   const sc_time latency = design_.link_latency * period;
   Stamp at = sent;

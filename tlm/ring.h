@@ -2,10 +2,11 @@
 // The ring of nearest-neighbour links (rule 1): link p joins PE p and PE p+1 (mod P). Each way
 // a link is three channels, as the RTL's link ports are: neighbour voxels a voxel a clock,
 // gradient planes a gradient a clock, and ray columns (migrations and resampler taps)
-// link_bits a clock. A message to a PE further away goes hop by hop, each hop occupying its
-// channel for the message's length (in the clocks other messages leave free, link_schedule.h)
-// and counted in its link's words and cycles. A message to
-// the sender itself (P = 1, or a tap a PE already holds) is a local copy.
+// as many whole rays (front to back each with its opacity in front) a clock as fit link_bits,
+// a ray over several clocks if it is wider. A message to a PE further away goes hop by hop, each
+// hop occupying its channel for the message's length (in the clocks other messages leave free,
+// link_schedule.h) and counted in its link's words and cycles. A message to the sender itself (P =
+// 1, or a tap a PE already holds) is a local copy.
 
 #include <array>
 #include <functional>

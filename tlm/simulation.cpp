@@ -16,20 +16,6 @@ namespace {
 
 std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + to - 1) / to * to; }
 
-// Each region's part (and the baseplane, region 0's) after the volume, column by column.
-std::vector<std::uint64_t> part_bases(const hw::FrameRegisters& regs, std::uint64_t first,
-                                      const DesignPoint& d) {
-  std::vector<std::uint64_t> bases;
-  std::uint64_t at = first;
-  for (const hw::RegionRegisters& r : regs.regions) {
-    bases.push_back(at);
-    at = aligned(at + static_cast<std::uint64_t>(r.x.count) * r.y.count * d.ray_bytes(),
-                 static_cast<std::uint64_t>(d.dram.burst_bytes));
-  }
-  bases.push_back(at);  // the end
-  return bases;
-}
-
 struct HostSide {
   FrameSetup setup;
   hw::FrameRegisters regs;
@@ -115,7 +101,8 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
         {}};
     h.regs = host::make_registers(h.setup.plan, h.setup.camera, options, formats);
     check_windows(h.regs, design);
-    const std::vector<std::uint64_t> bases = part_bases(h.regs, parts_start, design);
+    const std::vector<std::uint64_t> bases =
+        part_bases(h.regs, parts_start, design.ray_bytes(), design.dram.burst_bytes);
     dram_bytes = std::max(dram_bytes, bases.back());
     HostFrame hf;
     hf.frame_words = encode_frame(h.regs);
@@ -143,7 +130,7 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   array.stall_probability = sim.stall_probability;
   array.seed = sim.seed;
   array.part_bases = [&](const hw::FrameRegisters& regs) {
-    return part_bases(regs, parts_start, design);
+    return part_bases(regs, parts_start, design.ray_bytes(), design.dram.burst_bytes);
   };
   std::vector<FrameCounters> counters;
   array.on_done = [&](int, const FrameCounters& c) { counters.push_back(c); };

@@ -10,7 +10,13 @@
 // resample lane merges (back to front) or splits (front to back) the old window into the new
 // one, the old columns its neighbours tap crossing the ring the same way. The
 // compositing-buffer banks are ports of the array for the host while it is idle: the baseplane
-// is read back through them (front to back the region parts do not leave the array yet).
+// is read back through them, and front to back each region's part, at the slice barrier after
+// the region's last slice. Front to back the frame ends in the combine unit, started once per
+// region boundary from the back (ap_ctrl_hs on combine_*): it streams region `combine_region`'s
+// part (behind) and the part of the region in front of it (front) from DRAM and returns the
+// front part combined over the merge of the one behind. The parts lie in DRAM column by column,
+// so the unit walks both windows transposed, x for y; the Bartlett filter's weights are the
+// same either way round, and so are its sums.
 // Per-PE ports are packed, PE p's field at p * width. `link_fault` is for verification only:
 // while it is high, the first migrating ray with a non-zero opacity that PE 0 sends rightwards
 // has bit ACCUM_BITS - 2 of its red flipped on the wire to PE 1 (a forced link word), and
@@ -26,7 +32,8 @@ module pe_array #(
     localparam int RA = SA + 4,  // a buffer address
     localparam int Word = 5 * erp_formats_pkg::ACCUM_BITS,
     localparam int Gradient = 3 * (erp_formats_pkg::VOXEL_BITS + 2),
-    localparam int Migration = 9 + RA + Word
+    localparam int Migration = 9 + RA + Word,
+    localparam int Ray = 4 * erp_formats_pkg::ACCUM_BITS
 ) (
     input  logic                 ap_clk,
     input  logic                 ap_rst_n,
@@ -73,7 +80,21 @@ module pe_array #(
     output logic [64*P-1:0]      link_words,
     output logic [32*P-1:0]      far_migrations,
     input  logic                 link_fault,
-    output logic                 link_fault_fired
+    output logic                 link_fault_fired,
+    // the front-to-back combine: rays r, g, b, a of ACCUM_BITS, r in the low bits
+    input  logic                 combine_start,
+    input  logic [$clog2(MAX_REGIONS)-1:0] combine_region,
+    output logic                 combine_done,
+    output logic                 combine_idle,
+    input  logic [Ray-1:0]       behind_TDATA,
+    input  logic                 behind_TVALID,
+    output logic                 behind_TREADY,
+    input  logic [Ray-1:0]       front_TDATA,
+    input  logic                 front_TVALID,
+    output logic                 front_TREADY,
+    output logic [Ray-1:0]       combined_TDATA,
+    output logic                 combined_TVALID,
+    input  logic                 combined_TREADY
 );
   function automatic logic [31:0] columns_of(input int p);
     columns_of = (nx - 32'(p) + 32'(P) - 1) / 32'(P);
@@ -129,6 +150,60 @@ module pe_array #(
     if (!ap_rst_n) link_fault_fired <= 1'b0;
     else if (forcing && to_right_ready_m[0]) link_fault_fired <= 1'b1;
   end
+  // The combine's copy of each region's window, from the same register writes as the PEs'
+  // (fields 1, 2: counts; 11, 12: firsts; 13, 14: shifts).
+  localparam int RG = $clog2(MAX_REGIONS);
+  logic signed [31:0] window_x_first[MAX_REGIONS], window_x_count[MAX_REGIONS];
+  logic signed [31:0] window_y_first[MAX_REGIONS], window_y_count[MAX_REGIONS];
+  logic signed [31:0] window_shift_x[MAX_REGIONS], window_shift_y[MAX_REGIONS];
+  always_ff @(posedge ap_clk) begin
+    if (region_we) begin
+      case (region_field)
+        4'd1: window_x_count[region_address] <= region_data[31:0];
+        4'd2: window_y_count[region_address] <= region_data[31:0];
+        4'd11: window_x_first[region_address] <= region_data[31:0];
+        4'd12: window_y_first[region_address] <= region_data[31:0];
+        4'd13: window_shift_x[region_address] <= region_data[31:0];
+        4'd14: window_shift_y[region_address] <= region_data[31:0];
+        default: ;
+      endcase
+    end
+  end
+  logic [RG-1:0] combine_front;
+  assign combine_front = combine_region - RG'(1);
+  /* verilator lint_off PINCONNECTEMPTY */
+  combine_unit #(
+      .MAX_LINE(2 * MAX_WINDOW + 1)
+  ) combine (
+      .ap_clk,
+      .ap_rst_n,
+      .ap_start(combine_start),
+      .ap_done(combine_done),
+      .ap_idle(combine_idle),
+      .ap_ready(),
+      // transposed: the stream's rows are the windows' columns
+      .src_x_first(window_y_first[combine_region]),
+      .src_x_count(window_y_count[combine_region]),
+      .src_y_first(window_x_first[combine_region]),
+      .src_y_count(window_x_count[combine_region]),
+      .dst_x_first(window_y_first[combine_front]),
+      .dst_x_count(window_y_count[combine_front]),
+      .dst_y_first(window_x_first[combine_front]),
+      .dst_y_count(window_x_count[combine_front]),
+      .shift_x(window_shift_y[combine_region]),
+      .shift_y(window_shift_x[combine_region]),
+      .behind_TDATA,
+      .behind_TVALID,
+      .behind_TREADY,
+      .front_TDATA,
+      .front_TVALID,
+      .front_TREADY,
+      .combined_TDATA,
+      .combined_TVALID,
+      .combined_TREADY
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+
   for (genvar p = 0; p < P; p++) begin : g_pe
     localparam int Left = (p + P - 1) % P, Right = (p + 1) % P;
     logic [15:0] left_data, right_data;

@@ -42,6 +42,13 @@ class PinsOf final : public ArrayPins {
     model.buffer_rdata(buffer_rdata), model.slices_done(slices_done_);
     model.link_words(link_words_), model.far_migrations(far_migrations_);
     model.link_fault(link_fault_), model.link_fault_fired(link_fault_fired_);
+    model.combine_start(combine_start_), model.combine_region(combine_region_);
+    model.combine_done(combine_done_), model.combine_idle(combine_idle_);
+    model.behind_TDATA(behind_data), model.behind_TVALID(behind_valid);
+    model.behind_TREADY(behind_ready_), model.front_TDATA(front_data);
+    model.front_TVALID(front_valid), model.front_TREADY(front_ready_);
+    model.combined_TDATA(combined_data), model.combined_TVALID(combined_valid_);
+    model.combined_TREADY(combined_ready_);
   }
   int pes() const override { return P; }
   void clock(bool level) override { clk.write(level); }
@@ -89,6 +96,23 @@ class PinsOf final : public ArrayPins {
   Words far_migrations() const override { return PortValue<Counts>::to(far_migrations_.read()); }
   void link_fault(bool armed) override { link_fault_.write(armed); }
   bool link_fault_fired() const override { return link_fault_fired_.read(); }
+  void combine_start(bool level, int region) override {
+    combine_start_.write(level);
+    combine_region_.write(static_cast<std::uint32_t>(region));
+  }
+  bool combine_done() const override { return combine_done_.read(); }
+  void combine_in(bool behind_valid_in, const Words& behind, bool front_valid_in,
+                  const Words& front) override {
+    behind_valid.write(behind_valid_in);
+    if (behind_valid_in) behind_data.write(PortValue<Ray>::from(behind));
+    front_valid.write(front_valid_in);
+    if (front_valid_in) front_data.write(PortValue<Ray>::from(front));
+  }
+  bool behind_ready() const override { return behind_ready_.read(); }
+  bool front_ready() const override { return front_ready_.read(); }
+  void combined_ready(bool ready) override { combined_ready_.write(ready); }
+  bool combined_valid() const override { return combined_valid_.read(); }
+  Words combined() const override { return PortValue<Ray>::to(combined_data.read()); }
   void trace(sc_core::sc_trace_file* f) const override {
     sc_core::sc_trace(f, clk, "ap_clk");
     sc_core::sc_trace(f, rst_n, "ap_rst_n");
@@ -107,6 +131,7 @@ class PinsOf final : public ArrayPins {
   using Data = PortType<kWordBits * P>;
   using Counts = PortType<32 * P>;
   using Words64 = PortType<64 * P>;
+  using Ray = PortType<4 * hw::kDefaultFormats.accum_bits>;
   sc_core::sc_signal<bool> clk{"ap_clk"}, rst_n{"ap_rst_n"}, start_{"ap_start"}, done_{"ap_done"};
   sc_core::sc_signal<bool> idle_{"ap_idle"}, ready_{"ap_ready"};
   sc_core::sc_signal<std::uint32_t> nx{"nx"}, ny{"ny"}, slices{"slices"};
@@ -132,6 +157,14 @@ class PinsOf final : public ArrayPins {
   sc_core::sc_signal<Counts> slices_done_{"slices_done"}, far_migrations_{"far_migrations"};
   sc_core::sc_signal<Words64> link_words_{"link_words"};
   sc_core::sc_signal<bool> link_fault_{"link_fault"}, link_fault_fired_{"link_fault_fired"};
+  sc_core::sc_signal<bool> combine_start_{"combine_start"}, combine_done_{"combine_done"};
+  sc_core::sc_signal<bool> combine_idle_{"combine_idle"};
+  sc_core::sc_signal<std::uint32_t> combine_region_{"combine_region"};
+  sc_core::sc_signal<Ray> behind_data{"behind_TDATA"}, front_data{"front_TDATA"};
+  sc_core::sc_signal<Ray> combined_data{"combined_TDATA"};
+  sc_core::sc_signal<bool> behind_valid{"behind_TVALID"}, behind_ready_{"behind_TREADY"};
+  sc_core::sc_signal<bool> front_valid{"front_TVALID"}, front_ready_{"front_TREADY"};
+  sc_core::sc_signal<bool> combined_valid_{"combined_TVALID"}, combined_ready_{"combined_TREADY"};
   Model model;
 };
 

@@ -49,6 +49,17 @@ class ArrayPins {
   // Verification: arms the forced link word (pe_array.sv); whether it has been taken.
   virtual void link_fault(bool armed) = 0;
   virtual bool link_fault_fired() const = 0;
+  // The combine unit (front to back): ap_start naming the back part's region, its ap_done, and
+  // its streams, a ray (pack_rgba) a beat.
+  virtual void combine_start(bool level, int region) = 0;
+  virtual bool combine_done() const = 0;
+  virtual void combine_in(bool behind_valid, const Words& behind, bool front_valid,
+                          const Words& front) = 0;
+  virtual bool behind_ready() const = 0;
+  virtual bool front_ready() const = 0;
+  virtual void combined_ready(bool ready) = 0;
+  virtual bool combined_valid() const = 0;
+  virtual Words combined() const = 0;
   virtual void trace(sc_core::sc_trace_file* f) const = 0;
 };
 

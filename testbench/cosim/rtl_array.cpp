@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <memory>
 
@@ -18,6 +19,7 @@
 #include "tlm/control_block.h"
 #include "tlm/design_point.h"
 #include "tlm/dram.h"
+#include "tlm/frame_job.h"
 #include "tlm/host_driver.h"
 #include "tlm/ray_words.h"
 #include "tlm/register_map.h"
@@ -86,12 +88,12 @@ class RtlArray : public sc_core::sc_module {
   SC_HAS_PROCESS(RtlArray);
   RtlArray(sc_core::sc_module_name name, const tlm_model::DesignPoint& design,
            const tlm_model::VolumeLayout& layout, tlm_model::ControlBlock& control,
-           tlm_model::Dram& memory, std::uint64_t baseplane_address, double pin_rate,
+           tlm_model::Dram& memory, std::vector<std::uint64_t> part_bases, double pin_rate,
            std::uint64_t seed)
       : sc_core::sc_module(name),
         design_(design),
         control_(control),
-        baseplane_address_(baseplane_address),
+        part_bases_(std::move(part_bases)),
         period_(design.period_ns(), sc_core::SC_NS),
         stream_("slice_stream", 1),
         fetcher_("fetcher", design, layout, stream_),
@@ -234,8 +236,30 @@ class RtlArray : public sc_core::sc_module {
     path.base = slice_base;
     using Fault = ArrayCosimOptions::Fault;
     const int fault_slice = fault_kind_ != Fault::kNone ? fault_slice_of(regs) : -1;
-    const bool bank_fault = fault_kind_ == Fault::kBank && fault_slice >= 0;
-    if (bank_fault) pins_->slices_allowed(static_cast<std::uint32_t>(fault_slice + 1));
+    // The slice barriers, in order: the bank fault's (after slice fault_slice), and front to
+    // back each region's end but the last's, where its part leaves the banks before the resample
+    // lane overwrites them two regions on.
+    struct Barrier {
+      long long slices;  // held until every PE has composited this many
+      int part_step;     // the region part to read out, or -1: the bank fault
+    };
+    std::vector<Barrier> barriers;
+    if (fault_kind_ == Fault::kBank && fault_slice >= 0) barriers.push_back({fault_slice + 1, -1});
+    if (regs.front_to_back) {
+      long long through = 0;
+      for (int step = 0; step + 1 < static_cast<int>(regs.regions.size()); ++step) {
+        through += slice_count(regs.regions[static_cast<std::size_t>(region_at(regs, step))]);
+        barriers.push_back({through, step});
+      }
+    }
+    std::sort(barriers.begin(), barriers.end(),
+              [](const Barrier& a, const Barrier& b) { return a.slices < b.slices; });
+    std::size_t next_barrier = 0;
+    auto hold = [&] {
+      pins_->slices_allowed(static_cast<std::uint32_t>(
+          next_barrier < barriers.size() ? barriers[next_barrier].slices : slices));
+    };
+    hold();
     // The link fault is armed a few slices earlier, once slice `link_after` is composited: the
     // ray it hits has then a few slices to show through, not only the front face's.
     const int link_after = fault_slice - 3;
@@ -252,9 +276,20 @@ class RtlArray : public sc_core::sc_module {
         counters_.slice_end_cycles.push_back(
             static_cast<long long>((sc_core::sc_time_stamp() - frame_start_) / period_ + 0.5));
       }
-      if (bank_fault && !fault_.tried && done > fault_slice) {
-        flip_bank_bit(regs, fault_slice, path);
-        pins_->slices_allowed(static_cast<std::uint32_t>(slices));
+      while (next_barrier < barriers.size() && done >= barriers[next_barrier].slices) {
+        const int step_index = barriers[next_barrier].part_step;
+        if (step_index < 0) {
+          flip_bank_bit(regs, fault_slice, path);
+        } else {
+          const sc_core::sc_time from = sc_core::sc_time_stamp();
+          std::vector<unsigned char> part = read_window(regs, step_index, &path);
+          parts_written_ = std::max(
+              parts_written_,
+              write_window(part_bases_[static_cast<std::size_t>(region_at(regs, step_index))], part,
+                           from));
+        }
+        ++next_barrier;
+        hold();
       }
       // The forced link word: armed from the migration after slice `link_after` on.
       if (fault_kind_ == Fault::kLink && link_after >= 0 && done > link_after) {
@@ -342,11 +377,13 @@ class RtlArray : public sc_core::sc_module {
     pins_->buffer(false, none);
   }
 
-  // The baseplane (the last window, back to front) out of the banks, each column from the PE
-  // that held it on the last slice, all PEs a ray a clock; then into DRAM, column by column.
-  sc_core::sc_time read_baseplane(const hw::FrameRegisters& regs) {
-    const int P = design_.pes, steps = static_cast<int>(regs.regions.size());
-    const int region = region_at(regs, steps - 1), half = (steps - 1) & 1;
+  // A window out of the banks (processing step `step_index`'s, in its half), each column from the
+  // PE that held it on the region's last slice, all PEs a ray a clock, column by column as in DRAM.
+  // `path`: the slice path, kept running while the array is held at a barrier.
+  std::vector<unsigned char> read_window(const hw::FrameRegisters& regs, int step_index,
+                                         SlicePath* path) {
+    const int P = design_.pes, half = step_index & 1;
+    const int region = region_at(regs, step_index);
     const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
     const std::vector<int> owner = owners_at(regs, region, slice_count(r) - 1, P);
     std::vector<std::vector<std::pair<int, int>>> rays(static_cast<std::size_t>(P));
@@ -381,17 +418,112 @@ class RtlArray : public sc_core::sc_module {
                  kAddressBits);
       }
       pins_->buffer(true, address);
-      cycle();
+      if (path) {
+        step(*path);
+      } else {
+        cycle();
+      }
     }
     pins_->buffer(false, Words(words_of(kAddressBits * P), 0));
-    // The PEs' columns stream to DRAM as they are read, from the frame's end: the write takes
-    // its own time from there, and ends no earlier than the last read.
+    return data;
+  }
+
+  // Into DRAM at `address`: the columns stream there as they are read, from `read_from` (when
+  // the first was read) on; returns when the write is done, no earlier than the last read.
+  sc_core::sc_time write_window(std::uint64_t address, std::vector<unsigned char>& data,
+                                sc_core::sc_time read_from) {
     const sc_core::sc_time reads_done = sc_core::sc_time_stamp();
     const sc_core::sc_time written = tlm_model::gathered_transport(
-        dram, tlm::TLM_WRITE_COMMAND,
-        {{baseplane_address_, static_cast<std::uint32_t>(data.size())}}, data.data(), data.size(),
-        sc_core::SC_ZERO_TIME, "erp/rtl_array");
-    return std::max(reads_done, frame_end_ + (written - reads_done));
+        dram, tlm::TLM_WRITE_COMMAND, {{address, static_cast<std::uint32_t>(data.size())}},
+        data.data(), data.size(), sc_core::SC_ZERO_TIME, "erp/rtl_array");
+    return std::max(reads_done, read_from + (written - reads_done));
+  }
+
+  // Front to back, the frame's end: from the back, each region's part in DRAM under the merge
+  // of the part behind it, through the combine unit, both parts read from DRAM before it starts
+  // and the combined part written back over the front one. Returns when part 0, the baseplane,
+  // is in DRAM.
+  sc_core::sc_time combine_parts(const hw::FrameRegisters& regs, sc_core::sc_time all_written) {
+    const int bytes = design_.ray_bytes(), bits = regs.formats.accum_bits;
+    sc_core::sc_time ready = all_written;
+    for (int i = static_cast<int>(regs.regions.size()) - 1; i >= 1; --i) {
+      const hw::RegionRegisters &back = regs.regions[static_cast<std::size_t>(i)],
+                                &front = regs.regions[static_cast<std::size_t>(i - 1)];
+      const std::size_t behind_bytes =
+          static_cast<std::size_t>(back.x.count) * back.y.count * bytes;
+      const std::size_t front_bytes =
+          static_cast<std::size_t>(front.x.count) * front.y.count * bytes;
+      wait_clocks_until(ready);
+      std::vector<unsigned char> in(behind_bytes + front_bytes);
+      const sc_core::sc_time read = tlm_model::gathered_transport(
+          dram, tlm::TLM_READ_COMMAND,
+          {{part_bases_[static_cast<std::size_t>(i)], static_cast<std::uint32_t>(behind_bytes)},
+           {part_bases_[static_cast<std::size_t>(i - 1)], static_cast<std::uint32_t>(front_bytes)}},
+          in.data(), in.size(), sc_core::SC_ZERO_TIME, "erp/rtl_array");
+      wait_clocks_until(read);
+      const std::size_t behind_rays = behind_bytes / bytes, front_rays = front_bytes / bytes;
+      auto ray_at = [&](std::size_t k) {
+        return rtl::pack_rgba(tlm_model::unpack_ray(&in[k * bytes], bits), bits);
+      };
+      std::vector<unsigned char> out(front_bytes);
+      std::size_t sent_behind = 0, sent_front = 0, received = 0;
+      long long quiet = 0;
+      bool offering_behind = false, offering_front = false;  // held until taken
+      pins_->combine_start(true, i);
+      cycle();
+      pins_->combine_start(false, i);
+      while (!pins_->combine_done()) {
+        // --pin-rate paces the unit's streams as it does the slice path.
+        offering_behind = offering_behind || (sent_behind < behind_rays && pacer_.go());
+        offering_front = offering_front || (sent_front < front_rays && pacer_.go());
+        const bool ready = pacer_.go();
+        pins_->combine_in(offering_behind, offering_behind ? ray_at(sent_behind) : Words{},
+                          offering_front,
+                          offering_front ? ray_at(behind_rays + sent_front) : Words{});
+        pins_->combined_ready(ready);
+        pins_->clock(false);
+        sc_core::wait(period_ / 2);
+        const bool took_behind = offering_behind && pins_->behind_ready();
+        const bool took_front = offering_front && pins_->front_ready();
+        const bool gave = ready && pins_->combined_valid();
+        const Words combined = pins_->combined();
+        pins_->clock(true);
+        sc_core::wait(period_ / 2);
+        ++counters_.clocked;
+        sent_behind += took_behind;
+        sent_front += took_front;
+        offering_behind = offering_behind && !took_behind;
+        offering_front = offering_front && !took_front;
+        if (gave && received < front_rays) {
+          tlm_model::pack_ray(rtl::unpack_rgba(combined, bits), bits, &out[received * bytes],
+                              bytes);
+        }
+        received += gave;
+        quiet = took_behind || took_front || gave ? 0 : quiet + 1;
+        if (quiet > kStallLimit) {
+          throw std::runtime_error("RTL combine unit stopped at region boundary " +
+                                   std::to_string(i));
+        }
+      }
+      pins_->combine_in(false, Words{}, false, Words{});
+      if (received != front_rays || sent_behind != behind_rays || sent_front != front_rays) {
+        throw std::runtime_error("RTL combine unit at region boundary " + std::to_string(i) +
+                                 " returned " + std::to_string(received) + " of " +
+                                 std::to_string(front_rays) + " rays");
+      }
+      ready = tlm_model::gathered_transport(
+          dram, tlm::TLM_WRITE_COMMAND,
+          {{part_bases_[static_cast<std::size_t>(i - 1)], static_cast<std::uint32_t>(front_bytes)}},
+          out.data(), out.size(), sc_core::SC_ZERO_TIME, "erp/rtl_array");
+    }
+    return ready;
+  }
+
+  // Waits whole clocks until `t`, the array's clock not toggled meanwhile.
+  void wait_clocks_until(sc_core::sc_time t) {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    if (t <= now) return;
+    sc_core::wait(period_ * std::ceil((t - now) / period_));
   }
 
   void run() {
@@ -410,12 +542,19 @@ class RtlArray : public sc_core::sc_module {
       const auto tables = std::make_unique<hw::ShaderTables>();
       tlm_model::decode_tables(control_.table_words(), regs.formats, *tables);
       frame_start_ = sc_core::sc_time_stamp();  // the table load is part of the frame
+      parts_written_ = frame_start_;
       write_registers(regs, *tables);
       fetcher_.begin_frame(&regs, sc_core::sc_time_stamp(), slice_base);
       ready_for_.publish(slice_base, sc_core::sc_time_stamp());
       stream_frame(regs, slice_base);
-      frame_end_ = sc_core::sc_time_stamp();
-      const sc_core::sc_time end = read_baseplane(regs);
+      // The last window out of the banks: back to front the baseplane; front to back the last
+      // region's part, then the combine from the back once every part is in DRAM.
+      const int last_step = static_cast<int>(regs.regions.size()) - 1;
+      const sc_core::sc_time frame_end = sc_core::sc_time_stamp();
+      std::vector<unsigned char> window = read_window(regs, last_step, nullptr);
+      sc_core::sc_time end = write_window(
+          part_bases_[static_cast<std::size_t>(region_at(regs, last_step))], window, frame_end);
+      if (regs.front_to_back) end = combine_parts(regs, std::max(parts_written_, end));
       const sc_core::sc_time now = sc_core::sc_time_stamp();
       if (end > now) sc_core::wait(end - now);
       counters_.cycles = static_cast<long long>((end - frame_start_) / period_ + 0.5);
@@ -434,8 +573,8 @@ class RtlArray : public sc_core::sc_module {
 
   const tlm_model::DesignPoint& design_;
   tlm_model::ControlBlock& control_;
-  std::uint64_t baseplane_address_;
-  sc_core::sc_time period_, frame_start_, frame_end_;
+  std::vector<std::uint64_t> part_bases_;  // DRAM: each region's part, part 0 the baseplane
+  sc_core::sc_time period_, frame_start_, parts_written_;
   tlm_model::TimedFifo<tlm_model::SliceStream> stream_;
   tlm_model::SliceFetcher fetcher_;
   tlm_model::TimedSignal ready_for_;
@@ -448,13 +587,8 @@ class RtlArray : public sc_core::sc_module {
 std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + to - 1) / to * to; }
 
 // What the verilated array cannot take, named before anything runs.
-void check_frame(const hw::FrameRegisters& regs, const RenderOptions& options,
-                 const tlm_model::DesignPoint& d, const hw::PipelineParams& params) {
-  if (options.order != Order::kBackToFront) {
-    throw InputError(
-        "--rtl array renders back to front only (--order b2f): front to back the region parts "
-        "do not leave the RTL array and their combine is not in it yet");
-  }
+void check_frame(const hw::FrameRegisters& regs, const tlm_model::DesignPoint& d,
+                 const hw::PipelineParams& params) {
   if (d.pes < 1 || d.pes > kArrayMaxPes) {
     throw InputError("--rtl array is verilated for 1 to " + std::to_string(kArrayMaxPes) +
                      " PEs; --pes " + std::to_string(d.pes) + " is not one of them");
@@ -502,29 +636,28 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                    make_plan(scene.volume.dims, scene.volume.spacing, camera, options.method),
                    RenderVolume{}, 0.0};
   const hw::FrameRegisters regs = host::make_registers(setup.plan, setup.camera, options, formats);
-  check_frame(regs, options, design, opts.params);
+  check_frame(regs, design, opts.params);
 
   tlm_model::VolumeLayout layout(scene.volume.dims, design.layout, design.brick,
                                  design.dram_voxel_bytes());
-  const std::uint64_t baseplane_at =
-      aligned(layout.bytes(), static_cast<std::uint64_t>(design.dram.burst_bytes));
-  const hw::RegionRegisters& last = regs.regions[0];  // back to front, region 0 ends the frame
-  const std::uint64_t dram_bytes =
-      baseplane_at + static_cast<std::uint64_t>(last.x.count) * last.y.count * design.ray_bytes();
+  const std::vector<std::uint64_t> part_bases = tlm_model::part_bases(
+      regs, aligned(layout.bytes(), static_cast<std::uint64_t>(design.dram.burst_bytes)),
+      design.ray_bytes(), design.dram.burst_bytes);
+  const hw::RegionRegisters& last = regs.regions[0];  // region 0's part is the baseplane
   tlm_model::HostFrame hf;
   hf.frame_words = tlm_model::encode_frame(regs);
   hf.table_words = tlm_model::encode_tables(*tables, formats);
   hf.columns = last.x.count;
   hf.rows = last.y.count;
-  hf.baseplane_address = baseplane_at;
+  hf.baseplane_address = part_bases[0];
   const hw::VoxelMemory volume = host::quantise_index_volume(scene.volume, scene.window, formats);
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(100, sc_core::SC_US));
-  tlm_model::Dram dram("dram", dram_bytes, design.dram);
+  tlm_model::Dram dram("dram", part_bases.back(), design.dram);
   tlm_model::ControlBlock control("control");
-  RtlArray array("array", design, layout, control, dram, baseplane_at, opts.pin_rate, opts.seed);
+  RtlArray array("array", design, layout, control, dram, part_bases, opts.pin_rate, opts.seed);
   array.dram.bind(dram.socket);
   array.fault_kind_ = opts.fault;
   std::vector<tlm_model::HostFrame> frames;
