@@ -218,6 +218,8 @@ std::map<std::string, long long> unit_parameters(const std::string& unit,
             {"MAX_WINDOW", window}};
   }
   if (unit == "distributor") return {{"P", d.pes}};
+  // pe_array.sv's combine unit: a line is a grid row of the front window, 2 * window + 1 rays.
+  if (unit == "combine_unit") return {{"MAX_LINE", 2 * window + 1}};
   if (unit == "link_port") return {{"WIDTH", 16}};
   if (unit == "gradient_link_port") return {{"WIDTH", 3 * d.gradient_bits()}};
   return {};
@@ -297,21 +299,25 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
   area["estimate"] =
       "logic: the RTL mapped by Yosys onto the liberty's cells; SRAM: memory bits_total times "
       "the macro density, an estimate";
-  const bool whole = std::all_of(kShared.begin(), kShared.end(),
+  // The array's units besides the PE: the shared ones, and the combine unit (also a kernel).
+  const bool whole = results.count("combine_unit") != 0 &&
+                     std::all_of(kShared.begin(), kShared.end(),
                                  [&](const std::string& u) { return results.count(u) != 0; });
   if (whole) {
     // One PE with its three link ports (x - 1, x + 1 and the gradients), P times; the
-    // distributor once.
+    // distributor and the combine unit once.
     const double per_pe = results["pe"].logic_um2 + 2 * results["link_port"].logic_um2 +
                           results["gradient_link_port"].logic_um2;
-    const double logic = d.pes * per_pe + results["distributor"].logic_um2;
+    const double logic =
+        d.pes * per_pe + results["distributor"].logic_um2 + results["combine_unit"].logic_um2;
     area["logic_um2"] = logic;
     area["total_um2"] = logic + sram;
     area["per_pe_logic_um2"] = per_pe;
   } else {
     area["logic_um2"] = nullptr;
     area["total_um2"] = nullptr;
-    area["partial"] = "the design's totals need pe, link_port, gradient_link_port and distributor";
+    area["partial"] =
+        "the design's totals need pe, link_port, gradient_link_port, distributor and combine_unit";
   }
   report["area"] = area;
 
