@@ -92,7 +92,7 @@ done
 
 # The array's frame cycles on the paper view (ap_start's table load to the baseplane in DRAM) as
 # measured when this was written: a change of the RTL's timing updates them deliberately.
-measured=(0 98492 60632 42014 35411)
+measured=(0 98498 60669 42064 35443)
 for pes in 1 2 3 4; do
   check "paper, $pes PE(s): RTL frame cycles within 0.5% of ${measured[$pes]}" python3 -c "
 import json, sys
@@ -153,7 +153,7 @@ done
 f2b_views=(
   "f2b-paper|1 2 3 4|--phantom checker:32"
   "f2b--x|2|--phantom checker:32 --eye -20,14,12 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
-  "f2b-+x|2|--phantom checker:32 --eye 52,18,20 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "f2b-+x|4|--phantom checker:32 --eye 52,18,20 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
   "f2b--y|4|--phantom checker:32 --eye 14,-20,18 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
   "f2b-+y|3|--phantom checker:32 --eye 18,52,14 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
   "f2b-+z|4|--phantom checker:32 --eye 14,18,52 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"

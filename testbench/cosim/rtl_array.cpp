@@ -179,7 +179,9 @@ class RtlArray : public sc_core::sc_module {
   };
 
   // One clock with the slice path running: the next fetched slice taken when the last is
-  // played, a beat offered once DRAM has it (and the pacer agrees) and held until taken.
+  // played, a beat offered once DRAM has it (and the pacer agrees) and held until taken. The
+  // path has no slice buffer: the fetcher reads the next slice once the array has taken this
+  // one's last beat, as erp sim's distributor lets it.
   // Returns whether a beat moved.
   bool step(SlicePath& path) {
     const int P = design_.pes, nx = path.regs->dims[0], ny = path.regs->dims[1];
@@ -188,7 +190,6 @@ class RtlArray : public sc_core::sc_module {
       Stamp stamp;
       const tlm_model::SliceStream s = stream_.get(stamp, qk);
       ++path.taken;
-      ready_for_.publish(path.base + path.taken, sc_core::sc_time_stamp());
       path.beats.clear();
       path.due.clear();
       path.next = 0;
@@ -223,6 +224,9 @@ class RtlArray : public sc_core::sc_module {
     if (moved) {
       path.offering = false;
       ++path.next;
+      if (path.next == path.due.size()) {
+        ready_for_.publish(path.base + path.taken, sc_core::sc_time_stamp());
+      }
     }
     return moved;
   }
