@@ -76,7 +76,7 @@ class SliceSequencer {
 };
 
 // A barrier keyed by step: every PE arrives with its time; all leave at the latest plus a
-// latency (the front-to-back combine's region boundaries).
+// latency (front to back, every PE finishing a region and then its part leaving the banks).
 class Barrier {
  public:
   void begin_frame(int pes, const sc_time& latency) {
