@@ -111,15 +111,21 @@ class RtlArray : public sc_core::sc_module {
 
  private:
   // One clock: inputs set, low half, the handshakes the edge registers, high half.
-  void cycle() {
+  // `at_low` runs with the clock low, where it sees the handshakes the edge will register.
+  template <typename AtLow>
+  void cycle(AtLow&& at_low) {
     const auto t0 = std::chrono::steady_clock::now();
     pins_->clock(false);
     sc_core::wait(period_ / 2);
+    at_low();
     pins_->clock(true);
     sc_core::wait(period_ / 2);
     ++counters_.clocked;
     counters_.seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  void cycle() {
+    cycle([] {});
   }
 
   void write_registers(const hw::FrameRegisters& regs, const hw::ShaderTables& tables) {
@@ -212,15 +218,8 @@ class RtlArray : public sc_core::sc_module {
       path.offered = path.beats[path.next];
     }
     pins_->slice(path.offering, path.offered);
-    pins_->clock(false);
-    const auto t0 = std::chrono::steady_clock::now();
-    sc_core::wait(period_ / 2);
-    const bool moved = path.offering && pins_->slice_ready();
-    pins_->clock(true);
-    sc_core::wait(period_ / 2);
-    ++counters_.clocked;
-    counters_.seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bool moved = false;
+    cycle([&] { moved = path.offering && pins_->slice_ready(); });
     if (moved) {
       path.offering = false;
       ++path.next;
@@ -485,15 +484,14 @@ class RtlArray : public sc_core::sc_module {
                           offering_front,
                           offering_front ? ray_at(behind_rays + sent_front) : Words{});
         pins_->combined_ready(ready);
-        pins_->clock(false);
-        sc_core::wait(period_ / 2);
-        const bool took_behind = offering_behind && pins_->behind_ready();
-        const bool took_front = offering_front && pins_->front_ready();
-        const bool gave = ready && pins_->combined_valid();
-        const Words combined = pins_->combined();
-        pins_->clock(true);
-        sc_core::wait(period_ / 2);
-        ++counters_.clocked;
+        bool took_behind = false, took_front = false, gave = false;
+        Words combined;
+        cycle([&] {
+          took_behind = offering_behind && pins_->behind_ready();
+          took_front = offering_front && pins_->front_ready();
+          gave = ready && pins_->combined_valid();
+          combined = pins_->combined();
+        });
         sent_behind += took_behind;
         sent_front += took_front;
         offering_behind = offering_behind && !took_behind;
