@@ -16,15 +16,15 @@ near() { check "$1: $2 within 2% of $3" awk -v g="$2" -v w="$3" 'BEGIN { d = g -
 
 expected=(
   "ray_stepper 3662 292"
-  "sampler 13135 313"
-  "shader 175290 14897"
-  "compositor 7534 202"
-  "resampler 2957 134"
+  "sampler 13160 313"
+  "shader 175544 14897"
+  "compositor 7603 202"
+  "resampler 2960 134"
   "gradient_unit 316 43"
-  "sample_gate 2101 66"
-  "merge_unit 9554 969"
+  "sample_gate 2086 66"
+  "merge_unit 10000 969"
   "split_unit 9216 592"
-  "combine_unit 17259 1175"
+  "combine_unit 17833 1175"
 )
 for row in "${expected[@]}"; do
   read -r kernel want_cells want_flops <<<"$row"

@@ -179,8 +179,9 @@ run_ok "f2b paper, 30% pin rate: erp cosim" "$erp" cosim --rtl array --phantom c
   --out "$work/f2b-paced.png" && equals_golden f2b-paper f2b-paced
 check "f2b paper, 30% pin rate: the stalls cost cycles" test \
   "$(json "$work/f2b-paced.json" frame.cycles)" -gt "$(json "$work/f2b-paper.2.json" frame.cycles)"
-# The paper view's frame cycles front to back as measured when the combine unit came in.
-measured=(0 143538 102067 81638 74056)
+# The paper view's frame cycles front to back as measured when the combine unit's clock was
+# gated (its registered start: a clock more per region boundary).
+measured=(0 143540 102069 81640 74058)
 for pes in 1 2 3 4; do
   check "f2b paper, $pes PE(s): RTL frame cycles within 0.5% of ${measured[$pes]}" python3 -c "
 import json, sys

@@ -86,13 +86,21 @@ module column_sender #(
   assign base = SA'(pair) * thirds;
   // Per row of the pair: there, and final (outside the rows the slice composites, or written
   // back).
+  // The choice below matters only while sending: outside Send it is held at zero, which lets a
+  // simulator skip it on most clocks of a frame.
+  logic sending_now;
+  assign sending_now = state == Send;
   logic [31:0] row[2];
   logic row_ready[2];
   always_comb begin
     for (int p = 0; p < 2; p++) begin
-      row[p] = 2 * pair + 32'(p);
-      row_ready[p] = row[p] < rows_l && (!has_rays_l || row[p] < y_first_l ||
-          row[p] > y_last_l || rows_written > written_base_l + row[p]);
+      row[p] = '0;
+      row_ready[p] = 1'b0;
+      if (sending_now) begin
+        row[p] = 2 * pair + 32'(p);
+        row_ready[p] = row[p] < rows_l && (!has_rays_l || row[p] < y_first_l ||
+            row[p] > y_last_l || rows_written > written_base_l + row[p]);
+      end
     end
   end
   // Per row of the pair and part (candidate c = 3 * row + part, the memory it is read from):
@@ -103,13 +111,18 @@ module column_sender #(
   logic readable[6];
   always_comb begin
     for (int c = 0; c < 6; c++) begin
-      case (c % 3)
-        0: entry[c] = part0[at[c][IW-1:0]];
-        1: entry[c] = part1[at[c][IW-1:0]];
-        default: entry[c] = part2[at[c][IW-1:0]];
-      endcase
-      address_of[c] = {half, c >= 3, 2'(c % 3), base + SA'(entry[c][KW-1:0])};
-      readable[c] = row_ready[c / 3] && left[c] != '0 && free[c];
+      entry[c] = '0;
+      address_of[c] = '0;
+      readable[c] = 1'b0;
+      if (sending_now) begin
+        case (c % 3)
+          0: entry[c] = part0[at[c][IW-1:0]];
+          1: entry[c] = part1[at[c][IW-1:0]];
+          default: entry[c] = part2[at[c][IW-1:0]];
+        endcase
+        address_of[c] = {half, c >= 3, 2'(c % 3), base + SA'(entry[c][KW-1:0])};
+        readable[c] = row_ready[c / 3] && left[c] != '0 && free[c];
+      end
     end
   end
   // The candidate to read: of those readable, the one with the most words left (so that the
@@ -133,11 +146,16 @@ module column_sender #(
   logic [CW-1:0] pick_free, pick_taken[6], picked_one;
   always_comb begin
     for (int c = 0; c < 6; c++) candidates[c*CW+:CW] = {readable[c], left[c], 3'(c)};
-    pick_free = pick_without(candidates, 6);
-    for (int m = 0; m < 6; m++) pick_taken[m] = pick_without(candidates, m);
-    picked_one = pick_free;
-    if (taken_valid) begin
-      for (int m = 0; m < 6; m++) if (taken == 3'(m)) picked_one = pick_taken[m];
+    pick_free = '0;
+    for (int m = 0; m < 6; m++) pick_taken[m] = '0;
+    picked_one = '0;
+    if (sending_now) begin
+      pick_free = pick_without(candidates, 6);
+      for (int m = 0; m < 6; m++) pick_taken[m] = pick_without(candidates, m);
+      picked_one = pick_free;
+      if (taken_valid) begin
+        for (int m = 0; m < 6; m++) if (taken == 3'(m)) picked_one = pick_taken[m];
+      end
     end
   end
   logic [2:0] pick;
@@ -156,8 +174,10 @@ module column_sender #(
   always_comb begin
     for (int c = 0; c < 6; c++) begin
       complete_if[c] = 1'b1;
-      for (int o = 0; o < 6; o++) begin
-        if (row[o / 3] < rows_l && left[o] != (o == c ? PW'(1) : PW'(0))) complete_if[c] = 1'b0;
+      if (sending_now) begin
+        for (int o = 0; o < 6; o++) begin
+          if (row[o / 3] < rows_l && left[o] != (o == c ? PW'(1) : PW'(0))) complete_if[c] = 1'b0;
+        end
       end
     end
     pair_complete = complete_if[pick];

@@ -101,5 +101,6 @@ module combine_unit #(
       end
     end
   end
-  assign ap_idle = merge_idle && !merge_finished;
+  // Not idle from the merge's ap_done until this unit's: the compositor may still hold beats.
+  assign ap_idle = merge_idle && !merge_done && !merge_finished;
 endmodule

@@ -33,31 +33,32 @@ module compositor (
       s1_valid <= 1'b0;
     end else if (advance) begin
       s1_valid <= beats_TVALID;
-      for (int c = 0; c < 4; c++) begin
-        s1_front[c] <= beats_TDATA[c*F+:F];
-        s1_product[c] <= {{F{1'b0}}, through} * {{(F + 1) {1'b0}}, beats_TDATA[(4+c)*F+:F]};
+      // data registers load only with a valid beat, so an idle compositor holds still
+      if (beats_TVALID) begin
+        for (int c = 0; c < 4; c++) begin
+          s1_front[c] <= beats_TDATA[c*F+:F];
+          s1_product[c] <= {{F{1'b0}}, through} * {{(F + 1) {1'b0}}, beats_TDATA[(4+c)*F+:F]};
+        end
       end
     end
   end
 
   // Stage 2: round, add the sample, saturate.
-  logic [F+1:0] sum[4];
-  always_comb begin
-    for (int c = 0; c < 4; c++) begin
-      /* verilator lint_off UNUSEDSIGNAL */  // the low F bits are what rounding drops
-      logic [2*F:0] biased;
-      /* verilator lint_on UNUSEDSIGNAL */
-      biased = s1_product[c] + Half;
-      sum[c] = {2'b00, s1_front[c]} + {1'b0, biased[2*F:F]};
-    end
-  end
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       rays_TVALID <= 1'b0;
     end else if (advance) begin
       rays_TVALID <= s1_valid;
-      for (int c = 0; c < 4; c++) begin
-        rays_TDATA[c*F+:F] <= sum[c] > Max ? Max[F-1:0] : sum[c][F-1:0];
+      if (s1_valid) begin
+        for (int c = 0; c < 4; c++) begin
+          /* verilator lint_off UNUSEDSIGNAL */  // the low F bits are what rounding drops
+          logic [2*F:0] biased;
+          /* verilator lint_on UNUSEDSIGNAL */
+          logic [F+1:0] sum;
+          biased = s1_product[c] + Half;
+          sum = {2'b00, s1_front[c]} + {1'b0, biased[2*F:F]};
+          rays_TDATA[c*F+:F] <= sum > Max ? Max[F-1:0] : sum[F-1:0];
+        end
       end
     end
   end

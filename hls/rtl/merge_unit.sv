@@ -73,13 +73,17 @@ module merge_unit #(
   end
   assign source_TREADY = state == Walk && in_source && (!emit || filter_ready);
 
-  // The window as it stands after this step: shifted left, the new column on the right.
+  // The window as it stands after this step: shifted left, the new column on the right (zero
+  // outside the walk, where the filter does not take it, so that a simulator skips it there).
   logic [36*F-1:0] taps;
   always_comb begin
-    for (int r = 0; r < 3; r++) begin
-      taps[(3*r+0)*R+:R] = window[r][1];
-      taps[(3*r+1)*R+:R] = window[r][2];
-      taps[(3*r+2)*R+:R] = column[r];
+    taps = '0;
+    if (state == Walk) begin
+      for (int r = 0; r < 3; r++) begin
+        taps[(3*r+0)*R+:R] = window[r][1];
+        taps[(3*r+1)*R+:R] = window[r][2];
+        taps[(3*r+2)*R+:R] = column[r];
+      end
     end
   end
 

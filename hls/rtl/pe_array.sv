@@ -171,13 +171,27 @@ module pe_array #(
   end
   logic [RG-1:0] combine_front;
   assign combine_front = combine_region - RG'(1);
+  // The combine unit works only at the end of a front-to-back frame, so its clock is gated: on
+  // while in reset, starting, busy or signalling done. The enable comes from flip-flops
+  // (combine_start is registered here first, a clock of latency per boundary), and a latch
+  // holds it while the clock is high, so the gated clock has no glitch.
+  logic combine_started, combine_enable, combine_enable_held, combine_clk;
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n) combine_started <= 1'b0;
+    else combine_started <= combine_start;
+  end
+  assign combine_enable = !ap_rst_n || combine_started || !combine_idle || combine_done;
+  always_latch begin
+    if (!ap_clk) combine_enable_held = combine_enable;
+  end
+  assign combine_clk = ap_clk && combine_enable_held;
   /* verilator lint_off PINCONNECTEMPTY */
   combine_unit #(
       .MAX_LINE(2 * MAX_WINDOW + 1)
   ) combine (
-      .ap_clk,
+      .ap_clk(combine_clk),
       .ap_rst_n,
-      .ap_start(combine_start),
+      .ap_start(combine_started),
       .ap_done(combine_done),
       .ap_idle(combine_idle),
       .ap_ready(),

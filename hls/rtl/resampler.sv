@@ -20,7 +20,8 @@ module resampler (
   assign advance = !rays_TVALID || rays_TREADY;
   assign windows_TREADY = advance;
 
-  // Stage 1: weighted sums (a weight of 2 or 4 is a shift).
+  // Stage 1: weighted sums (a weight of 2 or 4 is a shift). The registers load only with a
+  // valid window, so an idle filter holds still.
   logic [F+3:0] total[4];
   always_comb begin
     for (int c = 0; c < 4; c++) begin
@@ -41,21 +42,23 @@ module resampler (
       s1_valid <= 1'b0;
     end else if (advance) begin
       s1_valid <= windows_TVALID;
-      for (int c = 0; c < 4; c++) s1_total[c] <= total[c];
+      if (windows_TVALID) for (int c = 0; c < 4; c++) s1_total[c] <= total[c];
     end
   end
 
   // Stage 2: one rounding, then saturation.
-  logic [F+3:0] rounded[4];
-  always_comb begin
-    for (int c = 0; c < 4; c++) rounded[c] = (s1_total[c] + (F + 4)'(8)) >> 4;
-  end
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       rays_TVALID <= 1'b0;
     end else if (advance) begin
       rays_TVALID <= s1_valid;
-      for (int c = 0; c < 4; c++) rays_TDATA[c*F+:F] <= rounded[c] > Max ? Max[F-1:0] : rounded[c][F-1:0];
+      if (s1_valid) begin
+        for (int c = 0; c < 4; c++) begin
+          logic [F+3:0] rounded;
+          rounded = (s1_total[c] + (F + 4)'(8)) >> 4;
+          rays_TDATA[c*F+:F] <= rounded > Max ? Max[F-1:0] : rounded[F-1:0];
+        end
+      end
     end
   end
 endmodule

@@ -70,7 +70,9 @@ module shader (
   logic s1_valid;
   logic [63:0] s1_entry;
   logic signed [63:0] s1_g[3];
-  // Every valid bit of the pipeline is reset; the data beside it need not be.
+  // Every valid bit of the pipeline is reset; the data beside it need not be. A stage's data
+  // registers load only with a valid beat, so an idle stage holds still (less switching, and a
+  // simulator skips it).
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       s1_valid <= 1'b0;
@@ -79,7 +81,7 @@ module shader (
     end
   end
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && requests_TVALID) begin
       s1_entry <= rgba_table[requests_TDATA[VB-1:0]];
       s1_g[0] <= scale(requests_TDATA[47:16], anisotropy_x);
       s1_g[1] <= scale(requests_TDATA[79:48], anisotropy_y);
@@ -97,7 +99,7 @@ module shader (
     else if (advance) p2_valid <= s1_valid;
   end
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && s1_valid) begin
       p2_entry <= s1_entry;
       p2_square[0] <= s1_g[0] * s1_g[0];
       p2_square[1] <= s1_g[1] * s1_g[1];
@@ -116,7 +118,7 @@ module shader (
     else if (advance) s2_valid <= p2_valid;
   end
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && p2_valid) begin
       logic signed [63:0] dot;
       s2_entry <= p2_entry;
       s2_length2 <= 64'(p2_square[0]) + 64'(p2_square[1]) + 64'(p2_square[2]);
@@ -140,7 +142,7 @@ module shader (
   /* verilator lint_on UNUSEDSIGNAL */
   logic [5:0] rs_half_shift[Roots+1];
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && s2_valid) begin
       logic [6:0] shift;
       shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
       rs_entry[0] <= s2_entry;
@@ -161,7 +163,7 @@ module shader (
   for (genvar i = 0; i < Roots; i++) begin : g_root
     localparam logic [63:0] Bit = 64'd1 << (62 - 2 * i);
     always_ff @(posedge ap_clk) begin
-      if (advance) begin
+      if (advance && rs_valid[i]) begin
         rs_entry[i+1] <= rs_entry[i];
         rs_zero[i+1] <= rs_zero[i];
         rs_half_shift[i+1] <= rs_half_shift[i];
@@ -195,7 +197,7 @@ module shader (
     else if (advance) dp_valid <= rs_valid[Roots];
   end
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && rs_valid[Roots]) begin
       logic [79:0] reference;
       reference = 80'(fade_length) << rs_half_shift[Roots];
       dp_entry <= rs_entry[Roots];
@@ -207,7 +209,7 @@ module shader (
     end
   end
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && dp_valid) begin
       logic [79:0] denominator;
       denominator = 80'(dp_root) << LightFrac;
       ds_entry[0] <= dp_entry;
@@ -228,7 +230,7 @@ module shader (
   for (genvar j = 0; j < Quotient; j++) begin : g_divide
     localparam int Bit = Quotient - 1 - j;
     always_ff @(posedge ap_clk) begin
-      if (advance) begin
+      if (advance && ds_valid[j]) begin
         ds_entry[j+1] <= ds_entry[j];
         ds_zero[j+1] <= ds_zero[j];
         ds_s_full[j+1] <= ds_s_full[j];
@@ -282,7 +284,7 @@ module shader (
     else if (advance) t_valid <= ds_valid[Quotient];
   end
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && ds_valid[Quotient]) begin
       t_entry <= ds_entry[Quotient];
       t_strength <= strength;
       t_shade <= reflect_shade[facing];
@@ -294,7 +296,7 @@ module shader (
   logic l_valid;
   logic [15:0] l_lit[3], l_alpha;
   always_ff @(posedge ap_clk) begin
-    if (advance) begin
+    if (advance && t_valid) begin
       logic [63:0] shade, highlight;
       shade = 64'(t_shade);
       highlight = (64'(t_highlight) * 64'(t_strength) + (64'd1 << (N - 1))) >> N;
@@ -327,10 +329,12 @@ module shader (
       colours_TVALID <= 1'b0;
     end else if (advance) begin
       colours_TVALID <= l_valid;
-      for (int c = 0; c < 3; c++) begin
-        colours_TDATA[c*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(64'(l_lit[c]) * 64'(l_alpha), ToAccum));
+      if (l_valid) begin
+        for (int c = 0; c < 3; c++) begin
+          colours_TDATA[c*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(64'(l_lit[c]) * 64'(l_alpha), ToAccum));
+        end
+        colours_TDATA[3*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(64'(l_alpha), A - F));
       end
-      colours_TDATA[3*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(64'(l_alpha), A - F));
     end
   end
 endmodule
