@@ -116,10 +116,13 @@ agreement=(
   "box.3|3|--phantom checker:48 --crop 0,0,0,48,40,36"
   "mri.2|2|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10"
   "mri-unshaded.4|4|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10 --shading none"
-  "+x.2|2|--phantom checker:32 --eye 52,18,20 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
-  "-y.4|4|--phantom checker:32 --eye 14,-20,18 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
   "big.4|4|$big"
 )
+# Every face at every P: the x-major ones, DRAM bound in the linear layout, are where a slice
+# buffer the path does not have would show.
+for entry in "${faces[@]:1}"; do
+  for pes in 1 2 3 4; do agreement+=("${entry%%|*}.$pes|$pes|${entry#*|} $small"); done
+done
 # agrees RUN ARGS...: erp sim on RUN's design point, its frame within 1% of the RTL's cycles
 # and its median slice within 1% of the RTL's time for it.
 agrees() {

@@ -181,13 +181,17 @@ class RtlArray : public sc_core::sc_module {
     std::size_t next = 0;
     int taken = 0;
     bool offering = false;
+    bool awaiting_ready = false;  // the slice's first beat not yet timed to the path's ready
     Words offered;
   };
 
   // One clock with the slice path running: the next fetched slice taken when the last is
   // played, a beat offered once DRAM has it (and the pacer agrees) and held until taken. The
   // path has no slice buffer: the fetcher reads the next slice once the array has taken this
-  // one's last beat, as erp sim's distributor lets it.
+  // one's last beat, and its beats are timed as erp sim's distributor times them, a read issued
+  // a first-word latency before the array can take the slice (its slice_TREADY, which no valid
+  // drives): they arrive no earlier than that, at the pace DRAM delivered them. Without this the
+  // adapter would hold a whole slice the path does not have.
   // Returns whether a beat moved.
   bool step(SlicePath& path) {
     const int P = design_.pes, nx = path.regs->dims[0], ny = path.regs->dims[1];
@@ -211,8 +215,17 @@ class RtlArray : public sc_core::sc_module {
           path.due.push_back(stamp.first + (stamp.last - stamp.first) * (k / total));
         }
       }
+      path.awaiting_ready = true;
     }
-    if (!path.offering && path.next < path.due.size() &&
+    if (path.awaiting_ready && pins_->slice_ready()) {
+      path.awaiting_ready = false;
+      const sc_core::sc_time now = sc_core::sc_time_stamp();
+      if (now > path.due.front()) {
+        const sc_core::sc_time late = now - path.due.front();
+        for (sc_core::sc_time& d : path.due) d += late;
+      }
+    }
+    if (!path.offering && !path.awaiting_ready && path.next < path.due.size() &&
         path.due[path.next] <= sc_core::sc_time_stamp() && pacer_.go()) {
       path.offering = true;
       path.offered = path.beats[path.next];
