@@ -21,24 +21,33 @@ module gradient_filter #(
   localparam int Y = X + W + 2;      // and along y
   localparam logic signed [Y-1:0] Half = Y'(1) <<< (Shift - 1);
 
-  // Weights as signed numbers: 0 .. 2^W.
-  logic signed [W+1:0] left, right, s1_up, s1_down;
-  assign right = $signed({1'b0, wx});
-  assign left  = $signed({1'b0, (W + 1)'(1) << W}) - right;
+  // Weights 0 .. 2^W, unsigned, and the products formed on the full width, where unsigned and
+  // two's complement agree. With signed weights, Yosys 0.23's wreduce narrowed the multiplies
+  // wrongly once flattening showed the weights' top bit to be 0 (the array's netlist, not the
+  // unit's): no signed operand here has constant upper bits to narrow.
+  localparam logic [W:0] One = {1'b1, {W{1'b0}}};
+  logic [W:0] s1_up, s1_down;
   always_ff @(posedge ap_clk) begin
     if (advance) begin
-      s1_down <= $signed({1'b0, wy});
-      s1_up <= $signed({1'b0, (W + 1)'(1) << W}) - $signed({1'b0, wy});
+      s1_down <= wy;
+      s1_up <= One - wy;
     end
   end
   for (genvar a = 0; a < 3; a++) begin : g_component
-    logic signed [X-1:0] top, bottom, s1_top, s1_bottom;
+    logic [X-1:0] c00, c10, c01, c11, top, bottom, s1_top, s1_bottom;
     /* verilator lint_off UNUSEDSIGNAL */  // the rounded sum fits 32 bits
+    logic [Y-1:0] sum;
     logic signed [Y-1:0] blend;
     /* verilator lint_on UNUSEDSIGNAL */
-    assign top = X'($signed(g00[a*G+:G])) * X'(left) + X'($signed(g10[a*G+:G])) * X'(right);
-    assign bottom = X'($signed(g01[a*G+:G])) * X'(left) + X'($signed(g11[a*G+:G])) * X'(right);
-    assign blend = (Y'(s1_top) * Y'(s1_up) + Y'(s1_bottom) * Y'(s1_down) + Half) >>> Shift;
+    assign c00 = X'($signed(g00[a*G+:G]));
+    assign c10 = X'($signed(g10[a*G+:G]));
+    assign c01 = X'($signed(g01[a*G+:G]));
+    assign c11 = X'($signed(g11[a*G+:G]));
+    assign top = c00 * (X'(One) - X'(wx)) + c10 * X'(wx);
+    assign bottom = c01 * (X'(One) - X'(wx)) + c11 * X'(wx);
+    assign sum = Y'($signed(s1_top)) * Y'(s1_up) + Y'($signed(s1_bottom)) * Y'(s1_down)
+                 + Y'(Half);
+    assign blend = $signed(sum) >>> Shift;
     always_ff @(posedge ap_clk) begin
       if (advance) begin
         s1_top <= top;
