@@ -156,6 +156,14 @@ s = json.load(open(sys.argv[1]))['memory'][sys.argv[2]]
 print('    ', sys.argv[2], s['high_water_bits'], 'of', s['bits_each'], 'bits')
 sys.exit(0 if 2 * s['high_water_bits'] >= s['bits_each'] > 0 else 1)" "$work/worst.json" $s
 done
+# The slice store's slots, counted as slice_store.sv holds them (right neighbour columns: 3), are
+# all in use on a shaded frame: a model with fewer slots than its capacity counts fails here.
+for s in column_banks neighbour_columns gradient_planes neighbour_gradients; do
+  check "worst view: every $s slot used" python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))['memory'][sys.argv[2]]
+sys.exit(0 if s['high_water_bits'] == s['bits_each'] > 0 else 1)" "$work/worst.json" $s
+done
 O="$work/out/image.png"
 expect_error "a compositing buffer set too small" "compositing_buffer needs [0-9]+ bits; its capacity is 1000" \
   sim --phantom checker:32 --pes 2 --capacity compositing_buffer=1000 --out "$O" --report "$work/out/r.json"

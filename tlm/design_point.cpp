@@ -98,8 +98,8 @@ std::map<std::string, Capacity> capacities(const DesignPoint& d) {
   std::map<std::string, Capacity> c;
   c["column_banks"] = {P, own_slots * slice_voxels * d.voxel_bits()};
   // Left neighbours for the gradient stencil (the slice being streamed and the one before), right
-  // ones for the bilinear footprint (one per plane).
-  c["neighbour_columns"] = {P, (2LL + planes) * slice_voxels * d.voxel_bits()};
+  // ones for the bilinear footprint and the stencil.
+  c["neighbour_columns"] = {P, (2LL + d.right_column_slots()) * slice_voxels * d.voxel_bits()};
   c["gradient_planes"] = {P, planes * slice_voxels * 3LL * d.gradient_bits()};
   c["neighbour_gradients"] = {P, planes * slice_voxels * 3LL * d.gradient_bits()};
   // Two banks: a merge reads one region's window and writes the next one's.

@@ -51,6 +51,9 @@ struct DesignPoint {
   double window_rays_per_axis = 2.5;
 
   double period_ns() const { return 1e3 / clock_mhz; }
+  // Slots of a PE's right-neighbour columns, as slice_store.sv holds them: double-banked, the
+  // sampler's x + 1 corner (slice k - 2), the stencil's x + 1 (k - 1) and slice k arriving.
+  int right_column_slots() const { return double_banks ? 3 : 1; }
   // Word widths, from the formats.
   int voxel_bits() const { return formats.voxel_bits; }
   int gradient_bits() const { return formats.voxel_bits + 2; }  // 2 * difference, signed

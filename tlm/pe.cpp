@@ -87,6 +87,7 @@ void Pe::load_thread() {
     const int P = design_.pes, n = job.slices;
     const bool shading = regs.shader.phong;
     const int planes = design_.double_banks ? 2 : 1;
+    const int right_slots = design_.right_column_slots();
     const int used_own = shading ? 3 : (design_.double_banks ? 2 : 1);
     const int nx = regs.dims[0];
     columns_ = (nx - id_ + P - 1) / P;
@@ -134,7 +135,7 @@ void Pe::load_thread() {
       const std::vector<std::uint16_t>& before = slot_of(z > 0 ? z - 1 : z);
       const std::vector<std::uint16_t>& after = slot_of(z < nz - 1 ? z + 1 : z);
       const std::vector<std::uint16_t>& left = left_[index % 2].v;
-      const std::vector<std::uint16_t>& right = right_[index % planes].v;
+      const std::vector<std::uint16_t>& right = right_[index % right_slots].v;
       const bool z_border = z == 0 || z == nz - 1;
       const int ny = rows_count_;
       for (int lx = 0; lx < columns_; ++lx) {
@@ -206,16 +207,16 @@ void Pe::load_thread() {
       // The slice before, streamed with this one through the gradient unit.
       if (shading && k >= 1) gradients(k - 1, stamp);
       // Neighbour columns of slice k: x + 1 needs the sampler done with the slot's last slice.
-      if (k >= planes) advance_to(qk, sampled_.await(k - planes, qk));
+      if (k >= right_slots) advance_to(qk, sampled_.await(k - right_slots, qk));
       Stamp rs, ls;
       Message r = mailbox.take(message_key(k, MessageKind::kRightColumns), right_from, rs, qk);
-      line_up(r.voxels, right_shift, true, right_[k % planes].v);
+      line_up(r.voxels, right_shift, true, right_[k % right_slots].v);
       Message l = mailbox.take(message_key(k, MessageKind::kLeftColumns), left_from, ls, qk);
       line_up(l.voxels, left_shift, false, left_[k % 2].v);
       halo[k] = {std::max({stamp.first, rs.first, ls.first}),
                  std::max({stamp.last, rs.last, ls.last})};
       note_high_water("neighbour_columns",
-                      static_cast<long long>(std::min(k + 1, 2) + std::min(k + 1, planes)) *
+                      static_cast<long long>(std::min(k + 1, 2) + std::min(k + 1, right_slots)) *
                           static_cast<long long>(voxels) * design_.voxel_bits());
       advance_to(qk, stamp.last);
       if (!shading) ready_.publish(k, halo[k].last + cycles(1));

@@ -170,7 +170,8 @@ class Pe : public sc_core::sc_module {
     std::vector<std::uint16_t> v;  // column-major, this PE's columns
   };
   std::array<VoxelSlot, 3> own_;
-  std::array<VoxelSlot, 2> left_, right_;  // x - 1 and x + 1 of each own column
+  std::array<VoxelSlot, 2> left_;   // x - 1 of each own column
+  std::array<VoxelSlot, 3> right_;  // x + 1, DesignPoint::right_column_slots() of them in use
   std::array<std::vector<Gradient>, 2> gradient_, right_gradient_;
   int columns_ = 0, rows_count_ = 0;  // this PE's voxel columns of a slice, and its rows
   std::vector<sc_time> gradient_done_;

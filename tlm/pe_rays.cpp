@@ -124,7 +124,7 @@ void Pe::sampler_thread() {
         continue;
       }
       const std::vector<std::uint16_t>& own = own_[current % 3].v;
-      const std::vector<std::uint16_t>& right = right_[current % planes].v;
+      const std::vector<std::uint16_t>& right = right_[current % design_.right_column_slots()].v;
       const std::vector<Gradient>& grad = gradient_[current % planes];
       const std::vector<Gradient>& right_grad = right_gradient_[current % planes];
       const std::size_t n = plan.own.size();
