@@ -109,6 +109,18 @@ foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit split_unit combine_unit)
   erp_rtl_bench(${kernel} netlist ${kernel}_netlist "${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v"
                 "-Wno-fatal;-Wno-lint;-Wno-style;-Wno-UNOPTFLAT")
 endforeach()
+# The array's netlist at P = 2, once scripts/netlist_array_bench.sh has synthesised it (minutes,
+# so not at configure time), runs the array's bench again, its shader as RTL beside it.
+set(ERP_ARRAY_NETLIST "" CACHE FILEPATH "Yosys netlist of pe_array at P = 2, shader a blackbox")
+if(ERP_ARRAY_NETLIST)
+  erp_rtl_bench(pe_array p2_netlist pe_array_netlist
+                "${ERP_FORMATS_SV};${ERP_RTL_DIR}/shader.sv;${ERP_ARRAY_NETLIST}"
+                "-Wno-fatal;-Wno-lint;-Wno-style;-Wno-UNOPTFLAT")
+  target_compile_definitions(pe_array_p2_netlist_tb PRIVATE ARRAY_P=2 ARRAY_MAX_SIDE=64
+                                                            ARRAY_MAX_RAYS=16384)
+  # A flattened 330k-cell netlist: -O1 compiles in a quarter of -O2's time and runs fast enough.
+  target_compile_options(pe_array_p2_netlist_tb PRIVATE -O1)
+endif()
 # Yosys can read a design it does not understand into an empty one: every synthesised kernel
 # must have real logic, and the memory kernels their memories.
 add_test(NAME yosys_cells COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_cells.sh
