@@ -33,35 +33,29 @@ module slice_store_top #(
   logic [3*G-1:0] gradients[2];
   logic [111:0] samples[2];
   logic [6:0] handshakes[2];
-  for (genvar side = 0; side < 2; side++) begin : g_side
-    if (side == 0) begin : g_rtl
-      slice_store #(.P(P), .ID(ID), .MAX_COLUMNS(MAX_COLUMNS), .MAX_ROWS(MAX_ROWS)) store (
-          .ap_clk(clk), .ap_rst_n(rst_n), .nx, .ny, .columns, .slices, .descending, .phong,
-          .own_TDATA(own_data), .own_TVALID(own_valid), .own_TREADY(handshakes[side][0]),
-          .left_TDATA(left_data), .left_TVALID(left_valid), .left_TREADY(handshakes[side][1]),
-          .right_TDATA(right_data), .right_TVALID(right_valid),
-          .right_TREADY(handshakes[side][2]), .right_gradients_TDATA(right_gradients_data),
-          .right_gradients_TVALID(right_gradients_valid),
-          .right_gradients_TREADY(handshakes[side][3]), .gradients_TDATA(gradients[side]),
-          .gradients_TVALID(handshakes[side][4]), .gradients_TREADY(gradients_ready),
-          .requests_TDATA(requests_data), .requests_TVALID(requests_valid),
-          .requests_TREADY(handshakes[side][5]), .samples_TDATA(samples[side]),
-          .samples_TVALID(handshakes[side][6]), .samples_TREADY(samples_ready));
-    end else begin : g_netlist
-      slice_store_netlist store (
-          .ap_clk(clk), .ap_rst_n(rst_n), .nx, .ny, .columns, .slices, .descending, .phong,
-          .own_TDATA(own_data), .own_TVALID(own_valid), .own_TREADY(handshakes[side][0]),
-          .left_TDATA(left_data), .left_TVALID(left_valid), .left_TREADY(handshakes[side][1]),
-          .right_TDATA(right_data), .right_TVALID(right_valid),
-          .right_TREADY(handshakes[side][2]), .right_gradients_TDATA(right_gradients_data),
-          .right_gradients_TVALID(right_gradients_valid),
-          .right_gradients_TREADY(handshakes[side][3]), .gradients_TDATA(gradients[side]),
-          .gradients_TVALID(handshakes[side][4]), .gradients_TREADY(gradients_ready),
-          .requests_TDATA(requests_data), .requests_TVALID(requests_valid),
-          .requests_TREADY(handshakes[side][5]), .samples_TDATA(samples[side]),
-          .samples_TVALID(handshakes[side][6]), .samples_TREADY(samples_ready));
-    end
-  end
+  // One port list for both sides: the same inputs, each side's own outputs.
+`define SLICE_STORE_PORTS(side) \
+      .ap_clk(clk), .ap_rst_n(rst_n), .nx, .ny, .columns, .slices, .descending, .phong, \
+      .own_TDATA(own_data), .own_TVALID(own_valid), .own_TREADY(handshakes[side][0]), \
+      .left_TDATA(left_data), .left_TVALID(left_valid), .left_TREADY(handshakes[side][1]), \
+      .right_TDATA(right_data), .right_TVALID(right_valid), \
+      .right_TREADY(handshakes[side][2]), .right_gradients_TDATA(right_gradients_data), \
+      .right_gradients_TVALID(right_gradients_valid), \
+      .right_gradients_TREADY(handshakes[side][3]), .gradients_TDATA(gradients[side]), \
+      .gradients_TVALID(handshakes[side][4]), .gradients_TREADY(gradients_ready), \
+      .requests_TDATA(requests_data), .requests_TVALID(requests_valid), \
+      .requests_TREADY(handshakes[side][5]), .samples_TDATA(samples[side]), \
+      .samples_TVALID(handshakes[side][6]), .samples_TREADY(samples_ready)
+  slice_store #(
+      .P(P),
+      .ID(ID),
+      .MAX_COLUMNS(MAX_COLUMNS),
+      .MAX_ROWS(MAX_ROWS)
+  ) rtl_store (
+      `SLICE_STORE_PORTS(0)
+  );
+  slice_store_netlist netlist_store (`SLICE_STORE_PORTS(1));
+`undef SLICE_STORE_PORTS
   // {handshakes, gradient beat, sample beat}: data only under its valid.
   assign rtl = {handshakes[0], handshakes[0][4] ? gradients[0] : '0,
                 handshakes[0][6] ? samples[0] : '0};
