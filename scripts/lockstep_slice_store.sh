@@ -12,19 +12,13 @@ pes=${P:-1} id=${ID:-0} banks=${BANKS:-8} nx=${NX:-8} ny=${NY:-8}
 work=build/lockstep/slice_store_p${pes}_id${id}_b${banks}
 mkdir -p "$work"
 package=$(head -1 build/release/testbench/pe_array_sources.txt)
-sources=$(grep -E '/(axis_tap|bilinear|gradient_filter|bank_memory|gradient_unit|slice_store)\.sv$' \
-  build/release/testbench/pe_array_sources.txt | tr '\n' ' ')
-sed -e "s#@PACKAGE@ @SOURCE@#$package $sources#" \
-    -e "s#^hierarchy -top @KERNEL@#chparam -set P $pes -set ID $id -set MAX_COLUMNS $banks -set MAX_ROWS $banks slice_store\nhierarchy -top slice_store#" \
-    -e "s#^rename @KERNEL@ @KERNEL@_netlist#rename -top slice_store_netlist#" \
-    -e "s#@STAT@#$work/cells.txt#" \
-    -e "s#@NETLIST@#$work/slice_store_netlist.v#" \
-    constraints/yosys/synth_memories.ys.in > "$work/synth.ys"
-start=$SECONDS
-yosys -q -l "$work/yosys.log" -s "$work/synth.ys" > /dev/null 2>&1 ||
-  { echo "yosys failed: see $work/yosys.log" >&2; exit 1; }
-echo "synthesised: $(awk '/Number of cells:/ {print $4; exit}' "$work/cells.txt") cells in" \
-  "$((SECONDS - start)) s" >&2
+units='axis_tap|bilinear|gradient_filter|bank_memory|gradient_unit|slice_store'
+sources=$(grep -E "/($units)\.sv\$" build/release/testbench/pe_array_sources.txt | tr '\n' ' ')
+# shellcheck source=scripts/yosys_flow.sh
+source scripts/yosys_flow.sh
+params="-set P $pes -set ID $id -set MAX_COLUMNS $banks -set MAX_ROWS $banks"
+synth_memories_flow slice_store "$params" "$package $sources" "" "$work/slice_store_netlist.v" \
+  "$work/cells.txt" "$work/yosys.log"
 start=$SECONDS
 # shellcheck disable=SC2086  # $sources is a list of paths without spaces
 verilator --cc --exe --build -j "$(nproc)" --no-timing -Wno-fatal -Wno-lint -Wno-style \

@@ -16,20 +16,12 @@ mkdir -p $build/testbench
 netlist=$PWD/$build/testbench/pe_array_p2_netlist.v
 stat=$build/testbench/pe_array_p2_netlist_cells.txt
 log=$build/testbench/pe_array_p2_netlist.log
-package=$(head -1 build/release/testbench/pe_array_sources.txt)
-sources=$(tail -n +2 build/release/testbench/pe_array_sources.txt | grep -v '/shader\.sv$' | tr '\n' ' ')
-sed -e "s#@PACKAGE@ @SOURCE@#$package $sources\nread_verilog -sv -lib $PWD/hls/rtl/shader.sv#" \
-    -e "s#^hierarchy -top @KERNEL@#chparam -set P 2 -set MAX_COLUMNS 64 -set MAX_ROWS 64 -set MAX_RAYS 16384 pe_array\nhierarchy -top pe_array#" \
-    -e "s#^rename @KERNEL@ @KERNEL@_netlist#rename -top pe_array_netlist#" \
-    -e "s#@STAT@#$stat#" -e "s#@NETLIST@#$netlist.tmp#" \
-    constraints/yosys/synth_memories.ys.in > $build/testbench/pe_array_p2_netlist.ys
-start=$SECONDS
+# shellcheck source=scripts/yosys_flow.sh
+source scripts/yosys_flow.sh
+sources=$(grep -v '/shader\.sv$' build/release/testbench/pe_array_sources.txt | tr '\n' ' ')
 echo "synthesising pe_array (P = 2, the shader as RTL) ..." >&2
-yosys -q -l "$log" -s $build/testbench/pe_array_p2_netlist.ys > /dev/null 2>&1 ||
-  { echo "yosys failed: see $log" >&2; exit 1; }
-mv "$netlist.tmp" "$netlist"
-cells=$(awk '/Number of cells:/ {print $4; exit}' "$stat")
-echo "synthesised: $cells cells in $((SECONDS - start)) s" >&2
+synth_memories_flow pe_array "-set P 2 -set MAX_COLUMNS 64 -set MAX_ROWS 64 -set MAX_RAYS 16384" \
+  "$sources" "read_verilog -sv -lib $PWD/hls/rtl/shader.sv" "$netlist" "$stat" "$log"
 start=$SECONDS
 cmake -S . -B $build -G Ninja -DCMAKE_BUILD_TYPE=Release -DERP_ARRAY_NETLIST="$netlist" > /dev/null
 cmake --build $build --target pe_array_p2_netlist_tb -j "$(nproc)"

@@ -1,5 +1,5 @@
 // The slice store's RTL against its netlist in lock step (slice_store_top.sv): random voxel,
-// gradient and request streams, random back-pressure, a reset every REGION clocks with a new
+// gradient and request streams, random back-pressure, a reset every kRegion clocks with a new
 // direction. Prints the clocks that differ, the samples and gradients compared and the verdict.
 #include <cstdint>
 #include <cstdio>
