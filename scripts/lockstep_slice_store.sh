@@ -22,7 +22,7 @@ synth_memories_flow slice_store "$params" "$package $sources" "" "$work/slice_st
 start=$SECONDS
 # shellcheck disable=SC2086  # $sources is a list of paths without spaces
 verilator --cc --exe --build -j "$(nproc)" --no-timing -Wno-fatal -Wno-lint -Wno-style \
-  -Wno-UNOPTFLAT -GP="$pes" -GID="$id" -GMAX_COLUMNS="$banks" -GMAX_ROWS="$banks" \
+  -Wno-UNOPTFLAT -fno-const-bit-op-tree -GP="$pes" -GID="$id" -GMAX_COLUMNS="$banks" -GMAX_ROWS="$banks" \
   -CFLAGS "-DLOCKSTEP_P=$pes -DLOCKSTEP_NX=$nx -DLOCKSTEP_NY=$ny" --Mdir "$work/obj" \
   --top-module slice_store_top "$package" $sources "$work/slice_store_netlist.v" \
   testbench/lockstep/slice_store_top.sv "$PWD/testbench/lockstep/slice_store_lockstep.cpp" \

@@ -102,12 +102,17 @@ endforeach()
 foreach(kernel merge_unit split_unit combine_unit)
   erp_yosys(${kernel} synth_memories)
 endforeach()
+# Yosys writes plain gate-level Verilog; its generated names are not ours to lint, and a
+# flattened netlist's wide signals read back into themselves bit-wise (UNOPTFLAT), which costs
+# Verilator speed, not correctness. Verilator 5.006's bit-op-tree rewrite of gate expressions
+# (V3Const) mis-evaluated the array's netlist: bit 27 of the gradient filter's first blend came
+# out 1 where the netlist's own gates, evaluated from the traced inputs, give 0. Without that
+# rewrite the netlist matches the RTL.
+set(ERP_NETLIST_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT
+                               -fno-const-bit-op-tree)
 foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit split_unit combine_unit)
-  # Yosys writes plain gate-level Verilog; its generated names are not ours to lint, and a
-  # flattened netlist's wide signals read back into themselves bit-wise (UNOPTFLAT), which
-  # costs Verilator speed, not correctness.
   erp_rtl_bench(${kernel} netlist ${kernel}_netlist "${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v"
-                "-Wno-fatal;-Wno-lint;-Wno-style;-Wno-UNOPTFLAT")
+                "${ERP_NETLIST_VERILATOR_ARGS}")
 endforeach()
 # The array's netlist at P = 2, once scripts/netlist_array_bench.sh has synthesised it (minutes,
 # so not at configure time), runs the array's bench again, its shader as RTL beside it.
@@ -115,7 +120,7 @@ set(ERP_ARRAY_NETLIST "" CACHE FILEPATH "Yosys netlist of pe_array at P = 2, sha
 if(ERP_ARRAY_NETLIST)
   erp_rtl_bench(pe_array p2_netlist pe_array_netlist
                 "${ERP_FORMATS_SV};${ERP_RTL_DIR}/shader.sv;${ERP_ARRAY_NETLIST}"
-                "-Wno-fatal;-Wno-lint;-Wno-style;-Wno-UNOPTFLAT")
+                "${ERP_NETLIST_VERILATOR_ARGS}")
   target_compile_definitions(pe_array_p2_netlist_tb PRIVATE ARRAY_P=2 ARRAY_MAX_SIDE=64
                                                             ARRAY_MAX_RAYS=16384)
   # A flattened 330k-cell netlist: -O1 compiles in a quarter of -O2's time and runs fast enough.
