@@ -7,22 +7,26 @@
 # the stimulus.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -f build/release/testbench/pe_array_sources.txt ] || bash scripts/build.sh release
+lists=build/release/testbench
+if [ ! -f $lists/pe_array_sources.txt ] || [ ! -f $lists/netlist_verilator_args.txt ]; then
+  bash scripts/build.sh release
+fi
+netlist_args=$(cat $lists/netlist_verilator_args.txt)  # as the netlist benches have them
 pes=${P:-1} id=${ID:-0} banks=${BANKS:-8} nx=${NX:-8} ny=${NY:-8}
 work=build/lockstep/slice_store_p${pes}_id${id}_b${banks}
 mkdir -p "$work"
-package=$(head -1 build/release/testbench/pe_array_sources.txt)
+package=$(head -1 $lists/pe_array_sources.txt)
 units='axis_tap|bilinear|gradient_filter|bank_memory|gradient_unit|slice_store'
-sources=$(grep -E "/($units)\.sv\$" build/release/testbench/pe_array_sources.txt | tr '\n' ' ')
+sources=$(grep -E "/($units)\.sv\$" $lists/pe_array_sources.txt | tr '\n' ' ')
 # shellcheck source=scripts/yosys_flow.sh
 source scripts/yosys_flow.sh
 params="-set P $pes -set ID $id -set MAX_COLUMNS $banks -set MAX_ROWS $banks"
 synth_memories_flow slice_store "$params" "$package $sources" "" "$work/slice_store_netlist.v" \
   "$work/cells.txt" "$work/yosys.log"
 start=$SECONDS
-# shellcheck disable=SC2086  # $sources is a list of paths without spaces
-verilator --cc --exe --build -j "$(nproc)" --no-timing -Wno-fatal -Wno-lint -Wno-style \
-  -Wno-UNOPTFLAT -fno-const-bit-op-tree -GP="$pes" -GID="$id" -GMAX_COLUMNS="$banks" -GMAX_ROWS="$banks" \
+# shellcheck disable=SC2086  # $sources and $netlist_args are lists without spaces inside
+verilator --cc --exe --build -j "$(nproc)" --no-timing $netlist_args \
+  -GP="$pes" -GID="$id" -GMAX_COLUMNS="$banks" -GMAX_ROWS="$banks" \
   -CFLAGS "-DLOCKSTEP_P=$pes -DLOCKSTEP_NX=$nx -DLOCKSTEP_NY=$ny" --Mdir "$work/obj" \
   --top-module slice_store_top "$package" $sources "$work/slice_store_netlist.v" \
   testbench/lockstep/slice_store_top.sv "$PWD/testbench/lockstep/slice_store_lockstep.cpp" \

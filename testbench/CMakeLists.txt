@@ -110,6 +110,9 @@ endforeach()
 # rewrite the netlist matches the RTL.
 set(ERP_NETLIST_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT
                                -fno-const-bit-op-tree)
+# The same flags for the netlist lock step outside CMake (scripts/lockstep_slice_store.sh).
+string(JOIN " " netlist_args ${ERP_NETLIST_VERILATOR_ARGS})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/netlist_verilator_args.txt "${netlist_args}\n")
 foreach(kernel ${ERP_RTL_KERNELS} sampler merge_unit split_unit combine_unit)
   erp_rtl_bench(${kernel} netlist ${kernel}_netlist "${CMAKE_CURRENT_BINARY_DIR}/${kernel}_netlist.v"
                 "${ERP_NETLIST_VERILATOR_ARGS}")

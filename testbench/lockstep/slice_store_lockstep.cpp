@@ -26,7 +26,7 @@ int main() {
   top.slices = 6;
   top.phong = 1;
   long differing = 0, samples = 0, gradients = 0;
-  // Positions up to the last voxel and past it, where the taps clamp (weight 2^W).
+  // Positions up to the last voxel, where the taps clamp (weight 2^W).
   const std::uint64_t span_x = static_cast<std::uint64_t>(LOCKSTEP_NX) << 12;
   const std::uint64_t span_y = static_cast<std::uint64_t>(LOCKSTEP_NY) << 12;
   for (int clock = 0; clock < kClocks; ++clock) {
