@@ -2,7 +2,7 @@
 # The array's netlist through the array's bench. Yosys synthesises pe_array at P = 2 with the
 # bench's parameters (banks for 64x64 slices, windows of 16,384 rays) in the flow of the memory
 # kernels (constraints/yosys/synth_memories.ys.in: memories kept as $mem cells, the rest
-# generic gates), with the shader kept as RTL: its own 175k-cell netlist would more than double
+# generic gates), with the shader kept as RTL: its own 173k-cell netlist would more than double
 # the C++ Verilator writes, to an hour of compiling. Then the P = 2 bench
 # (testbench/pe_array_rtl_tb.cpp) is verilated on the netlist and shader.sv as
 # pe_array_p2_netlist_tb and run: every view, bit for bit against the golden frame, as on the

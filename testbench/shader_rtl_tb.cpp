@@ -66,7 +66,11 @@ int main(int argc, char** argv) {
           trial % 3 == 0 ? (1 << hw::kAnisotropyFracBits)
                          : uniform(1 << 12, 1 << hw::kAnisotropyFracBits));
     }
-    regs.fade_length = trial % 4 == 0 ? 1 : uniform(1, 1 << 16);
+    // Fade lengths up to 2^33: shifted by the normalising shift, the strength's divisor then
+    // reaches 2^63, where the divisor shifted up by a step's bit would not fit 64 bits.
+    regs.fade_length = trial % 4 == 0   ? 1
+                       : trial % 4 == 2 ? uniform(1 << 16, std::int64_t{1} << 33)
+                                        : uniform(1, 1 << 16);
     regs.phong = trial % 4 != 3;
     std::vector<hw::ShaderRequest> requests;
     const int count = 15000;

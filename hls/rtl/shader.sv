@@ -181,40 +181,43 @@ module shader (
 
   // ---------------------------------------------------------------- two restoring divisions
   // n: |N.L|, s: the shading strength (saturating at one): remainder, divisor, quotient each.
+  // 64 bits, the golden model's arithmetic: its operands are formed modulo 2^64 as here. A step
+  // compares the remainder shifted down with the divisor, never the divisor shifted up, so no
+  // step needs more than the operands' 64 bits.
   logic [Quotient:0] ds_valid, ds_zero, ds_s_full;
   logic [63:0] ds_entry[Quotient+1];
   /* verilator lint_off UNUSEDSIGNAL */  // the last step's remainders and divisors are not needed
-  logic [79:0] ds_n_rem[Quotient+1], ds_n_div[Quotient+1], ds_s_rem[Quotient+1];
-  logic [79:0] ds_s_div[Quotient+1];
+  logic [63:0] ds_n_rem[Quotient+1], ds_n_div[Quotient+1], ds_s_rem[Quotient+1];
+  logic [63:0] ds_s_div[Quotient+1];
   /* verilator lint_on UNUSEDSIGNAL */
   logic [N+1:0] ds_n_q[Quotient+1], ds_s_q[Quotient+1];
   // The shifts first, a stage of their own; then the operands.
   logic dp_valid, dp_zero;
   logic [63:0] dp_entry, dp_root;
-  logic [79:0] dp_dot, dp_reference, dp_strength_num;
+  logic [63:0] dp_dot, dp_reference, dp_strength_num;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) dp_valid <= 1'b0;
     else if (advance) dp_valid <= rs_valid[Roots];
   end
   always_ff @(posedge ap_clk) begin
     if (advance && rs_valid[Roots]) begin
-      logic [79:0] reference;
-      reference = 80'(fade_length) << rs_half_shift[Roots];
+      logic [63:0] reference;
+      reference = fade_length << rs_half_shift[Roots];
       dp_entry <= rs_entry[Roots];
       dp_zero <= rs_zero[Roots];
       dp_root <= rs_root[Roots];
-      dp_dot <= 80'(rs_dot[Roots]) << rs_half_shift[Roots];
+      dp_dot <= rs_dot[Roots] << rs_half_shift[Roots];
       dp_reference <= reference;
-      dp_strength_num <= (80'(rs_root[Roots]) << N) + (reference >> 1);
+      dp_strength_num <= (rs_root[Roots] << N) + (reference >> 1);
     end
   end
   always_ff @(posedge ap_clk) begin
     if (advance && dp_valid) begin
-      logic [79:0] denominator;
-      denominator = 80'(dp_root) << LightFrac;
+      logic [63:0] denominator;
+      denominator = dp_root << LightFrac;
       ds_entry[0] <= dp_entry;
       ds_zero[0] <= dp_zero;
-      ds_n_rem[0] <= dp_dot * 80'(NMax) + (denominator >> 1);
+      ds_n_rem[0] <= dp_dot * NMax + (denominator >> 1);
       ds_n_div[0] <= denominator;
       ds_n_q[0] <= '0;
       ds_s_rem[0] <= dp_strength_num;
@@ -236,14 +239,14 @@ module shader (
         ds_s_full[j+1] <= ds_s_full[j];
         ds_n_div[j+1] <= ds_n_div[j];
         ds_s_div[j+1] <= ds_s_div[j];
-        if (ds_n_rem[j] >= (ds_n_div[j] << Bit)) begin
+        if ((ds_n_rem[j] >> Bit) >= ds_n_div[j]) begin
           ds_n_rem[j+1] <= ds_n_rem[j] - (ds_n_div[j] << Bit);
           ds_n_q[j+1] <= ds_n_q[j] | ((N + 2)'(1) << Bit);
         end else begin
           ds_n_rem[j+1] <= ds_n_rem[j];
           ds_n_q[j+1] <= ds_n_q[j];
         end
-        if (!ds_s_full[j] && ds_s_rem[j] >= (ds_s_div[j] << Bit)) begin
+        if (!ds_s_full[j] && (ds_s_rem[j] >> Bit) >= ds_s_div[j]) begin
           ds_s_rem[j+1] <= ds_s_rem[j] - (ds_s_div[j] << Bit);
           ds_s_q[j+1] <= ds_s_q[j] | ((N + 2)'(1) << Bit);
         end else begin
