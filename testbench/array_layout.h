@@ -39,6 +39,10 @@ inline Words buffer_address(int memory_bits, int half, int kx, int ky, int colum
   return {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32)};
 }
 
+// The buffer banks' host port is registered in pe_array.sv, and a bank reads a clock after its
+// address: a word comes out this many clocks after its address goes in.
+constexpr int kBufferReadClocks = 2;
+
 // A region's registers in field order (tlm/register_map.h).
 using tlm_model::kRegionFields;
 inline std::array<std::int64_t, kRegionFields> region_fields(const hw::RegionRegisters& r,

@@ -271,7 +271,7 @@ class ArrayBench {
         put_bits(address, kAddressBits * p, buffer_address(half, i, columns), kAddressBits);
       }
       rtl::write_port(m.buffer_address, address);
-      h.tick();
+      for (int clock = 0; clock < rtl::kBufferReadClocks; ++clock) h.tick();
       m.eval();
       return rtl::read_port(m.buffer_rdata, words_of(kWordWidth * P));
     };

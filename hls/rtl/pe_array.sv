@@ -96,8 +96,44 @@ module pe_array #(
     output logic                 combined_TVALID,
     input  logic                 combined_TREADY
 );
+  // The host's inputs, the frame's registers, the slice barrier and the buffer banks' port, are
+  // registered here first, so the logic behind them hangs off flip-flops rather than pins: no
+  // path from an input pin into a PE, and a simulator evaluates that logic once a clock instead
+  // of at every change of a pin. A register takes effect a clock after it is set; a bank word
+  // is read out two clocks after its address is given.
+  logic [31:0] nx_q, ny_q, slices_q, termination_opacity_q, regions_q, slices_allowed_q;
+  logic descending_q, phong_q, front_to_back_q;
+  logic signed [31:0] light_x_q, light_y_q, light_z_q;
+  logic signed [31:0] anisotropy_x_q, anisotropy_y_q, anisotropy_z_q;
+  logic [63:0] fade_length_q;
+  logic buffer_select_q;
+  logic [P-1:0] buffer_we_q;
+  logic [RA*P-1:0] buffer_address_q;
+  logic [Word*P-1:0] buffer_wdata_q;
+  always_ff @(posedge ap_clk) begin
+    nx_q <= nx;
+    ny_q <= ny;
+    slices_q <= slices;
+    descending_q <= descending;
+    phong_q <= phong;
+    light_x_q <= light_x;
+    light_y_q <= light_y;
+    light_z_q <= light_z;
+    anisotropy_x_q <= anisotropy_x;
+    anisotropy_y_q <= anisotropy_y;
+    anisotropy_z_q <= anisotropy_z;
+    fade_length_q <= fade_length;
+    front_to_back_q <= front_to_back;
+    termination_opacity_q <= termination_opacity;
+    regions_q <= regions;
+    slices_allowed_q <= slices_allowed;
+    buffer_select_q <= buffer_select;
+    buffer_we_q <= buffer_we;
+    buffer_address_q <= buffer_address;
+    buffer_wdata_q <= buffer_wdata;
+  end
   function automatic logic [31:0] columns_of(input int p);
-    columns_of = (nx - 32'(p) + 32'(P) - 1) / 32'(P);
+    columns_of = (nx_q - 32'(p) + 32'(P) - 1) / 32'(P);
   endfunction
 
   logic [16*P-1:0] voxel;
@@ -105,8 +141,8 @@ module pe_array #(
   distributor #(.P(P)) distribute (
       .ap_clk,
       .ap_rst_n,
-      .nx,
-      .phong,
+      .nx(nx_q),
+      .phong(phong_q),
       .slice_TDATA,
       .slice_TVALID,
       .slice_TREADY,
@@ -279,31 +315,31 @@ module pe_array #(
         .ap_rst_n,
         .ap_start,
         .ap_idle(pe_idle[p]),
-        .nx,
-        .ny,
+        .nx(nx_q),
+        .ny(ny_q),
         .columns(columns_of(p)),
-        .slices,
-        .descending,
-        .phong,
-        .light_x,
-        .light_y,
-        .light_z,
-        .anisotropy_x,
-        .anisotropy_y,
-        .anisotropy_z,
-        .fade_length,
-        .front_to_back,
-        .termination_opacity,
+        .slices(slices_q),
+        .descending(descending_q),
+        .phong(phong_q),
+        .light_x(light_x_q),
+        .light_y(light_y_q),
+        .light_z(light_z_q),
+        .anisotropy_x(anisotropy_x_q),
+        .anisotropy_y(anisotropy_y_q),
+        .anisotropy_z(anisotropy_z_q),
+        .fade_length(fade_length_q),
+        .front_to_back(front_to_back_q),
+        .termination_opacity(termination_opacity_q),
         .table_we,
         .table_select,
         .table_address,
         .table_data,
-        .regions,
+        .regions(regions_q),
         .region_we,
         .region_address,
         .region_field,
         .region_data,
-        .slices_allowed,
+        .slices_allowed(slices_allowed_q),
         .ready(pe_ready[p]),
         .go(&pe_ready),
         .own_TDATA(voxel[16*p+:16]),
@@ -321,10 +357,10 @@ module pe_array #(
         .gradients_TDATA(gradient[p]),
         .gradients_TVALID(gradient_valid[p]),
         .gradients_TREADY(gradient_ready[p]),
-        .buffer_select,
-        .buffer_we(buffer_we[p]),
-        .buffer_address(buffer_address[RA*p+:RA]),
-        .buffer_wdata(buffer_wdata[Word*p+:Word]),
+        .buffer_select(buffer_select_q),
+        .buffer_we(buffer_we_q[p]),
+        .buffer_address(buffer_address_q[RA*p+:RA]),
+        .buffer_wdata(buffer_wdata_q[Word*p+:Word]),
         .buffer_rdata(buffer_rdata[Word*p+:Word]),
         .slices_done(slices_done[32*p+:32]),
         .to_left_TDATA(to_left[p]),

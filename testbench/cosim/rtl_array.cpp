@@ -129,6 +129,22 @@ class RtlArray : public sc_core::sc_module {
   }
 
   void write_registers(const hw::FrameRegisters& regs, const hw::ShaderTables& tables) {
+    ArrayScalars s;
+    s.nx = static_cast<std::uint32_t>(regs.dims[0]);
+    s.ny = static_cast<std::uint32_t>(regs.dims[1]);
+    s.slices = static_cast<std::uint32_t>(regs.dims[2]);
+    s.regions = static_cast<std::uint32_t>(regs.regions.size());
+    s.descending = !regs.front_to_back;
+    s.front_to_back = regs.front_to_back;
+    s.termination_opacity = regs.termination_opacity;
+    s.phong = regs.shader.phong;
+    for (int i = 0; i < 3; ++i) {
+      s.light[i] = static_cast<std::int32_t>(regs.shader.light[i]);
+      s.anisotropy[i] = static_cast<std::int32_t>(regs.shader.anisotropy[i]);
+    }
+    s.fade_length = static_cast<std::uint64_t>(regs.shader.fade_length);
+    pins_->scalars(s);
+    pins_->slices_allowed(s.slices);
     for (const rtl::TableWrite& w : rtl::shader_table_writes(tables)) {
       pins_->table_write(true, w.reflectance, static_cast<int>(w.address), w.data);
       cycle();
@@ -145,22 +161,6 @@ class RtlArray : public sc_core::sc_module {
       }
     }
     pins_->region_write(false, 0, 0, 0);
-    ArrayScalars s;
-    s.nx = static_cast<std::uint32_t>(regs.dims[0]);
-    s.ny = static_cast<std::uint32_t>(regs.dims[1]);
-    s.slices = static_cast<std::uint32_t>(regs.dims[2]);
-    s.regions = static_cast<std::uint32_t>(regions);
-    s.descending = !regs.front_to_back;
-    s.front_to_back = regs.front_to_back;
-    s.termination_opacity = regs.termination_opacity;
-    s.phong = regs.shader.phong;
-    for (int i = 0; i < 3; ++i) {
-      s.light[i] = static_cast<std::int32_t>(regs.shader.light[i]);
-      s.anisotropy[i] = static_cast<std::int32_t>(regs.shader.anisotropy[i]);
-    }
-    s.fade_length = static_cast<std::uint64_t>(regs.shader.fade_length);
-    pins_->scalars(s);
-    pins_->slices_allowed(s.slices);
   }
 
   long long slowest_slices() const {
@@ -370,7 +370,7 @@ class RtlArray : public sc_core::sc_module {
       if (p != next[static_cast<std::size_t>(kx)]) continue;
       for (int ky = 0; ky < r.y.count; ++ky) {
         pins_->buffer(true, address_of(p, kx, ky));
-        step(path);
+        for (int clock = 0; clock < rtl::kBufferReadClocks; ++clock) step(path);
         const Words word = get_bits(pins_->buffer_data(), kWordBits * p, kWordBits);
         const std::uint32_t alpha = rtl::unpack_rgba(word, bits).a;
         if (alpha != 0 && (best_kx < 0 || alpha < best_alpha)) {
@@ -412,19 +412,21 @@ class RtlArray : public sc_core::sc_module {
     for (const auto& list : rays) longest = std::max(longest, list.size());
     const int bytes = design_.ray_bytes(), bits = regs.formats.accum_bits;
     std::vector<unsigned char> data(static_cast<std::size_t>(r.x.count) * r.y.count * bytes);
-    for (std::size_t i = 0; i <= longest; ++i) {
-      if (i > 0) {  // the words addressed the clock before
+    const std::size_t latency = rtl::kBufferReadClocks;
+    for (std::size_t i = 0; i < longest + latency; ++i) {
+      if (i >= latency) {  // the words addressed `latency` clocks before
+        const std::size_t n = i - latency;
         const Words all = pins_->buffer_data();
         for (int p = 0; p < P; ++p) {
           const auto& list = rays[static_cast<std::size_t>(p)];
-          if (i - 1 >= list.size()) continue;
+          if (n >= list.size()) continue;
           const hw::Rgba16 ray = rtl::unpack_rgba(get_bits(all, kWordBits * p, kWordBits), bits);
-          const auto [kx, ky] = list[i - 1];
+          const auto [kx, ky] = list[n];
           tlm_model::pack_ray(
               ray, bits, &data[(static_cast<std::size_t>(kx) * r.y.count + ky) * bytes], bytes);
         }
       }
-      if (i == longest) break;
+      if (i + 1 == longest + latency) break;
       Words address(words_of(kAddressBits * P), 0);
       for (int p = 0; p < P; ++p) {
         const auto& list = rays[static_cast<std::size_t>(p)];
