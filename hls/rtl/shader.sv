@@ -133,24 +133,26 @@ module shader (
     top = 0;
     for (int i = 0; i < 64; i++) if (s2_length2[i]) top = 7'(i);
   end
-  // The pipelines below keep one array per field, element i the value after step i (arrays of
-  // plain vectors, which every synthesis front end reads).
+  // The pipelines below keep one flat vector per field, bits [W*i +: W] the value after step i.
+  // Flat, not arrays: Yosys 0.23 reads no packed 2-D arrays, and in an unpacked array the
+  // simulator stages every element a clock writes through a delayed-assignment flag (the
+  // shader's Verilator bench ran at 1.19 M cycles/s with arrays, 1.83 with these).
   logic [Roots:0] rs_valid, rs_zero;
-  logic [63:0] rs_entry[Roots+1], rs_dot[Roots+1], rs_root[Roots+1];
+  logic [64*(Roots+1)-1:0] rs_entry, rs_dot, rs_root;
   /* verilator lint_off UNUSEDSIGNAL */  // the remainder after the last step is not needed
-  logic [63:0] rs_x[Roots+1];  // square-root remainder
+  logic [64*(Roots+1)-1:0] rs_x;  // square-root remainder
   /* verilator lint_on UNUSEDSIGNAL */
-  logic [5:0] rs_half_shift[Roots+1];
+  logic [6*(Roots+1)-1:0] rs_half_shift;
   always_ff @(posedge ap_clk) begin
     if (advance && s2_valid) begin
       logic [6:0] shift;
       shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
-      rs_entry[0] <= s2_entry;
+      rs_entry[0+:64] <= s2_entry;
       rs_zero[0] <= s2_length2 == 0;
-      rs_half_shift[0] <= 6'(shift >> 1);
-      rs_dot[0] <= s2_dot;
-      rs_x[0] <= s2_length2 << shift;
-      rs_root[0] <= 0;
+      rs_half_shift[0+:6] <= 6'(shift >> 1);
+      rs_dot[0+:64] <= s2_dot;
+      rs_x[0+:64] <= s2_length2 << shift;
+      rs_root[0+:64] <= 0;
     end
   end
 
@@ -164,16 +166,16 @@ module shader (
     localparam logic [63:0] Bit = 64'd1 << (62 - 2 * i);
     always_ff @(posedge ap_clk) begin
       if (advance && rs_valid[i]) begin
-        rs_entry[i+1] <= rs_entry[i];
+        rs_entry[64*(i+1)+:64] <= rs_entry[64*i+:64];
         rs_zero[i+1] <= rs_zero[i];
-        rs_half_shift[i+1] <= rs_half_shift[i];
-        rs_dot[i+1] <= rs_dot[i];
-        if (rs_x[i] >= rs_root[i] + Bit) begin
-          rs_x[i+1] <= rs_x[i] - (rs_root[i] + Bit);
-          rs_root[i+1] <= (rs_root[i] >> 1) + Bit;
+        rs_half_shift[6*(i+1)+:6] <= rs_half_shift[6*i+:6];
+        rs_dot[64*(i+1)+:64] <= rs_dot[64*i+:64];
+        if (rs_x[64*i+:64] >= rs_root[64*i+:64] + Bit) begin
+          rs_x[64*(i+1)+:64] <= rs_x[64*i+:64] - (rs_root[64*i+:64] + Bit);
+          rs_root[64*(i+1)+:64] <= (rs_root[64*i+:64] >> 1) + Bit;
         end else begin
-          rs_x[i+1] <= rs_x[i];
-          rs_root[i+1] <= rs_root[i] >> 1;
+          rs_x[64*(i+1)+:64] <= rs_x[64*i+:64];
+          rs_root[64*(i+1)+:64] <= rs_root[64*i+:64] >> 1;
         end
       end
     end
@@ -185,12 +187,12 @@ module shader (
   // compares the remainder shifted down with the divisor, never the divisor shifted up, so no
   // step needs more than the operands' 64 bits.
   logic [Quotient:0] ds_valid, ds_zero, ds_s_full;
-  logic [63:0] ds_entry[Quotient+1];
+  logic [64*(Quotient+1)-1:0] ds_entry;
   /* verilator lint_off UNUSEDSIGNAL */  // the last step's remainders and divisors are not needed
-  logic [63:0] ds_n_rem[Quotient+1], ds_n_div[Quotient+1], ds_s_rem[Quotient+1];
-  logic [63:0] ds_s_div[Quotient+1];
+  logic [64*(Quotient+1)-1:0] ds_n_rem, ds_n_div, ds_s_rem;
+  logic [64*(Quotient+1)-1:0] ds_s_div;
   /* verilator lint_on UNUSEDSIGNAL */
-  logic [N+1:0] ds_n_q[Quotient+1], ds_s_q[Quotient+1];
+  logic [(N+2)*(Quotient+1)-1:0] ds_n_q, ds_s_q;
   // The shifts first, a stage of their own; then the operands.
   logic dp_valid, dp_zero;
   logic [63:0] dp_entry, dp_root;
@@ -202,27 +204,27 @@ module shader (
   always_ff @(posedge ap_clk) begin
     if (advance && rs_valid[Roots]) begin
       logic [63:0] reference;
-      reference = fade_length << rs_half_shift[Roots];
-      dp_entry <= rs_entry[Roots];
+      reference = fade_length << rs_half_shift[6*Roots+:6];
+      dp_entry <= rs_entry[64*Roots+:64];
       dp_zero <= rs_zero[Roots];
-      dp_root <= rs_root[Roots];
-      dp_dot <= rs_dot[Roots] << rs_half_shift[Roots];
+      dp_root <= rs_root[64*Roots+:64];
+      dp_dot <= rs_dot[64*Roots+:64] << rs_half_shift[6*Roots+:6];
       dp_reference <= reference;
-      dp_strength_num <= (rs_root[Roots] << N) + (reference >> 1);
+      dp_strength_num <= (rs_root[64*Roots+:64] << N) + (reference >> 1);
     end
   end
   always_ff @(posedge ap_clk) begin
     if (advance && dp_valid) begin
       logic [63:0] denominator;
       denominator = dp_root << LightFrac;
-      ds_entry[0] <= dp_entry;
+      ds_entry[0+:64] <= dp_entry;
       ds_zero[0] <= dp_zero;
-      ds_n_rem[0] <= dp_dot * NMax + (denominator >> 1);
-      ds_n_div[0] <= denominator;
-      ds_n_q[0] <= '0;
-      ds_s_rem[0] <= dp_strength_num;
-      ds_s_div[0] <= dp_reference;
-      ds_s_q[0] <= '0;
+      ds_n_rem[0+:64] <= dp_dot * NMax + (denominator >> 1);
+      ds_n_div[0+:64] <= denominator;
+      ds_n_q[0+:(N+2)] <= '0;
+      ds_s_rem[0+:64] <= dp_strength_num;
+      ds_s_div[0+:64] <= dp_reference;
+      ds_s_q[0+:(N+2)] <= '0;
       ds_s_full[0] <= (dp_strength_num >> (N + 1)) >= dp_reference;
     end
   end
@@ -234,24 +236,24 @@ module shader (
     localparam int Bit = Quotient - 1 - j;
     always_ff @(posedge ap_clk) begin
       if (advance && ds_valid[j]) begin
-        ds_entry[j+1] <= ds_entry[j];
+        ds_entry[64*(j+1)+:64] <= ds_entry[64*j+:64];
         ds_zero[j+1] <= ds_zero[j];
         ds_s_full[j+1] <= ds_s_full[j];
-        ds_n_div[j+1] <= ds_n_div[j];
-        ds_s_div[j+1] <= ds_s_div[j];
-        if ((ds_n_rem[j] >> Bit) >= ds_n_div[j]) begin
-          ds_n_rem[j+1] <= ds_n_rem[j] - (ds_n_div[j] << Bit);
-          ds_n_q[j+1] <= ds_n_q[j] | ((N + 2)'(1) << Bit);
+        ds_n_div[64*(j+1)+:64] <= ds_n_div[64*j+:64];
+        ds_s_div[64*(j+1)+:64] <= ds_s_div[64*j+:64];
+        if ((ds_n_rem[64*j+:64] >> Bit) >= ds_n_div[64*j+:64]) begin
+          ds_n_rem[64*(j+1)+:64] <= ds_n_rem[64*j+:64] - (ds_n_div[64*j+:64] << Bit);
+          ds_n_q[(N+2)*(j+1)+:(N+2)] <= ds_n_q[(N+2)*j+:(N+2)] | ((N + 2)'(1) << Bit);
         end else begin
-          ds_n_rem[j+1] <= ds_n_rem[j];
-          ds_n_q[j+1] <= ds_n_q[j];
+          ds_n_rem[64*(j+1)+:64] <= ds_n_rem[64*j+:64];
+          ds_n_q[(N+2)*(j+1)+:(N+2)] <= ds_n_q[(N+2)*j+:(N+2)];
         end
-        if (!ds_s_full[j] && (ds_s_rem[j] >> Bit) >= ds_s_div[j]) begin
-          ds_s_rem[j+1] <= ds_s_rem[j] - (ds_s_div[j] << Bit);
-          ds_s_q[j+1] <= ds_s_q[j] | ((N + 2)'(1) << Bit);
+        if (!ds_s_full[j] && (ds_s_rem[64*j+:64] >> Bit) >= ds_s_div[64*j+:64]) begin
+          ds_s_rem[64*(j+1)+:64] <= ds_s_rem[64*j+:64] - (ds_s_div[64*j+:64] << Bit);
+          ds_s_q[(N+2)*(j+1)+:(N+2)] <= ds_s_q[(N+2)*j+:(N+2)] | ((N + 2)'(1) << Bit);
         end else begin
-          ds_s_rem[j+1] <= ds_s_rem[j];
-          ds_s_q[j+1] <= ds_s_q[j];
+          ds_s_rem[64*(j+1)+:64] <= ds_s_rem[64*j+:64];
+          ds_s_q[(N+2)*(j+1)+:(N+2)] <= ds_s_q[(N+2)*j+:(N+2)];
         end
       end
     end
@@ -260,11 +262,11 @@ module shader (
   // ---------------------------------------------------------------- facing, table reads
   logic [N:0] ndotl, strength;
   always_comb begin
-    logic [63:0] n;
-    n = 64'(ds_n_q[Quotient]);
+    logic [63:0] n, s;
+    n = 64'(ds_n_q[(N+2)*Quotient+:(N+2)]);
+    s = 64'(ds_s_q[(N+2)*Quotient+:(N+2)]);
     ndotl = ds_zero[Quotient] ? '0 : (n > NMax ? NMax[N:0] : n[N:0]);
-    strength = ds_zero[Quotient] ? '0 : (ds_s_full[Quotient] || 64'(ds_s_q[Quotient]) > NOne
-                                        ? NOne[N:0] : ds_s_q[Quotient][N:0]);
+    strength = ds_zero[Quotient] ? '0 : (ds_s_full[Quotient] || s > NOne ? NOne[N:0] : s[N:0]);
   end
   logic t_valid;
   logic [63:0] t_entry;
@@ -288,7 +290,7 @@ module shader (
   end
   always_ff @(posedge ap_clk) begin
     if (advance && ds_valid[Quotient]) begin
-      t_entry <= ds_entry[Quotient];
+      t_entry <= ds_entry[64*Quotient+:64];
       t_strength <= strength;
       t_shade <= reflect_shade[facing];
       t_highlight <= reflect_highlight[ndotl[N-1:0]];
