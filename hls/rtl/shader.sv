@@ -135,8 +135,8 @@ module shader (
   end
   // The pipelines below keep one flat vector per field, bits [W*i +: W] the value after step i.
   // Flat, not arrays: Yosys 0.23 reads no packed 2-D arrays, and in an unpacked array the
-  // simulator stages every element a clock writes through a delayed-assignment flag (the
-  // shader's Verilator bench ran at 1.19 M cycles/s with arrays, 1.83 with these).
+  // simulator stages every element a clock writes through a delayed-assignment flag, which
+  // cost the shader's Verilator model a third of its speed.
   logic [Roots:0] rs_valid, rs_zero;
   logic [64*(Roots+1)-1:0] rs_entry, rs_dot, rs_root;
   /* verilator lint_off UNUSEDSIGNAL */  // the remainder after the last step is not needed

@@ -38,7 +38,8 @@ class ArrayPins {
   // The slice path: P voxels a beat, voxel p in bits 16 p.
   virtual void slice(bool valid, const Words& data) = 0;
   virtual bool slice_ready() const = 0;
-  // The buffer banks' host port (the array idle): PE p's address in bits p * address width.
+  // The buffer banks' host port (the array idle): PE p's address in bits p * address width; its
+  // word comes out rtl::kBufferReadClocks clocks later.
   virtual void buffer(bool select, const Words& address) = 0;
   // Writes PE p's word (bits p * word width of `data`) where bit p of `pes` is set.
   virtual void buffer_write(std::uint32_t pes, const Words& data) = 0;
