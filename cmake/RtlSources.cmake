@@ -6,6 +6,7 @@ set(ERP_RTL_DIR ${PROJECT_SOURCE_DIR}/hls/rtl)
 set(ERP_SUBMODULES_sampler ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv)
 set(ERP_SUBMODULES_merge_unit ${ERP_RTL_DIR}/resampler.sv)
 set(ERP_SUBMODULES_split_unit "")
+set(ERP_SUBMODULES_shader ${ERP_RTL_DIR}/delay_line.sv)
 set(ERP_SUBMODULES_sample_gate ${ERP_RTL_DIR}/opacity_through.sv)
 set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge_unit.sv
                                 ${ERP_RTL_DIR}/compositor.sv)
@@ -17,7 +18,7 @@ set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.s
                       ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/ray_bank.sv
                       ${ERP_RTL_DIR}/opacity_through.sv ${ERP_RTL_DIR}/resample_lane.sv ${ERP_RTL_DIR}/column_sender.sv
                       ${ERP_RTL_DIR}/arrival_slots.sv
-                      ${ERP_RTL_DIR}/shader.sv
+                      ${ERP_RTL_DIR}/delay_line.sv ${ERP_RTL_DIR}/shader.sv
                       ${ERP_RTL_DIR}/sample_gate.sv
                       ${ERP_RTL_DIR}/compositor.sv)
 set(ERP_SUBMODULES_pe_array ${ERP_SUBMODULES_pe} ${ERP_RTL_DIR}/pe.sv ${ERP_RTL_DIR}/link_port.sv

@@ -18,7 +18,8 @@ stat=$build/testbench/pe_array_p2_netlist_cells.txt
 log=$build/testbench/pe_array_p2_netlist.log
 # shellcheck source=scripts/yosys_flow.sh
 source scripts/yosys_flow.sh
-sources=$(grep -v '/shader\.sv$' build/release/testbench/pe_array_sources.txt | tr '\n' ' ')
+sources=$(grep -vE '/(shader|delay_line)\.sv$' build/release/testbench/pe_array_sources.txt |
+  tr '\n' ' ')
 echo "synthesising pe_array (P = 2, the shader as RTL) ..." >&2
 synth_memories_flow pe_array "-set P 2 -set MAX_COLUMNS 64 -set MAX_ROWS 64 -set MAX_RAYS 16384" \
   "$sources" "read_verilog -sv -lib $PWD/hls/rtl/shader.sv" "$netlist" "$stat" "$log"

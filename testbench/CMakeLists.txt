@@ -121,8 +121,8 @@ endforeach()
 # so not at configure time), runs the array's bench again, its shader as RTL beside it.
 set(ERP_ARRAY_NETLIST "" CACHE FILEPATH "Yosys netlist of pe_array at P = 2, shader a blackbox")
 if(ERP_ARRAY_NETLIST)
-  erp_rtl_bench(pe_array p2_netlist pe_array_netlist
-                "${ERP_FORMATS_SV};${ERP_RTL_DIR}/shader.sv;${ERP_ARRAY_NETLIST}"
+  erp_rtl_sources(shader shader_rtl)
+  erp_rtl_bench(pe_array p2_netlist pe_array_netlist "${shader_rtl};${ERP_ARRAY_NETLIST}"
                 "${ERP_NETLIST_VERILATOR_ARGS}")
   target_compile_definitions(pe_array_p2_netlist_tb PRIVATE ARRAY_P=2 ARRAY_MAX_SIDE=64
                                                             ARRAY_MAX_RAYS=16384)

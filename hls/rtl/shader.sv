@@ -3,7 +3,9 @@
 // a 32-step square root, then two restoring divisions: |N.L| and the shading strength), the
 // reflectance table gives shade and highlight, and the colour leaves premultiplied in
 // ACCUM_BITS. Fully pipelined, one sample per clock, the whole pipeline holding while the
-// output waits. Tables load through a simple write port; scalars are plain ports.
+// output waits. Tables load through a simple write port, between frames: the RGBA table is
+// read beside the reflectance table at the end, so the sample's VOXEL_BITS wait out the
+// normalisation rather than its 64-bit entry. Scalars are plain ports.
 // requests_TDATA: sample (bits 15:0), gradient x, y, z (32 bits each, signed) above it.
 // colours_TDATA: r, g, b, a, ACCUM_BITS each.
 module shader (
@@ -60,7 +62,7 @@ module shader (
     end
   end
 
-  // ---------------------------------------------------------------- stage 1: scale, read entry
+  // ---------------------------------------------------------------- stage 1: scale
   function automatic logic signed [63:0] scale(input logic signed [31:0] g,
                                                input logic signed [31:0] k);
     logic signed [63:0] p;
@@ -68,7 +70,7 @@ module shader (
     scale = p >>> AnisoFrac;
   endfunction
   logic s1_valid;
-  logic [63:0] s1_entry;
+  logic [VB-1:0] s1_sample;
   logic signed [63:0] s1_g[3];
   // Every valid bit of the pipeline is reset; the data beside it need not be. A stage's data
   // registers load only with a valid beat, so an idle stage holds still (less switching, and a
@@ -82,7 +84,7 @@ module shader (
   end
   always_ff @(posedge ap_clk) begin
     if (advance && requests_TVALID) begin
-      s1_entry <= rgba_table[requests_TDATA[VB-1:0]];
+      s1_sample <= requests_TDATA[VB-1:0];
       s1_g[0] <= scale(requests_TDATA[47:16], anisotropy_x);
       s1_g[1] <= scale(requests_TDATA[79:48], anisotropy_y);
       s1_g[2] <= scale(requests_TDATA[111:80], anisotropy_z);
@@ -92,7 +94,7 @@ module shader (
   // ---------------------------------------------------------------- stage 2: the products
   // (a stage of their own: multiplies and the sums behind them do not fit one clock)
   logic p2_valid;
-  logic [63:0] p2_entry;
+  logic [VB-1:0] p2_sample;
   logic signed [63:0] p2_square[3], p2_lit[3];
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) p2_valid <= 1'b0;
@@ -100,7 +102,7 @@ module shader (
   end
   always_ff @(posedge ap_clk) begin
     if (advance && s1_valid) begin
-      p2_entry <= s1_entry;
+      p2_sample <= s1_sample;
       p2_square[0] <= s1_g[0] * s1_g[0];
       p2_square[1] <= s1_g[1] * s1_g[1];
       p2_square[2] <= s1_g[2] * s1_g[2];
@@ -112,7 +114,8 @@ module shader (
 
   // ---------------------------------------------------------------- stage 3: length^2 and N.L
   logic s2_valid;
-  logic [63:0] s2_entry, s2_length2, s2_dot;
+  logic [VB-1:0] s2_sample;
+  logic [63:0] s2_length2, s2_dot;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) s2_valid <= 1'b0;
     else if (advance) s2_valid <= p2_valid;
@@ -120,7 +123,7 @@ module shader (
   always_ff @(posedge ap_clk) begin
     if (advance && p2_valid) begin
       logic signed [63:0] dot;
-      s2_entry <= p2_entry;
+      s2_sample <= p2_sample;
       s2_length2 <= 64'(p2_square[0]) + 64'(p2_square[1]) + 64'(p2_square[2]);
       dot = p2_lit[0] + p2_lit[1] + p2_lit[2];
       s2_dot <= dot < 0 ? 64'(-dot) : 64'(dot);
@@ -128,33 +131,55 @@ module shader (
   end
 
   // ---------------------------------------------------------------- stage 4: even normalising shift
+  // The highest set bit of length^2 (0 for 0), a halving search: six levels of logic, where a
+  // scan of the 64 bits would chain 64 (and cost a simulator 64 tests a clock).
   logic [6:0] top;
   always_comb begin
+    logic [63:0] v;
+    v = s2_length2;
     top = 0;
-    for (int i = 0; i < 64; i++) if (s2_length2[i]) top = 7'(i);
-  end
-  // The pipelines below keep one flat vector per field, bits [W*i +: W] the value after step i.
-  // Flat, not arrays: Yosys 0.23 reads no packed 2-D arrays, and in an unpacked array the
-  // simulator stages every element a clock writes through a delayed-assignment flag, which
-  // cost the shader's Verilator model a third of its speed.
-  logic [Roots:0] rs_valid, rs_zero;
-  logic [64*(Roots+1)-1:0] rs_entry, rs_dot, rs_root;
-  /* verilator lint_off UNUSEDSIGNAL */  // the remainder after the last step is not needed
-  logic [64*(Roots+1)-1:0] rs_x;  // square-root remainder
-  /* verilator lint_on UNUSEDSIGNAL */
-  logic [6*(Roots+1)-1:0] rs_half_shift;
-  always_ff @(posedge ap_clk) begin
-    if (advance && s2_valid) begin
-      logic [6:0] shift;
-      shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
-      rs_entry[0+:64] <= s2_entry;
-      rs_zero[0] <= s2_length2 == 0;
-      rs_half_shift[0+:6] <= 6'(shift >> 1);
-      rs_dot[0+:64] <= s2_dot;
-      rs_x[0+:64] <= s2_length2 << shift;
-      rs_root[0+:64] <= 0;
+    for (int level = 5; level >= 0; level--) begin
+      if ((v >> (1 << level)) != 0) begin
+        top[level] = 1'b1;
+        v = v >> (1 << level);
+      end
     end
   end
+  // Each step's registers are its own, in the step's generate block (g_root[i], g_divide[j]),
+  // each step reading the block before: not fields of a vector or an array, which Yosys 0.23
+  // reads as packed 2-D only in part and a simulator updates element by element.
+  logic [Roots:0] rs_valid;
+  logic [6:0] s2_shift;
+  assign s2_shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
+  // What the steps only carry waits in delay lines: the dot product and the half shift until
+  // after the square root, the sample and whether the gradient is zero until after the
+  // divisions (the square root's steps, the shift stage, the divisions' first stage and steps).
+  logic [63:0] rs_dot_out;
+  logic [5:0] rs_half_shift_out;
+  delay_line #(
+      .WIDTH  (70),
+      .LATENCY(Roots)
+  ) root_side (
+      .ap_clk  (ap_clk),
+      .ap_rst_n(ap_rst_n),
+      .advance (advance),
+      .write   (s2_valid),
+      .in      ({6'(s2_shift >> 1), s2_dot}),
+      .out     ({rs_half_shift_out, rs_dot_out})
+  );
+  logic [VB-1:0] ds_sample_out;
+  logic ds_zero_out;
+  delay_line #(
+      .WIDTH  (VB + 1),
+      .LATENCY(Roots + 2 + Quotient)
+  ) sample_side (
+      .ap_clk  (ap_clk),
+      .ap_rst_n(ap_rst_n),
+      .advance (advance),
+      .write   (s2_valid),
+      .in      ({s2_length2 == 0, s2_sample}),
+      .out     ({ds_zero_out, ds_sample_out})
+  );
 
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) rs_valid <= '0;
@@ -162,20 +187,30 @@ module shader (
   end
 
   // ---------------------------------------------------------------- 32 square-root steps
-  for (genvar i = 0; i < Roots; i++) begin : g_root
-    localparam logic [63:0] Bit = 64'd1 << (62 - 2 * i);
-    always_ff @(posedge ap_clk) begin
-      if (advance && rs_valid[i]) begin
-        rs_entry[64*(i+1)+:64] <= rs_entry[64*i+:64];
-        rs_zero[i+1] <= rs_zero[i];
-        rs_half_shift[6*(i+1)+:6] <= rs_half_shift[6*i+:6];
-        rs_dot[64*(i+1)+:64] <= rs_dot[64*i+:64];
-        if (rs_x[64*i+:64] >= rs_root[64*i+:64] + Bit) begin
-          rs_x[64*(i+1)+:64] <= rs_x[64*i+:64] - (rs_root[64*i+:64] + Bit);
-          rs_root[64*(i+1)+:64] <= (rs_root[64*i+:64] >> 1) + Bit;
-        end else begin
-          rs_x[64*(i+1)+:64] <= rs_x[64*i+:64];
-          rs_root[64*(i+1)+:64] <= rs_root[64*i+:64] >> 1;
+  // g_root[0] holds the shifted length^2; g_root[i] the remainder and root after step i.
+  for (genvar i = 0; i <= Roots; i++) begin : g_root
+    /* verilator lint_off UNUSEDSIGNAL */  // the remainder after the last step is not needed
+    logic [63:0] x;  // remainder
+    /* verilator lint_on UNUSEDSIGNAL */
+    logic [63:0] root;
+    if (i == 0) begin : g_load
+      always_ff @(posedge ap_clk) begin
+        if (advance && s2_valid) begin
+          x <= s2_length2 << s2_shift;
+          root <= 0;
+        end
+      end
+    end else begin : g_step
+      localparam logic [63:0] Bit = 64'd1 << (62 - 2 * (i - 1));
+      always_ff @(posedge ap_clk) begin
+        if (advance && rs_valid[i-1]) begin
+          if (g_root[i-1].x >= g_root[i-1].root + Bit) begin
+            x <= g_root[i-1].x - (g_root[i-1].root + Bit);
+            root <= (g_root[i-1].root >> 1) + Bit;
+          end else begin
+            x <= g_root[i-1].x;
+            root <= g_root[i-1].root >> 1;
+          end
         end
       end
     end
@@ -186,16 +221,10 @@ module shader (
   // 64 bits, the golden model's arithmetic: its operands are formed modulo 2^64 as here. A step
   // compares the remainder shifted down with the divisor, never the divisor shifted up, so no
   // step needs more than the operands' 64 bits.
-  logic [Quotient:0] ds_valid, ds_zero, ds_s_full;
-  logic [64*(Quotient+1)-1:0] ds_entry;
-  /* verilator lint_off UNUSEDSIGNAL */  // the last step's remainders and divisors are not needed
-  logic [64*(Quotient+1)-1:0] ds_n_rem, ds_n_div, ds_s_rem;
-  logic [64*(Quotient+1)-1:0] ds_s_div;
-  /* verilator lint_on UNUSEDSIGNAL */
-  logic [(N+2)*(Quotient+1)-1:0] ds_n_q, ds_s_q;
+  logic [Quotient:0] ds_valid;
   // The shifts first, a stage of their own; then the operands.
-  logic dp_valid, dp_zero;
-  logic [63:0] dp_entry, dp_root;
+  logic dp_valid;
+  logic [63:0] dp_root;
   logic [63:0] dp_dot, dp_reference, dp_strength_num;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) dp_valid <= 1'b0;
@@ -204,69 +233,73 @@ module shader (
   always_ff @(posedge ap_clk) begin
     if (advance && rs_valid[Roots]) begin
       logic [63:0] reference;
-      reference = fade_length << rs_half_shift[6*Roots+:6];
-      dp_entry <= rs_entry[64*Roots+:64];
-      dp_zero <= rs_zero[Roots];
-      dp_root <= rs_root[64*Roots+:64];
-      dp_dot <= rs_dot[64*Roots+:64] << rs_half_shift[6*Roots+:6];
+      reference = fade_length << rs_half_shift_out;
+      dp_root <= g_root[Roots].root;
+      dp_dot <= rs_dot_out << rs_half_shift_out;
       dp_reference <= reference;
-      dp_strength_num <= (rs_root[64*Roots+:64] << N) + (reference >> 1);
-    end
-  end
-  always_ff @(posedge ap_clk) begin
-    if (advance && dp_valid) begin
-      logic [63:0] denominator;
-      denominator = dp_root << LightFrac;
-      ds_entry[0+:64] <= dp_entry;
-      ds_zero[0] <= dp_zero;
-      ds_n_rem[0+:64] <= dp_dot * NMax + (denominator >> 1);
-      ds_n_div[0+:64] <= denominator;
-      ds_n_q[0+:(N+2)] <= '0;
-      ds_s_rem[0+:64] <= dp_strength_num;
-      ds_s_div[0+:64] <= dp_reference;
-      ds_s_q[0+:(N+2)] <= '0;
-      ds_s_full[0] <= (dp_strength_num >> (N + 1)) >= dp_reference;
+      dp_strength_num <= (g_root[Roots].root << N) + (reference >> 1);
     end
   end
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) ds_valid <= '0;
     else if (advance) ds_valid <= {ds_valid[Quotient-1:0], dp_valid};
   end
-  for (genvar j = 0; j < Quotient; j++) begin : g_divide
-    localparam int Bit = Quotient - 1 - j;
-    always_ff @(posedge ap_clk) begin
-      if (advance && ds_valid[j]) begin
-        ds_entry[64*(j+1)+:64] <= ds_entry[64*j+:64];
-        ds_zero[j+1] <= ds_zero[j];
-        ds_s_full[j+1] <= ds_s_full[j];
-        ds_n_div[64*(j+1)+:64] <= ds_n_div[64*j+:64];
-        ds_s_div[64*(j+1)+:64] <= ds_s_div[64*j+:64];
-        if ((ds_n_rem[64*j+:64] >> Bit) >= ds_n_div[64*j+:64]) begin
-          ds_n_rem[64*(j+1)+:64] <= ds_n_rem[64*j+:64] - (ds_n_div[64*j+:64] << Bit);
-          ds_n_q[(N+2)*(j+1)+:(N+2)] <= ds_n_q[(N+2)*j+:(N+2)] | ((N + 2)'(1) << Bit);
-        end else begin
-          ds_n_rem[64*(j+1)+:64] <= ds_n_rem[64*j+:64];
-          ds_n_q[(N+2)*(j+1)+:(N+2)] <= ds_n_q[(N+2)*j+:(N+2)];
+  // g_divide[0] holds the operands; g_divide[j] the remainders and quotients after step j.
+  for (genvar j = 0; j <= Quotient; j++) begin : g_divide
+    /* verilator lint_off UNUSEDSIGNAL */  // the last step's remainders and divisors are not needed
+    logic [63:0] n_rem, n_div, s_rem, s_div;
+    /* verilator lint_on UNUSEDSIGNAL */
+    logic [N+1:0] n_q, s_q;
+    logic s_full;
+    if (j == 0) begin : g_load
+      always_ff @(posedge ap_clk) begin
+        if (advance && dp_valid) begin
+          logic [63:0] denominator;
+          denominator = dp_root << LightFrac;
+          n_rem <= dp_dot * NMax + (denominator >> 1);
+          n_div <= denominator;
+          n_q <= '0;
+          s_rem <= dp_strength_num;
+          s_div <= dp_reference;
+          s_q <= '0;
+          s_full <= (dp_strength_num >> (N + 1)) >= dp_reference;
         end
-        if (!ds_s_full[j] && (ds_s_rem[64*j+:64] >> Bit) >= ds_s_div[64*j+:64]) begin
-          ds_s_rem[64*(j+1)+:64] <= ds_s_rem[64*j+:64] - (ds_s_div[64*j+:64] << Bit);
-          ds_s_q[(N+2)*(j+1)+:(N+2)] <= ds_s_q[(N+2)*j+:(N+2)] | ((N + 2)'(1) << Bit);
-        end else begin
-          ds_s_rem[64*(j+1)+:64] <= ds_s_rem[64*j+:64];
-          ds_s_q[(N+2)*(j+1)+:(N+2)] <= ds_s_q[(N+2)*j+:(N+2)];
+      end
+    end else begin : g_step
+      localparam int Bit = Quotient - j;
+      always_ff @(posedge ap_clk) begin
+        if (advance && ds_valid[j-1]) begin
+          s_full <= g_divide[j-1].s_full;
+          n_div <= g_divide[j-1].n_div;
+          s_div <= g_divide[j-1].s_div;
+          if ((g_divide[j-1].n_rem >> Bit) >= g_divide[j-1].n_div) begin
+            n_rem <= g_divide[j-1].n_rem - (g_divide[j-1].n_div << Bit);
+            n_q <= g_divide[j-1].n_q | ((N + 2)'(1) << Bit);
+          end else begin
+            n_rem <= g_divide[j-1].n_rem;
+            n_q <= g_divide[j-1].n_q;
+          end
+          if (!g_divide[j-1].s_full && (g_divide[j-1].s_rem >> Bit) >= g_divide[j-1].s_div) begin
+            s_rem <= g_divide[j-1].s_rem - (g_divide[j-1].s_div << Bit);
+            s_q <= g_divide[j-1].s_q | ((N + 2)'(1) << Bit);
+          end else begin
+            s_rem <= g_divide[j-1].s_rem;
+            s_q <= g_divide[j-1].s_q;
+          end
         end
       end
     end
   end
 
+
   // ---------------------------------------------------------------- facing, table reads
   logic [N:0] ndotl, strength;
   always_comb begin
     logic [63:0] n, s;
-    n = 64'(ds_n_q[(N+2)*Quotient+:(N+2)]);
-    s = 64'(ds_s_q[(N+2)*Quotient+:(N+2)]);
-    ndotl = ds_zero[Quotient] ? '0 : (n > NMax ? NMax[N:0] : n[N:0]);
-    strength = ds_zero[Quotient] ? '0 : (ds_s_full[Quotient] || s > NOne ? NOne[N:0] : s[N:0]);
+    n = 64'(g_divide[Quotient].n_q);
+    s = 64'(g_divide[Quotient].s_q);
+    ndotl = ds_zero_out ? '0 : (n > NMax ? NMax[N:0] : n[N:0]);
+    strength = ds_zero_out ? '0 : (g_divide[Quotient].s_full || s > NOne ? NOne[N:0] : s[N:0]);
   end
   logic t_valid;
   logic [63:0] t_entry;
@@ -290,7 +323,7 @@ module shader (
   end
   always_ff @(posedge ap_clk) begin
     if (advance && ds_valid[Quotient]) begin
-      t_entry <= ds_entry[64*Quotient+:64];
+      t_entry <= rgba_table[ds_sample_out];
       t_strength <= strength;
       t_shade <= reflect_shade[facing];
       t_highlight <= reflect_highlight[ndotl[N-1:0]];
