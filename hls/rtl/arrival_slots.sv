@@ -21,7 +21,7 @@ module arrival_slots #(
     output logic [Word-1:0]    write_data
 );
   logic [RA+Word-1:0] slot[SLOTS];
-  logic held[SLOTS];
+  logic [SLOTS-1:0] held;  // packed: a simulator updates it as one word, not slot by slot
   function automatic logic [2:0] memory_of(input logic [RA-1:0] a);
     memory_of = (a[SA+2] ? 3'd3 : 3'd0) + 3'(a[SA+:2]);
   endfunction
@@ -50,7 +50,7 @@ module arrival_slots #(
   always_ff @(posedge ap_clk) begin
     if (in_valid && in_ready) slot[empty] <= in_data;
     if (!ap_rst_n) begin
-      for (int s = 0; s < SLOTS; s++) held[s] <= 1'b0;
+      held <= '0;
     end else begin
       for (int s = 0; s < SLOTS; s++) begin
         if (write && pick == $clog2(SLOTS)'(s)) held[s] <= 1'b0;
