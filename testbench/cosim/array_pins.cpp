@@ -1,5 +1,6 @@
 #include "testbench/cosim/array_pins.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -18,6 +19,16 @@ namespace {
 constexpr int kAddressBits =
     rtl::bank_memory_bits(kArrayMaxRays, kArrayMaxWindow) + 4;  // pe_array.sv's RA
 constexpr int kWordBits = 5 * hw::kDefaultFormats.accum_bits;
+
+// PE p's 32-bit count in a packed port.
+template <typename T>
+std::uint32_t count_of(const T& counts, int p) {
+  if constexpr (std::is_integral_v<T>) {
+    return static_cast<std::uint32_t>(std::uint64_t{counts} >> (32 * p));
+  } else {
+    return static_cast<std::uint32_t>(counts.get_word(p));
+  }
+}
 
 template <int P, typename Model>
 class PinsOf final : public ArrayPins {
@@ -91,7 +102,12 @@ class PinsOf final : public ArrayPins {
     buffer_wdata.write(PortValue<Data>::from(data));
   }
   Words buffer_data() const override { return PortValue<Data>::to(buffer_rdata.read()); }
-  Words slices_done() const override { return PortValue<Counts>::to(slices_done_.read()); }
+  std::uint32_t least_slices_done() const override {
+    const Counts& counts = slices_done_.read();
+    std::uint32_t least = 0xffffffffu;
+    for (int p = 0; p < P; ++p) least = std::min(least, count_of(counts, p));
+    return least;
+  }
   Words link_words() const override { return PortValue<Words64>::to(link_words_.read()); }
   Words far_migrations() const override { return PortValue<Counts>::to(far_migrations_.read()); }
   void link_fault(bool armed) override { link_fault_.write(armed); }

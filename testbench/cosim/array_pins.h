@@ -44,7 +44,8 @@ class ArrayPins {
   // Writes PE p's word (bits p * word width of `data`) where bit p of `pes` is set.
   virtual void buffer_write(std::uint32_t pes, const Words& data) = 0;
   virtual Words buffer_data() const = 0;
-  virtual Words slices_done() const = 0;
+  // The fewest slices any PE has composited (read every clock: no allocation).
+  virtual std::uint32_t least_slices_done() const = 0;
   virtual Words link_words() const = 0;
   virtual Words far_migrations() const = 0;
   // Verification: arms the forced link word (pe_array.sv); whether it has been taken.

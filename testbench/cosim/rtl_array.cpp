@@ -75,7 +75,6 @@ struct InjectedFault {
 
 struct ArrayCounters {
   long long cycles = 0, clocked = 0, link_words = 0, far_migrations = 0;
-  double seconds = 0;
   bool done = false;
   std::vector<long long> slice_end_cycles;  // per slice, when every PE had composited it
 };
@@ -114,15 +113,12 @@ class RtlArray : public sc_core::sc_module {
   // `at_low` runs with the clock low, where it sees the handshakes the edge will register.
   template <typename AtLow>
   void cycle(AtLow&& at_low) {
-    const auto t0 = std::chrono::steady_clock::now();
     pins_->clock(false);
     sc_core::wait(period_ / 2);
     at_low();
     pins_->clock(true);
     sc_core::wait(period_ / 2);
     ++counters_.clocked;
-    counters_.seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   void cycle() {
     cycle([] {});
@@ -161,15 +157,6 @@ class RtlArray : public sc_core::sc_module {
       }
     }
     pins_->region_write(false, 0, 0, 0);
-  }
-
-  long long slowest_slices() const {
-    const Words d = pins_->slices_done();
-    long long least = d[0];
-    for (int p = 1; p < design_.pes; ++p) {
-      least = std::min<long long>(least, d[static_cast<std::size_t>(p)]);
-    }
-    return least;
   }
 
   // The slice path: the slice on it, beat by beat, and when DRAM delivered each beat.
@@ -287,7 +274,7 @@ class RtlArray : public sc_core::sc_module {
     while (true) {
       const bool moved = step(path);
       if (pins_->done()) break;
-      const long long done = slowest_slices();
+      const long long done = pins_->least_slices_done();
       while (static_cast<long long>(counters_.slice_end_cycles.size()) < done) {
         counters_.slice_end_cycles.push_back(
             static_cast<long long>((sc_core::sc_time_stamp() - frame_start_) / period_ + 0.5));
@@ -691,7 +678,10 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
     trace = sc_core::sc_create_vcd_trace_file(base.c_str());
     array.trace(trace);
   }
+  const auto simulation_start = std::chrono::steady_clock::now();
   sc_core::sc_start();
+  const double simulation_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - simulation_start).count();
   if (trace) sc_core::sc_close_vcd_trace_file(trace);
   const ArrayCounters& c = array.counters();
   if (!c.done || host_driver.baseplanes().size() != 1) {
@@ -704,7 +694,7 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
   finish_golden_frame(result.frame, setup, formats, pool);
   result.cycles = c.cycles;
   result.rtl_cycles = c.clocked;
-  result.rtl_seconds = c.seconds;
+  result.rtl_seconds = simulation_seconds;
   const double seconds = static_cast<double>(c.cycles) * design.period_ns() * 1e-9;
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -724,8 +714,8 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                 {"pes", design.pes},
                 {"pin_rate", opts.pin_rate},
                 {"cycles_clocked", c.clocked},
-                {"wall_seconds", c.seconds},
-                {"cycles_per_second", c.seconds > 0 ? c.clocked / c.seconds : 0.0}};
+                {"wall_seconds", simulation_seconds},
+                {"cycles_per_second", c.clocked / std::max(simulation_seconds, 1e-9)}};
   rep["content_hash"] = host::content_hash_json(result.frame);
   if (opts.fault != ArrayCosimOptions::Fault::kNone) {
     const InjectedFault& f = array.fault();

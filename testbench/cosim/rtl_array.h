@@ -33,7 +33,7 @@ struct ArrayCosimResult {
   host::GoldenFrame frame;   // image, baseplane words and hashes, as the golden model's
   long long cycles = 0;      // ap_start to the baseplane in DRAM
   long long rtl_cycles = 0;  // clocked in all, with the register writes and the readout
-  double rtl_seconds = 0;    // wall time clocking the model
+  double rtl_seconds = 0;    // wall time of the co-simulation: model, adapter, DRAM and host
   nlohmann::json report;
 };
 
