@@ -156,7 +156,8 @@ module resample_lane #(
       for (int k = 0; k < 3; k++) begin
         logic [2:0] m;
         m = (got_odd ^ r[0] ? 3'd3 : 3'd0) + 3'(got_mod[k]);
-        got[r][k] = got_row_valid[r] && got_tap_valid[k] ? read_data[32'(m)*B+:B] : '0;
+        got[r][k] = got_valid && got_row_valid[r] && got_tap_valid[k] ? read_data[32'(m)*B+:B] :
+            '0;
       end
     end
   end
@@ -190,7 +191,7 @@ module resample_lane #(
   logic [F-1:0] split_through[4];
   logic [F+1:0] split_sum;
   always_ff @(posedge ap_clk) begin
-    for (int t = 0; t < 4; t++) split_through[t] <= through[t];
+    if (got_valid && splitting) for (int t = 0; t < 4; t++) split_through[t] <= through[t];
   end
   always_comb begin
     split_sum = 2;

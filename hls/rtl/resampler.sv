@@ -21,17 +21,18 @@ module resampler (
   assign windows_TREADY = advance;
 
   // Stage 1: weighted sums (a weight of 2 or 4 is a shift). The registers load only with a
-  // valid window, so an idle filter holds still.
+  // valid window, so an idle filter holds still; the sums are held at zero without one
+  // (operand isolation: the adders stop toggling, and a simulator skips them).
   logic [F+3:0] total[4];
   always_comb begin
     for (int c = 0; c < 4; c++) begin
       total[c] = '0;
-      for (int t = 0; t < 9; t++) begin
-        logic [F+3:0] v;
-        v = {4'b0000, windows_TDATA[(4*t+c)*F+:F]};
-        if (t == 4) total[c] = total[c] + (v << 2);
-        else if (t == 1 || t == 3 || t == 5 || t == 7) total[c] = total[c] + (v << 1);
-        else total[c] = total[c] + v;
+      if (windows_TVALID) begin
+        for (int t = 0; t < 9; t++) begin
+          // weight 4 in the centre, 2 on the edges' middles, 1 in the corners
+          total[c] = total[c] + ((F + 4)'(windows_TDATA[(4*t+c)*F+:F]) <<
+                                 (t == 4 ? 2 : (t % 2 == 1 ? 1 : 0)));
+        end
       end
     end
   end
