@@ -2,7 +2,8 @@
 # Verilator speed of co-simulation, pipeline cycles per wall second of RTL simulation (-O3
 # models, no tracing), at 1, 2 and 4 PEs: `erp cosim --rtl all` (the kernels burst by burst,
 # for the whole pipeline and per kernel) and `erp cosim --rtl array` (the whole array as one
-# model: its frame cycles and the cycles clocked with the register writes and the readout).
+# model: its frame cycles, and the cycles clocked with the register writes and the readout over
+# the whole co-simulation's wall time).
 # Then the Yosys cell counts of one PE and of the array at P = 2 (scripts/synth_array.sh,
 # several minutes; SYNTH=0 skips them). The scene defaults to the 64^3 checker phantom;
 # SCENE="..." overrides it. A measurement: it prints, it asserts nothing.
