@@ -146,8 +146,9 @@ module shader (
     end
   end
   // Each step's registers are its own, in the step's generate block (g_root[i], g_divide[j]),
-  // each step reading the block before: not fields of a vector or an array, which Yosys 0.23
-  // reads as packed 2-D only in part and a simulator updates element by element.
+  // each step reading the block before: a simulator keeps each as a plain word, where slices of
+  // one wide vector (Yosys 0.23 reads no packed 2-D arrays) or elements of an unpacked array
+  // cost it copies and flags every clock.
   logic [Roots:0] rs_valid;
   logic [6:0] s2_shift;
   assign s2_shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
