@@ -91,7 +91,7 @@ module column_sender #(
   logic sending_now;
   assign sending_now = state == Send;
   logic [31:0] row[2];
-  logic [1:0] row_ready;
+  logic row_ready[2];
   always_comb begin
     for (int p = 0; p < 2; p++) begin
       row[p] = '0;
@@ -105,12 +105,10 @@ module column_sender #(
   end
   // Per row of the pair and part (candidate c = 3 * row + part, the memory it is read from):
   // the next listed column, its words left, and its bank address.
-  // at and left packed, candidate c in bits [PW*c +: PW]: as arrays a simulator would stage each
-  // element the state machine writes through a delayed-assignment flag.
-  logic [6*PW-1:0] at, left;
+  logic [PW-1:0] at[6], left[6];
   logic [KW+7:0] entry[6];
   logic [RA-1:0] address_of[6];
-  logic [5:0] readable;
+  logic readable[6];
   always_comb begin
     for (int c = 0; c < 6; c++) begin
       entry[c] = '0;
@@ -118,12 +116,12 @@ module column_sender #(
       readable[c] = 1'b0;
       if (sending_now) begin
         case (c % 3)
-          0: entry[c] = part0[at[PW*c+:IW]];
-          1: entry[c] = part1[at[PW*c+:IW]];
-          default: entry[c] = part2[at[PW*c+:IW]];
+          0: entry[c] = part0[at[c][IW-1:0]];
+          1: entry[c] = part1[at[c][IW-1:0]];
+          default: entry[c] = part2[at[c][IW-1:0]];
         endcase
         address_of[c] = {half, c >= 3, 2'(c % 3), base + SA'(entry[c][KW-1:0])};
-        readable[c] = row_ready[c/3] && left[PW*c+:PW] != '0 && free[c];
+        readable[c] = row_ready[c / 3] && left[c] != '0 && free[c];
       end
     end
   end
@@ -147,7 +145,7 @@ module column_sender #(
   logic [6*CW-1:0] candidates;
   logic [CW-1:0] pick_free, pick_taken[6], picked_one;
   always_comb begin
-    for (int c = 0; c < 6; c++) candidates[c*CW+:CW] = {readable[c], left[PW*c+:PW], 3'(c)};
+    for (int c = 0; c < 6; c++) candidates[c*CW+:CW] = {readable[c], left[c], 3'(c)};
     pick_free = '0;
     for (int m = 0; m < 6; m++) pick_taken[m] = '0;
     picked_one = '0;
@@ -172,14 +170,13 @@ module column_sender #(
   assign reading = read_wanted;
   // Were candidate c read now, it would be the pair's last: every other row and part is through
   // (a row past the window's last has nothing to send).
-  logic [5:0] complete_if;
-  logic pair_complete;
+  logic complete_if[6], pair_complete;
   always_comb begin
     for (int c = 0; c < 6; c++) begin
       complete_if[c] = 1'b1;
       if (sending_now) begin
         for (int o = 0; o < 6; o++) begin
-          if (row[o / 3] < rows_l && left[PW*o+:PW] != (o == c ? PW'(1) : PW'(0))) complete_if[c] = 1'b0;
+          if (row[o / 3] < rows_l && left[o] != (o == c ? PW'(1) : PW'(0))) complete_if[c] = 1'b0;
         end
       end
     end
@@ -238,8 +235,8 @@ module column_sender #(
         end else if (scan_done) begin
           state <= count[0] == 0 && count[1] == 0 && count[2] == 0 ? Sent : Send;
           for (int c = 0; c < 6; c++) begin
-            at[PW*c+:PW] <= '0;
-            left[PW*c+:PW] <= count[c%3];
+            at[c] <= '0;
+            left[c] <= count[c%3];
           end
           sending <= 0;
           pair <= pair_of(0, pairs_before, pairs_before + pairs_after, (old_y_last >> 1) + 1);
@@ -257,15 +254,15 @@ module column_sender #(
         if (reading) begin
           if (pair_complete) begin
             for (int c = 0; c < 6; c++) begin
-              at[PW*c+:PW] <= '0;
-              left[PW*c+:PW] <= count[c%3];
+              at[c] <= '0;
+              left[c] <= count[c%3];
             end
             sending <= sending + 1;
             pair <= pair_of(sending + 1, run_start_l, after_end_l, after_start_l);
             if (sending + 1 == pairs_l) state <= Sent;
           end else begin
-            at[PW*pick+:PW] <= at[PW*pick+:PW] + PW'(1);
-            left[PW*pick+:PW] <= left[PW*pick+:PW] - PW'(1);
+            at[pick] <= at[pick] + PW'(1);
+            left[pick] <= left[pick] - PW'(1);
           end
         end
         default: ;
