@@ -22,9 +22,9 @@ expected=(
   "resampler 2960 134"
   "gradient_unit 316 43"
   "sample_gate 2086 66"
-  "merge_unit 10000 969"
+  "merge_unit 9994 969"
   "split_unit 9216 592"
-  "combine_unit 17833 1175"
+  "combine_unit 17615 1175"
 )
 for row in "${expected[@]}"; do
   read -r kernel want_cells want_flops <<<"$row"
