@@ -4,11 +4,31 @@
 # for the whole pipeline and per kernel) and `erp cosim --rtl array` (the whole array as one
 # model: its frame cycles, and the cycles clocked with the register writes and the readout over
 # the whole co-simulation's wall time).
+# The array runs RUNS times (default 3) at each P and prints every run's speed and their median,
+# since a shared host's speed drifts from run to run. BASELINE=path/to/erp-sim (another build's
+# erp or erp-sim) alternates its runs with this build's and prints both medians and their ratio:
+# a change is measured against the old binary run beside it, not against another hour's figure.
 # Then the Yosys cell counts of one PE and of the array at P = 2 (scripts/synth_array.sh,
 # several minutes; SYNTH=0 skips them). The scene defaults to the 64^3 checker phantom;
 # SCENE="..." overrides it. A measurement: it prints, it asserts nothing.
 set -euo pipefail
+baseline=${BASELINE:+$(realpath -m -- "$BASELINE")}  # before the cd below
 cd "$(dirname "$0")/.."
+runs=${RUNS:-3}
+case $runs in
+  '' | *[!0-9]* | 0)
+    echo "cosim_bench.sh: RUNS must be a positive count, not '$runs'" >&2
+    exit 2
+    ;;
+esac
+binaries=(./build/release/app/erp)
+if [ -n "$baseline" ]; then
+  if [ ! -x "$baseline" ]; then
+    echo "cosim_bench.sh: BASELINE '$BASELINE' is not an executable" >&2
+    exit 2
+  fi
+  binaries=("$baseline" ./build/release/app/erp)
+fi
 [ -x build/release/app/erp ] || bash scripts/build.sh release
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -28,15 +48,28 @@ for name, s in r["stages"].items():
 PY
 done
 for pes in ${PES:-1 2 4}; do
-  # shellcheck disable=SC2086
-  ./build/release/app/erp cosim --rtl array $scene --pes "$pes" --report "$work/a.json" \
-    --out "$work/a.png" 2>/dev/null
-  python3 - "$work/a.json" "$pes" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-a = r["rtl"]
-print(f"array, {sys.argv[2]} PE(s): frame {r['frame']['cycles']:,} cycles; {a['cycles_clocked']:,} "
-      f"clocked in {a['wall_seconds']:.2f} s: {a['cycles_per_second'] / 1e6:.2f} M cycles/s")
+  for run in $(seq "$runs"); do
+    for b in "${!binaries[@]}"; do
+      # shellcheck disable=SC2086
+      "${binaries[$b]}" cosim --rtl array $scene --pes "$pes" --report "$work/a$b-$run.json" \
+        --out "$work/a.png" 2>/dev/null
+    done
+  done
+  python3 - "$work" "$pes" "$runs" "${binaries[@]}" <<'PY'
+import json, statistics, sys
+work, pes, runs, binaries = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
+medians = []
+for b, binary in enumerate(binaries):
+    reports = [json.load(open(f"{work}/a{b}-{run}.json")) for run in range(1, runs + 1)]
+    speeds = [r["rtl"]["cycles_per_second"] / 1e6 for r in reports]
+    r, a = reports[0], reports[0]["rtl"]
+    medians.append(statistics.median(speeds))
+    name = f" ({binary})" if len(binaries) > 1 else ""
+    print(f"array, {pes} PE(s){name}: frame {r['frame']['cycles']:,} cycles; "
+          f"{a['cycles_clocked']:,} clocked; M cycles/s per run "
+          f"{', '.join(f'{v:.2f}' for v in speeds)}: median {medians[-1]:.2f}")
+if len(binaries) > 1:
+    print(f"array, {pes} PE(s): this build / baseline {medians[1] / medians[0]:.3f}")
 PY
 done
 if [ "${SYNTH:-1}" != 0 ]; then
