@@ -211,7 +211,6 @@ std::map<std::string, long long> unit_parameters(const std::string& unit,
   const int window = tlm_model::window_capacity(d, side);
   if (unit == "pe") {
     return {{"P", d.pes},
-            {"ID", 0},
             {"MAX_COLUMNS", tlm_model::own_columns(d, side)},
             {"MAX_ROWS", side},
             {"MAX_RAYS", static_cast<long long>(tlm_model::bank_columns(d, window)) * window},
@@ -281,6 +280,8 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
     q.top = unit.name;
     q.sources = unit.sources;
     q.parameters = unit_parameters(name, d);
+    // The PE's ring position (pe.sv's id, strapped by pe_array) as PE 0's.
+    if (name == "pe") q.strapped = {{"id", "8'd0"}};
     q.formats = r.formats;
     q.clock_mhz = d.clock_mhz;
     results[name] = synthesise(q, r.synthesis);

@@ -111,8 +111,14 @@ std::string yosys_script(const UnitRequest& r, const std::string& package,
     for (const auto& [name, value] : r.parameters) s << " -set " << name << ' ' << value;
     s << ' ' << r.top << "\n";
   }
-  s << "hierarchy -top " << r.top << "\n"
-    << "proc\nflatten\nopt_expr\nopt_clean\nwreduce\nalumacc\nmemory -nomap\nopt -fast\n"
+  s << "hierarchy -top " << r.top << "\nproc\n";
+  if (!r.strapped.empty()) {  // on the top, whatever name chparam gave it
+    s << "select A:top\n";
+    for (const auto& [port, value] : r.strapped)
+      s << "connect -set " << port << ' ' << value << "\n";
+    s << "select -clear\n";
+  }
+  s << "flatten\nopt_expr\nopt_clean\nwreduce\nalumacc\nmemory -nomap\nopt -fast\n"
     << "techmap\nopt_clean\n"
     << "dfflibmap -liberty " << liberty << "\n"
     << "abc -script " << abc_script << " -liberty " << liberty << "\n"

@@ -29,6 +29,9 @@ struct UnitRequest {
   std::string top;
   std::vector<std::string> sources;             // submodules first, then the unit
   std::map<std::string, long long> parameters;  // chparam on the top
+  // Input ports of the top tied to a constant (a Verilog constant, e.g. 8'd0), as an instance
+  // straps them: Yosys folds them as it folds a parameter.
+  std::map<std::string, std::string> strapped;
   hw::Formats formats = hw::kDefaultFormats;
   double clock_mhz = 200;
 };

@@ -20,7 +20,7 @@ units='axis_tap|bilinear|gradient_filter|bank_memory|gradient_unit|slice_store'
 sources=$(grep -E "/($units)\.sv\$" $lists/pe_array_sources.txt | tr '\n' ' ')
 # shellcheck source=scripts/yosys_flow.sh
 source scripts/yosys_flow.sh
-params="-set P $pes -set ID $id -set MAX_COLUMNS $banks -set MAX_ROWS $banks"
+params="-set P $pes -set MAX_COLUMNS $banks -set MAX_ROWS $banks"  # id: a port of the netlist
 synth_memories_flow slice_store "$params" "$package $sources" "" "$work/slice_store_netlist.v" \
   "$work/cells.txt" "$work/yosys.log"
 start=$SECONDS

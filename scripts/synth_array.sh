@@ -10,13 +10,16 @@ build=build/release
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 sources=$(tr '\n' ' ' < $build/testbench/pe_array_sources.txt)
-synth() {  # top, parameters
-  local top=$1 params=$2
+synth() {  # top, parameters, and "PORT VALUE": an input strapped to a constant (pe's ring position)
+  local top=$1 params=$2 strap=${3:-}
   cat > "$work/$top.ys" <<YS
 read_verilog -sv $sources
 chparam $params $top
 hierarchy -top $top
 proc
+${strap:+select A:top
+connect -set $strap
+select -clear}
 flatten
 opt_expr
 opt_clean
@@ -42,7 +45,7 @@ YS
   printf '%-30s %9s cells %7s flip-flops %4s memories  (%d s)\n' "$top ($params)" "$cells" \
     "$flops" "${memories:-0}" $((SECONDS - start))
 }
-synth pe "-set P 1 -set ID 0 -set MAX_COLUMNS 256 -set MAX_ROWS 256 -set MAX_RAYS 65536"
+synth pe "-set P 1 -set MAX_COLUMNS 256 -set MAX_ROWS 256 -set MAX_RAYS 65536" "id 8'd0"
 for pes in ${PES:-2}; do
   synth pe_array "-set P $pes -set MAX_COLUMNS $(((256 + pes - 1) / pes)) -set MAX_ROWS 256 -set MAX_RAYS 65536"
 done

@@ -17,9 +17,10 @@
 // ACCUM_BITS each, r in the low bits. The bank (ray_bank.sv) holds two windows of up to
 // MAX_RAYS rays in six memories: a buffer address is the region's parity, the row's parity, the
 // column mod 3, then (row >> 1) * ceil(columns / 3) + column / 3 in SA bits.
+// The PE's place in the ring (id) is an input that pe_array straps, not a parameter: the P
+// PEs are one design, laid out once and repeated, and one model in a simulator.
 module pe #(
     parameter int P = 1,
-    parameter int ID = 0,
     parameter int MAX_COLUMNS = 256,
     parameter int MAX_ROWS = 256,
     parameter int MAX_RAYS = 65536,
@@ -32,6 +33,7 @@ module pe #(
 ) (
     input  logic                                     ap_clk,
     input  logic                                     ap_rst_n,
+    input  logic [7:0]                               id,  // strapped by pe_array
     input  logic                                     ap_start,
     output logic                                     ap_idle,
     // registers
@@ -123,13 +125,13 @@ module pe #(
   /* verilator lint_off PINCONNECTEMPTY */
   ray_issuer #(
       .P(P),
-      .ID(ID),
       .SA(SA),
       .MAX_WINDOW(MAX_WINDOW),
       .MAX_REGIONS(MAX_REGIONS)
   ) issuer (
       .ap_clk,
       .ap_rst_n,
+      .id,
       .ap_start,
       .ap_done(),
       .ap_idle(issuer_idle),
@@ -201,12 +203,12 @@ module pe #(
   logic [RA-1:0] lane_write_address;
   logic [5*F-1:0] lane_write_data;
   resample_lane #(
-      .ID(ID),
       .SA(SA),
       .MAX_WINDOW(MAX_WINDOW)
   ) lane (
       .ap_clk,
       .ap_rst_n,
+      .id,
       .ap_start(lane_start),
       .ap_done(lane_done),
       .ap_idle(lane_idle),
@@ -245,12 +247,12 @@ module pe #(
   assign rays_TREADY = bank_ready && queue_room;
   slice_store #(
       .P(P),
-      .ID(ID),
       .MAX_COLUMNS(MAX_COLUMNS),
       .MAX_ROWS(MAX_ROWS)
   ) banks (
       .ap_clk,
       .ap_rst_n,
+      .id,
       .nx,
       .ny,
       .columns,
@@ -553,8 +555,8 @@ module pe #(
   logic [Migration-1:0] pass_right_head, pass_left_head;
   logic [1:0] pass_right_count, pass_left_count;
   logic left_through, right_through;  // an input word for a PE further on
-  assign left_through = from_left_TVALID && from_left_TDATA[5*F+RA+:8] != 8'(ID);
-  assign right_through = from_right_TVALID && from_right_TDATA[5*F+RA+:8] != 8'(ID);
+  assign left_through = from_left_TVALID && from_left_TDATA[5*F+RA+:8] != id;
+  assign right_through = from_right_TVALID && from_right_TDATA[5*F+RA+:8] != id;
   logic pass_right_pop, pass_left_pop;
   assign pass_right_pop = pass_right_count != 0 && to_right_TREADY;
   assign pass_left_pop = pass_left_count != 0 && to_left_TREADY;

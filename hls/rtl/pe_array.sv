@@ -304,7 +304,6 @@ module pe_array #(
     assign link_words[64*p+:64] = left_words + right_words + gradient_words;
     pe #(
         .P(P),
-        .ID(p),
         .MAX_COLUMNS(MAX_COLUMNS),
         .MAX_ROWS(MAX_ROWS),
         .MAX_RAYS(MAX_RAYS),
@@ -313,6 +312,7 @@ module pe_array #(
     ) element (
         .ap_clk,
         .ap_rst_n,
+        .id(8'(p)),
         .ap_start,
         .ap_idle(pe_idle[p]),
         .nx(nx_q),

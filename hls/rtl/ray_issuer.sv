@@ -30,7 +30,6 @@
 // of its rays against the region after it. Regions run in the order written, 0 first.
 module ray_issuer #(
     parameter int P = 1,
-    parameter int ID = 0,
     parameter int SA = 12,  // a window's address bits in one of the bank's memories
     parameter int MAX_WINDOW = 256,  // window rays along one axis
     parameter int MAX_REGIONS = 16,
@@ -40,6 +39,7 @@ module ray_issuer #(
 ) (
     input  logic          ap_clk,
     input  logic          ap_rst_n,
+    input  logic [7:0]    id,  // the PE's place in the ring, strapped by pe_array
     input  logic          ap_start,
     output logic          ap_done,
     output logic          ap_idle,
@@ -200,7 +200,7 @@ module ray_issuer #(
     if (x_position[32] && base > $signed(nx - 2)) base = $signed(nx - 2);
     remainder = base % $signed(32'(P));
     any_owner = 8'(remainder < 0 ? remainder + $signed(32'(P)) : remainder);
-    x_owned = x_position[32] && (!x_found || x_open) && any_owner == 8'(ID);
+    x_owned = x_position[32] && (!x_found || x_open) && any_owner == id;
   end
   always_ff @(posedge ap_clk) begin
     if (x_take && x_owned) own[fill][owning[KW-1:0]] <= {x_mod, x_third, x_position[31:0]};
@@ -259,10 +259,10 @@ module ray_issuer #(
   // only check the first two places) or needs it here.
   logic sent_once, sent_twice, needed, send_column, need_column;
   logic [7:0] sent_to[2];
-  assign send_column = tapped_valid && was_owner == 8'(ID) && next_owner != 8'(ID) &&
+  assign send_column = tapped_valid && was_owner == id && next_owner != id &&
       !(tap_second && ((sent_once && sent_to[0] == next_owner) ||
                        (sent_twice && sent_to[1] == next_owner)));
-  assign need_column = tapped_valid && was_owner != 8'(ID) && next_owner == 8'(ID) &&
+  assign need_column = tapped_valid && was_owner != id && next_owner == id &&
       !(tap_second && needed);
   always_ff @(posedge ap_clk) begin
     if (scan_valid) begin
@@ -292,7 +292,7 @@ module ray_issuer #(
   logic [KW+8:0] leaving_head;
   // Rightwards when the next owner is at most half the ring away that way.
   logic [7:0] hops_right;
-  assign hops_right = 8'((32'(next_owner) + 32'(P) - 32'(ID)) % 32'(P));
+  assign hops_right = 8'((32'(next_owner) + 32'(P) - 32'(id)) % 32'(P));
   logic [2:0] leaving;
   logic leave_push;
   assign leave_push = scan_valid && send_column;
@@ -506,7 +506,8 @@ module ray_issuer #(
       end
       if (scan_valid) begin
         if (send_column) begin
-          if (next_owner != 8'((ID + 1) % P) && next_owner != 8'((ID + P - 1) % P)) begin
+          if (next_owner != 8'((32'(id) + 1) % 32'(P)) &&
+              next_owner != 8'((32'(id) + 32'(P) - 1) % 32'(P))) begin
             far_migrations <= far_migrations + 1;
           end
         end

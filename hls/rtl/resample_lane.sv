@@ -18,13 +18,13 @@
 // A buffer address: region half, row parity, column mod 3, then
 // (row >> 1) * ceil(columns / 3) + column / 3 in SA bits.
 module resample_lane #(
-    parameter int ID = 0,
     parameter int SA = 12,
     parameter int MAX_WINDOW = 256,
     localparam int KW = $clog2(MAX_WINDOW)
 ) (
     input  logic                                     ap_clk,
     input  logic                                     ap_rst_n,
+    input  logic [7:0]                               id,  // strapped by pe_array
     input  logic                                     ap_start,
     output logic                                     ap_done,
     output logic                                     ap_idle,
@@ -262,7 +262,7 @@ module resample_lane #(
         if ($signed(column) == dst_x_count) begin
           state <= Idle;
           ap_done <= 1'b1;
-        end else if (owner != 8'(ID)) begin
+        end else if (owner != id) begin
           column <= column + 1;
           column_third <= column_mod == 2 ? column_third + 1 : column_third;
           column_mod <= column_mod == 2 ? 0 : column_mod + 1;

@@ -1,5 +1,5 @@
 // The column banks of one PE, its gradient unit and its sampler. The PE holds only its own
-// voxel columns of a slice (x = lx * P + ID) and, lined up with them, the columns either side
+// voxel columns of a slice (x = lx * P + id) and, lined up with them, the columns either side
 // (x - 1 and x + 1, from its neighbours over the ring); every bank is split by row parity, so a
 // bilinear footprint reads one word of each parity per clock.
 //   own columns     3 slots: the slice being sampled, the gradient unit's slice and the one
@@ -22,16 +22,16 @@
 // samples_TDATA: the sample (bits 15:0), then the gradient x, y, z, 32 bits each.
 module slice_store #(
     parameter int P = 1,
-    parameter int ID = 0,
     parameter int MAX_COLUMNS = 256,
     parameter int MAX_ROWS = 256,
     localparam int G = erp_formats_pkg::VOXEL_BITS + 2
 ) (
     input  logic          ap_clk,
     input  logic          ap_rst_n,
+    input  logic [7:0]    id,  // the PE's place in the ring, strapped by pe_array
     input  logic [31:0]   nx,
     input  logic [31:0]   ny,
-    input  logic [31:0]   columns,     // this PE's columns of a slice: ceil((nx - ID) / P)
+    input  logic [31:0]   columns,     // this PE's columns of a slice: ceil((nx - id) / P)
     input  logic [31:0]   slices,      // slices in the frame, the volume's whole depth
     input  logic          descending,  // z falls slice after slice (back to front)
     input  logic          phong,
@@ -160,7 +160,7 @@ module slice_store #(
       .index(iy),
       .weight(wy)
   );
-  assign lx = (ix - 32'(ID)) / 32'(P);  // the column within this PE's share
+  assign lx = (ix - 32'(id)) / 32'(P);  // the column within this PE's share
   logic [AW-1:0] sample_address[2];  // per parity: the footprint's row of that parity
   always_comb begin
     for (int b = 0; b < 2; b++) sample_address[b] = address(lx, iy + 32'((iy[0] != b[0]) ? 1 : 0));
@@ -264,7 +264,7 @@ module slice_store #(
     here_y1 = own_b[n_here][!n_odd][V-1:0];
     z_before = n_before_border ? here_y : own_b[n_before][n_odd][V-1:0];
     z_after = n_after_border ? here_y : own_b[n_after][n_odd][V-1:0];
-    n_x = n_lx * 32'(P) + 32'(ID);
+    n_x = n_lx * 32'(P) + 32'(id);
     x_border = n_x == 0 || n_x == nx - 1;
     x_before = n_x == 0 ? here_y : left_b[n_plane][n_odd][V-1:0];
     x_after = n_x == nx - 1 ? here_y : right_b[n_here][n_odd][V-1:0];

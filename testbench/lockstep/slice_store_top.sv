@@ -35,7 +35,8 @@ module slice_store_top #(
   logic [6:0] handshakes[2];
   // One port list for both sides: the same inputs, each side's own outputs.
 `define SLICE_STORE_PORTS(side) \
-      .ap_clk(clk), .ap_rst_n(rst_n), .nx, .ny, .columns, .slices, .descending, .phong, \
+      .ap_clk(clk), .ap_rst_n(rst_n), .id(8'(ID)), .nx, .ny, .columns, .slices, .descending, \
+      .phong, \
       .own_TDATA(own_data), .own_TVALID(own_valid), .own_TREADY(handshakes[side][0]), \
       .left_TDATA(left_data), .left_TVALID(left_valid), .left_TREADY(handshakes[side][1]), \
       .right_TDATA(right_data), .right_TVALID(right_valid), \
@@ -48,7 +49,6 @@ module slice_store_top #(
       .samples_TVALID(handshakes[side][6]), .samples_TREADY(samples_ready)
   slice_store #(
       .P(P),
-      .ID(ID),
       .MAX_COLUMNS(MAX_COLUMNS),
       .MAX_ROWS(MAX_ROWS)
   ) rtl_store (
