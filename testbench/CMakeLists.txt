@@ -16,9 +16,31 @@ foreach(kernel ray_stepper sampler shader compositor resampler)
                              ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir/Vsc_${kernel}.dir)
 endforeach()
 # The whole array (erp cosim --rtl array), once per P; its banks as cosim/array_pins.h says.
+# Its P PEs are one module (pe.sv: the ring position is a strapped input, not a parameter). For
+# P > 1 it stays a module of its own, not inlined into the array, with every input but the clock
+# a variable of the PE (public), so Verilator cannot substitute the array's signal driving a pin
+# into the PE's logic: P = 2 runs 6 to 8% faster, P = 4 4 to 8% (README, "Co-simulation"). One
+# PE has nothing to share and stays inlined. The inputs are read from pe.sv, one port a line.
+file(STRINGS ${PROJECT_SOURCE_DIR}/hls/rtl/pe.sv pe_input_lines REGEX "^    input ")
+set(pe_config "`verilator_config\nno_inline -module \"pe\"\n")
+foreach(line IN LISTS pe_input_lines)
+  string(REGEX REPLACE "^    input +logic( +signed)?( +\\[[^]]*\\])? +([A-Za-z_][A-Za-z_0-9]*).*$"
+                       "\\3" pe_input "${line}")
+  if(NOT pe_input STREQUAL "ap_clk")
+    string(APPEND pe_config "public_flat_rd -module \"pe\" -var \"${pe_input}\"\n")
+  endif()
+endforeach()
+# Rewritten only when it changes, so a configure run does not verilate the arrays again.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/pe_array.vlt CONTENT "${pe_config}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/hls/rtl/pe.sv)
 erp_rtl_sources(pe_array array_sources)
 foreach(pes 1 2 3 4)
-  verilate(erp_cosim SYSTEMC SOURCES ${array_sources} TOP_MODULE pe_array PREFIX Vsc_pe_array_p${pes}
+  set(pe_shared ${CMAKE_CURRENT_BINARY_DIR}/pe_array.vlt)
+  if(pes EQUAL 1)
+    set(pe_shared "")
+  endif()
+  verilate(erp_cosim SYSTEMC SOURCES ${pe_shared} ${array_sources}
+           TOP_MODULE pe_array PREFIX Vsc_pe_array_p${pes}
            VERILATOR_ARGS --no-timing -O3 -Wall -GP=${pes} -GMAX_COLUMNS=128 -GMAX_ROWS=128
                           -GMAX_RAYS=65536)
   target_include_directories(erp_cosim SYSTEM PRIVATE

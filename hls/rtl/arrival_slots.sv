@@ -22,8 +22,8 @@ module arrival_slots #(
 );
   logic [RA+Word-1:0] slot[SLOTS];
   logic [SLOTS-1:0] held;  // packed: a simulator updates it as one word, not slot by slot
-  function automatic logic [2:0] memory_of(input logic [RA-1:0] a);
-    memory_of = (a[SA+2] ? 3'd3 : 3'd0) + 3'(a[SA+:2]);
+  function automatic logic [2:0] slot_memory(input logic [RA-1:0] a);
+    slot_memory = (a[SA+2] ? 3'd3 : 3'd0) + 3'(a[SA+:2]);
   endfunction
   // The first held word whose memory is free; the first empty slot.
   logic [$clog2(SLOTS)-1:0] pick, empty;
@@ -34,7 +34,7 @@ module arrival_slots #(
     has_empty = 1'b0;
     empty = '0;
     for (int s = SLOTS - 1; s >= 0; s--) begin
-      if (held[s] && free[memory_of(slot[s][Word+:RA])]) begin
+      if (held[s] && free[slot_memory(slot[s][Word+:RA])]) begin
         write = 1'b1;
         pick = $clog2(SLOTS)'(s);
       end
