@@ -30,7 +30,7 @@ struct UnitRequest {
   std::vector<std::string> sources;             // submodules first, then the unit
   std::map<std::string, long long> parameters;  // chparam on the top
   // Input ports of the top tied to a constant (a Verilog constant, e.g. 8'd0), as an instance
-  // straps them: Yosys folds them as it folds a parameter.
+  // straps them: Yosys propagates the constant into the logic, as it would a parameter's.
   std::map<std::string, std::string> strapped;
   hw::Formats formats = hw::kDefaultFormats;
   double clock_mhz = 200;
