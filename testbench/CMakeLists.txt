@@ -19,7 +19,7 @@ endforeach()
 # Its P PEs are one module (pe.sv: the ring position is a strapped input, not a parameter). For
 # P > 1 it stays a module of its own, not inlined into the array, with every input but the clock
 # a variable of the PE (public), so Verilator cannot substitute the array's signal driving a pin
-# into the PE's logic: P = 2 runs 6 to 8% faster, P = 4 4 to 8% (README, "Co-simulation"). One
+# into the PE's logic: P = 2 runs 5 to 8% faster, P = 4 4 to 8% (README, "Co-simulation"). One
 # PE has nothing to share and stays inlined. The inputs are read from pe.sv, one port a line.
 file(STRINGS ${PROJECT_SOURCE_DIR}/hls/rtl/pe.sv pe_input_lines REGEX "^    input ")
 set(pe_config "`verilator_config\nno_inline -module \"pe\"\n")
