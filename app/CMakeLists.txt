@@ -14,10 +14,6 @@ target_link_libraries(erp PRIVATE erp_app_common erp_warnings)
 add_executable(erp-sim sim_main.cpp cosim_command.cpp estimate_command.cpp estimate_page.cpp
                        precision_command.cpp sim_command.cpp)
 target_link_libraries(erp-sim PRIVATE erp_app_common erp_tlm erp_estimate erp_warnings)
-# erp estimate reads its SDC from the source tree; osu018 (Debian qflow-tech-osu018) is its
-# default library.
-target_compile_definitions(erp-sim PRIVATE ERP_CONSTRAINTS_DIR="${PROJECT_SOURCE_DIR}/constraints"
-                           ERP_DEFAULT_LIBERTY="/usr/share/qflow/tech/osu018/osu018_stdcells.lib")
 if(ERP_BUILD_RTL)
   target_link_libraries(erp-sim PRIVATE erp_cosim)
   target_compile_definitions(erp-sim PRIVATE ERP_HAVE_RTL=1)

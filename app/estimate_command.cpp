@@ -134,19 +134,16 @@ estimate::EstimateRequest base_request(const EstimateArgs& a) {
       }
     }
   }
-  r.synthesis.liberty = a.liberty.empty() ? ERP_DEFAULT_LIBERTY : a.liberty;
+  r.synthesis = estimate::default_setup();
+  if (!a.liberty.empty()) r.synthesis.liberty = a.liberty;
   if (!r.units.empty() && !std::ifstream(r.synthesis.liberty)) {
     throw InputError("--liberty '" + r.synthesis.liberty + "' cannot be read");
   }
-  r.synthesis.sram_timing =
-      a.sram_timing.empty() ? ERP_CONSTRAINTS_DIR "/sram_timing.lib" : a.sram_timing;
+  if (!a.sram_timing.empty()) r.synthesis.sram_timing = a.sram_timing;
   if (!r.units.empty() && !std::ifstream(r.synthesis.sram_timing)) {
     throw InputError("--sram-timing '" + r.synthesis.sram_timing + "' cannot be read");
   }
-  r.synthesis.sdc = ERP_CONSTRAINTS_DIR "/estimate.sdc";
-  r.synthesis.abc_script = ERP_CONSTRAINTS_DIR "/yosys/abc_map.abc";
-  r.synthesis.sram_map = ERP_CONSTRAINTS_DIR "/yosys/sram_timing_map.v";
-  r.synthesis.cache_dir = a.cache_dir.empty() ? estimate::default_cache_dir() : a.cache_dir;
+  if (!a.cache_dir.empty()) r.synthesis.cache_dir = a.cache_dir;
   r.sram_um2_per_bit = r.params.sram_um2_per_bit;
   r.sram_density_source = "constraints/pipeline.json sram_um2_per_bit";
   return r;

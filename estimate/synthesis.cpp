@@ -321,6 +321,17 @@ std::string default_cache_dir() {
   return (fs::path(home && *home ? home : "/tmp") / ".cache" / "erp").string();
 }
 
+SynthesisSetup default_setup() {
+  SynthesisSetup s;
+  s.liberty = ERP_DEFAULT_LIBERTY;
+  s.sdc = ERP_CONSTRAINTS_DIR "/estimate.sdc";
+  s.abc_script = ERP_CONSTRAINTS_DIR "/yosys/abc_map.abc";
+  s.sram_timing = ERP_CONSTRAINTS_DIR "/sram_timing.lib";
+  s.sram_map = ERP_CONSTRAINTS_DIR "/yosys/sram_timing_map.v";
+  s.cache_dir = default_cache_dir();
+  return s;
+}
+
 UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
   const std::string package = formats_package(request.formats);
   const std::string liberty_text = read_text(setup.liberty);

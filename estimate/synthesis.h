@@ -67,4 +67,8 @@ std::string formats_package(const hw::Formats& formats);
 // The default cache folder: $ERP_CACHE_DIR, else $XDG_CACHE_HOME/erp, else ~/.cache/erp.
 std::string default_cache_dir();
 
+// The flow's files from the source tree's constraints/, osu018 (Debian qflow-tech-osu018) as the
+// library and default_cache_dir(); no progress callback.
+SynthesisSetup default_setup();
+
 }  // namespace erp::estimate

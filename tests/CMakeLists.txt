@@ -74,7 +74,4 @@ gtest_discover_tests(test_constraints PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT
 # The estimate's Yosys flow with a strapped input (pe.sv's ring position), in osu018.
 add_executable(test_synthesis test_synthesis.cpp)
 target_link_libraries(test_synthesis PRIVATE erp_estimate erp_warnings GTest::gtest_main)
-target_compile_definitions(test_synthesis PRIVATE
-                           ERP_CONSTRAINTS_DIR="${PROJECT_SOURCE_DIR}/constraints"
-                           ERP_DEFAULT_LIBERTY="/usr/share/qflow/tech/osu018/osu018_stdcells.lib")
 gtest_discover_tests(test_synthesis PROPERTIES LABELS "estimate" DISCOVERY_TIMEOUT 60)

@@ -20,8 +20,8 @@ using erp::estimate::UnitResult;
 
 namespace {
 
-// A register of a * 3 + id + OFFSET: the offset as an input (`strapped_unit`) or a parameter
-// (`parameter_unit`).
+// A register of a * 3 plus an offset: the offset an input, id (`strapped_unit`), or a parameter,
+// OFFSET (`parameter_unit`).
 constexpr const char* kUnits = R"(
 module strapped_unit (input logic ap_clk, input logic [7:0] id, input logic [7:0] a,
                       output logic [7:0] q);
@@ -39,11 +39,7 @@ class Synthesis : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("erp_test_synthesis_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     std::ofstream(dir_ / "units.sv") << kUnits;
-    setup_.liberty = ERP_DEFAULT_LIBERTY;
-    setup_.sdc = ERP_CONSTRAINTS_DIR "/estimate.sdc";
-    setup_.abc_script = ERP_CONSTRAINTS_DIR "/yosys/abc_map.abc";
-    setup_.sram_timing = ERP_CONSTRAINTS_DIR "/sram_timing.lib";
-    setup_.sram_map = ERP_CONSTRAINTS_DIR "/yosys/sram_timing_map.v";
+    setup_ = erp::estimate::default_setup();
     setup_.cache_dir = (dir_ / "cache").string();
   }
   void TearDown() override { fs::remove_all(dir_); }
