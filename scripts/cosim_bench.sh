@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Verilator speed of co-simulation, pipeline cycles per wall second of RTL simulation (-O3
-# models, no tracing), at 1, 2 and 4 PEs: `erp cosim --rtl all` (the kernels burst by burst,
-# for the whole pipeline and per kernel) and `erp cosim --rtl array` (the whole array as one
-# model: its frame cycles, and the cycles clocked with the register writes and the readout over
-# the whole co-simulation's wall time).
+# models, the array's with profile feedback in a release build; no tracing), at 1, 2 and 4
+# PEs: `erp cosim --rtl all` (the kernels burst by burst, for the whole pipeline and per
+# kernel) and `erp cosim --rtl array` (the whole array as one model: its frame cycles, and the
+# cycles clocked with the register writes and the readout over the whole co-simulation's wall
+# time).
 # The array runs RUNS times (default 3) at each P and prints every run's speed and their median,
-# since a shared host's speed drifts from run to run. BASELINE=path/to/erp-sim (another build's
-# erp or erp-sim) alternates its runs with this build's and prints both medians and their ratio:
-# a change is measured against the old binary run beside it, not against another hour's figure.
+# since a shared host's speed drifts from run to run. Each run starts its own copy of erp-sim:
+# the same bytes in another file ran 5% apart on this host, presumably from where their pages
+# lie (README, "Co-simulation"). BASELINE=path/to/erp-sim (another build's erp or
+# erp-sim) alternates its runs with this build's and prints both medians and their ratio: a
+# change is measured against the old binary run beside it, not against another hour's figure.
 # Then the Yosys cell counts of one PE and of the array at P = 2 (scripts/synth_array.sh,
 # several minutes; SYNTH=0 skips them). The scene defaults to the 64^3 checker phantom;
 # SCENE="..." overrides it. A measurement: it prints, it asserts nothing.
@@ -21,17 +24,25 @@ case $runs in
     exit 2
     ;;
 esac
-binaries=(./build/release/app/erp)
+binaries=(build/release/app/erp-sim)
 if [ -n "$baseline" ]; then
+  # erp hands cosim to the erp-sim beside it, which a copy of erp alone would not find
+  if [ "$(basename -- "$baseline")" = erp ] && [ -x "$(dirname -- "$baseline")/erp-sim" ]; then
+    baseline=$(dirname -- "$baseline")/erp-sim
+  fi
   if [ ! -x "$baseline" ]; then
     echo "cosim_bench.sh: BASELINE '$BASELINE' is not an executable" >&2
     exit 2
   fi
-  binaries=("$baseline" ./build/release/app/erp)
+  binaries=("$baseline" build/release/app/erp-sim)
 fi
 [ -x build/release/app/erp ] || bash scripts/build.sh release
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# All copies exist at once, so that none reuses the pages another one has just freed.
+for b in "${!binaries[@]}"; do
+  for run in $(seq "$runs"); do cp -- "${binaries[$b]}" "$work/erp-sim-$b-$run"; done
+done
 scene=${SCENE:---phantom checker:64 --size 128x128}
 for pes in ${PES:-1 2 4}; do
   # shellcheck disable=SC2086
@@ -51,8 +62,8 @@ for pes in ${PES:-1 2 4}; do
   for run in $(seq "$runs"); do
     for b in "${!binaries[@]}"; do
       # shellcheck disable=SC2086
-      "${binaries[$b]}" cosim --rtl array $scene --pes "$pes" --report "$work/a$b-$run.json" \
-        --out "$work/a.png" 2>/dev/null
+      "$work/erp-sim-$b-$run" cosim --rtl array $scene --pes "$pes" \
+        --report "$work/a$b-$run.json" --out "$work/a.png" 2>/dev/null
     done
   done
   python3 - "$work" "$pes" "$runs" "${binaries[@]}" <<'PY'
