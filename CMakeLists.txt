@@ -14,6 +14,12 @@ option(ERP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(ERP_BUILD_TESTS "Build the CTest suite" ON)
 option(ERP_BUILD_RTL "Verilate the kernels' RTL and Yosys netlists (needs verilator, yosys)" ON)
 option(ERP_FUZZ "Build only the loaders' libFuzzer harnesses (clang; the fuzz preset)" OFF)
+option(ERP_COSIM_PGO "Compile the RTL array models with GCC profile feedback from a training run \
+(testbench/CMakeLists.txt)" ON)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR
+   NOT ERP_BUILD_RTL)
+  set(ERP_COSIM_PGO OFF)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

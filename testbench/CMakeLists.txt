@@ -53,6 +53,70 @@ target_include_directories(erp_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include
 set_source_files_properties(${ERP_COSIM_SOURCES} PROPERTIES COMPILE_OPTIONS
                             "$<TARGET_PROPERTY:erp_warnings,INTERFACE_COMPILE_OPTIONS>")
 
+# Profile feedback for the array models (ERP_COSIM_PGO: release builds with GCC). Their hot code
+# is larger than the level-1 instruction cache, so where GCC lays it out matters: compiled with
+# the branch counts of real frames, the hot paths sit together and the cold ones apart (README,
+# "Co-simulation"). erp_cosim_training is this library again, every source compiled with
+# -fprofile-generate; erp-sim-training (app/) over it runs a few small frames at build time, and
+# the array models here are then compiled with the counts it wrote. -fprofile-prefix-path drops
+# each library's object directory from the names of the count files, so the two builds of a
+# source meet at one file; check_profile.cmake fails the build if a model's file is missing.
+if(ERP_COSIM_PGO)
+  set(profile_dir ${CMAKE_CURRENT_BINARY_DIR}/array_profile)
+  get_target_property(cosim_sources erp_cosim SOURCES)
+  add_library(erp_cosim_training STATIC ${cosim_sources})
+  foreach(property COMPILE_DEFINITIONS COMPILE_FEATURES LINK_LIBRARIES VERILATOR_SYSTEMC)
+    get_target_property(value erp_cosim ${property})
+    set_property(TARGET erp_cosim_training PROPERTY ${property} "${value}")
+  endforeach()
+  # As system directories, as erp_cosim has the Verilator runtime's and the models'.
+  get_target_property(value erp_cosim INCLUDE_DIRECTORIES)
+  target_include_directories(erp_cosim_training SYSTEM PRIVATE ${value})
+  target_compile_options(erp_cosim_training PRIVATE
+      -fprofile-generate=${profile_dir}
+      -fprofile-prefix-path=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim_training.dir)
+  set(training_frames "")
+  foreach(order b2f f2b)
+    foreach(pes 1 2 3 4)
+      list(APPEND training_frames COMMAND $<TARGET_FILE:erp-sim-training> cosim --rtl array
+           --phantom checker:32 --size 64x64 --order ${order} --pes ${pes}
+           --out ${profile_dir}/frame.png)
+    endforeach()
+  endforeach()
+  list(FILTER cosim_sources INCLUDE REGEX "/Vsc_pe_array_p[0-9]+\\.dir/.*\\.cpp$")
+  # A count file is named after its object, the object directory dropped and / as #. The
+  # models' __Dpi.cpp would hold DPI exports; with none there is no code, and no count file.
+  set(profile_names "")
+  set(counted_sources ${cosim_sources})
+  list(FILTER counted_sources EXCLUDE REGEX "__Dpi\\.cpp$")
+  foreach(source IN LISTS counted_sources)
+    file(RELATIVE_PATH name ${CMAKE_CURRENT_BINARY_DIR} ${source})
+    string(REPLACE "/" "#" name "${name}")
+    string(APPEND profile_names "${name}.gcda\n")
+  endforeach()
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/array_profile_names.txt
+       CONTENT "${profile_names}" @ONLY)
+  add_custom_command(OUTPUT ${profile_dir}/trained
+                     COMMAND ${CMAKE_COMMAND} -E rm -rf ${profile_dir}
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${profile_dir}
+                     ${training_frames}
+                     COMMAND ${CMAKE_COMMAND} -DPROFILE_DIR=${profile_dir}
+                             -DNAMES_FILE=${CMAKE_CURRENT_BINARY_DIR}/array_profile_names.txt
+                             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_profile.cmake
+                     COMMAND ${CMAKE_COMMAND} -E touch ${profile_dir}/trained
+                     DEPENDS erp-sim-training ${CMAKE_CURRENT_SOURCE_DIR}/check_profile.cmake
+                     COMMENT "Profiling the RTL array models on eight small frames"
+                     VERBATIM)
+  add_custom_target(erp_cosim_profile DEPENDS ${profile_dir}/trained)
+  add_dependencies(erp_cosim erp_cosim_profile)
+  set_property(TARGET erp_cosim PROPERTY ERP_PROFILE_USE ON)
+  set(profile_use -fprofile-use=${profile_dir} -fprofile-partial-training
+                  -fprofile-prefix-path=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir
+                  -Wno-missing-profile)
+  set_property(SOURCE ${cosim_sources} APPEND PROPERTY COMPILE_OPTIONS
+               "$<$<BOOL:$<TARGET_PROPERTY:ERP_PROFILE_USE>>:${profile_use}>")
+endif()
+
 if(NOT ERP_BUILD_TESTS)
   return()
 endif()
