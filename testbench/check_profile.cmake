@@ -1,7 +1,8 @@
 # After the array models' training frames (testbench/CMakeLists.txt, ERP_COSIM_PGO): fails
 # unless every array model source has its count file in PROFILE_DIR, so that a change in how the
 # two builds name those files cannot leave the models compiled without their profile unnoticed
-# (GCC only notes a missing profile, and not for a file it finds no counts for at all).
+# (they are compiled with -Wno-missing-profile, since GCC reports every static initialiser as
+# unprofiled, so the compiler would say nothing).
 # NAMES_FILE lists the expected file names, one a line.
 file(STRINGS "${NAMES_FILE}" names)
 list(LENGTH names expected)
