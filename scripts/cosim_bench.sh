@@ -11,6 +11,9 @@
 # lie (README, "Co-simulation"). BASELINE=path/to/erp-sim (another build's erp or
 # erp-sim) alternates its runs with this build's and prints both medians and their ratio: a
 # change is measured against the old binary run beside it, not against another hour's figure.
+# Just before each array run, the golden model renders the 128^3 checker on one thread (`erp
+# bench`, best of 3) as the host's reference: its ns a sample moves with the host's speed as the
+# array's speed does (README, "Co-simulation"), so a slow figure from a slow hour shows as one.
 # Then the Yosys cell counts of one PE and of the array at P = 2 (scripts/synth_array.sh,
 # several minutes; SYNTH=0 skips them). The scene defaults to the 64^3 checker phantom;
 # SCENE="..." overrides it. A measurement: it prints, it asserts nothing.
@@ -55,12 +58,15 @@ t = r["total"]
 print(f"{sys.argv[2]} PE(s): {t['cycles']:,} pipeline cycles ({t['instance_cycles']:,} over all "
       f"instances) in {t['wall_seconds']:.2f} s: {t['cycles_per_second'] / 1e6:.2f} M cycles/s")
 for name, s in r["stages"].items():
-    print(f"    {name:<14} {s['cycles']:>10,} cycles {s['cycles_per_second'] / 1e6:6.2f} M cycles/s")
+    print(f"    {name:<14} {s['cycles']:>10,} cycles "
+          f"{s['cycles_per_second'] / 1e6:6.2f} M cycles/s")
 PY
 done
 for pes in ${PES:-1 2 4}; do
   for run in $(seq "$runs"); do
     for b in "${!binaries[@]}"; do
+      ./build/release/app/erp bench --volume-size 128 --methods fixed-er --threads 1 --repeat 3 \
+        --json "$work/h$b-$run.json" >/dev/null 2>&1
       # shellcheck disable=SC2086
       "$work/erp-sim-$b-$run" cosim --rtl array $scene --pes "$pes" \
         --report "$work/a$b-$run.json" --out "$work/a.png" 2>/dev/null
@@ -73,12 +79,15 @@ medians = []
 for b, binary in enumerate(binaries):
     reports = [json.load(open(f"{work}/a{b}-{run}.json")) for run in range(1, runs + 1)]
     speeds = [r["rtl"]["cycles_per_second"] / 1e6 for r in reports]
+    host = [json.load(open(f"{work}/h{b}-{run}.json"))["results"][0]["ns_per_sample"]
+            for run in range(1, runs + 1)]
     r, a = reports[0], reports[0]["rtl"]
     medians.append(statistics.median(speeds))
     name = f" ({binary})" if len(binaries) > 1 else ""
     print(f"array, {pes} PE(s){name}: frame {r['frame']['cycles']:,} cycles; "
-          f"{a['cycles_clocked']:,} clocked; M cycles/s per run "
-          f"{', '.join(f'{v:.2f}' for v in speeds)}: median {medians[-1]:.2f}")
+          f"{a['cycles_clocked']:,} clocked; M cycles/s per run (host reference, ns a sample) "
+          f"{', '.join(f'{v:.2f} ({h:.2f})' for v, h in zip(speeds, host))}: "
+          f"median {medians[-1]:.2f} ({statistics.median(host):.2f})")
 if len(binaries) > 1:
     print(f"array, {pes} PE(s): this build / baseline {medians[1] / medians[0]:.3f}")
 PY
