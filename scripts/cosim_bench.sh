@@ -14,6 +14,11 @@
 # Just before each array run, the golden model renders the 128^3 checker on one thread (`erp
 # bench`, best of 3) as the host's reference: its ns a sample moves with the host's speed as the
 # array's speed does (README, "Co-simulation"), so a slow figure from a slow hour shows as one.
+# Then, a figure the host's speed does not move, the instructions the array model executes a
+# clock: each build's first copy runs once more under callgrind, counting only inside the
+# model's evaluation (its SystemC eval, the ports' reads and writes included; not the kernel,
+# the adapter or the set-up), over the clocks it ran (INSTRUCTIONS=0 skips it: a minute or two
+# a P). With BASELINE, both builds' counts and their ratio: a deterministic A/B.
 # Then the Yosys cell counts of one PE and of the array at P = 2 (scripts/synth_array.sh,
 # several minutes; SYNTH=0 skips them). The scene defaults to the 64^3 checker phantom;
 # SCENE="..." overrides it. A measurement: it prints, it asserts nothing.
@@ -27,6 +32,18 @@ case $runs in
     exit 2
     ;;
 esac
+instructions=${INSTRUCTIONS:-1}
+case $instructions in
+  0 | 1) ;;
+  *)
+    echo "cosim_bench.sh: INSTRUCTIONS must be 0 or 1, not '$instructions'" >&2
+    exit 2
+    ;;
+esac
+if [ "$instructions" = 1 ] && ! command -v valgrind >/dev/null; then
+  echo "cosim_bench.sh: valgrind is not installed (bash scripts/setup.sh, or INSTRUCTIONS=0)" >&2
+  exit 2
+fi
 binaries=(build/release/app/erp-sim)
 if [ -n "$baseline" ]; then
   # erp hands cosim to the erp-sim beside it, which a copy of erp alone would not find
@@ -90,6 +107,27 @@ for b, binary in enumerate(binaries):
           f"median {medians[-1]:.2f} ({statistics.median(host):.2f})")
 if len(binaries) > 1:
     print(f"array, {pes} PE(s): this build / baseline {medians[1] / medians[0]:.3f}")
+PY
+  [ "$instructions" = 1 ] || continue
+  for b in "${!binaries[@]}"; do
+    # shellcheck disable=SC2086
+    valgrind --tool=callgrind --collect-atstart=no --toggle-collect="Vsc_pe_array_p$pes::eval*" \
+      --callgrind-out-file="$work/i$b.out" "$work/erp-sim-$b-1" cosim --rtl array $scene \
+      --pes "$pes" --report "$work/i$b.json" --out "$work/a.png" >/dev/null 2>&1
+  done
+  python3 - "$work" "$pes" "${binaries[@]}" <<'PY'
+import json, sys
+work, pes, binaries = sys.argv[1], sys.argv[2], sys.argv[3:]
+counts = []
+for b, binary in enumerate(binaries):
+    totals = [line for line in open(f"{work}/i{b}.out") if line.startswith("totals:")]
+    clocked = json.load(open(f"{work}/i{b}.json"))["rtl"]["cycles_clocked"]
+    counts.append(int(totals[0].split()[1]) / clocked)
+    name = f" ({binary})" if len(binaries) > 1 else ""
+    print(f"array, {pes} PE(s){name}: {counts[-1]:,.0f} instructions a clock in the model "
+          f"(callgrind, {clocked:,} clocks)")
+if len(binaries) > 1:
+    print(f"array, {pes} PE(s): instructions, this build / baseline {counts[1] / counts[0]:.4f}")
 PY
 done
 if [ "${SYNTH:-1}" != 0 ]; then

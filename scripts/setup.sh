@@ -9,7 +9,7 @@ packages=(
   libsystemc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   verilator yosys opensta qflow-tech-osu018 qflow-tech-osu035
-  clang libfuzzer-14-dev python3 python3-matplotlib chromium
+  clang libfuzzer-14-dev python3 python3-matplotlib chromium valgrind
   mricron-data fonts-dejavu-core
 )
 
