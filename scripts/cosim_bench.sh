@@ -122,6 +122,9 @@ counts = []
 for b, binary in enumerate(binaries):
     totals = [line for line in open(f"{work}/i{b}.out") if line.startswith("totals:")]
     clocked = json.load(open(f"{work}/i{b}.json"))["rtl"]["cycles_clocked"]
+    if not totals or int(totals[0].split()[1]) == 0:  # the toggle named no function it ran
+        sys.exit(f"cosim_bench.sh: callgrind counted nothing in Vsc_pe_array_p{pes}::eval "
+                 f"({binary})")
     counts.append(int(totals[0].split()[1]) / clocked)
     name = f" ({binary})" if len(binaries) > 1 else ""
     print(f"array, {pes} PE(s){name}: {counts[-1]:,.0f} instructions a clock in the model "
