@@ -50,7 +50,7 @@ void run_array_cosim(const CosimArgs& args, const RenderOptions& options,
   opts.fault = args.fault == "bank"   ? cosim::ArrayCosimOptions::Fault::kBank
                : args.fault == "link" ? cosim::ArrayCosimOptions::Fault::kLink
                                       : cosim::ArrayCosimOptions::Fault::kNone;
-  const Scene scene = load_scene(args.scene.request());
+  const Scene scene = args.scene.load();
   ThreadPool pool(args.threads);
   const cosim::ArrayCosimResult r = cosim::run_array_cosim(scene, options, formats, opts, pool);
   nlohmann::json report = r.report;
@@ -112,7 +112,7 @@ void run_cosim(const CosimArgs& args) {
     rtl = kernels.get();
     return std::unique_ptr<tlm_model::StageKernels>(std::move(kernels));
   };
-  const Scene scene = load_scene(args.scene.request());
+  const Scene scene = args.scene.load();
   ThreadPool pool(args.threads);
   const tlm_model::StagedResult r =
       tlm_model::run_staged_frame(scene, options, formats, staged, pool);
@@ -157,7 +157,7 @@ void add_cosim_command(CLI::App& app) {
   cmd->add_option("--rtl", args->rtl,
                   "Kernels to run as RTL: stepper, sampler, shader, compositor, resampler "
                   "(comma-separated) or all; or array: the whole PE array as one RTL model "
-                  "(back to front, 1 to 4 PEs)")
+                  "(1 to 4 PEs, both orders)")
       ->required();
   cmd->add_option("--pin-rate", args->pin_rate,
                   "Random back-pressure on the RTL's stream pins: each cycle a transactor offers a "

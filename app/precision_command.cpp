@@ -53,7 +53,7 @@ void run_precision(const PrecisionArgs& args) {
   if (scene_options.volume.empty() && scene_options.phantom.empty())
     scene_options.phantom = "checker:128";
   if (scene_options.size == "512x512") scene_options.size = "256x256";
-  const Scene scene = load_scene(scene_options.request());
+  const Scene scene = scene_options.load();
   ThreadPool pool(args.threads);
   const host::Budget budget{args.psnr, args.max_err};
   const host::PrecisionReport report = host::search_precision(

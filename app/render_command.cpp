@@ -39,13 +39,15 @@ nlohmann::json render_stats(const RenderArgs& args, const Scene& scene, const Fr
           {"volume",
            {{"dims", {v.dims[0], v.dims[1], v.dims[2]}},
             {"spacing", {v.spacing[0], v.spacing[1], v.spacing[2]}},
-            {"window", {scene.window.lo, scene.window.hi}}}},
+            {"window", {scene.window.lo, scene.window.hi}},
+            {"orientation", v.orientation ? v.orientation->source : "none"}}},
           {"view",
            {{"eye", {view.eye.x, view.eye.y, view.eye.z}},
             {"look_at", {view.look_at.x, view.look_at.y, view.look_at.z}},
             {"up", {view.up.x, view.up.y, view.up.z}},
             {"fov_deg", view.fov_deg},
-            {"size", {view.width, view.height}}}},
+            {"size", {view.width, view.height}},
+            {"mirrored", view.mirrored}}},
           {"plan", plan_json(frame.result.plan)},
           {"samples", samples_json(frame.result)},
           {"time_s",
@@ -69,7 +71,7 @@ void run_reference(const RenderArgs& args, std::chrono::steady_clock::time_point
   options.shading = parse_shading(args.model.shading);
   options.rays_per_pixel = args.rays_per_pixel;
   check_image_writable(args.out);
-  const Scene scene = load_scene(args.scene.request());
+  const Scene scene = args.scene.load();
   TransferFunction::from_spec(scene.tf);
   ThreadPool pool(args.threads);
   options.progress = [](double done) {
@@ -116,7 +118,7 @@ void run_render(const RenderArgs& args) {
   const hw::Formats formats = args.model.formats();
   check_image_writable(args.out);
   if (!args.baseplane.empty()) check_image_writable(args.baseplane);
-  const Scene scene = load_scene(args.scene.request());
+  const Scene scene = args.scene.load();
   TransferFunction::from_spec(scene.tf);  // fail on a bad --tf before starting threads
   ThreadPool pool(args.threads);
   host::GoldenFrame golden;

@@ -1,6 +1,7 @@
 #include "app/scene_options.h"
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <vector>
 
@@ -54,7 +55,13 @@ void SceneOptions::add_to(CLI::App& cmd) {
                  "default view then frames the crop");
   cmd.add_option("--eye", eye, "Eye position X,Y,Z (physical units)");
   cmd.add_option("--look-at", look_at, "Look-at point X,Y,Z");
-  cmd.add_option("--up", up, "Up vector X,Y,Z (default 0,-1,0: image y follows volume +y)");
+  cmd.add_option(
+      "--up", up,
+      "Up vector X,Y,Z (default: the patient's superior; 0,-1,0 with --eye, for a phantom or "
+      "for a file without orientation)");
+  cmd.add_option("--view", view,
+                 "Side to look from: anterior, posterior, left, right, superior or inferior (by "
+                 "the file's orientation; a phantom's -z face is anterior, -y superior)");
   cmd.add_option("--fov", fov, "Vertical field of view in degrees, (0, 180)");
   cmd.add_option("--size", size, "Image size WxH")->capture_default_str();
   cmd.add_option("--tf", tf, "Transfer function: checker, ct, mri or a JSON file");
@@ -106,6 +113,7 @@ SceneRequest SceneOptions::request() const {
   if (!eye.empty()) r.eye = parse_vec3(eye, "--eye");
   if (!look_at.empty()) r.look_at = parse_vec3(look_at, "--look-at");
   if (!up.empty()) r.up = parse_vec3(up, "--up");
+  if (!view.empty()) r.side = parse_side(view);
   if (!fov.empty()) r.fov_deg = parse_numbers(fov, 1, "--fov")[0];
   const auto wh = parse_numbers(size, 2, "--size", 'x');
   for (double v : wh) {
@@ -117,6 +125,12 @@ SceneRequest SceneOptions::request() const {
   r.height = static_cast<int>(wh[1]);
   r.tf = tf;
   return r;
+}
+
+Scene SceneOptions::load() const {
+  Scene scene = load_scene(request());
+  if (!scene.view_note.empty()) std::cerr << "erp: note: " << scene.view_note << "\n";
+  return scene;
 }
 
 }  // namespace erp::app

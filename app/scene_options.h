@@ -11,10 +11,12 @@ namespace erp::app {
 // malformed value gets a message that names its option.
 struct SceneOptions {
   std::string volume, phantom, dims, type = "uint8", endian = "little", spacing, window;
-  std::string eye, look_at, up, fov, size = "512x512", tf, crop;
+  std::string eye, look_at, up, fov, size = "512x512", tf, crop, view;
 
   void add_to(CLI::App& command);
   SceneRequest request() const;
+  // load_scene(request()), with its note on the view (if any) on stderr.
+  Scene load() const;
 };
 
 // Parses "X,Y,Z" (three finite numbers); throws InputError naming `option`.

@@ -117,7 +117,7 @@ void run_sim(const SimArgs& args) {
   sim.fault = parse_fault(args.fault);
   sim.capacity_bits = parse_capacities(args.capacity);
   sim.trace_path = args.trace;
-  const Scene scene = load_scene(args.scene.request());
+  const Scene scene = args.scene.load();
   FrameProgress progress("sim");
   sim.progress = [&](int frame, int frames, int slice, int slices) {
     progress.update(static_cast<long long>(frame) * slices + slice,

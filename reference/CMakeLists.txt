@@ -1,4 +1,5 @@
 add_library(erp_reference
+  anatomy.cpp
   frame.cpp
   ground_truth.cpp
   image.cpp

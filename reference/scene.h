@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "reference/anatomy.h"
 #include "reference/view.h"
 #include "reference/volume.h"
 #include "reference/volume_io.h"
@@ -18,6 +19,7 @@ struct SceneRequest {
   std::optional<Window> window;
   std::optional<Vec3> eye, look_at, up;
   std::optional<double> fov_deg;
+  std::optional<Side> side;  // --view: the side the eye looks from
   int width = 512, height = 512;
   std::string tf;  // empty: the preset that suits the input
 };
@@ -30,12 +32,17 @@ struct Scene {
   Window window;
   ViewSpec view;
   std::string tf;
+  std::string view_note;  // for the user, when the view could not follow the file's orientation
 };
 
-// Loads the volume (or builds the phantom) and fills the defaults: for a phantom the paper's
-// view, for a file an eye one volume size in front of the -z face looking at the centre with a
-// 60 degree field of view; the window defaults to the volume's natural range; the transfer
-// function to "checker" for phantoms, "ct" for int16 data and "mri" otherwise.
+// Loads the volume (or builds the phantom) and fills the defaults. The view: for a phantom the
+// paper's (eye a quarter of the depth before the -z face, 127 degrees), or with a side the same
+// distance from the centre on that side; for a file an eye one volume size outside it, looking
+// at the centre with a 60 degree field of view, from the patient's anterior (superior up) where
+// the file records its orientation, else from -z and a note saying so. A side places the eye by
+// the patient's axes (patient_axes). An explicit eye takes the up vector -y unless one is given.
+// The window defaults to the volume's natural range; the transfer function to "checker" for
+// phantoms, "ct" for int16 data and "mri" otherwise.
 Scene load_scene(const SceneRequest& request);
 
 }  // namespace erp

@@ -38,6 +38,7 @@ Camera make_camera(const ViewSpec& view) {
   cam.right = normalized(r);
   // With forward x up = right and y down the screen, down = forward x right... (right-handed).
   cam.down = cross(cam.forward, cam.right);
+  if (view.mirrored) cam.right = -1.0 * cam.right;
   cam.tan_half_fov = std::tan(0.5 * view.fov_deg * M_PI / 180.0);
   cam.width = view.width;
   cam.height = view.height;

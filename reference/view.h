@@ -14,6 +14,9 @@ struct ViewSpec {
   double fov_deg = 60;
   int width = 512;
   int height = 512;
+  // Image x along up x forward instead of forward x up: for a volume whose index space is a
+  // mirror image of the patient, so its anatomical views are not shown mirrored.
+  bool mirrored = false;
 };
 
 // Orthonormal camera basis derived from a ViewSpec; throws InputError for a degenerate view

@@ -100,6 +100,7 @@ Volume crop_volume(const Volume& v, const std::array<int, 3>& first,
   c.spacing = v.spacing;
   c.natural_range = v.natural_range;
   c.slope = v.slope, c.intercept = v.intercept;
+  c.orientation = v.orientation;
   c.allocate(v.type);
   const std::size_t b = voxel_bytes(v.type), row = static_cast<std::size_t>(size[0]) * b;
   for (int z = 0; z < size[2]; ++z) {

@@ -3,10 +3,12 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "reference/large_pages.h"
+#include "reference/vec3.h"
 
 namespace erp {
 
@@ -24,6 +26,15 @@ constexpr std::size_t kMaxVoxels = std::size_t{1} << 30;
 void check_dims(const std::array<long long, 3>& dims, const std::string& what,
                 std::size_t max_voxels = kMaxVoxels);
 
+// Where a volume lies in the patient, as its file records it: the RAS (right, anterior,
+// superior) displacement in millimetres of one voxel step along each index axis, and the header
+// field it was read from ("sform", "qform", "space directions"). The origin is left out: a view
+// needs directions only.
+struct Orientation {
+  std::array<Vec3, 3> ras_per_index;
+  std::string source;
+};
+
 // A scalar volume in index space, as stored: voxel (x, y, z) sits at physical position
 // index * spacing and holds a code of `type` (this machine's byte order); its calibrated value
 // is code * slope + intercept (a NIfTI file's scl_slope and scl_inter, else 1 and 0).
@@ -36,6 +47,7 @@ struct Volume {
   LargeVector<std::uint8_t> bytes;  // voxel_count() * voxel_bytes(type); x fastest, then y, z
   float slope = 1, intercept = 0;
   std::array<double, 2> natural_range{0, 255};
+  std::optional<Orientation> orientation;  // none for phantoms, raw files and bare headers
 
   std::size_t voxel_count() const { return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]; }
   std::size_t index(int x, int y, int z) const {

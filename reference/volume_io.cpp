@@ -85,6 +85,17 @@ void check_spacing(const std::array<double, 3>& spacing, const std::string& what
   }
 }
 
+// A direction matrix that can place a view: finite, and not flat along any axis.
+std::optional<Orientation> usable(const std::array<Vec3, 3>& ras, const std::string& source) {
+  for (const Vec3& column : ras) {
+    if (!std::isfinite(norm(column))) return std::nullopt;
+  }
+  const double det = dot(ras[0], cross(ras[1], ras[2]));
+  const double scale = norm(ras[0]) * norm(ras[1]) * norm(ras[2]);
+  if (!(std::fabs(det) > 1e-6 * scale)) return std::nullopt;
+  return Orientation{ras, source};
+}
+
 // ---------------------------------------------------------------- raw
 Volume load_raw(const std::string& path, const RawLayout& raw, std::size_t max_voxels) {
   const auto& dims = *raw.dims;
@@ -158,6 +169,35 @@ std::pair<std::string, std::string> nrrd_field(const std::string& line) {
 
 // teem parses the header (from its text, without data); erp reads the data (nrrd_data.h).
 // Encodings raw and gzip, data attached or in one detached file.
+// The NRRD "space directions" in RAS, for the anatomical spaces (RAS, LAS, LPS and their
+// time-series forms); a scanner or generic space says nothing about the patient.
+std::optional<Orientation> nrrd_orientation(const Nrrd* n) {
+  Vec3 sign;
+  switch (n->space) {
+    case nrrdSpaceRightAnteriorSuperior:
+    case nrrdSpaceRightAnteriorSuperiorTime:
+      sign = {1, 1, 1};
+      break;
+    case nrrdSpaceLeftAnteriorSuperior:
+    case nrrdSpaceLeftAnteriorSuperiorTime:
+      sign = {-1, 1, 1};
+      break;
+    case nrrdSpaceLeftPosteriorSuperior:
+    case nrrdSpaceLeftPosteriorSuperiorTime:
+      sign = {-1, -1, 1};
+      break;
+    default:
+      return std::nullopt;
+  }
+  if (n->spaceDim < 3) return std::nullopt;
+  std::array<Vec3, 3> ras;
+  for (unsigned a = 0; a < 3; ++a) {
+    const double* d = n->axis[a].spaceDirection;
+    ras[a] = {sign.x * d[0], sign.y * d[1], sign.z * d[2]};
+  }
+  return usable(ras, "space directions");
+}
+
 Volume load_nrrd(const std::string& path, std::size_t max_voxels) {
   const std::string what = "NRRD '" + path + "'";
   // The header's text: read in steps until its empty line (or a MiB of text) has arrived.
@@ -248,6 +288,7 @@ Volume load_nrrd(const std::string& path, std::size_t max_voxels) {
     }
   }
   check_spacing(spacing, what);
+  const std::optional<Orientation> orientation = nrrd_orientation(n);
 
   NrrdDataSource source;
   source.gzip = nio->encoding == nrrdEncodingGzip;
@@ -268,6 +309,7 @@ Volume load_nrrd(const std::string& path, std::size_t max_voxels) {
   Volume v;
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = spacing;
+  v.orientation = orientation;
   v.natural_range = type_range(type);
   const auto bytes = read_nrrd_data(source, v.voxel_count() * voxel_bytes(type), what);
   decode(bytes.data(), v.voxel_count(), type,
@@ -368,6 +410,19 @@ void read_streamed(const char* data_path, std::int64_t offset, std::size_t neede
   znzclose(file);
 }
 
+// The sform where the file sets one, else the qform (nifticlib builds a qform matrix from the
+// pixel sizes even where qform_code is 0, so the codes decide). NIfTI's world is RAS.
+std::optional<Orientation> nifti_orientation(const nifti_image& nim) {
+  const auto columns = [](const mat44& m) {
+    std::array<Vec3, 3> ras;
+    for (int a = 0; a < 3; ++a) ras[a] = {m.m[0][a], m.m[1][a], m.m[2][a]};
+    return ras;
+  };
+  if (nim.sform_code > 0) return usable(columns(nim.sto_xyz), "sform");
+  if (nim.qform_code > 0) return usable(columns(nim.qto_xyz), "qform");
+  return std::nullopt;
+}
+
 Volume load_nifti(const std::string& path, std::size_t max_voxels) {
   std::unique_ptr<nifti_image, NiftiDeleter> nim(read_nifti_header(path));
   if (!nim) throw InputError("cannot read NIfTI '" + path + "': missing file or corrupt header");
@@ -406,6 +461,7 @@ Volume load_nifti(const std::string& path, std::size_t max_voxels) {
   Volume v;
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.spacing = spacing;
+  v.orientation = nifti_orientation(*nim);
   // nifticlib accepts a short data section silently, so the data is read and counted here.
   const std::size_t needed = v.voxel_count() * voxel_bytes(type);
   LargeVector<unsigned char> bytes;
@@ -466,7 +522,20 @@ void save_nrrd(const Volume& volume, const std::string& path, VoxelType type, bo
                   static_cast<size_t>(volume.dims[1]), static_cast<size_t>(volume.dims[2]))) {
     throw InputError("cannot wrap NRRD for '" + path + "': " + teem_error());
   }
-  for (int a = 0; a < 3; ++a) n->axis[a].spacing = volume.spacing[a];
+  if (volume.orientation) {
+    // NRRD gives a space-direction vector or a spacing per axis, not both.
+    n->space = nrrdSpaceRightAnteriorSuperior;
+    n->spaceDim = 3;
+    for (int a = 0; a < 3; ++a) {
+      const Vec3 d = volume.orientation->ras_per_index[a];
+      n->axis[a].spaceDirection[0] = d.x;
+      n->axis[a].spaceDirection[1] = d.y;
+      n->axis[a].spaceDirection[2] = d.z;
+    }
+    for (int a = 0; a < 3; ++a) n->spaceOrigin[a] = 0;
+  } else {
+    for (int a = 0; a < 3; ++a) n->axis[a].spacing = volume.spacing[a];
+  }
   NrrdIoState* nio = nrrdIoStateNew();
   nio->encoding = gzip ? nrrdEncodingGzip : nrrdEncodingRaw;
   const int failed = nrrdSave(path.c_str(), n, nio);
@@ -486,6 +555,19 @@ void save_nifti(const Volume& volume, const std::string& path, VoxelType type) {
   nim->dx = nim->pixdim[1] = static_cast<float>(volume.spacing[0]);
   nim->dy = nim->pixdim[2] = static_cast<float>(volume.spacing[1]);
   nim->dz = nim->pixdim[3] = static_cast<float>(volume.spacing[2]);
+  if (volume.orientation) {
+    nim->sform_code = NIFTI_XFORM_SCANNER_ANAT;
+    nim->qform_code = NIFTI_XFORM_UNKNOWN;
+    for (int a = 0; a < 3; ++a) {
+      const Vec3 d = volume.orientation->ras_per_index[a];
+      nim->sto_xyz.m[0][a] = static_cast<float>(d.x);
+      nim->sto_xyz.m[1][a] = static_cast<float>(d.y);
+      nim->sto_xyz.m[2][a] = static_cast<float>(d.z);
+      nim->sto_xyz.m[3][a] = 0;
+    }
+    for (int r = 0; r < 3; ++r) nim->sto_xyz.m[r][3] = 0;
+    nim->sto_xyz.m[3][3] = 1;
+  }
   auto bytes = encode(volume, type, Endian::kLittle);
   nim->data = bytes.data();
   if (nifti_set_filenames(nim.get(), path.c_str(), 0, 1) != 0) {

@@ -86,7 +86,7 @@ TEST(Golden, Colin27MriWithinBudget) {
   const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
   ASSERT_TRUE(std::filesystem::exists(ch2)) << "install Debian's mricron-data";
   Scene s = scene_of(ch2, 512);
-  expect_within_budget(both(s), "ch2 default view", {63.8, 60.5, 68.8, 1.35, 1});
+  expect_within_budget(both(s), "ch2 anterior (default) view", {69.2, 63.1, 73.8, 0.47, 1});
   s.view.eye = {-150, 108, 90};  // from the side, close: several regions
   s.view.look_at = {90, 108, 90};
   s.view.up = {0, 0, -1};
@@ -235,7 +235,7 @@ TEST(Golden, StepperDriftOverTheLongestRegion) {
   };
   const Case cases[] = {
       {"checker:256 paper view", {256, 256, 256}, {128, 128, -64}, {128, 128, 128}},
-      {"Colin27 default view", {181, 217, 181}, {90, 108, -180}, {90, 108, 90}},
+      {"Colin27-sized, from -z", {181, 217, 181}, {90, 108, -180}, {90, 108, 90}},
       {"near fractional eye", {256, 256, 256}, {100.37, 140.81, -1.7}, {128, 128, 128}}};
   const hw::Formats& f = hw::kDefaultFormats;
   for (const Case& c : cases) {
@@ -614,8 +614,8 @@ TEST(Golden, ContentHashesAreThoseOfTheFrozenEngine) {
      0xeff75e8a6e202048ull, 0x479bc2a456e1995full},
     {"oversampling", "checker:64:3", small_eye, small_centre, {}, 60, Method::kOver, b2f, phong,
      0x76495fb8a4fa255eull, 0xf29a11f8da47bd35ull},
-    {"Colin27", ch2, {}, {}, {}, 0, er, b2f, phong,
-     0x93b5a5905de4d95bull, 0x20c5359379471edfull},
+    {"Colin27 from -z", ch2, Vec3{90, 108, -216}, Vec3{90, 108, 90}, Vec3{0, -1, 0}, 60, er, b2f,
+     phong, 0x93b5a5905de4d95bull, 0x20c5359379471edfull},
     {"Colin27 -x side f2b", ch2, Vec3{-150, 108, 90}, Vec3{90, 108, 90}, Vec3{0, 0, -1}, 70, er,
      f2b, phong, 0x88d1ce3a43daea42ull, 0x697c4337e07de006ull},
   };

@@ -19,7 +19,7 @@ struct QualityScene {
   const char* name;
   const char* phantom;
   // 0: eye (N/2, N/2, -N/4), 127 degrees; 1: eye (N/2, N/2, -N/2), 90 degrees, both at 2N x 2N;
-  // 2: a volume file's default view (one volume size in front of -z, 60 degrees) at 256 x 256.
+  // 2: a volume file's default view (anterior, one volume size in front, 60 degrees), 256 x 256.
   int view;
   double er_db, under_db, over_db;
   int er_max, under_max, over_max;
@@ -94,7 +94,7 @@ const QualityScene kScenes[] = {
     {"checker3_view127", "checker:128:3", 0, 22.8, 17.9, 29.1, 170, 220, 96},
     {"checker3_view90", "checker:128:3", 1, 20.8, 17.2, 26.3, 167, 212, 118},
     {"grid_view127", "grid:128", 0, 24.3, 19.9, 29.0, 161, 205, 108},
-    {"colin27", "/usr/share/mricron/templates/ch2.nii.gz", 2, 41.2, 34.9, 41.0, 31, 64, 31},
+    {"colin27", "/usr/share/mricron/templates/ch2.nii.gz", 2, 47.7, 42.2, 47.7, 33, 60, 33},
     // The paper's own size, 256^3 at 512 x 512.
     {"checker5_view127_256", "checker:256", 0, 23.5, 18.3, 29.5, 186, 243, 86},
     {"checker5_view90_256", "checker:256", 1, 22.1, 17.7, 26.9, 160, 227, 127},
