@@ -156,6 +156,25 @@ void run_sim(const SimArgs& args) {
                f["cycles"].get<long long>(), f["fps"].get<double>(),
                f["bound"].get<std::string>().c_str(), f["samples"].get<long long>(),
                f["samples_per_cycle"].get<double>(), r.wall_seconds, args.out.c_str());
+  // What an architect reads first: on-chip memory, DRAM and the ring (the report has the rest).
+  double memory_bits = 0, largest_bits = 0;
+  std::string largest;
+  for (const auto& [structure, m] : report["memory"].items()) {
+    const double bits = m["bits_total"].get<double>();
+    memory_bits += bits;
+    if (bits > largest_bits) largest_bits = bits, largest = structure;
+  }
+  const nlohmann::json& dram = report["dram"];
+  const nlohmann::json& links = report["links"];
+  long long ring_words = 0;
+  for (const auto& words : links["words_per_frame"]) ring_words += words.get<long long>();
+  std::fprintf(stderr,
+               "erp sim: on chip %.1f Mbit (%s %.1f); DRAM %.1f MB a frame, %.2f GB/s; ring %.1f M "
+               "words a frame, busiest link %.2f words a cycle%s\n",
+               memory_bits / 1e6, largest.c_str(), largest_bits / 1e6,
+               dram["bytes_per_frame"].get<double>() / 1e6, dram["gbytes_per_s"].get<double>(),
+               ring_words / 1e6, links["max_words_per_cycle"].get<double>(),
+               frames > 1 ? " (the worst frame)" : "");
 }
 
 }  // namespace
