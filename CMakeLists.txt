@@ -15,7 +15,7 @@ option(ERP_BUILD_TESTS "Build the CTest suite" ON)
 option(ERP_BUILD_RTL "Verilate the kernels' RTL and Yosys netlists (needs verilator, yosys)" ON)
 option(ERP_FUZZ "Build only the loaders' libFuzzer harnesses (clang; the fuzz preset)" OFF)
 option(ERP_COSIM_PGO "Compile the RTL array models with GCC profile feedback from a training run \
-(testbench/CMakeLists.txt)" ON)
+(testbench/CMakeLists.txt; 5 to 15% faster co-simulation for a second build of the models)" OFF)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR
    NOT ERP_BUILD_RTL)
   set(ERP_COSIM_PGO OFF)

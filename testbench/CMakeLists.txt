@@ -2,6 +2,9 @@
 # for bit against the golden kernels. Each kernel is verilated once per variant.
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 find_program(YOSYS_PROGRAM yosys REQUIRED)
+# A Verilated model's "slow" code (construction, initial values, the trace's set-up) runs once:
+# compiled at -O1 it builds in a fraction of -O3's time and runs no slower that anyone sees.
+set(ERP_VERILATED_SLOW_OPT -O1)
 # Co-simulation (erp cosim): every kernel as a Verilated SystemC model behind transactors. One
 # library holds the models and the Verilator runtime, verilated once.
 set(ERP_COSIM_SOURCES cosim/axis_transactor.cpp cosim/rtl_kernels.cpp cosim/array_pins.cpp
@@ -10,7 +13,7 @@ add_library(erp_cosim ${ERP_COSIM_SOURCES})
 target_link_libraries(erp_cosim PUBLIC erp_tlm PkgConfig::SYSTEMC)
 foreach(kernel ray_stepper sampler shader compositor resampler)
   erp_rtl_sources(${kernel} sources)
-  verilate(erp_cosim SYSTEMC SOURCES ${sources}
+  verilate(erp_cosim SYSTEMC SOURCES ${sources} OPT_SLOW ${ERP_VERILATED_SLOW_OPT}
            TOP_MODULE ${kernel} PREFIX Vsc_${kernel} VERILATOR_ARGS --no-timing -O3 -Wall)
   target_include_directories(erp_cosim SYSTEM PRIVATE
                              ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir/Vsc_${kernel}.dir)
@@ -40,7 +43,7 @@ foreach(pes 1 2 3 4)
     set(pe_shared "")
   endif()
   verilate(erp_cosim SYSTEMC SOURCES ${pe_shared} ${array_sources}
-           TOP_MODULE pe_array PREFIX Vsc_pe_array_p${pes}
+           OPT_SLOW ${ERP_VERILATED_SLOW_OPT} TOP_MODULE pe_array PREFIX Vsc_pe_array_p${pes}
            VERILATOR_ARGS --no-timing -O3 -Wall -GP=${pes} -GMAX_COLUMNS=128 -GMAX_ROWS=128
                           -GMAX_RAYS=65536)
   target_include_directories(erp_cosim SYSTEM PRIVATE
@@ -124,8 +127,14 @@ endif()
 # verilate) run the RTL's bench again. The sampler and shader keep their memories as $mem cells.
 set(ERP_RTL_KERNELS compositor resampler ray_stepper gradient_unit sample_gate)
 
+# OPT_FAST: the compiler's level for the model's per-clock code (the netlists' is -O1: a
+# gate-level model compiles in a quarter of -O3's time and its bench still runs in seconds).
 function(erp_rtl_bench kernel variant top sources extra_args)
   set(bench ${kernel}_${variant}_tb)
+  set(fast_opt "")
+  if(variant MATCHES "netlist")
+    set(fast_opt OPT_FAST -O1)
+  endif()
   add_executable(${bench} ${kernel}_rtl_tb.cpp)
   target_compile_definitions(${bench} PRIVATE MODEL=V${top} MODEL_HEADER="V${top}.h"
                                               BENCH_NAME="${kernel}_${variant}")
@@ -134,7 +143,12 @@ function(erp_rtl_bench kernel variant top sources extra_args)
   # The Verilated C++ is generated; our warnings flags stay on our own sources only.
   # Unreset state starts random at run time (axis_bench.h), so no bench can lean on zeros.
   verilate(${bench} SOURCES ${sources} TOP_MODULE ${top} PREFIX V${top} TRACE
+           OPT_SLOW ${ERP_VERILATED_SLOW_OPT} ${fast_opt}
            VERILATOR_ARGS --no-timing -O3 --x-assign unique --x-initial unique ${extra_args})
+  # The waves' per-clock code runs only under +trace.
+  get_target_property(bench_sources ${bench} SOURCES)
+  list(FILTER bench_sources INCLUDE REGEX "__Trace__[0-9]+\\.cpp$")
+  set_property(SOURCE ${bench_sources} APPEND PROPERTY COMPILE_OPTIONS -O1)
   erp_bench_test(${bench} rtl ${bench})
   # Two more fixed seeds: other stimulus, other random initial state, still reproducible.
   foreach(seed 2 3)
@@ -212,8 +226,6 @@ if(ERP_ARRAY_NETLIST)
                 "${ERP_NETLIST_VERILATOR_ARGS}")
   target_compile_definitions(pe_array_p2_netlist_tb PRIVATE ARRAY_P=2 ARRAY_MAX_SIDE=64
                                                             ARRAY_MAX_RAYS=16384)
-  # A flattened 330k-cell netlist: -O1 compiles in a quarter of -O2's time and runs fast enough.
-  target_compile_options(pe_array_p2_netlist_tb PRIVATE -O1)
 endif()
 # Yosys can read a design it does not understand into an empty one: every synthesised kernel
 # must have real logic, and the memory kernels their memories.

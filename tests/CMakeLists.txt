@@ -64,18 +64,26 @@ gtest_discover_tests(test_register_map PROPERTIES LABELS "unit" DISCOVERY_TIMEOU
 add_executable(test_link_schedule test_link_schedule.cpp)
 target_link_libraries(test_link_schedule PRIVATE erp_tlm erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_link_schedule PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+set_property(GLOBAL APPEND PROPERTY ERP_UNIT_TESTS test_register_map test_link_schedule)
 
 # The AXI4-Stream TDATA layouts against beats packed by hand.
 add_executable(test_axis_words test_axis_words.cpp)
 target_link_libraries(test_axis_words PRIVATE erp_hls erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_axis_words PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+set_property(GLOBAL APPEND PROPERTY ERP_UNIT_TESTS test_axis_words)
 
 add_executable(test_constraints test_constraints.cpp)
 target_link_libraries(test_constraints PRIVATE erp_host erp_warnings GTest::gtest_main)
 target_compile_definitions(test_constraints PRIVATE ERP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_constraints PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+set_property(GLOBAL APPEND PROPERTY ERP_UNIT_TESTS test_constraints)
 
 # The estimate's Yosys flow with a strapped input (pe.sv's ring position), in osu018.
 add_executable(test_synthesis test_synthesis.cpp)
 target_link_libraries(test_synthesis PRIVATE erp_estimate erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_synthesis PROPERTIES LABELS "estimate" DISCOVERY_TIMEOUT 60)
+
+# Everything the "unit" label runs, and nothing else: what the sanitizer tree builds.
+get_property(unit_tests GLOBAL PROPERTY ERP_UNIT_TESTS)
+add_custom_target(unit_tests)
+add_dependencies(unit_tests ${unit_tests})
