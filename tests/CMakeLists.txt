@@ -29,6 +29,10 @@ add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inp
 add_test(NAME cli_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:erp>)
 add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_bad_input cli_render PROPERTIES LABELS "cli")
+# The README's and docs/' links resolve, and the README's table commands run.
+add_test(NAME docs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py ${PROJECT_SOURCE_DIR}
+                           $<TARGET_FILE:erp>)
+set_tests_properties(docs PROPERTIES LABELS "cli;docs")
 set_tests_properties(cli_report PROPERTIES LABELS "cli;report")
 
 add_executable(test_golden test_golden.cpp)
@@ -48,6 +52,8 @@ set_tests_properties(hls_interfaces PROPERTIES LABELS "golden;rtl")
 
 add_test(NAME cli_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_sim PROPERTIES LABELS "tlm")
+add_test(NAME cli_headline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_headline.sh $<TARGET_FILE:erp>)
+set_tests_properties(cli_headline PROPERTIES LABELS "tlm")
 add_test(NAME cli_estimate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_estimate PROPERTIES LABELS "estimate")
 if(ERP_BUILD_RTL)
