@@ -11,8 +11,9 @@ add_executable(erp main.cpp bench_command.cpp phantom_command.cpp render_command
                    report_command.cpp report_filter.cpp report_page.cpp)
 target_link_libraries(erp PRIVATE erp_app_common erp_warnings)
 
-set(ERP_SIM_SOURCES sim_main.cpp cosim_command.cpp estimate_command.cpp estimate_page.cpp
-                    precision_command.cpp sim_command.cpp)
+set(ERP_SIM_SOURCES sim_main.cpp cosim_command.cpp estimate_command.cpp estimate_output.cpp
+                    estimate_page.cpp estimate_sweep.cpp precision_command.cpp sim_command.cpp
+                    slurm.cpp subprocess.cpp)
 add_executable(erp-sim ${ERP_SIM_SOURCES})
 target_link_libraries(erp-sim PRIVATE erp_app_common erp_tlm erp_estimate erp_warnings)
 if(ERP_BUILD_RTL)

@@ -11,6 +11,11 @@
 namespace erp::app {
 namespace {
 
+std::vector<std::string>& parsed_arguments() {
+  static std::vector<std::string> arguments;
+  return arguments;
+}
+
 std::string one_line(std::string text) {
   for (char& c : text) {
     if (c == '\n' || c == '\r') c = ' ';
@@ -29,7 +34,10 @@ std::string sibling_executable(const char* name) {
   return path.substr(0, path.find_last_of('/') + 1) + name;
 }
 
+const std::vector<std::string>& command_line() { return parsed_arguments(); }
+
 int run_cli(CLI::App& app, int argc, char** argv) {
+  parsed_arguments().assign(argv, argv + argc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -42,6 +50,9 @@ int run_cli(CLI::App& app, int argc, char** argv) {
   } catch (const erp::InputError& e) {
     std::cerr << "erp: error: " << one_line(e.what()) << "\n";
     return 2;
+  } catch (const PartialFailure& e) {
+    std::cerr << "erp: error: " << one_line(e.what()) << "\n";
+    return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "erp: error: out of memory\n";
     return 2;

@@ -1,16 +1,19 @@
 #include "app/estimate_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
-#include "app/estimate_page.h"
+#include "app/cli_main.h"
+#include "app/estimate_output.h"
+#include "app/estimate_sweep.h"
 #include "app/frame_progress.h"
 #include "app/model_options.h"
-#include "app/plot_script.h"
 #include "app/scene_options.h"
+#include "app/subprocess.h"
 #include "estimate/dram_types.h"
 #include "estimate/estimate.h"
 #include "host/formats_text.h"
@@ -31,6 +34,12 @@ struct EstimateArgs {
   int pes = -1, slice_path = -1, dram_channels = 0, threads = 0;
   double clock_mhz = -1, fps = 30, fov = 0;
   bool check_sim = false;
+  // A sweep as separate processes (app/estimate_sweep.h).
+  int point = 0, jobs = 0, cpus = 0;
+  bool slurm = false, no_wait = false;
+  std::string sweep_dir, gather, resume, partition, time, mem;
+  std::vector<std::string> slurm_args;
+  double poll_s = 10, wait_timeout_s = 48 * 3600.0;
 };
 
 long long parse_whole(const std::string& text, const std::string& option) {
@@ -184,157 +193,122 @@ void apply_axis(const std::string& name, const std::string& value, estimate::Est
   }
 }
 
-std::string csv_value(const json& v) {
-  if (v.is_null()) return "";
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump();
-}
-
-// One CSV row per design point, the columns the plots read.
-std::string to_csv(const std::vector<json>& points) {
-  const std::vector<std::pair<std::string, json::json_pointer>> columns = {
-      {"volume_x", json::json_pointer("/design/volume/0")},
-      {"volume_y", json::json_pointer("/design/volume/1")},
-      {"volume_z", json::json_pointer("/design/volume/2")},
-      {"pes", json::json_pointer("/design/pes")},
-      {"slice_path", json::json_pointer("/design/slice_path_voxels_per_clock")},
-      {"clock_mhz", json::json_pointer("/design/clock_mhz")},
-      {"target_fps", json::json_pointer("/design/target_fps")},
-      {"alpha_bits", json::json_pointer("/design/formats/alpha_bits")},
-      {"accum_bits", json::json_pointer("/design/formats/accum_bits")},
-      {"voxel_bits", json::json_pointer("/design/formats/voxel_bits")},
-      {"cycles", json::json_pointer("/frame/cycles")},
-      {"fps", json::json_pointer("/frame/fps")},
-      {"bound", json::json_pointer("/frame/bound")},
-      {"memory_bits_total", json::json_pointer("/memory_bits_total")},
-      {"dram_bytes_per_frame", json::json_pointer("/dram/bytes_per_frame")},
-      {"dram_gbytes_per_s_needed", json::json_pointer("/dram/gbytes_per_s_needed")},
-      {"dram_channels_needed", json::json_pointer("/dram/channels_needed")},
-      {"link_max_words_per_cycle", json::json_pointer("/links/max_words_per_cycle")},
-      {"logic_um2", json::json_pointer("/area/logic_um2")},
-      {"sram_um2", json::json_pointer("/area/sram_um2")},
-      {"total_um2", json::json_pointer("/area/total_um2")},
-      {"compositor_um2", json::json_pointer("/area/kernels/compositor/logic_um2")},
-      {"kernels_logic_um2", json::json_pointer("/area/kernels_logic_um2")},
-      {"fmax_mhz", json::json_pointer("/clock/fmax_mhz")},
-      {"closes", json::json_pointer("/clock/closes")}};
-  std::string text;
-  for (std::size_t i = 0; i < columns.size(); ++i) text += (i ? "," : "") + columns[i].first;
-  text += "\n";
-  for (const json& p : points) {
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      text += i ? "," : "";
-      if (p.contains(columns[i].second)) text += csv_value(p.at(columns[i].second));
-    }
-    text += "\n";
-  }
-  return text;
-}
-
-// The summary page in `dir` (written as dir.partial and moved into place when complete): the
-// report and CSV, the plots of scripts/estimate_plots.py (matplotlib) and index.html.
-void write_page(const std::string& dir, const json& out, const std::vector<json>& reports,
-                const std::string& csv) {
-  namespace fs = std::filesystem;
-  const std::string partial = dir + ".partial";
-  fs::remove_all(partial);
-  std::error_code ec;
-  if (!fs::create_directories(partial, ec)) {
-    throw InputError("cannot create the page folder '" + partial + "'");
-  }
-  try {
-    write_json(partial + "/estimate.json", out);
-    write_text(partial + "/estimate.csv", csv);
-    run_plot_script("estimate_plots.py", {partial}, partial);
-    std::ifstream plots_file(partial + "/plots.json");
-    const json plots = json::parse(plots_file);
-    write_text(partial + "/index.html", estimate_page(reports, plots));
-    fs::remove_all(dir);
-    fs::rename(partial, dir);
-  } catch (...) {
-    fs::remove_all(partial);
-    throw;
-  }
-}
-
-void run(const EstimateArgs& a) {
-  if (a.out.empty()) throw InputError("--out FILE.json is required");
-  if (a.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
+// Every point of the sweep, checked before the first one runs, with its label.
+std::vector<std::pair<estimate::EstimateRequest, std::string>> expand(const EstimateArgs& a) {
   const estimate::EstimateRequest base = base_request(a);
   estimate::check_request(base);
-  // Every point of the sweep is checked before the first one runs.
-  std::vector<estimate::EstimateRequest> points{base};
+  std::vector<std::pair<estimate::EstimateRequest, std::string>> points{{base, ""}};
   for (const Axis& axis : parse_sweep(a.sweep)) {
-    std::vector<estimate::EstimateRequest> next;
-    for (const estimate::EstimateRequest& p : points) {
+    std::vector<std::pair<estimate::EstimateRequest, std::string>> next;
+    for (const auto& [p, label] : points) {
       for (const std::string& v : axis.second) {
         estimate::EstimateRequest q = p;
         apply_axis(axis.first, v, q);
         estimate::check_request(q);
-        next.push_back(q);
+        next.emplace_back(q, (label.empty() ? "" : label + ", ") + axis.first + "=" + v);
       }
     }
     points = next;
   }
+  return points;
+}
+
+json run_point(estimate::EstimateRequest r, std::size_t index, std::size_t count, int threads) {
+  FrameProgress progress("estimate");
+  const std::string label = count > 1
+                                ? "point " + std::to_string(index + 1) + "/" + std::to_string(count)
+                                : std::string("design point");
+  r.progress = [&](const std::string& stage, int done, int total) {
+    progress.update(done, total, label + ", " + stage);
+  };
+  r.synthesis.progress = [](const std::string& line) {
+    std::fprintf(stderr, "erp estimate: %s\n", line.c_str());
+  };
+  r.threads = threads;
+  return estimate::run_estimate(r);
+}
+
+SweepRun sweep_run(const EstimateArgs& a) {
+  SweepRun run;
+  run.slurm = a.slurm;
+  run.jobs = a.jobs;
+  run.wait = !a.no_wait;
+  run.slurm_options = {a.partition, a.time, a.mem, a.cpus, a.slurm_args};
+  run.poll_s = a.poll_s;
+  run.wait_timeout_s = a.wait_timeout_s;
+  return run;
+}
+
+void check_driver_options(const EstimateArgs& a) {
+  if (a.jobs < 0 || a.jobs > 1024) throw InputError("--jobs must be in [1, 1024]");
+  if (a.cpus < 0 || a.cpus > 1024) throw InputError("--cpus must be in [1, 1024]");
+  if (!(a.poll_s >= 0.1 && a.poll_s <= 3600)) throw InputError("--poll must be in [0.1, 3600] s");
+  if (!(a.wait_timeout_s > 0)) throw InputError("--wait-timeout must be above 0 s");
+  if (a.slurm && a.jobs > 0) throw InputError("give --slurm or --jobs N, not both");
+  if (a.no_wait && !a.slurm) throw InputError("--no-wait needs --slurm");
+  const bool slurm_options = !a.partition.empty() || !a.time.empty() || !a.mem.empty() ||
+                             a.cpus > 0 || !a.slurm_args.empty();
+  if (slurm_options && !a.slurm && a.resume.empty()) {
+    throw InputError("--partition, --time, --mem, --cpus and --slurm-arg need --slurm");
+  }
+  if ((!a.gather.empty() || !a.resume.empty()) && !a.sweep.empty()) {
+    throw InputError("--gather and --resume take the sweep their folder holds; give no --sweep");
+  }
+  if (!a.gather.empty() && !a.resume.empty()) throw InputError("give --gather or --resume");
+  if (a.point != 0 && (a.slurm || a.jobs > 0)) {
+    throw InputError("--point runs one point here; give it without --slurm or --jobs");
+  }
+}
+
+void run(const EstimateArgs& a) {
+  check_driver_options(a);
+  if (!a.gather.empty()) return gather_sweep(a.gather);
+  if (!a.resume.empty()) return resume_sweep(a.resume, sweep_run(a));
+  if (a.out.empty()) throw InputError("--out FILE.json is required");
+  if (a.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
+  const auto points = expand(a);
+  if (a.point != 0) {
+    if (a.point < 1 || a.point > static_cast<int>(points.size())) {
+      throw InputError("--point " + std::to_string(a.point) + ": the sweep has " +
+                       std::to_string(points.size()) + " point(s), 1 to " +
+                       std::to_string(points.size()));
+    }
+    const std::size_t k = static_cast<std::size_t>(a.point) - 1;
+    write_json(a.out, run_point(points[k].first, k, points.size(), a.threads));
+    return;
+  }
+  if (a.slurm || a.jobs > 0) {
+    std::vector<SweepPoint> sweep;
+    for (const auto& [request, label] : points) {
+      sweep.push_back({label.empty() ? "design point" : label, estimate::design_of(request)});
+    }
+    SweepRun run = sweep_run(a);
+    run.folder = !a.sweep_dir.empty() ? a.sweep_dir
+                 : a.out.size() > 5 && a.out.compare(a.out.size() - 5, 5, ".json") == 0
+                     ? a.out.substr(0, a.out.size() - 5) + ".sweep"
+                     : a.out + ".sweep";
+    // The points' own command line: this one's, less what sets up the sweep.
+    const std::vector<std::string>& argv = command_line();
+    const auto estimate_word = std::find(argv.begin(), argv.end(), "estimate");
+    std::vector<std::string> task_args =
+        point_arguments(std::vector<std::string>(estimate_word + 1, argv.end()));
+    const bool threads_given =
+        std::any_of(task_args.begin(), task_args.end(),
+                    [](const std::string& t) { return t.rfind("--threads", 0) == 0; });
+    if (a.slurm && a.cpus > 0 && !threads_given) {
+      task_args.push_back("--threads");
+      task_args.push_back(std::to_string(a.cpus));
+    }
+    run_sweep(sweep, self_executable(), task_args, {a.out, a.csv, a.html}, run);
+    return;
+  }
   std::vector<json> reports;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    estimate::EstimateRequest& r = points[i];
-    FrameProgress progress("estimate");
-    const std::string label =
-        points.size() > 1 ? "point " + std::to_string(i + 1) + "/" + std::to_string(points.size())
-                          : std::string("design point");
-    r.progress = [&](const std::string& stage, int done, int total) {
-      progress.update(done, total, label + ", " + stage);
-    };
-    r.synthesis.progress = [](const std::string& line) {
-      std::fprintf(stderr, "erp estimate: %s\n", line.c_str());
-    };
-    r.threads = a.threads;
-    reports.push_back(estimate::run_estimate(r));
+    reports.push_back(run_point(points[i].first, i, points.size(), a.threads));
   }
-  const json out = points.size() == 1 ? reports[0] : json{{"points", reports}};
-  const std::string csv = to_csv(reports);
-  // Every file or none: the page first (it may fail on a missing matplotlib), then the rest.
-  if (!a.html.empty()) write_page(a.html, out, reports, csv);
-  try {
-    write_json(a.out, out);
-    if (!a.csv.empty()) write_text(a.csv, csv);
-  } catch (...) {
-    std::remove(a.out.c_str());
-    if (!a.html.empty()) std::filesystem::remove_all(a.html);
-    throw;
-  }
-  for (const json& r : reports) {
-    const json& d = r["design"];
-    std::string line = "erp estimate: " + std::to_string(d["volume"][0].get<int>()) + "x" +
-                       std::to_string(d["volume"][1].get<int>()) + "x" +
-                       std::to_string(d["volume"][2].get<int>()) + ", " +
-                       std::to_string(d["pes"].get<int>()) + " PE(s): ";
-    char text[256];
-    std::snprintf(text, sizeof text, "%.1f Mbit on chip",
-                  r["memory_bits_total"].get<double>() / 1e6);
-    line += text;
-    if (r["frame"].is_null()) line += ", cycles and traffic not simulated (above 2^30 voxels)";
-    if (!r["frame"].is_null()) {
-      std::snprintf(text, sizeof text, ", %lld cycles, %.1f frames/s at %.0f MHz (%s bound)",
-                    r["frame"]["cycles"].get<long long>(), r["frame"]["fps"].get<double>(),
-                    d["clock_mhz"].get<double>(), r["frame"]["bound"].get<std::string>().c_str());
-      line += text;
-    }
-    if (r.contains("area") && !r["area"]["total_um2"].is_null()) {
-      std::snprintf(text, sizeof text, ", %.1f mm^2", r["area"]["total_um2"].get<double>() / 1e6);
-      line += text;
-    }
-    if (r.contains("clock")) {
-      std::snprintf(text, sizeof text, ", fmax %.0f MHz (%s)", r["clock"]["fmax_mhz"].get<double>(),
-                    r["clock"]["closes"].get<bool>() ? "closes" : "does not close");
-      line += text;
-    }
-    std::fprintf(stderr, "%s\n", line.c_str());
-  }
-  std::fprintf(stderr, "erp estimate: -> %s%s%s%s%s\n", a.out.c_str(), a.csv.empty() ? "" : ", ",
-               a.csv.c_str(), a.html.empty() ? "" : ", ",
-               a.html.empty() ? "" : (a.html + "/index.html").c_str());
+  const EstimateOutputs outputs{a.out, a.csv, a.html};
+  write_estimate_outputs(outputs, reports);
+  print_estimate_summary(outputs, reports);
 }
 
 }  // namespace
@@ -375,13 +349,41 @@ void add_estimate_command(CLI::App& app) {
                   "NAME=V1,V2,... over volume (N or XxYxZ), pes, slice_path, clock_mhz, fps or "
                   "a format width; every combination")
       ->expected(1, -1);
-  cmd->add_option("--out", a->out, "The report (ARCHITECTURE.md's schema) as JSON")->required();
+  cmd->add_option("--out", a->out, "The report (ARCHITECTURE.md's schema) as JSON");
   cmd->add_option("--csv", a->csv, "One row per design point");
   cmd->add_option("--html", a->html,
                   "A summary page in this folder: the first design point, a comparison with "
                   "VolumePro 500 and EM-Cube, the plots (matplotlib) and every point");
   cmd->add_option("--cache-dir", a->cache_dir, "Synthesis cache (default ~/.cache/erp)");
   cmd->add_option("--threads", a->threads, "Threads for the host side")->capture_default_str();
+  cmd->add_option("--point", a->point,
+                  "Run only point I (1 to the sweep's points, in its order) and write its report "
+                  "to --out: what each process of a distributed sweep runs");
+  cmd->add_option("--jobs", a->jobs,
+                  "Run the sweep's points as N local processes at a time (files as --slurm's)");
+  cmd->add_flag("--slurm", a->slurm,
+                "Run each point as a task of one Slurm job array (sbatch), wait, and gather the "
+                "same report, CSV and page as a local sweep");
+  cmd->add_flag("--no-wait", a->no_wait, "With --slurm: return once submitted (--gather later)");
+  cmd->add_option("--sweep-dir", a->sweep_dir,
+                  "The distributed sweep's folder: its job script, points/NNNN.json, logs "
+                  "(default: --out without .json, plus .sweep)");
+  cmd->add_option("--gather", a->gather,
+                  "Gather the distributed sweep in this folder into the outputs it names");
+  cmd->add_option("--resume", a->resume,
+                  "Run again the points of the sweep in this folder that have no result, then "
+                  "gather");
+  cmd->add_option("--partition", a->partition, "sbatch --partition");
+  cmd->add_option("--time", a->time, "sbatch --time, a task's limit (e.g. 2:00:00)");
+  cmd->add_option("--mem", a->mem, "sbatch --mem, a task's memory (e.g. 8G)");
+  cmd->add_option("--cpus", a->cpus, "sbatch --cpus-per-task, and each point's --threads");
+  cmd->add_option("--slurm-arg", a->slurm_args,
+                  "Another sbatch option, as it is (repeat it; --slurm-arg=--qos=high)");
+  cmd->add_option("--poll", a->poll_s, "Seconds between looks at the Slurm queue")
+      ->capture_default_str();
+  cmd->add_option("--wait-timeout", a->wait_timeout_s,
+                  "Give up waiting for the sweep after this many seconds (gather it later)")
+      ->capture_default_str();
   cmd->callback([a] { run(*a); });
 }
 

@@ -395,15 +395,20 @@ void check_request(const EstimateRequest& r) {
   if (!(r.target_fps >= 0)) throw InputError("--fps must be 0 (none) or more");
 }
 
+json design_of(const EstimateRequest& r) {
+  json design = tlm_model::design_json(tlm_model::make_design_point(r.params, r.formats, r.volume));
+  design["target_fps"] = r.target_fps;
+  design["view"] = r.view == ViewKind::kPaper       ? "paper"
+                   : r.view == ViewKind::kWorstCase ? "worst-case"
+                                                    : "explicit";
+  return design;
+}
+
 json run_estimate(const EstimateRequest& r) {
   check_request(r);
   const tlm_model::DesignPoint d = tlm_model::make_design_point(r.params, r.formats, r.volume);
   json report;
-  report["design"] = tlm_model::design_json(d);
-  report["design"]["target_fps"] = r.target_fps;
-  report["design"]["view"] = r.view == ViewKind::kPaper       ? "paper"
-                             : r.view == ViewKind::kWorstCase ? "worst-case"
-                                                              : "explicit";
+  report["design"] = design_of(r);
   const long long voxels = static_cast<long long>(r.volume[0]) * r.volume[1] * r.volume[2];
   json frame;
   if (voxels <= kMaxSimulatedVoxels) {

@@ -47,6 +47,9 @@ constexpr long long kMaxSimulatedVoxels = 1LL << 30;
 // Throws InputError for a design point out of range (named in the message).
 void check_request(const EstimateRequest& request);
 
+// The report's "design": the design point as the report names it.
+nlohmann::json design_of(const EstimateRequest& request);
+
 // The report. Each run of the model is a child process (one SystemC elaboration each).
 nlohmann::json run_estimate(const EstimateRequest& request);
 

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <vector>
 
+#include "estimate/cache_lock.h"
 #include "host/golden_frame.h"
 #include "reference/error.h"
 
@@ -343,10 +344,20 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
   key = hash_text(package, key);
   for (const std::string& f : request.sources) key = hash_text(read_text(f), key);
   key = hash_text(liberty_text, key);
-  const fs::path dir = fs::path(setup.cache_dir) / "synthesis" / (request.top + "-" + hex(key));
+  // Absolute: Yosys runs inside the entry, and reads the files named in its script from there.
+  const fs::path dir = fs::absolute(setup.cache_dir).lexically_normal() / "synthesis" /
+                       (request.top + "-" + hex(key));
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError("cannot create the cache folder '" + dir.string() + "'");
+  // Another process (a parallel sweep point) may be making this entry: wait for it, then read
+  // what it wrote. A PE at 512^3 synthesises for hours, hence the long bound.
+  const CacheLock lock(dir.string(), 12 * 3600.0, [&] {
+    if (setup.progress) {
+      setup.progress("waiting for another process's synthesis of " + request.top + " (" +
+                     dir.string() + ")");
+    }
+  });
 
   UnitResult result;
   const fs::path stat_path = dir / "stat.txt", netlist = dir / "timing.v";
@@ -377,7 +388,10 @@ UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup) {
     }
     result.synthesis_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_text(done, nlohmann::json{{"seconds", result.synthesis_seconds}}.dump() + "\n");
+    // Last, and whole: its presence says the entry is complete.
+    const fs::path done_partial = dir / "synthesis.json.partial";
+    write_text(done_partial, nlohmann::json{{"seconds", result.synthesis_seconds}}.dump() + "\n");
+    fs::rename(done_partial, done);
   }
   parse_stat(read_text(stat_path.string()), result);
   if (result.cells < 0) throw InputError("cannot read Yosys' statistics in " + stat_path.string());

@@ -110,7 +110,8 @@ def area_plot(rows, series_key, path):
 
 def main(folder):
     with open(f"{folder}/estimate.csv") as f:
-        rows = list(csv.DictReader(f))
+        # A failed point of a distributed sweep has a row, but nothing to plot.
+        rows = [r for r in csv.DictReader(f) if r.get("status", "ok") == "ok"]
     drawn, missing = [], []
 
     def add(name, path, caption, needs):

@@ -13,12 +13,12 @@ run_packages=(
 )
 # Tests and the RTL: GoogleTest, Verilator, Yosys and OpenSTA with the 180 nm and 0.35 um
 # libraries, clang's libFuzzer, matplotlib for the plots, Chromium for the pages, valgrind for
-# the co-simulation bench, the Colin27 MRI.
+# the co-simulation bench, the Colin27 MRI, Slurm and munge for the distributed sweeps.
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   verilator yosys opensta qflow-tech-osu018 qflow-tech-osu035
   clang libfuzzer-14-dev python3 python3-matplotlib chromium valgrind
-  mricron-data fonts-dejavu-core
+  mricron-data fonts-dejavu-core slurm-wlm munge
 )
 
 case "${1:-test}" in

@@ -56,6 +56,9 @@ add_test(NAME cli_headline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_headline
 set_tests_properties(cli_headline PROPERTIES LABELS "tlm")
 add_test(NAME cli_estimate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_estimate PROPERTIES LABELS "estimate")
+# A one-node Slurm cluster of its own (scripts/slurm_local.sh, as root): its tasks take both CPUs.
+add_test(NAME cli_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_slurm.sh $<TARGET_FILE:erp>)
+set_tests_properties(cli_slurm PROPERTIES LABELS "slurm;estimate" PROCESSORS 2 TIMEOUT 900)
 if(ERP_BUILD_RTL)
   add_test(NAME cli_cosim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cosim.sh $<TARGET_FILE:erp>)
   set_tests_properties(cli_cosim PROPERTIES LABELS "cosim")
