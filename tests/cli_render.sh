@@ -72,6 +72,24 @@ stats_hold "major axis -x" "$work/side.json" "s['plan']['major_axis'] == '-x'"
 render "anisotropic raw spacing" 64 64 "$work/aniso.png" --volume "$work/c.raw" --dims 32,32,32 \
   --spacing 1,1,2.5 --tf checker --stats "$work/aniso.json"
 stats_hold "anisotropic spacing in stats" "$work/aniso.json" "s['volume']['spacing'] == [1.0, 1.0, 2.5]"
+check "a raw file records no orientation, and erp says how it is viewed" \
+  grep -q "erp: note: .*records no orientation.*-z as anterior" "$work/run.stderr"
+stats_hold "no orientation in the raw file's stats" "$work/aniso.json" \
+  "s['volume']['orientation'] == 'none' and not s['view']['mirrored']"
+
+# --view by a phantom's axes: anterior is the paper view, another side moves the eye.
+render "phantom, --view anterior" 64 64 "$work/anterior.png" --phantom checker:32 --view anterior
+render "phantom, default view" 64 64 "$work/default.png" --phantom checker:32
+check "a phantom's anterior view is its default (the paper's)" \
+  cmp -s "$work/anterior.png" "$work/default.png"
+render "phantom, --view left" 64 64 "$work/left.png" --phantom checker:32 --view left \
+  --stats "$work/left.json"
+stats_hold "the patient's left is +x: the eye looks along -x" "$work/left.json" \
+  "s['plan']['major_axis'] == '-x'"
+render "phantom, --view superior" 64 64 "$work/superior.png" --phantom checker:32 --view superior \
+  --stats "$work/superior.json"
+stats_hold "superior is -y: the eye looks along +y" "$work/superior.json" \
+  "s['plan']['major_axis'] == '+y'"
 
 # The golden model takes every input the float model takes, and its bytes are reproducible.
 render "fixed, 1 thread" 128 128 "$work/g1.png" --phantom checker:64 --precision fixed --threads 1 --stats "$work/g1.json"
@@ -149,6 +167,12 @@ ch2=/usr/share/mricron/templates/ch2.nii.gz
 if [ -f "$ch2" ]; then
   render "Colin27 MRI" 256 256 "$work/ch2.png" --volume "$ch2" --stats "$work/ch2.json"
   stats_hold "MRI dims in stats" "$work/ch2.json" "s['volume']['dims'] == [181, 217, 181]"
+  stats_hold "Colin27: its sform kept, seen from anterior (+y, its sform is RAS)" "$work/ch2.json" \
+    "s['volume']['orientation'] == 'sform' and s['plan']['major_axis'] == '-y'"
+  render "Colin27 MRI from its left" 128 128 "$work/ch2_left.png" --volume "$ch2" --view left \
+    --stats "$work/ch2_left.json"
+  stats_hold "Colin27's left is -x in its index axes" "$work/ch2_left.json" \
+    "s['plan']['major_axis'] == '+x'"
   render "Colin27 MRI in fixed point" 256 256 "$work/ch2_fixed.png" --volume "$ch2" --precision fixed
 else
   echo "FAIL Colin27 MRI missing: install Debian's mricron-data (scripts/setup.sh does)"
