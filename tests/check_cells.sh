@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The Yosys statistics of every kernel (<dir>/<kernel>_cells.txt, written at configure time):
-# the cell and flip-flop counts the testbench README lists, each within 2% (Yosys 0.23, Debian
-# 12), and the sampler and shader keep their memories as $mem cells (1 slice-bank memory; the
-# RGBA and two reflectance tables). A change of the RTL that moves a count past 2% must update
-# the table here and in testbench/README.md together.
+# the cell and flip-flop counts docs/results.md lists (#synthesis), each within 2% (Yosys 0.23,
+# Debian 12), and the sampler and shader keep their memories as $mem cells (1 slice-bank memory;
+# the RGBA and two reflectance tables). A change of the RTL that moves a count past 2% must update
+# the table here and in docs/results.md together.
 set -u
 dir=$1
 source "$(dirname "$0")/lib.sh"
