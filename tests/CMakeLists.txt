@@ -73,7 +73,11 @@ gtest_discover_tests(test_register_map PROPERTIES LABELS "unit" DISCOVERY_TIMEOU
 add_executable(test_link_schedule test_link_schedule.cpp)
 target_link_libraries(test_link_schedule PRIVATE erp_tlm erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_link_schedule PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
-set_property(GLOBAL APPEND PROPERTY ERP_UNIT_TESTS test_register_map test_link_schedule)
+add_executable(test_ownership test_ownership.cpp)
+target_link_libraries(test_ownership PRIVATE erp_tlm erp_warnings GTest::gtest_main)
+gtest_discover_tests(test_ownership PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+set_property(GLOBAL APPEND PROPERTY ERP_UNIT_TESTS test_register_map test_link_schedule
+                                                   test_ownership)
 
 # The AXI4-Stream TDATA layouts against beats packed by hand.
 add_executable(test_axis_words test_axis_words.cpp)

@@ -1,18 +1,14 @@
 // The PE's ray path: stepper -> sampler -> shader, scanline burst by scanline burst.
 #include <algorithm>
 
+#include "tlm/ownership.h"
 #include "tlm/pe.h"
 
 namespace erp::tlm_model {
 
 int Pe::owner_of(const hw::AxisPosition& x) const {
-  // The footprint's base voxel column; outside the volume the interleave simply continues,
-  // so rays drifting in and out stay with their neighbours.
   const hw::FrameRegisters& regs = *job_->regs;
-  int base = x.weighted >> regs.formats.weight_bits;
-  if (x.in_volume) base = std::min(base, regs.dims[0] - 2);
-  const int P = design_.pes;
-  return ((base % P) + P) % P;
+  return owning_pe(x, regs.dims[0], design_.pes, regs.formats.weight_bits);
 }
 
 PlanPtr Pe::make_plan(int index, std::unique_ptr<hw::AxisStepper>& sx,

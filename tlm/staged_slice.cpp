@@ -32,7 +32,7 @@ long long composite_slice(const hw::FrameRegisters& regs, const hw::ShaderTables
         continue;
       }
       const hw::AxisTap tx = hw::axis_tap(work.x[kx].weighted, nx, f);
-      const int pe = owning_pe(work.x[kx], nx, pes, f);
+      const int pe = owning_pe(work.x[kx], nx, pes, f.weight_bits);
       rays[pe].push_back(
           {ray, static_cast<std::size_t>(ty.index) * nx + tx.index, tx.weight, ty.weight});
       sampling[pe].requests.push_back({work.x[kx].weighted, work.y[ky].weighted});

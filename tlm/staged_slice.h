@@ -8,6 +8,7 @@
 #include <systemc>
 
 #include "hls/golden/engine.h"
+#include "tlm/ownership.h"
 #include "tlm/stage_kernels.h"
 
 namespace tlm_utils {
@@ -21,11 +22,5 @@ long long composite_slice(const hw::FrameRegisters& regs, const hw::ShaderTables
                           const hw::VoxelMemory& volume, const hw::SliceWork& work,
                           hw::FrameEngine& engine, int pes, StageRunner& runner,
                           tlm_utils::tlm_quantumkeeper& qk);
-
-// The PE owning the rays that sample at a voxel column (Cube-4 interleaving: column mod P).
-inline int owning_pe(const hw::AxisPosition& x, int nx, int pes, const hw::Formats& f) {
-  const int column = std::min(x.weighted >> f.weight_bits, nx - 2);
-  return column % pes;
-}
 
 }  // namespace erp::tlm_model
