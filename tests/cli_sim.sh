@@ -4,7 +4,8 @@
 #   {1, 2, 3, 4, 8} with the eye beyond each of the six faces, the other factors (FIFO depth 1
 #   and 2 under random stalls, both DRAM layouts, both bank modes, b2f and f2b, shading on and
 #   off, the checker phantom and a crop of Colin27) spread over those runs;
-# - each --inject-fault kind changes the frame (so the comparisons above can fail);
+# - each --inject-fault kind changes the frame (so the comparisons above can fail), on the
+#   checker in both orders and on the Colin27 crop seen x-major, front to back, at P = 3;
 # - frame cycles at least the slice-load and compute bounds computed here from the golden
 #   model's per-slice sample counts;
 # - every high-water mark within its capacity, the worst view filling the compositing buffer
@@ -90,6 +91,21 @@ for order in b2f f2b; do
       "$(hash_of "$work/fault.$fault.$order.json")" != "$(hash_of "$work/paper.$order.golden.json")"
   done
 done
+
+# ... and on real data, x-major and front to back at P = 3 (the owner fault's third PE), from both
+# sides: a fault must reach the image whatever the view.
+if [ -f "$ch2" ]; then
+  for eye in 64,15.5,15.5 -32,15.5,15.5; do
+    golden "mri.$eye" "$mri --eye $eye --order f2b"
+    for fault in link bank owner; do
+      run_ok "$fault fault, MRI x-major f2b from $eye: erp sim" "$erp" sim $mri --eye "$eye" \
+        --order f2b --pes 3 --inject-fault $fault --report "$work/fault.json" \
+        --out "$work/fault.png" || continue
+      check "$fault fault, MRI from $eye: the frame changed" test -n "$(hash_of "$work/fault.json")" \
+        -a "$(hash_of "$work/fault.json")" != "$(hash_of "$work/mri.$eye.golden.json")"
+    done
+  done
+fi
 
 # Lower bounds from the golden per-slice sample counts: a slice costs at least its load
 # (Nx*Ny/W clocks) and its busiest PE's rays (at least ceil(samples/P) at II 1); double banks

@@ -65,8 +65,10 @@ Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
       }
       int to = will;
       if (job.fault.kind == FaultPlan::Kind::kOwner && id_ == 0 && !counters_.owner_fault_fired &&
-          after.index >= job.fault.slice && !c->empty()) {
-        // The wrong neighbour: the adjacent PE on the other side.
+          after.index >= job.fault.slice && c->carries_opacity()) {
+        // The wrong neighbour: the adjacent PE on the other side. The column carries a ray with
+        // opacity, so losing it reaches the image (an opacity-free one, a front-to-back column
+        // holding only the opacity in front, say, can vanish unseen behind transparent voxels).
         const int away = ring_.steps_between(id_, will) > 0 ? -1 : 1;
         to = (id_ + away + design_.pes) % design_.pes;
         counters_.owner_fault_fired = true;

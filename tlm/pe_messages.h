@@ -19,7 +19,8 @@ struct RayColumn {
   int column = 0;
   std::vector<hw::Rgba16> rays;
   std::vector<std::uint32_t> front;
-  bool empty() const;  // every ray and opacity zero
+  bool empty() const;            // every ray and opacity zero
+  bool carries_opacity() const;  // a ray's accumulated part has non-zero opacity
 };
 
 enum class MessageKind : int {

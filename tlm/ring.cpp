@@ -15,6 +15,10 @@ bool RayColumn::empty() const {
   return true;
 }
 
+bool RayColumn::carries_opacity() const {
+  return std::any_of(rays.begin(), rays.end(), [](const hw::Rgba16& r) { return r.a != 0; });
+}
+
 Ring::Ring(sc_core::sc_module_name name, const DesignPoint& design, Deliver deliver)
     : sc_core::sc_module(name),
       design_(design),
