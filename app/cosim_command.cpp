@@ -108,7 +108,7 @@ void run_cosim(const CosimArgs& args) {
   staged.make_kernels = [&](const hw::FrameRegisters& regs) {
     check_rtl_frame(regs, stages);
     auto kernels = std::make_unique<cosim::RtlKernels>(stages, args.pes, staged.params,
-                                                       args.pin_rate, args.seed);
+                                                       regs.formats, args.pin_rate, args.seed);
     rtl = kernels.get();
     return std::unique_ptr<tlm_model::StageKernels>(std::move(kernels));
   };

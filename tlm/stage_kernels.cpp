@@ -64,8 +64,9 @@ long long estimate_table_cycles(const hw::Formats& f) {
   return (1ll << f.voxel_bits) + (1ll << f.normal_bits);
 }
 
-GoldenKernels::GoldenKernels(const hw::PipelineParams& params, double clock_period_ns)
-    : params_(params), period_ns_(clock_period_ns) {}
+GoldenKernels::GoldenKernels(const hw::PipelineParams& params, const hw::Formats& formats,
+                             double clock_period_ns)
+    : params_(params), formats_(formats), period_ns_(clock_period_ns) {}
 
 long long GoldenKernels::spend(long long cycles, tlm_utils::tlm_quantumkeeper& qk) const {
   qk.inc(sc_core::sc_time(static_cast<double>(cycles) * period_ns_, sc_core::SC_NS));
@@ -85,7 +86,7 @@ long long GoldenKernels::load_tables(const hw::ShaderTables& tables,
                                      tlm_utils::tlm_quantumkeeper& qk) {
   hw::load_shader_tables(tables);
   shader_ = regs;
-  return spend(estimate_table_cycles(hw::kDefaultFormats), qk);
+  return spend(estimate_table_cycles(formats_), qk);
 }
 
 long long GoldenKernels::run(std::vector<StepperBurst>& lanes, tlm_utils::tlm_quantumkeeper& qk) {

@@ -81,7 +81,8 @@ class StageKernels {
 // The golden kernels (the Vitis tops over hls::stream), timed by the estimate.
 class GoldenKernels : public StageKernels {
  public:
-  GoldenKernels(const hw::PipelineParams& params, double clock_period_ns);
+  GoldenKernels(const hw::PipelineParams& params, const hw::Formats& formats,
+                double clock_period_ns);
   bool is_rtl(Stage) const override { return false; }
   long long load_tables(const hw::ShaderTables& tables, const hw::ShaderRegisters& regs,
                         tlm_utils::tlm_quantumkeeper& qk) override;
@@ -98,6 +99,7 @@ class GoldenKernels : public StageKernels {
   long long charge(const std::vector<Burst>& lanes, tlm_utils::tlm_quantumkeeper& qk) const;
 
   hw::PipelineParams params_;
+  hw::Formats formats_;  // the run's: the tables' sizes follow them
   double period_ns_;
   hw::ShaderRegisters shader_;  // the shader top's tables are its own, loaded by load_tables()
 };

@@ -418,11 +418,11 @@ class ResamplerLane : public StreamLane<Vsc_resampler, 36 * kAccum> {
 };
 
 RtlKernels::RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& params,
-                       double pin_rate, std::uint64_t seed)
+                       const hw::Formats& formats, double pin_rate, std::uint64_t seed)
     : rtl_(rtl),
       params_(params),
       period_(1e3 / params.clock_mhz, sc_core::SC_NS),
-      golden_(params, 1e3 / params.clock_mhz),
+      golden_(params, formats, 1e3 / params.clock_mhz),
       pacer_(std::make_unique<Pacer>(pin_rate, seed)) {
   if (!(pin_rate > 0 && pin_rate <= 1)) throw InputError("--pin-rate must be in (0, 1]");
   auto build = [&](Stage stage, auto& models, int count, const char* kind) {

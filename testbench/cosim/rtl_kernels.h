@@ -35,8 +35,8 @@ class RtlKernels : public tlm_model::StageKernels {
   // Builds the models; call before sc_start (SystemC elaborates them then). `pin_rate` < 1 puts
   // random back-pressure on every stream port: each cycle a transactor offers a beat or is
   // ready with that probability (seeded by `seed`).
-  RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& params, double pin_rate = 1,
-             std::uint64_t seed = 1);
+  RtlKernels(const StageSet& rtl, int pes, const hw::PipelineParams& params,
+             const hw::Formats& formats, double pin_rate = 1, std::uint64_t seed = 1);
   ~RtlKernels() override;
 
   bool is_rtl(tlm_model::Stage stage) const override { return rtl_[static_cast<int>(stage)]; }
