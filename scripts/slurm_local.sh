@@ -17,17 +17,17 @@ conf=$dir/slurm.conf
 port=${ERP_SLURM_PORT:-16817}
 host=$(hostname -s)
 
-pid_alive() { [ -f "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
+pid_alive() { [ -f "$1" ] && kill -0 "$(cat "$1" 2>/dev/null)" 2>/dev/null; }
 
 stop_daemon() {
   local pidfile=$1
   pid_alive "$pidfile" || return 0
-  kill "$(cat "$pidfile")" 2>/dev/null || true
+  kill "$(cat "$pidfile" 2>/dev/null)" 2>/dev/null || true
   for _ in $(seq 50); do
     pid_alive "$pidfile" || return 0
     sleep 0.2
   done
-  kill -9 "$(cat "$pidfile")" 2>/dev/null || true
+  kill -9 "$(cat "$pidfile" 2>/dev/null)" 2>/dev/null || true
 }
 
 stop() {
