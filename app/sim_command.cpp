@@ -21,6 +21,7 @@ struct SimArgs {
   int pes = -1, fifo_depth = 0, slice_path = -1, orbit = 1, threads = 0;
   double clock_mhz = 0, stall = 0, fps = 0;
   unsigned long long seed = 1;
+  std::vector<double> elevations;
 };
 
 // "name=bits[,name=bits...]" for --capacity.
@@ -111,6 +112,7 @@ void run_sim(const SimArgs& args) {
     p.banks_double = args.banks == "double";
   }
   sim.orbit = args.orbit;
+  sim.elevations_deg = args.elevations;
   sim.target_fps = args.fps;
   sim.stall_probability = args.stall;
   sim.seed = args.seed;
@@ -199,6 +201,10 @@ void add_sim_command(CLI::App& app) {
                   "Frames with the eye turning a full circle about the look-at point, round the "
                   "up axis; images get _NNN before their extension")
       ->capture_default_str();
+  cmd->add_option("--elevations", args->elevations,
+                  "The view, or the whole orbit, at each of these elevations instead (degrees, "
+                  "the eye raised towards up, each in (-90, 90)): DEG,...")
+      ->delimiter(',');
   cmd->add_option("--stall", args->stall,
                   "Probability that a compositor stalls on a scanline burst (back-pressure)")
       ->capture_default_str();

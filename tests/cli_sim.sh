@@ -208,6 +208,37 @@ golden orbit0 "--phantom checker:32 --size 64x64 --look-at 15.5,15.5,15.5 --eye 
 same "orbit: frame 0 equals the golden frame of its view" "$(json "$work/orbit.linear.json" frames.0.content_hash.baseplane_fnv1a64)" \
   "$(hash_of "$work/orbit0.golden.json")"
 
+# Elevations: the orbit again with the eye raised; DRAM by major axis adds up over the frames.
+elevated="--phantom checker:32 --size 64x64 --look-at 15.5,15.5,15.5 --eye 15.5,15.5,-20 --pes 4"
+if run_ok "orbit at elevations 0 and 60: erp sim" "$erp" sim $elevated --orbit 4 --elevations 0,60 \
+  --dram-layout bricked --report "$work/elev.json" --out "$work/elev.png"; then
+  same "elevations: 4 azimuths x 2 elevations" "$(json "$work/elev.json" summary.frames)" 8
+  same "elevations: at 60 degrees the eye is above (-y): y-major" \
+    "$(json "$work/elev.json" frames.4.major_axis)" "+y"
+  check "elevations: at 60 degrees the eye keeps its distance, raised towards up" python3 -c "
+import json, math
+f = json.load(open('$work/elev.json'))['frames']
+e, c = f[4]['eye'], 15.5
+d = math.dist(e, [c, c, c])
+raise SystemExit(0 if abs(d - 35.5) < 1e-6 and abs((c - e[1]) / d - math.sin(math.radians(60))) < 1e-9
+                 else 1)"
+  check "DRAM by major axis: each axis's frames, bytes and burst efficiency from its frames" \
+    python3 -c "
+import json
+r = json.load(open('$work/elev.json'))
+frames, axes = r['frames'], r['dram']['by_major_axis']
+ok = sum(a['frames'] for a in axes.values()) == len(frames) and '+y' in axes and '+z' in axes
+for name, a in axes.items():
+    mine = [f for f in frames if f['major_axis'] == name]
+    moved = sum(f['dram_bytes'] for f in mine)
+    needed = sum(f['dram_bytes'] - f['overfetch_bytes'] for f in mine)
+    ok = ok and a['frames'] == len(mine) and a['bytes_per_frame'] == moved // len(mine)
+    ok = ok and a['worst_bytes_per_frame'] == max(f['dram_bytes'] for f in mine)
+    ok = ok and abs(a['burst_efficiency'] - needed / moved) < 1e-12 and 0 < a['burst_efficiency'] <= 1
+raise SystemExit(0 if ok else 1)"
+fi
+expect_error "elevation of 90 degrees" "--elevations: 90" sim $orbit --elevations 0,90 --out "$O"
+
 run_ok "VCD trace: erp sim" "$erp" sim --phantom checker:32 --size 64x64 --pes 2 --trace "$work/t.vcd" --out "$work/t.png"
 check "VCD trace holds the slice and samples" bash -c "grep -q ' slice ' '$work/t.vcd' && grep -q ' samples ' '$work/t.vcd'"
 

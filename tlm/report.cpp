@@ -156,23 +156,45 @@ nlohmann::json make_report(const SimResult& result, const std::map<std::string, 
   std::size_t worst = 0;
   nlohmann::json frames = nlohmann::json::array();
   std::map<std::string, long long> high_water;
+  // DRAM by the frames' major axis: each axis reads the volume along another memory order.
+  struct AxisDram {
+    long long frames = 0, moved = 0, needed = 0, worst = 0;
+  };
+  std::map<std::string, AxisDram> by_axis;
   for (std::size_t i = 0; i < result.frames.size(); ++i) {
     const SimFrame& f = result.frames[i];
     const FrameFigures fig = frame_figures(f.counters, d);
     if (fig.cycles > frame_figures(result.frames[worst].counters, d).cycles) worst = i;
+    const DramCounters& dc = f.counters.dram;
+    const long long moved = dc.read_bytes + dc.write_bytes;
+    const long long needed = dc.needed_read + dc.needed_write;
+    const std::string axis = f.frame.frame.result.plan.frame.major_axis_name();
+    AxisDram& a = by_axis[axis];
+    a.frames += 1, a.moved += moved, a.needed += needed, a.worst = std::max(a.worst, moved);
     frames.push_back({{"eye", vec(f.view.eye)},
-                      {"major_axis", f.frame.frame.result.plan.frame.major_axis_name()},
+                      {"major_axis", axis},
                       {"cycles", fig.cycles},
                       {"fps", fig.fps},
                       {"bound", fig.bound},
                       {"samples", f.counters.samples},
-                      {"dram_bytes", f.counters.dram.read_bytes + f.counters.dram.write_bytes},
+                      {"dram_bytes", moved},
+                      {"overfetch_bytes", moved - needed},
+                      {"burst_efficiency", moved > 0 ? static_cast<double>(needed) / moved : 1.0},
                       {"content_hash", host::content_hash_json(f.frame)}});
     for (const auto& [name, bits] : f.counters.high_water_bits) {
       high_water[name] = std::max(high_water[name], bits);
     }
     high_water["slab_buffer"] =
         std::max(high_water["slab_buffer"], f.counters.fetcher.slab_high_water_bits);
+  }
+  nlohmann::json dram_by_axis = nlohmann::json::object();
+  for (const auto& [axis, a] : by_axis) {
+    dram_by_axis[axis] = {
+        {"frames", a.frames},
+        {"bytes_per_frame", a.moved / a.frames},
+        {"worst_bytes_per_frame", a.worst},
+        {"overfetch_bytes_per_frame", (a.moved - a.needed) / a.frames},
+        {"burst_efficiency", a.moved > 0 ? static_cast<double>(a.needed) / a.moved : 1.0}};
   }
   const SimFrame& w = result.frames[worst];
   const FrameFigures fig = frame_figures(w.counters, d);
@@ -214,6 +236,7 @@ nlohmann::json make_report(const SimResult& result, const std::map<std::string, 
                            {"content_hash", host::content_hash_json(result.frames.front().frame)},
                            {"plan", plan_json(result.frames.front().frame.frame.result.plan)},
                            {"wall_seconds", result.wall_seconds}};
+  report["dram"]["by_major_axis"] = dram_by_axis;
   long long samples = 0;
   for (const SimFrame& f : result.frames) samples += f.counters.samples;
   report["simulated_samples_per_wall_second"] =

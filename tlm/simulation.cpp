@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "host/registers.h"
 #include "reference/error.h"
@@ -26,6 +27,14 @@ void check_design(const DesignPoint& d, const hw::PipelineParams& p, const SimOp
     throw InputError("--pes must be in [1, " + std::to_string(static_cast<int>(p.max_pes)) + "]");
   }
   if (sim.orbit < 1 || sim.orbit > 360) throw InputError("--orbit must be in [1, 360]");
+  if (sim.elevations_deg.size() > 16) throw InputError("--elevations takes at most 16 angles");
+  for (const double e : sim.elevations_deg) {
+    if (!(e > -90 && e < 90)) {
+      std::ostringstream angle;
+      angle << e;
+      throw InputError("--elevations: " + angle.str() + " degrees is outside (-90, 90)");
+    }
+  }
   if (sim.fault == FaultPlan::Kind::kLink && d.pes < 2) {
     throw InputError("--inject-fault link needs at least 2 PEs (one PE has no links)");
   }
@@ -67,6 +76,34 @@ ViewSpec orbit_view(const ViewSpec& view, int n, int frames) {
   return v;
 }
 
+ViewSpec elevated_view(const ViewSpec& view, double elevation_deg) {
+  if (elevation_deg == 0) return view;
+  const Vec3 r = view.eye - view.look_at;
+  const Vec3 side = cross(view.up, r);
+  if (norm(side) < 1e-9 * norm(r) * norm(view.up)) {
+    throw InputError("--elevations: the eye lies on the up axis; there is no way up from there");
+  }
+  const Vec3 axis = normalized(side);
+  const double angle = -elevation_deg * M_PI / 180;  // right-handed about up x r: towards up
+  const Vec3 turned = std::cos(angle) * r + std::sin(angle) * cross(axis, r) +
+                      (dot(axis, r) * (1 - std::cos(angle))) * axis;
+  ViewSpec v = view;
+  v.eye = view.look_at + turned;
+  return v;
+}
+
+std::vector<ViewSpec> orbit_views(const ViewSpec& view, int frames,
+                                  const std::vector<double>& elevations_deg) {
+  std::vector<ViewSpec> views;
+  const std::vector<double> elevations =
+      elevations_deg.empty() ? std::vector<double>{0} : elevations_deg;
+  for (const double e : elevations) {
+    const ViewSpec raised = elevated_view(view, e);
+    for (int n = 0; n < frames; ++n) views.push_back(orbit_view(raised, n, frames));
+  }
+  return views;
+}
+
 SimResult run_simulation(const Scene& scene, const RenderOptions& options,
                          const hw::Formats& formats, const SimOptions& sim, ThreadPool& pool) {
   static bool elaborated = false;
@@ -93,8 +130,9 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
       aligned(layout.bytes(), static_cast<std::uint64_t>(design.dram.burst_bytes));
   std::uint64_t dram_bytes = parts_start;
   std::vector<HostFrame> frames;
-  for (int f = 0; f < sim.orbit; ++f) {
-    const Camera camera = make_camera(orbit_view(scene.view, f, sim.orbit));
+  const std::vector<ViewSpec> views = orbit_views(scene.view, sim.orbit, sim.elevations_deg);
+  for (const ViewSpec& view : views) {
+    const Camera camera = make_camera(view);
     HostSide h{
         {camera, tf, make_plan(scene.volume.dims, scene.volume.spacing, camera, options.method),
          RenderVolume{}, 0.0},
@@ -136,7 +174,8 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   array.on_done = [&](int, const FrameCounters& c) { counters.push_back(c); };
   if (sim.progress) {
     array.progress = [&](int slice, int slices) {
-      sim.progress(static_cast<int>(counters.size()), sim.orbit, slice, slices);
+      sim.progress(static_cast<int>(counters.size()), static_cast<int>(views.size()), slice,
+                   slices);
     };
   }
   // The faults fire near the eye (back to front: a few slices before the last; front to back: a
@@ -160,7 +199,7 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   result.upload_bytes = host_driver.counters().upload_bytes;
   for (std::size_t f = 0; f < host_side.size(); ++f) {
     SimFrame sf;
-    sf.view = orbit_view(scene.view, static_cast<int>(f), sim.orbit);
+    sf.view = views[f];
     sf.frame.baseplane_words.assign(host_driver.baseplanes()[f].begin(),
                                     host_driver.baseplanes()[f].end());
     finish_golden_frame(sf.frame, host_side[f].setup, formats, pool);

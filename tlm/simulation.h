@@ -20,8 +20,10 @@ namespace erp::tlm_model {
 
 struct SimOptions {
   hw::PipelineParams params = hw::kDefaultPipeline;  // the design point, options applied
-  int orbit = 1;          // frames, the eye turning about the look-at point round the up axis
-  double target_fps = 0;  // for the bandwidth needed at a target rate (0: none)
+  int orbit = 1;  // frames, the eye turning about the look-at point round the up axis
+  // Each elevation (degrees, eye raised towards up) gets the orbit's frames; none: just 0.
+  std::vector<double> elevations_deg;
+  double target_fps = 0;         // for the bandwidth needed at a target rate (0: none)
   double stall_probability = 0;  // per scanline burst, a compositor stalls (back-pressure)
   unsigned long long seed = 1;
   FaultPlan::Kind fault = FaultPlan::Kind::kNone;
@@ -54,5 +56,13 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
 // The orbit's n-th view: `view`'s eye turned by 360 n / frames degrees about the look-at point,
 // round the up axis.
 ViewSpec orbit_view(const ViewSpec& view, int n, int frames);
+
+// `view`'s eye raised by `elevation_deg` towards its up vector, about the look-at point, at the
+// same distance (the axis: up x (eye - look-at)). 0 keeps the view.
+ViewSpec elevated_view(const ViewSpec& view, double elevation_deg);
+
+// Every frame of an orbit: for each elevation (in order; none: 0) the `frames` azimuths.
+std::vector<ViewSpec> orbit_views(const ViewSpec& view, int frames,
+                                  const std::vector<double>& elevations_deg);
 
 }  // namespace erp::tlm_model
