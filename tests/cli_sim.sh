@@ -160,8 +160,13 @@ check "timing: P=1 > P=2 > P=4 cycles" test "$(json "$work/timing.1.json" frame.
 for f in "$work"/P=*.json; do
   check "$(basename "$f" .json): every high-water mark within its capacity" python3 -c "
 import json, sys
-m = json.load(open(sys.argv[1]))['memory']
-sys.exit(0 if m and all(0 <= s['high_water_bits'] <= s['bits_each'] for s in m.values()) else 1)" "$f"
+r = json.load(open(sys.argv[1]))
+m, p = r['memory'], r['pes']
+# The ring's deliveries wait in each PE's mailbox: some held once there is a neighbour.
+held = p['mailbox_high_water']
+ok = m and all(0 <= s['high_water_bits'] <= s['bits_each'] for s in m.values())
+ok = ok and all(0 <= h <= p['mailbox_capacity'] for h in held) and (len(held) == 1 or max(held) > 0)
+sys.exit(0 if ok else 1)" "$f"
 done
 run_ok "worst view: erp sim" "$erp" sim --phantom checker:64 --size 64x64 --eye -10,-10,-2 --order f2b \
   --pes 4 --report "$work/worst.json" --out "$work/worst.png"

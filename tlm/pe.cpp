@@ -9,6 +9,9 @@ Pe::Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ri
     : sc_core::sc_module(name),
       dram("dram"),
       shares("shares", 1),
+      // Every kind from every PE, for the slices a sender may run ahead (its three column-bank
+      // slots and the one being composited).
+      mailbox(std::string(name) + ".mailbox", kMessageKinds * design.pes * 4),
       id_(id),
       design_(design),
       ring_(ring),
@@ -47,6 +50,7 @@ void Pe::begin_frame(const FrameJob* job) {
   done_.clear();
   rng_.seed(job->seed * 1000003ull + static_cast<unsigned long long>(id_));
   rows_.reset_high_water();
+  mailbox.reset_high_water();
   samples_.reset_high_water();
   colours_.reset_high_water();
   frame_event_.notify(sc_core::SC_ZERO_TIME);

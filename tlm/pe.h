@@ -85,6 +85,7 @@ struct PeCounters {
   sc_time resample;  // the resampler lane at region boundaries
   bool bank_fault_fired = false, owner_fault_fired = false;
   long long missing_columns = 0, stray_columns = 0;  // only after an injected fault
+  int mailbox_high_water = 0, mailbox_capacity = 0;  // messages held at once, and the bound
 };
 
 class Pe : public sc_core::sc_module {

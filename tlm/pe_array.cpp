@@ -114,6 +114,8 @@ void PeArray::control_thread() {
     for (auto& pe : pes_) {
       const PeCounters& pc = pe->counters();
       c.pes.push_back(pc);
+      c.pes.back().mailbox_high_water = pe->mailbox.high_water();
+      c.pes.back().mailbox_capacity = pe->mailbox.capacity();
       c.samples += pc.samples;
       for (const auto& [name, bits] : pc.high_water_bits) {
         long long& h = c.high_water_bits[name];

@@ -67,7 +67,8 @@ nlohmann::json pes_json(const FrameCounters& c, const DesignPoint& d, long long 
   nlohmann::json busy = nlohmann::json::array(), stall = nlohmann::json::array(),
                  use = nlohmann::json::array(), samples = nlohmann::json::array(),
                  banks = nlohmann::json::array(), barrier = nlohmann::json::array(),
-                 downstream = nlohmann::json::array(), links = nlohmann::json::array();
+                 downstream = nlohmann::json::array(), links = nlohmann::json::array(),
+                 mailbox = nlohmann::json::array();
   for (const PeCounters& p : c.pes) {
     const long long b = cycles_of(p.busy, d);
     busy.push_back(b);
@@ -78,6 +79,7 @@ nlohmann::json pes_json(const FrameCounters& c, const DesignPoint& d, long long 
     barrier.push_back(cycles_of(p.wait_barrier, d));
     downstream.push_back(cycles_of(p.wait_downstream, d));
     links.push_back(cycles_of(p.wait_links, d));
+    mailbox.push_back(p.mailbox_high_water);
   }
   // stall_cycles: the sampler's waits (banks + barrier + downstream); the compositor's waits
   // for rays over the ring are apart, as the downstream stalls they cause.
@@ -85,6 +87,9 @@ nlohmann::json pes_json(const FrameCounters& c, const DesignPoint& d, long long 
           {"stall_cycles", stall},
           {"utilisation", use},
           {"samples", samples},
+          // The ring's deliveries waiting in each PE: messages held at once, and the bound.
+          {"mailbox_high_water", mailbox},
+          {"mailbox_capacity", c.pes.empty() ? 0 : c.pes.front().mailbox_capacity},
           {"stalls",
            {{"banks", banks}, {"barrier", barrier}, {"downstream", downstream}, {"links", links}}}};
 }

@@ -129,12 +129,29 @@ class TimedFifo {
 };
 
 // Messages keyed by (sequence, sender), for a receiver that knows which it expects: the ring's
-// deliveries to one PE. Unbounded in simulation; the owner accounts for what it holds.
+// deliveries to one PE. It holds at most `capacity` messages, its high-water mark kept; going
+// past the capacity, or a second message under a key still held, is a model error.
 template <typename T>
 class Mailbox {
  public:
+  Mailbox(std::string name, int capacity) : name_(std::move(name)), capacity_(capacity) {}
+
   void deliver(long long sequence, int sender, T item, Stamp stamp) {
-    box_[{sequence, sender}] = {std::move(item), stamp};
+    const auto key = std::make_pair(sequence, sender);
+    if (box_.count(key)) {
+      SC_REPORT_FATAL("erp/mailbox", (name_ + ": a second message (" + std::to_string(sequence) +
+                                      ", from " + std::to_string(sender) +
+                                      ") before the first "
+                                      "was taken")
+                                         .c_str());
+    }
+    if (static_cast<int>(box_.size()) >= capacity_) {
+      SC_REPORT_FATAL(
+          "erp/mailbox",
+          (name_ + ": over its capacity of " + std::to_string(capacity_) + " messages").c_str());
+    }
+    box_.emplace(key, std::make_pair(std::move(item), stamp));
+    high_water_ = std::max(high_water_, static_cast<int>(box_.size()));
     arrived_.notify(sc_core::SC_ZERO_TIME);
   }
   // Blocks until (sequence, sender) has arrived.
@@ -150,8 +167,14 @@ class Mailbox {
     return item;
   }
   bool empty() const { return box_.empty(); }
+  int capacity() const { return capacity_; }
+  int high_water() const { return high_water_; }
+  void reset_high_water() { high_water_ = static_cast<int>(box_.size()); }
 
  private:
+  std::string name_;
+  int capacity_;
+  int high_water_ = 0;
   std::map<std::pair<long long, int>, std::pair<T, Stamp>> box_;
   sc_core::sc_event arrived_;
 };
