@@ -48,7 +48,11 @@ void PeArray::control_thread() {
     qk.reset();
     regs_ = std::make_unique<hw::FrameRegisters>(decode_frame(control_.frame_words()));
     tables_ = std::make_unique<hw::ShaderTables>();
-    decode_tables(control_.table_words(), regs_->formats, *tables_);
+    const TableEntries entries = decode_tables(control_.table_words(), regs_->formats, *tables_);
+    const hw::Formats& f = regs_->formats;
+    // What the load writes into each PE's tables (the mark), from the entries it loads.
+    table_bits_ = entries.rgba * (3LL * f.colour_bits + f.alpha_bits) +
+                  entries.reflectance * 2LL * f.reflectance_bits;
     auto job = std::make_unique<FrameJob>();
     job->frame = frame_;
     job->regs = regs_.get();
@@ -57,8 +61,7 @@ void PeArray::control_thread() {
     // regions' registers a field a clock, then a clock of ap_start: the frame's units start
     // after.
     const sc_time frame_start = clock_of(qk);
-    const long long loads = (1ll << regs_->formats.voxel_bits) +
-                            (1ll << regs_->formats.normal_bits) +
+    const long long loads = entries.rgba + entries.reflectance +
                             static_cast<long long>(regs_->regions.size()) * kRegionFields + 1;
     job->start = frame_start + loads * period;
     job->slices = regs_->dims[2];
@@ -121,6 +124,7 @@ void PeArray::control_thread() {
         long long& h = c.high_water_bits[name];
         h = std::max(h, bits);
       }
+      c.high_water_bits["shader_tables"] = table_bits_;
       c.fault_fired = c.fault_fired || pc.bank_fault_fired || pc.owner_fault_fired;
       c.missing_columns += pc.missing_columns;
       c.stray_columns += pc.stray_columns;

@@ -78,6 +78,7 @@ class PeArray : public sc_core::sc_module {
   std::unique_ptr<FrameJob> job_;
   std::unique_ptr<hw::FrameRegisters> regs_;
   std::unique_ptr<hw::ShaderTables> tables_;
+  long long table_bits_ = 0;  // what the frame's table load wrote into each PE's tables
   int frame_ = 0;
   long long slices_done_ = 0;
   sc_core::sc_signal<int> slice_{"slice"};

@@ -112,21 +112,23 @@ std::vector<std::uint32_t> encode_tables(const hw::ShaderTables& t, const hw::Fo
   return words;
 }
 
-void decode_tables(const std::vector<std::uint32_t>& words, const hw::Formats& f,
-                   hw::ShaderTables& t) {
+TableEntries decode_tables(const std::vector<std::uint32_t>& words, const hw::Formats& f,
+                           hw::ShaderTables& t) {
   const std::size_t need = 2u * (1u << f.voxel_bits) + (1u << f.normal_bits);
   if (words.size() < need) throw std::runtime_error("shader tables: image too short");
   std::size_t at = 0;
-  for (int i = 0; i < (1 << f.voxel_bits); ++i, at += 2) {
+  TableEntries loaded;
+  for (int i = 0; i < (1 << f.voxel_bits); ++i, at += 2, ++loaded.rgba) {
     t.rgba[i][0] = static_cast<std::uint16_t>(words[at] & 0xffff);
     t.rgba[i][1] = static_cast<std::uint16_t>(words[at] >> 16);
     t.rgba[i][2] = static_cast<std::uint16_t>(words[at + 1] & 0xffff);
     t.rgba[i][3] = static_cast<std::uint16_t>(words[at + 1] >> 16);
   }
-  for (int i = 0; i < (1 << f.normal_bits); ++i, ++at) {
+  for (int i = 0; i < (1 << f.normal_bits); ++i, ++at, ++loaded.reflectance) {
     t.reflectance[i][0] = static_cast<std::uint16_t>(words[at] & 0xffff);
     t.reflectance[i][1] = static_cast<std::uint16_t>(words[at] >> 16);
   }
+  return loaded;
 }
 
 }  // namespace erp::tlm_model

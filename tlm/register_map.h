@@ -31,7 +31,11 @@ hw::FrameRegisters decode_frame(const std::vector<std::uint32_t>& words);
 // Tables as 32-bit words: per RGBA entry two words (r | g << 16, b | a << 16), then per
 // reflectance entry one word (shade | highlight << 16).
 std::vector<std::uint32_t> encode_tables(const hw::ShaderTables& tables, const hw::Formats& f);
-void decode_tables(const std::vector<std::uint32_t>& words, const hw::Formats& f,
-                   hw::ShaderTables& tables);
+// The entries an image loads into each table.
+struct TableEntries {
+  long long rgba = 0, reflectance = 0;
+};
+TableEntries decode_tables(const std::vector<std::uint32_t>& words, const hw::Formats& f,
+                           hw::ShaderTables& tables);
 
 }  // namespace erp::tlm_model

@@ -210,10 +210,6 @@ nlohmann::json make_report(const SimResult& result, const std::map<std::string, 
                     {"bits_total", cap.bits_total()},
                     {"high_water_bits", high_water[name]}};
   }
-  // Every PE loads the whole tables each frame.
-  if (caps.count("shader_tables")) {
-    memory["shader_tables"]["high_water_bits"] = caps.at("shader_tables").bits_each;
-  }
   nlohmann::json busy = nlohmann::json::object(), use = nlohmann::json::object();
   for (const auto& [name, share] : fig.busy) busy[name] = share;
   for (const auto& [name, share] : fig.utilisation) use[name] = share;
