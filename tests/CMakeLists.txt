@@ -79,8 +79,11 @@ gtest_discover_tests(test_ownership PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 6
 add_executable(test_mailbox test_mailbox.cpp)
 target_link_libraries(test_mailbox PRIVATE erp_tlm erp_warnings GTest::gtest_main)
 gtest_discover_tests(test_mailbox PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+add_executable(test_distributor test_distributor.cpp)
+target_link_libraries(test_distributor PRIVATE erp_tlm erp_warnings GTest::gtest_main)
+gtest_discover_tests(test_distributor PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 set_property(GLOBAL APPEND PROPERTY ERP_UNIT_TESTS test_register_map test_link_schedule
-                                                   test_ownership test_mailbox)
+                                                   test_ownership test_mailbox test_distributor)
 
 # The AXI4-Stream TDATA layouts against beats packed by hand.
 add_executable(test_axis_words test_axis_words.cpp)
