@@ -117,6 +117,26 @@ TEST(Golden, EveryMethodOrderAndShadingWithinBudget) {
   }
 }
 
+// Front to back with the eye beyond two faces: the region behind has a window that ends sooner
+// than the one in front, so the opacity in front must be split from the whole old window (the
+// golden engine once cut its last rows off, and pixels turned from 216/255 to black).
+TEST(Golden, FrontToBackEyesBeyondTwoFacesWithinBudget) {
+  Scene s = scene_of("checker:32", 128);
+  RenderOptions opt;
+  opt.order = Order::kFrontToBack;
+  const Vec3 eyes[3] = {{-25, 15.5, 45}, {40.6, 15.5, 40.6}, {50, 15.5, 45}};
+  const Regression measured[3] = {
+      {63.1, 60.7, 68.4, 0.44, 1}, {61.1, 59.7, 68.9, 0.9, 1}, {61.5, 58.5, 69.3, 1.27, 1}};
+  for (int i = 0; i < 3; ++i) {
+    s.view.eye = eyes[i];
+    s.view.look_at = {15.5, 15.5, 15.5};
+    s.view.up = {0, -1, 0};
+    s.view.fov_deg = 60;
+    expect_within_budget(
+        both(s, opt), "checker:32 f2b eye " + std::to_string(i) + " beyond two faces", measured[i]);
+  }
+}
+
 TEST(Golden, EyesVeryNearAndVeryFarWithinBudget) {
   Scene s = scene_of("grid:64", 256);
   const double distances[4] = {0.25, 1.0, 3.5, 1000.0};

@@ -86,11 +86,13 @@ void FrameEngine::begin_region(int region) {
     spare_ = std::move(buffer_);
     buffer_ = std::move(next);
   } else {
-    in_front_.resize(n);
     if (current_ >= 0) {
+      // The opacity in front over the old window, taken before the vector takes the new
+      // window's size: a smaller new window would otherwise cut off the old one's last rows.
       const RegionRegisters& front = regs_.regions[current_];
       LargeVector<Rgba16> opacity(in_front_.size());
       for (std::size_t k = 0; k < opacity.size(); ++k) opacity[k].a = in_front_[k];
+      in_front_.resize(n);
       RayWindow split(n);
       for_rows(r.y.count, [&](int begin, int end) {
         bilinear_split_rows(opacity.data(), front.x, front.y, r.shift_x, r.shift_y, split.data(),
@@ -99,7 +101,7 @@ void FrameEngine::begin_region(int region) {
       });
       resampled_rays_ = static_cast<long long>(split.size());
     } else {
-      std::fill(in_front_.begin(), in_front_.end(), 0u);
+      in_front_.assign(n, 0u);
     }
     clear(buffer_);
   }
