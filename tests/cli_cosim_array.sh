@@ -4,7 +4,8 @@
 # - the checker phantom at 32^3 from beyond each of the six faces (every major axis), with
 #   every P the array is verilated for (1 to 4);
 # - the checker cropped to 48x40x36, and a 32^3 crop of the Colin27 MRI, shaded and not;
-# - under random back-pressure on the slice path, which then costs cycles.
+# - under random back-pressure on the slice path, which then costs cycles;
+# - oblique views (45 and 135 degrees of azimuth, 30 up and 30 down) at P = 3 and 4, both orders.
 # A bit flipped in a PE's buffer bank, or in a ray on a ring wire, near the eye must change the
 # frame.
 # Its frame cycles on the paper view stay where they were measured, and erp sim's on the same
@@ -191,6 +192,32 @@ import json, sys
 c = json.load(open(sys.argv[1]))['frame']['cycles']
 print('    ', c, 'cycles')
 sys.exit(0 if abs(c - $((measured[pes]))) <= 0.005 * $((measured[pes])) else 1)" "$work/f2b-paper.$pes.json"
+done
+
+# Oblique views, where every ray drifts across PEs: 45 and 135 degrees of azimuth about the up
+# axis, and the same raised by 30 degrees and lowered by 30 (the eye 35.5 voxels from the
+# centre), at P = 3 and 4, both orders: the golden frame byte for byte, erp sim within 1%.
+oblique=(
+  "az45|--eye 40.6,15.5,-9.6"
+  "az135|--eye 40.6,15.5,40.6"
+  "az45-up30|--eye 37.24,-2.25,-6.24"
+  "az135-down30|--eye 37.24,33.25,37.24"
+)
+for entry in "${oblique[@]}"; do
+  name=${entry%%|*}
+  args="--phantom checker:32 ${entry#*|} --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60 $small"
+  for order in b2f f2b; do
+    # shellcheck disable=SC2086
+    golden "$name.$order" $args --order $order
+    for pes in 3 4; do
+      run="$name.$order.$pes"
+      # shellcheck disable=SC2086
+      run_ok "$run: erp cosim --rtl array" "$erp" cosim --rtl array $args --order $order \
+        --pes $pes --report "$work/$run.json" --out "$work/$run.png" &&
+        equals_golden "$name.$order" "$run" &&
+        agrees "$run" $args --order $order --pes $pes
+    done
+  done
 done
 
 O="$work/out/image.png"
