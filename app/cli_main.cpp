@@ -26,11 +26,15 @@ std::string one_line(std::string text) {
 
 }  // namespace
 
-std::string sibling_executable(const char* name) {
+std::string self_executable() {
   char self[4096];
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) return name;
-  std::string path(self, static_cast<std::size_t>(n));
+  return n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string();
+}
+
+std::string sibling_executable(const char* name) {
+  const std::string path = self_executable();
+  if (path.empty()) return name;
   return path.substr(0, path.find_last_of('/') + 1) + name;
 }
 

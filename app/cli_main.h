@@ -20,6 +20,9 @@ class PartialFailure : public std::runtime_error {
 // Parses and runs `app`'s subcommands, turning every error into one stderr line.
 int run_cli(CLI::App& app, int argc, char** argv);
 
+// The running executable's absolute path (/proc/self/exe; "" if it cannot be read).
+std::string self_executable();
+
 // The path of executable `name` in the folder of the running one (erp-sim beside erp).
 std::string sibling_executable(const char* name);
 

@@ -13,7 +13,6 @@
 #include "app/frame_progress.h"
 #include "app/model_options.h"
 #include "app/scene_options.h"
-#include "app/subprocess.h"
 #include "estimate/dram_types.h"
 #include "estimate/estimate.h"
 #include "host/formats_text.h"
@@ -299,7 +298,9 @@ void run(const EstimateArgs& a) {
       task_args.push_back("--threads");
       task_args.push_back(std::to_string(a.cpus));
     }
-    run_sweep(sweep, self_executable(), task_args, {a.out, a.csv, a.html}, run);
+    const std::string executable = self_executable();
+    if (executable.empty()) throw InputError("cannot read this executable's path (/proc/self/exe)");
+    run_sweep(sweep, executable, task_args, {a.out, a.csv, a.html}, run);
     return;
   }
   std::vector<json> reports;

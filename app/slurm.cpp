@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "app/subprocess.h"
+#include "estimate/synthesis.h"
 #include "reference/error.h"
 
 namespace erp::app {
@@ -23,7 +24,7 @@ std::string last_line(const std::string& text) {
 
 void require_slurm() {
   for (const char* tool : {"sbatch", "squeue"}) {
-    if (!on_path(tool)) {
+    if (!estimate::on_path(tool)) {
       throw InputError(std::string(tool) +
                        " is not on the PATH: --slurm needs Slurm's client commands (Debian's "
                        "slurm-client); --jobs N runs the points here instead");

@@ -9,10 +9,13 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
+
+#include "estimate/synthesis.h"
 
 namespace erp::app {
+
+using estimate::on_path;
+
 namespace {
 
 int exit_code(int status) {
@@ -30,17 +33,6 @@ int exit_code(int status) {
 }
 
 }  // namespace
-
-bool on_path(const std::string& tool) {
-  if (tool.find('/') != std::string::npos) return access(tool.c_str(), X_OK) == 0;
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (!dir.empty() && access((dir + "/" + tool).c_str(), X_OK) == 0) return true;
-  }
-  return false;
-}
 
 CommandResult run_command(const std::vector<std::string>& argv, double timeout_s) {
   CommandResult result;
@@ -131,12 +123,6 @@ int poll_child(pid_t pid) {
   if (done == pid) return exit_code(status);
   if (done < 0 && errno == ECHILD) return 127;
   return -1;
-}
-
-std::string self_executable() {
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  return n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string("erp");
 }
 
 }  // namespace erp::app

@@ -26,10 +26,4 @@ pid_t start_logged(const std::vector<std::string>& argv, const std::string& log)
 // The exit status of a finished child (128 + N for signal N), or -1 while it runs.
 int poll_child(pid_t pid);
 
-// True if `tool` is an executable file in a folder of the PATH.
-bool on_path(const std::string& tool);
-
-// This executable's absolute path (/proc/self/exe).
-std::string self_executable();
-
 }  // namespace erp::app

@@ -77,7 +77,10 @@ bool run_tool(const std::vector<std::string>& argv, const fs::path& log) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+}  // namespace
+
 bool on_path(const std::string& tool) {
+  if (tool.find('/') != std::string::npos) return access(tool.c_str(), X_OK) == 0;
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "");
   std::string dir;
@@ -86,6 +89,8 @@ bool on_path(const std::string& tool) {
   }
   return false;
 }
+
+namespace {
 
 void require_tool(const std::string& tool, const std::string& package) {
   if (!on_path(tool)) {

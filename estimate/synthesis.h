@@ -58,6 +58,9 @@ struct UnitResult {
   double synthesis_seconds = 0;  // of the run that made it
 };
 
+// True if `tool` (a name, or a path) is an executable file, looked up on the PATH.
+bool on_path(const std::string& tool);
+
 // Throws InputError if a tool is missing or fails (its log's path in the message).
 UnitResult synthesise(const UnitRequest& request, const SynthesisSetup& setup);
 

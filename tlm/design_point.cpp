@@ -114,9 +114,8 @@ std::map<std::string, Capacity> capacities(const DesignPoint& d) {
   c["row_fifos"] = {P, burst_beats * kRowBeatBits};
   c["sample_fifos"] = {P, burst_beats * d.sample_beat_bits()};
   c["colour_fifos"] = {P, burst_beats * d.colour_beat_bits()};
-  c["shader_tables"] = {
-      P, (1LL << d.formats.voxel_bits) * (3LL * d.formats.colour_bits + d.formats.alpha_bits) +
-             (1LL << d.formats.normal_bits) * 2LL * d.formats.reflectance_bits};
+  c["shader_tables"] = {P, (1LL << d.formats.voxel_bits) * d.rgba_entry_bits() +
+                               (1LL << d.formats.normal_bits) * d.reflectance_entry_bits()};
   if (d.layout == DramLayout::kBricked) {
     c["slab_buffer"] = {1, static_cast<long long>(d.brick) * slice_area * d.voxel_bits()};
   }

@@ -67,6 +67,9 @@ struct DesignPoint {
     return voxel_bits() + 3 * (gradient_bits() + formats.gradient_frac_bits);
   }
   int colour_beat_bits() const { return ray_bits() + 1; }
+  // The shader tables' entries: RGB and alpha; shade and highlight.
+  int rgba_entry_bits() const { return 3 * formats.colour_bits + formats.alpha_bits; }
+  int reflectance_entry_bits() const { return 2 * formats.reflectance_bits; }
 };
 
 // A row FIFO beat: the ray's two positions.

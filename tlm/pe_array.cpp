@@ -49,10 +49,9 @@ void PeArray::control_thread() {
     regs_ = std::make_unique<hw::FrameRegisters>(decode_frame(control_.frame_words()));
     tables_ = std::make_unique<hw::ShaderTables>();
     const TableEntries entries = decode_tables(control_.table_words(), regs_->formats, *tables_);
-    const hw::Formats& f = regs_->formats;
     // What the load writes into each PE's tables (the mark), from the entries it loads.
-    table_bits_ = entries.rgba * (3LL * f.colour_bits + f.alpha_bits) +
-                  entries.reflectance * 2LL * f.reflectance_bits;
+    table_bits_ = entries.rgba * design_.rgba_entry_bits() +
+                  entries.reflectance * design_.reflectance_entry_bits();
     auto job = std::make_unique<FrameJob>();
     job->frame = frame_;
     job->regs = regs_.get();
