@@ -98,6 +98,29 @@ void render_region(hw::FrameEngine& engine, SliceRing& ring, int index, ThreadPo
 
 }  // namespace
 
+hw::RayWindow render_baseplane(const hw::FrameRegisters& regs, const hw::ShaderTables& tables,
+                               SliceRing& ring, ThreadPool& pool, RenderResult& result,
+                               hw::StageRecord* record) {
+  hw::FrameEngine engine(regs, tables, ring.memory());
+  engine.set_record(record);
+  engine.set_row_runner([&pool](int rows, const std::function<void(int, int)>& body) {
+    pool.parallel_for(rows, [&](long long begin, long long end, int) {
+      body(static_cast<int>(begin), static_cast<int>(end));
+    });
+  });
+  hw::SliceWork work;
+  // The ray rows, each thread keeping to its own slice after slice (and the voxel rows under
+  // them).
+  ThreadPool::Balance balance(pool.size());
+  for (int step = 0; step < engine.regions(); ++step) {
+    const int region = engine.region_at(step);
+    engine.begin_region(region);
+    render_region(engine, ring, region, pool, work, result.slices, result.samples, record, balance);
+    engine.end_region();
+  }
+  return engine.finish();
+}
+
 GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options,
                                 const hw::Formats& formats, ThreadPool& pool,
                                 hw::StageRecord* record) {
@@ -111,25 +134,8 @@ GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options
   f.times.prepare_s = setup.prepare_s + seconds_since(t);
 
   t = std::chrono::steady_clock::now();
-  hw::FrameEngine engine(regs, *tables, ring.memory());
-  engine.set_record(record);
-  engine.set_row_runner([&pool](int rows, const std::function<void(int, int)>& body) {
-    pool.parallel_for(rows, [&](long long begin, long long end, int) {
-      body(static_cast<int>(begin), static_cast<int>(end));
-    });
-  });
   RenderResult& result = f.result;
-  hw::SliceWork work;
-  // The ray rows, each thread keeping to its own slice after slice (and the voxel rows under
-  // them).
-  ThreadPool::Balance balance(pool.size());
-  for (int step = 0; step < engine.regions(); ++step) {
-    const int region = engine.region_at(step);
-    engine.begin_region(region);
-    render_region(engine, ring, region, pool, work, result.slices, result.samples, record, balance);
-    engine.end_region();
-  }
-  g.baseplane_words = engine.finish();
+  g.baseplane_words = render_baseplane(regs, *tables, ring, pool, result, record);
   if (record) {
     g.registers = std::make_shared<hw::FrameRegisters>(regs);
     g.tables = std::make_shared<hw::ShaderTables>(*tables);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hls/golden/golden.h"
+#include "host/registers.h"
 #include "reference/frame.h"
 #include "reference/warp.h"
 
@@ -30,6 +31,12 @@ struct GoldenFrame {
 GoldenFrame render_golden_frame(const Scene& scene, const RenderOptions& options,
                                 const hw::Formats& formats, ThreadPool& pool,
                                 hw::StageRecord* record = nullptr);
+
+// The golden baseplane of `regs`: every region through the frame engine, slices from `ring` in
+// processing order, rows across `pool`; per-slice stats and samples into `result`.
+hw::RayWindow render_baseplane(const hw::FrameRegisters& regs, const hw::ShaderTables& tables,
+                               SliceRing& ring, ThreadPool& pool, RenderResult& result,
+                               hw::StageRecord* record = nullptr);
 
 // From baseplane words (already in g.baseplane_words) to the frame: the float baseplane
 // (word / 2^accum_bits) and the reference warp.

@@ -81,6 +81,7 @@ endforeach()
 # The AXI4-Stream TDATA layouts against beats packed by hand.
 erp_unit_test(test_axis_words erp_hls)
 erp_unit_test(test_constraints erp_host)
+erp_unit_test(test_sections erp_host)
 target_compile_definitions(test_constraints PRIVATE ERP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The estimate's Yosys flow with a strapped input (pe.sv's ring position), in osu018.
