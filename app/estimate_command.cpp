@@ -27,6 +27,7 @@ using nlohmann::json;
 
 struct EstimateArgs {
   ModelOptions model;
+  SectionOptions sections;
   std::string volume_size = "256", view = "paper", eye, look_at, dram, dram_layout, liberty,
               sram_timing, units = "all", out, csv, html, cache_dir;
   std::vector<std::string> sweep;
@@ -90,6 +91,7 @@ std::array<int, 3> parse_volume(const std::string& text, const std::string& opti
 estimate::EstimateRequest base_request(const EstimateArgs& a) {
   estimate::EstimateRequest r;
   r.params = a.model.pipeline();
+  a.sections.apply(r.params);
   r.formats = a.model.formats();
   r.render = a.model.render_options();
   r.volume = parse_volume(a.volume_size, "--volume-size");
@@ -320,6 +322,7 @@ void add_estimate_command(CLI::App& app) {
       "estimate",
       "On-chip memory, DRAM and link traffic, cycles, area and clock of a design point");
   a->model.add_to(*cmd);
+  a->sections.add_to(*cmd);
   cmd->add_option("--volume-size", a->volume_size, "N (a cube) or X,Y,Z, each in [16, 4096]")
       ->capture_default_str();
   cmd->add_option("--pes", a->pes, "Processing elements P, 1 to 32 (default constraints/)");

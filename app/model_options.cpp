@@ -4,6 +4,7 @@
 
 #include "host/constraints.h"
 #include "host/formats_text.h"
+#include "reference/error.h"
 #include "reference/stats.h"
 #include "reference/warp.h"
 
@@ -44,6 +45,41 @@ hw::Formats ModelOptions::formats() const {
 
 hw::PipelineParams ModelOptions::pipeline() const {
   return constraints.empty() ? hw::kDefaultPipeline : host::read_constraints(constraints).pipeline;
+}
+
+void SectionOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("--sections", sections,
+                 "S strips of baseplane rows, each rendered through the whole depth before the "
+                 "next (1 to 64), or auto: the fewest whose on-chip memory fits the SRAM budget "
+                 "(default constraints/pipeline.json: 1)");
+  cmd.add_option("--sram-budget-mbit", sram_budget_mbit,
+                 "The on-chip memory --sections auto fits into, Mbit (default "
+                 "constraints/pipeline.json: 8)");
+}
+
+void SectionOptions::apply(hw::PipelineParams& p) const {
+  if (sram_budget_mbit != 0) {
+    if (!(sram_budget_mbit >= 0.01 && sram_budget_mbit <= 100000)) {
+      throw InputError("--sram-budget-mbit must be in [0.01, 100000]");
+    }
+    p.sram_budget_mbit = sram_budget_mbit;
+  }
+  if (sections.empty()) return;
+  if (sections == "auto") {
+    p.sections = 0;
+    return;
+  }
+  std::size_t used = 0;
+  int s = 0;
+  try {
+    s = std::stoi(sections, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != sections.size() || s < 1 || s > 64) {
+    throw InputError("--sections '" + sections + "' must be a whole number in [1, 64] or auto");
+  }
+  p.sections = s;
 }
 
 void write_frame_outputs(const Frame& frame, const std::string& image, const std::string& baseplane,

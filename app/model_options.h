@@ -24,6 +24,16 @@ struct ModelOptions {
   hw::PipelineParams pipeline() const;
 };
 
+// --sections S|auto and --sram-budget-mbit B, for the commands that run the structural model.
+struct SectionOptions {
+  std::string sections;
+  double sram_budget_mbit = 0;
+
+  void add_to(CLI::App& command);
+  // Onto the design point; throws InputError for a bad value.
+  void apply(hw::PipelineParams& params) const;
+};
+
 // Writes the image, the optional baseplane image and the optional JSON, each complete or not
 // at all; a failure removes the files already written.
 void write_frame_outputs(const Frame& frame, const std::string& image, const std::string& baseplane,

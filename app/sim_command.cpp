@@ -17,6 +17,7 @@ namespace {
 struct SimArgs {
   SceneOptions scene;
   ModelOptions model;
+  SectionOptions sections;
   std::string out = "erp_sim.png", baseplane, report, trace, dram_layout, banks, fault, capacity;
   int pes = -1, fifo_depth = 0, slice_path = -1, orbit = 1, threads = 0;
   double clock_mhz = 0, stall = 0, fps = 0;
@@ -80,6 +81,7 @@ void run_sim(const SimArgs& args) {
   tlm_model::SimOptions sim;
   hw::PipelineParams& p = sim.params;
   p = args.model.pipeline();
+  args.sections.apply(p);
   if (args.pes != -1) {
     if (args.pes < 1 || args.pes > p.max_pes) {
       throw InputError("--pes must be in [1, " + std::to_string(static_cast<int>(p.max_pes)) + "]");
@@ -186,6 +188,7 @@ void add_sim_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("sim", "Run frames through the structural SystemC model");
   args->scene.add_to(*cmd);
   args->model.add_to(*cmd);
+  args->sections.add_to(*cmd);
   cmd->add_option("--pes", args->pes, "Processing elements P (default constraints/pipeline.json)");
   cmd->add_option("--clock-mhz", args->clock_mhz, "Clock (default constraints/pipeline.json)");
   cmd->add_option("--slice-path", args->slice_path,

@@ -404,9 +404,13 @@ json design_of(const EstimateRequest& r) {
   return design;
 }
 
-json run_estimate(const EstimateRequest& r) {
-  check_request(r);
-  const tlm_model::DesignPoint d = tlm_model::make_design_point(r.params, r.formats, r.volume);
+json run_estimate(const EstimateRequest& request) {
+  check_request(request);
+  // --sections auto: the fewest strips that fit the SRAM budget, fixed before any model runs.
+  EstimateRequest r = request;
+  tlm_model::DesignPoint d = tlm_model::make_design_point(r.params, r.formats, r.volume);
+  tlm_model::resolve_sections(d);
+  r.params.sections = d.sections;
   json report;
   report["design"] = design_of(r);
   const long long voxels = static_cast<long long>(r.volume[0]) * r.volume[1] * r.volume[2];

@@ -73,6 +73,33 @@ hw::FrameRegisters cut_rows(const hw::FrameRegisters& regs, const std::vector<Ro
   return cut;
 }
 
+namespace {
+
+// The most rows any region of a strip of baseplane rows `own` needs.
+int widest(const hw::FrameRegisters& regs, const RowSpan& own) {
+  int most = 0;
+  for (const RowSpan& r : section_rows(regs, own)) most = std::max(most, r.count());
+  return most;
+}
+
+// Cuts of the baseplane rows (each strip's first row, window-local) into strips none of whose
+// regions needs more than `most` rows, greedily from the first row; empty if one row alone
+// needs more.
+std::vector<int> cuts_within(const hw::FrameRegisters& regs, int most) {
+  const hw::WindowAxis base = regs.regions[0].y;
+  std::vector<int> cuts;
+  for (int from = 0; from < base.count;) {
+    if (widest(regs, {base.first + from, base.first + from}) > most) return {};
+    int to = from + 1;  // one past the strip's last row
+    while (to < base.count && widest(regs, {base.first + from, base.first + to}) <= most) ++to;
+    cuts.push_back(from);
+    from = to;
+  }
+  return cuts;
+}
+
+}  // namespace
+
 std::vector<Section> plan_sections(const hw::FrameRegisters& regs, int sections) {
   const hw::WindowAxis base = regs.regions.at(0).y;
   if (sections < 1 || sections > base.count) {
@@ -80,10 +107,33 @@ std::vector<Section> plan_sections(const hw::FrameRegisters& regs, int sections)
                      std::to_string(base.count) + " rows to cut (1 to " +
                      std::to_string(base.count) + " sections)");
   }
+  // The strips' regions take turns being the widest (the baseplane's edges at the front, its
+  // middle behind, where the rays have doubled): the cuts that make the widest strip of any
+  // region as narrow as S strips allow, found by bisecting that width.
+  int low = 1, high = widest(regs, {base.first, base.first + base.count - 1});
+  while (low < high) {
+    const int mid = (low + high) / 2;
+    const std::vector<int> cuts = cuts_within(regs, mid);
+    if (!cuts.empty() && static_cast<int>(cuts.size()) <= sections) {
+      high = mid;
+    } else {
+      low = mid + 1;
+    }
+  }
+  std::vector<int> cuts = cuts_within(regs, high);
+  // Fewer strips than asked: halve the one with the most baseplane rows until there are S.
+  while (static_cast<int>(cuts.size()) < sections) {
+    int split = 0, rows = 0;
+    for (std::size_t i = 0; i < cuts.size(); ++i) {
+      const int end = i + 1 < cuts.size() ? cuts[i + 1] : base.count;
+      if (end - cuts[i] > rows) rows = end - cuts[i], split = static_cast<int>(i);
+    }
+    cuts.insert(cuts.begin() + split + 1, cuts[static_cast<std::size_t>(split)] + rows / 2);
+  }
   std::vector<Section> out;
-  for (int s = 0; s < sections; ++s) {
-    const int from = static_cast<int>(static_cast<long long>(base.count) * s / sections);
-    const int to = static_cast<int>(static_cast<long long>(base.count) * (s + 1) / sections);
+  for (std::size_t s = 0; s < cuts.size(); ++s) {
+    const int from = cuts[s];
+    const int to = s + 1 < cuts.size() ? cuts[s + 1] : base.count;
     const RowSpan own{base.first + from, base.first + to - 1};
     const std::vector<RowSpan> rows = section_rows(regs, own);
     Section section;

@@ -37,7 +37,8 @@ RowSpan split_parents(const RowSpan& back, int shift);
 // in front the splits read (the combine's merges then read the first set).
 std::vector<RowSpan> section_rows(const hw::FrameRegisters& regs, const RowSpan& out);
 
-// The frame in `sections` strips of the baseplane's rows (as equal as whole rows allow).
+// The frame in `sections` strips of the baseplane's rows, cut so that the most rows any strip
+// needs in any region is as few as S strips allow.
 // Throws InputError when there are more strips than baseplane rows.
 std::vector<Section> plan_sections(const hw::FrameRegisters& regs, int sections);
 

@@ -33,3 +33,26 @@ PY
     done
   done
 done
+
+# Sections: the 256^3 paper view at P = 8 (linear) cut into S strips: on-chip memory (the
+# capacities; the largest structure's share), DRAM bytes and cycles against the unsectioned
+# frame's. SECTIONS="1 2 4 8 16" overrides.
+echo
+printf "%-4s %12s %13s %12s %8s %11s %8s\n" S "on chip Mbit" "compositing" "DRAM MB/fr" "x S=1" cycles "x S=1"
+for s in ${SECTIONS:-1 2 4 8 16}; do
+  ./build/release/app/erp sim --phantom checker --pes 8 --sections "$s" --report "$work/s.json" \
+    --out "$work/s.png" 2>/dev/null
+  [ "$s" = 1 ] && cp "$work/s.json" "$work/s1.json"
+  [ -f "$work/s1.json" ] || ./build/release/app/erp sim --phantom checker --pes 8 \
+    --report "$work/s1.json" --out "$work/s.png" 2>/dev/null
+  python3 - "$work/s.json" "$work/s1.json" "$s" <<'PY'
+import json, sys
+r, whole = (json.load(open(p)) for p in sys.argv[1:3])
+bits = sum(m["bits_total"] for m in r["memory"].values()) / 1e6
+comp = r["memory"]["compositing_buffer"]["bits_total"] / 1e6
+dram, dram1 = r["dram"]["bytes_per_frame"], whole["dram"]["bytes_per_frame"]
+cyc, cyc1 = r["frame"]["cycles"], whole["frame"]["cycles"]
+print(f"{sys.argv[3]:<4} {bits:>12.1f} {comp:>13.1f} {dram / 1e6:>12.1f} {dram / dram1:>8.3f} "
+      f"{cyc:>11,} {cyc / cyc1:>8.3f}")
+PY
+done

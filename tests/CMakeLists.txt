@@ -52,6 +52,8 @@ set_tests_properties(hls_interfaces PROPERTIES LABELS "golden;rtl")
 
 add_test(NAME cli_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_sim PROPERTIES LABELS "tlm")
+add_test(NAME cli_sections COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sections.sh $<TARGET_FILE:erp>)
+set_tests_properties(cli_sections PROPERTIES LABELS "tlm")
 add_test(NAME cli_headline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_headline.sh $<TARGET_FILE:erp>)
 set_tests_properties(cli_headline PROPERTIES LABELS "tlm")
 add_test(NAME cli_estimate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate.sh $<TARGET_FILE:erp>)

@@ -33,6 +33,19 @@ near "$paper" "DRAM GB/s at 30 frames/s" "r['dram']['gbytes_per_s_at_target']" 1
 near "$paper" "busiest link, words a cycle" "r['links']['max_words_per_cycle']" 2.05 0.005
 same "no word off the ring" "$(json "$paper" links.non_neighbour_words)" 0
 
+# Sectioned: 16 strips of baseplane rows, the same frame bit for bit.
+run_ok "paper view in 16 strips: erp sim --phantom checker --pes 8 --sections 16" "$erp" sim \
+  --phantom checker --pes 8 --sections 16 --out "$work/strips.png" --report "$work/strips.json"
+strips=$work/strips.json
+same "16 strips: the unsectioned baseplane" "$(hash_of "$strips")" "$(hash_of "$paper")"
+near "$strips" "16 strips: frame cycles" "r['frame']['cycles']" 6644891 0.001
+near "$strips" "16 strips: frames/s" "r['frame']['fps']" 30.10 0.001
+near "$strips" "16 strips: on-chip Mbit" "sum(m['bits_total'] for m in r['memory'].values()) / 1e6" \
+  20.16 0.001
+near "$strips" "16 strips: compositing buffer Mbit" \
+  "r['memory']['compositing_buffer']['bits_total'] / 1e6" 10.66 0.001
+near "$strips" "16 strips: DRAM MB a frame" "r['dram']['bytes_per_frame'] / 1e6" 41.90 0.001
+
 run_ok "orbit: erp sim --phantom checker --pes 8 --orbit 8" "$erp" sim --phantom checker \
   --pes 8 --orbit 8 --out "$work/orbit.png" --report "$work/orbit.json"
 orbit=$work/orbit.json

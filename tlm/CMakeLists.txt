@@ -16,6 +16,7 @@ add_library(erp_tlm
   ring.cpp
   simulation.cpp
   slice_fetcher.cpp
+  strip_rows.cpp
   stage_kernels.cpp
   staged_frame.cpp
   staged_slice.cpp

@@ -54,10 +54,31 @@ sc_time CombineUnit::combine(const FrameJob& job, sc_time ready, tlm_utils::tlm_
         clock_of(qk) + (walk * design_.timing.ii + design_.timing.combine) * period_;
     busy += walked - clock_of(qk);
     advance_to(qk, walked);
-    ready = gathered_transport(dram, tlm::TLM_WRITE_COMMAND,
-                               {{job.part_base[static_cast<std::size_t>(i - 1)],
-                                 static_cast<std::uint32_t>(front_rays * bytes)}},
-                               out.data(), out.size(), qk.get_local_time(), "erp/combine");
+    if (i > 1) {
+      ready = gathered_transport(dram, tlm::TLM_WRITE_COMMAND,
+                                 {{job.part_base[static_cast<std::size_t>(i - 1)],
+                                   static_cast<std::uint32_t>(front_rays * bytes)}},
+                                 out.data(), out.size(), qk.get_local_time(), "erp/combine");
+      continue;
+    }
+    // The baseplane: the strip's own rows of each column.
+    const FrameJob::BaseplaneOut& to = job.out;
+    std::vector<Gather::Run> runs;
+    std::vector<unsigned char> rows;
+    for (int kx = 0; kx < front.x.count; ++kx) {
+      const std::uint64_t at = to.address(kx, bytes);
+      const auto length = static_cast<std::uint32_t>(to.rows * bytes);
+      if (!runs.empty() && runs.back().address + runs.back().bytes == at) {
+        runs.back().bytes += length;  // whole columns: one run
+      } else {
+        runs.push_back({at, length});
+      }
+      const std::size_t column = static_cast<std::size_t>(kx) * front.y.count + to.rows_from;
+      rows.insert(rows.end(), out.begin() + static_cast<long>(column * bytes),
+                  out.begin() + static_cast<long>((column + to.rows) * bytes));
+    }
+    ready = gathered_transport(dram, tlm::TLM_WRITE_COMMAND, std::move(runs), rows.data(),
+                               rows.size(), qk.get_local_time(), "erp/combine");
   }
   return ready;
 }

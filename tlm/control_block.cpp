@@ -1,5 +1,6 @@
 #include "tlm/control_block.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace erp::tlm_model {
@@ -7,6 +8,14 @@ namespace erp::tlm_model {
 ControlBlock::ControlBlock(sc_core::sc_module_name name)
     : sc_core::sc_module(name), socket("socket") {
   socket.register_b_transport(this, &ControlBlock::b_transport);
+}
+
+std::vector<std::uint32_t> ControlBlock::section_words(int s) const {
+  const std::size_t first = static_cast<std::size_t>(s) * kSectionStride / 4;
+  const std::size_t last = std::min(frame_.size(), first + kSectionStride / 4);
+  if (first >= last) return {};
+  return std::vector<std::uint32_t>(frame_.begin() + static_cast<long>(first),
+                                    frame_.begin() + static_cast<long>(last));
 }
 
 void ControlBlock::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
@@ -37,6 +46,8 @@ void ControlBlock::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time
       status_ = 1;
       start.notify(delay);
     }
+  } else if (address == kRegSections && length == 4 && trans.is_write()) {
+    std::memcpy(&sections_, data, 4);
   } else if (address == kRegStatus && length == 4 && trans.is_read()) {
     std::memcpy(data, &status_, 4);
   } else {

@@ -20,6 +20,9 @@ class ControlBlock : public sc_core::sc_module {
   explicit ControlBlock(sc_core::sc_module_name name);
 
   const std::vector<std::uint32_t>& frame_words() const { return frame_; }
+  int sections() const { return static_cast<int>(sections_); }
+  // Strip s's image words (see register_map.h).
+  std::vector<std::uint32_t> section_words(int s) const;
   const std::vector<std::uint32_t>& table_words() const { return tables_; }
   void set_done() {
     status_ = 2;
@@ -31,7 +34,7 @@ class ControlBlock : public sc_core::sc_module {
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
 
   std::vector<std::uint32_t> frame_, tables_;
-  std::uint32_t status_ = 0;
+  std::uint32_t status_ = 0, sections_ = 1;
   long long bytes_written_ = 0;
 };
 

@@ -60,11 +60,51 @@ DesignPoint make_design_point(const hw::PipelineParams& p, const hw::Formats& fo
   t.combine = static_cast<int>(p.combine_latency);
   d.clock_mhz = p.clock_mhz;
   d.window_rays_per_axis = p.window_rays_per_axis;
+  d.sections = static_cast<int>(p.sections);
+  d.section_halo_rays = static_cast<int>(p.section_halo_rays);
+  d.sram_budget_mbit = p.sram_budget_mbit;
   return d;
 }
 
 int window_capacity(const DesignPoint& d, int n) {
   return static_cast<int>(std::ceil(d.window_rays_per_axis * n)) + 4;
+}
+
+int section_ray_rows(const DesignPoint& d, int n) {
+  const int window = window_capacity(d, n);
+  if (d.sections <= 1) return window;
+  // Up to twice an even share: the baseplane's edge rows are the front region's alone, while
+  // its middle rows fan out into every region behind, so no cut gives each region an even share
+  // (host/sections.cpp cuts for the narrowest widest strip).
+  const int share = (window + d.sections - 1) / d.sections;
+  return std::min(window, 2 * share + 2 * d.section_halo_rays);
+}
+
+int section_voxel_rows(const DesignPoint& d, int n) {
+  if (d.sections <= 1) return n;
+  return std::min(n, section_ray_rows(d, n) + 6);
+}
+
+long long total_bits(const DesignPoint& d) {
+  long long bits = 0;
+  for (const auto& [name, c] : capacities(d)) bits += c.bits_total();
+  return bits;
+}
+
+void resolve_sections(DesignPoint& d) {
+  if (d.sections != 0) return;
+  constexpr int kMostSections = 64;
+  const double budget = d.sram_budget_mbit * 1e6;
+  for (int s = 1; s <= kMostSections; ++s) {
+    d.sections = s;
+    if (static_cast<double>(total_bits(d)) <= budget) return;
+  }
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "--sections auto: even %d sections need %.1f Mbit on chip, over the %.3g Mbit "
+                "budget (--sram-budget-mbit)",
+                kMostSections, static_cast<double>(total_bits(d)) / 1e6, d.sram_budget_mbit);
+  throw InputError(text);
 }
 
 int bank_columns(const DesignPoint& d, int window_x) {
@@ -79,17 +119,23 @@ std::map<std::string, Capacity> capacities(const DesignPoint& d) {
   const long long P = d.pes;
   // The render frame's slice axes are two of the volume's three, whichever is the major one:
   // each capacity is the largest over the three orientations.
-  long long slice_voxels = 0, slice_rows = 0, bank_rays = 0, lane_columns = 0, slice_area = 0;
+  long long slice_voxels = 0, bank_rays = 0, lane_columns = 0, slice_area = 0;
   const int v[3] = {d.volume[0], d.volume[1], d.volume[2]};
   for (int major = 0; major < 3; ++major) {
     const int a = major == 0 ? 1 : 0, b = major == 2 ? 1 : 2;
     for (auto [nx, ny] : {std::pair<int, int>{v[a], v[b]}, std::pair<int, int>{v[b], v[a]}}) {
-      slice_voxels = std::max(slice_voxels, static_cast<long long>(own_columns(d, nx)) * ny);
-      slice_rows = std::max<long long>(slice_rows, ny);
-      const long long wx = window_capacity(d, nx), wy = window_capacity(d, ny);
-      bank_rays = std::max(bank_rays, static_cast<long long>(bank_columns(d, wx)) * wy);
+      // Sectioned, a slot holds a strip's rows of the slice and a bank a strip's ray rows.
+      const long long rows = section_voxel_rows(d, ny);
+      slice_voxels = std::max(slice_voxels, static_cast<long long>(own_columns(d, nx)) * rows);
+      const long long wx = window_capacity(d, nx);
+      bank_rays = std::max(bank_rays,
+                           static_cast<long long>(bank_columns(d, wx)) * section_ray_rows(d, ny));
       lane_columns = std::max<long long>(lane_columns, bank_columns(d, wx));
-      slice_area = std::max(slice_area, static_cast<long long>(nx) * ny);
+      // The slab: whole bricks over the strip's rows, which may straddle one more brick.
+      const long long brick_rows =
+          d.sections <= 1 ? ny
+                          : std::min<long long>(ny, ((rows + d.brick - 1) / d.brick + 1) * d.brick);
+      slice_area = std::max(slice_area, static_cast<long long>(nx) * brick_rows);
     }
   }
   const int own_slots = 3;  // z-1, z, z+1 of the gradient stencil, one being written
@@ -119,7 +165,6 @@ std::map<std::string, Capacity> capacities(const DesignPoint& d) {
   if (d.layout == DramLayout::kBricked) {
     c["slab_buffer"] = {1, static_cast<long long>(d.brick) * slice_area * d.voxel_bits()};
   }
-  (void)slice_rows;
   return c;
 }
 

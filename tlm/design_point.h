@@ -49,6 +49,9 @@ struct DesignPoint {
   StageTiming timing;
   double clock_mhz = 200;
   double window_rays_per_axis = 2.5;
+  int sections = 1;  // S strips of baseplane rows (0: not yet resolved from the budget)
+  int section_halo_rays = 8;
+  double sram_budget_mbit = 8;
 
   double period_ns() const { return 1e3 / clock_mhz; }
   // Slots of a PE's right-neighbour columns, as slice_store.sv holds them: double-banked, the
@@ -94,6 +97,19 @@ std::map<std::string, Capacity> capacities(const DesignPoint& d);
 
 // The largest ray window per axis the compositing buffer is sized for, for an axis of n voxels.
 int window_capacity(const DesignPoint& d, int n);
+// The ray rows of a strip's window the compositing buffer holds (all of the window's
+// capacity unsectioned; sectioned, twice an even share of it and the halo at both edges), for
+// an axis of n voxels.
+int section_ray_rows(const DesignPoint& d, int n);
+// The voxel rows of a slice a column bank slot holds: every row unsectioned; a strip's rays
+// (at most a voxel apart), their bilinear footprint, the gradient stencil and two slices' drift.
+int section_voxel_rows(const DesignPoint& d, int n);
+// Every structure's bits together, as capacities() gives them.
+long long total_bits(const DesignPoint& d);
+// Sections 0 (auto) becomes the fewest strips, 1 to 64, whose total_bits fit sram_budget_mbit.
+// Throws InputError when none does.
+void resolve_sections(DesignPoint& d);
+
 // Ray columns one PE's bank holds at most for a window `window_x` rays wide.
 int bank_columns(const DesignPoint& d, int window_x);
 // Voxel columns a PE holds of a slice `nx` wide.

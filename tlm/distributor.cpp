@@ -41,6 +41,7 @@ void Distributor::run() {
       share.index = s.index, share.z = s.z;
       share.columns = (s.nx - p + P - 1) / P;
       share.rows = s.ny;
+      share.row0 = s.row0;
       share.voxels.resize(static_cast<std::size_t>(share.columns) * s.ny);
       for (int lx = 0; lx < share.columns; ++lx) {
         const int x = lx * P + p;

@@ -27,6 +27,17 @@ struct FrameJob {
   long long slice_base = 0;              // slices of the frames before: the slice path's count
   std::vector<int> region_of;            // per processing index
   std::vector<std::uint64_t> part_base;  // DRAM: each region's part (part 0: the baseplane)
+  // Where the strip's rows of the baseplane go: window-local rows [rows_from, rows_from + rows)
+  // of region 0 to rows from rows_to of a baseplane window_rows high at `baseplane`.
+  struct BaseplaneOut {
+    std::uint64_t baseplane = 0;
+    int rows_from = 0, rows_to = 0, rows = 0, window_rows = 0;
+    // Column kx's run of the strip's rows in DRAM.
+    std::uint64_t address(int kx, int ray_bytes) const {
+      return baseplane + (static_cast<std::uint64_t>(kx) * window_rows + rows_to) *
+                             static_cast<unsigned>(ray_bytes);
+    }
+  } out;
   FaultPlan fault;
   double stall_probability = 0;
   int max_stall_cycles = 64;

@@ -60,8 +60,12 @@ void HostDriver::run() {
     counters_.upload_bytes = static_cast<long long>(image.size());
   }
   for (HostFrame& f : frames_) {
-    transfer(control, tlm::TLM_WRITE_COMMAND, kRegFrame, f.frame_words.data(),
-             f.frame_words.size() * 4, delay);
+    std::uint32_t sections = static_cast<std::uint32_t>(f.section_words.size());
+    transfer(control, tlm::TLM_WRITE_COMMAND, kRegSections, &sections, 4, delay);
+    for (std::size_t s = 0; s < f.section_words.size(); ++s) {
+      transfer(control, tlm::TLM_WRITE_COMMAND, kRegFrame + s * kSectionStride,
+               f.section_words[s].data(), f.section_words[s].size() * 4, delay);
+    }
     transfer(control, tlm::TLM_WRITE_COMMAND, kRegTables, f.table_words.data(),
              f.table_words.size() * 4, delay);
     wait(delay);

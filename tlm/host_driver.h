@@ -16,7 +16,8 @@
 namespace erp::tlm_model {
 
 struct HostFrame {
-  std::vector<std::uint32_t> frame_words, table_words;
+  std::vector<std::vector<std::uint32_t>> section_words;  // each strip's image
+  std::vector<std::uint32_t> table_words;
   int columns = 0, rows = 0;            // the baseplane window
   std::uint64_t baseplane_address = 0;  // where the array leaves it, column by column
 };

@@ -41,16 +41,18 @@ Pe::Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ri
   SC_THREAD(compositor_thread);
 }
 
-void Pe::begin_frame(const FrameJob* job) {
+void Pe::begin_frame(const FrameJob* job, bool first) {
   job_ = job;
   frame_seen_ = job->frame;
-  counters_ = {};
+  if (first) {
+    counters_ = {};
+    mailbox.reset_high_water();
+  }
   ready_.clear();
   sampled_.clear();
   done_.clear();
   rng_.seed(job->seed * 1000003ull + static_cast<unsigned long long>(id_));
   rows_.reset_high_water();
-  mailbox.reset_high_water();
   samples_.reset_high_water();
   colours_.reset_high_water();
   frame_event_.notify(sc_core::SC_ZERO_TIME);
@@ -95,28 +97,42 @@ void Pe::load_thread() {
     const int used_own = shading ? 3 : (design_.double_banks ? 2 : 1);
     const int nx = regs.dims[0];
     columns_ = (nx - id_ + P - 1) / P;
-    rows_count_ = regs.dims[1];
-    const std::size_t voxels = static_cast<std::size_t>(columns_) * rows_count_;
+    const int ny = regs.dims[1];
     for (auto& s : own_) s.index = -1;
     gradient_done_.assign(static_cast<std::size_t>(n), sc_core::SC_ZERO_TIME);
     std::vector<Stamp> halo(static_cast<std::size_t>(n));  // both neighbours' columns in
     sc_time gradient_free = job.start;
     const int right_from = (id_ + 1) % P, left_from = (id_ - 1 + P) % P;
     const int right_shift = id_ == P - 1 ? 1 : 0, left_shift = id_ == 0 ? 1 : 0;
-    // Neighbour columns lined up with this PE's: x + 1 and x - 1 of each own column x.
-    auto line_up = [&](const std::vector<std::uint16_t>& sent, int shift, bool right,
-                       std::vector<std::uint16_t>& into) {
-      into.assign(voxels, 0);
-      const int sender_columns = static_cast<int>(sent.size()) / std::max(1, rows_count_);
+    // Neighbour columns lined up with this PE's: x + 1 and x - 1 of each own column x (the
+    // neighbours hold the same rows of the same slice).
+    auto line_up = [&](const std::vector<std::uint16_t>& sent, const VoxelSlot& mine, int shift,
+                       bool right, VoxelSlot& into) {
+      into.index = mine.index, into.z = mine.z, into.row0 = mine.row0, into.rows = mine.rows;
+      into.v.assign(mine.v.size(), 0);
+      const int rows = mine.rows;
+      const int sender_columns = rows > 0 ? static_cast<int>(sent.size()) / rows : 0;
       for (int lx = 0; lx < columns_; ++lx) {
         const int c = right ? lx + shift : lx - shift;
         if (c < 0 || c >= sender_columns) continue;
-        std::copy_n(&sent[static_cast<std::size_t>(c) * rows_count_], rows_count_,
-                    &into[static_cast<std::size_t>(lx) * rows_count_]);
+        std::copy_n(&sent[static_cast<std::size_t>(c) * rows], rows,
+                    &into.v[static_cast<std::size_t>(lx) * rows]);
       }
     };
     // The gradient unit over slice `index`, as the next slice streams in (or alone).
     auto gradients = [&](int index, Stamp with) {
+      const int z = job.z_of(index), nz = regs.dims[2];
+      auto slot_of = [&](int zz) -> const VoxelSlot& {
+        for (const VoxelSlot& s : own_) {
+          if (s.z == zz && s.index >= 0) return s;
+        }
+        SC_REPORT_FATAL("erp/pe", "gradient: a slice of the stencil is not in the column banks");
+        return own_[0];
+      };
+      const VoxelSlot& here = slot_of(z);
+      const VoxelSlot& before = slot_of(z > 0 ? z - 1 : z);
+      const VoxelSlot& after = slot_of(z < nz - 1 ? z + 1 : z);
+      const std::size_t voxels = here.v.size();
       sc_time start = std::max({gradient_free, with.first, halo[index].first});
       if (index >= planes) start = std::max(start, sampled_.await(index - planes, qk));
       const sc_time end =
@@ -125,63 +141,65 @@ void Pe::load_thread() {
           cycles(design_.timing.gradient);
       gradient_free = end;
       gradient_done_[index] = end;
-      std::vector<Gradient>& plane = gradient_[index % planes];
-      plane.resize(voxels);
-      const int z = job.z_of(index), nz = regs.dims[2];
-      auto slot_of = [&](int zz) -> const std::vector<std::uint16_t>& {
-        for (const VoxelSlot& s : own_) {
-          if (s.z == zz && s.index >= 0) return s.v;
-        }
-        SC_REPORT_FATAL("erp/pe", "gradient: a slice of the stencil is not in the column banks");
-        return own_[0].v;
-      };
-      const std::vector<std::uint16_t>& here = slot_of(z);
-      const std::vector<std::uint16_t>& before = slot_of(z > 0 ? z - 1 : z);
-      const std::vector<std::uint16_t>& after = slot_of(z < nz - 1 ? z + 1 : z);
-      const std::vector<std::uint16_t>& left = left_[index % 2].v;
-      const std::vector<std::uint16_t>& right = right_[index % right_slots].v;
+      GradientPlane& plane = gradient_[index % planes];
+      plane.row0 = here.row0, plane.rows = here.rows;
+      plane.g.resize(voxels);
+      const VoxelSlot& left = left_[index % 2];
+      const VoxelSlot& right = right_[index % right_slots];
       const bool z_border = z == 0 || z == nz - 1;
-      const int ny = rows_count_;
+      // A strip's slot ends short of the slice: its edge rows take the stencil's neighbour from
+      // the slot, and the sampler never reads their gradients (strip_rows() holds a row more).
+      const int first = here.row0, last = here.row0 + here.rows - 1;
       for (int lx = 0; lx < columns_; ++lx) {
         const int x = lx * P + id_;
         const bool x_border = x == 0 || x == nx - 1;
-        const std::size_t c = static_cast<std::size_t>(lx) * ny;
-        for (int y = 0; y < ny; ++y) {
-          const std::size_t i = c + y;
-          const std::int32_t v_before = x > 0 ? left[i] : here[i];
-          const std::int32_t v_after = x < nx - 1 ? right[i] : here[i];
-          const int y0 = y > 0 ? y - 1 : y, y1 = y < ny - 1 ? y + 1 : y;
-          plane[i] = {hw::gradient_component(v_before, v_after, x_border),
-                      hw::gradient_component(here[c + y0], here[c + y1], y == 0 || y == ny - 1),
-                      hw::gradient_component(before[i], after[i], z_border)};
+        for (int y = first; y <= last; ++y) {
+          const std::size_t i = static_cast<std::size_t>(here.at(lx, y));
+          const std::int32_t v_before = x > 0 ? left.v[i] : here.v[i];
+          const std::int32_t v_after = x < nx - 1 ? right.v[i] : here.v[i];
+          const int y0 = y > first ? y - 1 : y, y1 = y < last ? y + 1 : y;
+          const long long b = before.at(lx, y), a = after.at(lx, y);
+          plane.g[i] = {hw::gradient_component(v_before, v_after, x_border),
+                        hw::gradient_component(here.v[static_cast<std::size_t>(here.at(lx, y0))],
+                                               here.v[static_cast<std::size_t>(here.at(lx, y1))],
+                                               y == 0 || y == ny - 1),
+                        a < 0 || b < 0 ? 0
+                                       : hw::gradient_component(
+                                             before.v[static_cast<std::size_t>(b)],
+                                             after.v[static_cast<std::size_t>(a)], z_border)};
         }
       }
-      note_high_water("gradient_planes", static_cast<long long>(std::min(index + 1, planes)) *
-                                             static_cast<long long>(voxels) * 3 *
-                                             design_.gradient_bits());
+      // The planes held now: this one and, double-banked, the one before.
+      auto held_planes = [&](const std::array<GradientPlane, 2>& p) {
+        long long held = static_cast<long long>(voxels);
+        if (planes == 2 && index >= 1) held += static_cast<long long>(p[(index - 1) % 2].g.size());
+        return held * 3 * design_.gradient_bits();
+      };
+      note_high_water("gradient_planes", held_planes(gradient_));
       // The right neighbour needs this plane for its footprints' x + 1 column.
       Message m;
       m.kind = MessageKind::kGradients;
       m.slice = index;
-      m.gradients = plane;
+      m.gradients = plane.g;
       ring_.send(id_, -1, std::move(m), {start + cycles(design_.timing.gradient), end});
       Stamp gs;
       Message g = mailbox.take(message_key(index, MessageKind::kGradients), right_from, gs, qk);
-      std::vector<Gradient>& into = right_gradient_[index % planes];
-      into.assign(voxels, {0, 0, 0});
-      const int sender_columns = static_cast<int>(g.gradients.size()) / std::max(1, ny);
+      GradientPlane& into = right_gradient_[index % planes];
+      into.row0 = here.row0, into.rows = here.rows;
+      into.g.assign(voxels, {0, 0, 0});
+      const int rows = here.rows;
+      const int sender_columns = rows > 0 ? static_cast<int>(g.gradients.size()) / rows : 0;
       for (int lx = 0; lx < columns_; ++lx) {
         const int src = lx + right_shift;
         if (src >= sender_columns) continue;
-        std::copy_n(&g.gradients[static_cast<std::size_t>(src) * ny], ny,
-                    &into[static_cast<std::size_t>(lx) * ny]);
+        std::copy_n(&g.gradients[static_cast<std::size_t>(src) * rows], rows,
+                    &into.g[static_cast<std::size_t>(lx) * rows]);
       }
-      note_high_water("neighbour_gradients", static_cast<long long>(std::min(index + 1, planes)) *
-                                                 static_cast<long long>(voxels) * 3 *
-                                                 design_.gradient_bits());
+      note_high_water("neighbour_gradients", held_planes(right_gradient_));
       ready_.publish(index, std::max({end, gs.last, halo[index].last}));
     };
 
+    long long slot_voxels[3] = {0, 0, 0};  // what each column-bank slot holds now
     for (int k = 0; k < n; ++k) {
       // A bank slot for slice k: the slice `used_own` back must be sampled and, with shading,
       // out of the gradient stencil.
@@ -197,10 +215,13 @@ void Pe::load_thread() {
       Stamp stamp;
       ColumnShare share = shares.get(stamp, qk);
       VoxelSlot& slot = own_[k % 3];
-      slot.index = k, slot.z = share.z;
+      slot.index = k, slot.z = share.z, slot.row0 = share.row0, slot.rows = share.rows;
       slot.v = std::move(share.voxels);
-      note_high_water("column_banks", static_cast<long long>(std::min(k + 1, used_own)) *
-                                          static_cast<long long>(voxels) * design_.voxel_bits());
+      const long long voxels = static_cast<long long>(slot.v.size());
+      slot_voxels[k % 3] = voxels;
+      long long held = 0;
+      for (int u = 0; u < std::min(k + 1, used_own); ++u) held += slot_voxels[(k - u + 3) % 3];
+      note_high_water("column_banks", held * design_.voxel_bits());
       for (int to : {+1, -1}) {
         Message m;
         m.kind = to > 0 ? MessageKind::kLeftColumns : MessageKind::kRightColumns;
@@ -214,14 +235,16 @@ void Pe::load_thread() {
       if (k >= right_slots) advance_to(qk, sampled_.await(k - right_slots, qk));
       Stamp rs, ls;
       Message r = mailbox.take(message_key(k, MessageKind::kRightColumns), right_from, rs, qk);
-      line_up(r.voxels, right_shift, true, right_[k % right_slots].v);
+      line_up(r.voxels, slot, right_shift, true, right_[k % right_slots]);
       Message l = mailbox.take(message_key(k, MessageKind::kLeftColumns), left_from, ls, qk);
-      line_up(l.voxels, left_shift, false, left_[k % 2].v);
+      line_up(l.voxels, slot, left_shift, false, left_[k % 2]);
       halo[k] = {std::max({stamp.first, rs.first, ls.first}),
                  std::max({stamp.last, rs.last, ls.last})};
-      note_high_water("neighbour_columns",
-                      static_cast<long long>(std::min(k + 1, 2) + std::min(k + 1, right_slots)) *
-                          static_cast<long long>(voxels) * design_.voxel_bits());
+      long long neighbours = 0;
+      for (int u = 0; u < std::min(k + 1, 2); ++u) neighbours += left_[(k - u) % 2].v.size();
+      for (int u = 0; u < std::min(k + 1, right_slots); ++u)
+        neighbours += right_[(k - u) % right_slots].v.size();
+      note_high_water("neighbour_columns", neighbours * design_.voxel_bits());
       advance_to(qk, stamp.last);
       if (!shading) ready_.publish(k, halo[k].last + cycles(1));
     }

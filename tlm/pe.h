@@ -99,7 +99,8 @@ class Pe : public sc_core::sc_module {
   Pe(sc_core::sc_module_name name, int id, const DesignPoint& design, Ring& ring,
      SliceSequencer& sequencer, Barrier& part_barrier);
 
-  void begin_frame(const FrameJob* job);
+  // `first`: the frame's first strip (the counters and marks start again).
+  void begin_frame(const FrameJob* job, bool first = true);
   const PeCounters& counters() const { return counters_; }
   // Blocks until the PE has finished the frame; its finishing time.
   sc_time await_done(tlm_utils::tlm_quantumkeeper& qk);
@@ -136,7 +137,8 @@ class Pe : public sc_core::sc_module {
   struct PartOut {
     sc_time read, written;
   };
-  PartOut write_columns(int region, tlm_utils::tlm_quantumkeeper& qk);
+  // `baseplane`: region 0 to the frame's baseplane (the strip's rows of it), not to its part.
+  PartOut write_columns(int region, bool baseplane, tlm_utils::tlm_quantumkeeper& qk);
   // Front to back, leaving a region: the opacity in front absorbs the region's part, and the
   // part goes to DRAM; `read` is when every PE's part has left the banks.
   PartOut end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk);
@@ -166,15 +168,25 @@ class Pe : public sc_core::sc_module {
 
   // Column banks (own voxel columns of up to three slices), neighbour columns, gradient planes
   // and the right neighbour's gradients; indexed by slot.
+  // A slot holds rows [row0, row0 + rows) of a slice: all of them unsectioned, a strip's
+  // otherwise.
   struct VoxelSlot {
-    int index = -1, z = -1;
+    int index = -1, z = -1, row0 = 0, rows = 0;
     std::vector<std::uint16_t> v;  // column-major, this PE's columns
+    // Where row y of column lx is, or -1 when the slot does not hold the row.
+    long long at(int lx, int y) const {
+      return y < row0 || y >= row0 + rows ? -1 : static_cast<long long>(lx) * rows + (y - row0);
+    }
+  };
+  struct GradientPlane {
+    int row0 = 0, rows = 0;
+    std::vector<Gradient> g;
   };
   std::array<VoxelSlot, 3> own_;
   std::array<VoxelSlot, 2> left_;   // x - 1 of each own column
   std::array<VoxelSlot, 3> right_;  // x + 1, DesignPoint::right_column_slots() of them in use
-  std::array<std::vector<Gradient>, 2> gradient_, right_gradient_;
-  int columns_ = 0, rows_count_ = 0;  // this PE's voxel columns of a slice, and its rows
+  std::array<GradientPlane, 2> gradient_, right_gradient_;
+  int columns_ = 0;  // this PE's voxel columns of a slice
   std::vector<sc_time> gradient_done_;
 
   hw::ShaderTables tables_;

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "tlm/register_map.h"
+#include "tlm/strip_rows.h"
 
 namespace erp::tlm_model {
 
@@ -46,76 +47,99 @@ void PeArray::control_thread() {
   while (true) {
     sc_core::wait(control_.start);
     qk.reset();
-    regs_ = std::make_unique<hw::FrameRegisters>(decode_frame(control_.frame_words()));
+    const int sections = control_.sections();
+    if (sections < 1 || sections > kMaxSections) {
+      SC_REPORT_FATAL("erp/array", "the strip count register is out of range");
+    }
+    std::vector<SectionImage> strips;
+    for (int s = 0; s < sections; ++s) strips.push_back(decode_section(control_.section_words(s)));
     tables_ = std::make_unique<hw::ShaderTables>();
-    const TableEntries entries = decode_tables(control_.table_words(), regs_->formats, *tables_);
+    const TableEntries entries =
+        decode_tables(control_.table_words(), strips.front().regs.formats, *tables_);
     // What the load writes into each PE's tables (the mark), from the entries it loads.
     table_bits_ = entries.rgba * design_.rgba_entry_bits() +
                   entries.reflectance * design_.reflectance_entry_bits();
-    auto job = std::make_unique<FrameJob>();
-    job->frame = frame_;
-    job->regs = regs_.get();
-    job->tables = tables_.get();
-    // The shader's tables load first, an entry a clock through its table port, then the
-    // regions' registers a field a clock, then a clock of ap_start: the frame's units start
-    // after.
     const sc_time frame_start = clock_of(qk);
-    const long long loads = entries.rgba + entries.reflectance +
-                            static_cast<long long>(regs_->regions.size()) * kRegionFields + 1;
-    job->start = frame_start + loads * period;
-    job->slices = regs_->dims[2];
-    job->slice_base = slices_done_;
-    job->region_of.resize(static_cast<std::size_t>(job->slices));
-    for (int i = 0; i < static_cast<int>(regs_->regions.size()); ++i) {
-      const hw::RegionRegisters& r = regs_->regions[static_cast<std::size_t>(i)];
-      for (int z = r.slice_first; z <= r.slice_last; ++z) {
-        const int index = regs_->front_to_back ? z : job->slices - 1 - z;
-        job->region_of[static_cast<std::size_t>(index)] = i;
-      }
-    }
-    job->part_base = part_bases(*regs_);
-    job->fault = fault;
-    job->stall_probability = stall_probability;
-    job->seed = seed + static_cast<unsigned long long>(frame_);
-    job->on_slice = [this, slices = job->slices](int slice, long long samples) {
-      slice_.write(slice);
-      samples_.write(static_cast<double>(samples));
-      if (progress) progress(slice + 1, slices);
-    };
-    if (fault.kind == FaultPlan::Kind::kLink) ring_->arm_link_fault(fault.slice);
     dram_.reset_counters();
     ring_->reset_counters();
     distributor_->reset_counters();
-    std::vector<char> moves(static_cast<std::size_t>(job->slices), 1);
-    for (std::size_t k = 1; k < moves.size(); ++k) {
-      moves[k] = design_.pes > 1 || job->region_of[k] != job->region_of[k - 1];
-    }
-    sequencer_.begin_frame(design_.pes, job->slices, job->start, design_.timing.sequencer * period,
-                           std::move(moves));
-    part_barrier_.begin_frame(design_.pes, sc_core::SC_ZERO_TIME);
-    job_ = std::move(job);
-    fetcher_.begin_frame(regs_.get(), job_->start, job_->slice_base);
-    for (auto& pe : pes_) pe->begin_frame(job_.get());
-    sc_time end = job_->start;
-    for (auto& pe : pes_) end = std::max(end, pe->await_done(qk));
+    // The shader's tables load first, an entry a clock through its table port; then each strip
+    // in turn: its regions' registers a field a clock, a clock of ap_start, the strip through
+    // the whole depth (and front to back the combine unit), its rows of the baseplane to DRAM.
+    sc_time end = frame_start + (entries.rgba + entries.reflectance) * period;
     sc_time combine_busy;
-    if (regs_->front_to_back) end = combine_.combine(*job_, end, qk, combine_busy);
-    advance_to(qk, end);
-    qk.sync();
     FrameCounters c;
+    for (int s = 0; s < sections; ++s) {
+      regs_ = std::make_unique<hw::FrameRegisters>(strips[static_cast<std::size_t>(s)].regs);
+      const SectionImage& strip = strips[static_cast<std::size_t>(s)];
+      auto job = std::make_unique<FrameJob>();
+      job->frame = jobs_++;
+      job->regs = regs_.get();
+      job->tables = tables_.get();
+      const long long loads = static_cast<long long>(regs_->regions.size()) * kRegionFields + 1;
+      job->start = end + loads * period;
+      job->slices = regs_->dims[2];
+      job->slice_base = slices_done_;
+      job->region_of.resize(static_cast<std::size_t>(job->slices));
+      for (int i = 0; i < static_cast<int>(regs_->regions.size()); ++i) {
+        const hw::RegionRegisters& r = regs_->regions[static_cast<std::size_t>(i)];
+        for (int z = r.slice_first; z <= r.slice_last; ++z) {
+          const int index = regs_->front_to_back ? z : job->slices - 1 - z;
+          job->region_of[static_cast<std::size_t>(index)] = i;
+        }
+      }
+      job->part_base = part_bases(*regs_);
+      job->out = {strip.baseplane, strip.rows_from, strip.rows_to, strip.rows, strip.window_rows};
+      // A fault fires in one strip, the middle one (the frame's centre, where the scene is).
+      if (s == sections / 2) {
+        job->fault = fault;
+        if (fault.kind == FaultPlan::Kind::kLink) ring_->arm_link_fault(fault.slice);
+      }
+      job->stall_probability = stall_probability;
+      job->seed = seed + static_cast<unsigned long long>(frame_) * kMaxSections +
+                  static_cast<unsigned long long>(s);
+      job->on_slice = [this, s, sections, slices = job->slices](int slice, long long samples) {
+        slice_.write(slice);
+        samples_.write(static_cast<double>(samples));
+        if (progress) progress(s * slices + slice + 1, sections * slices);
+      };
+      std::vector<char> moves(static_cast<std::size_t>(job->slices), 1);
+      for (std::size_t k = 1; k < moves.size(); ++k) {
+        moves[k] = design_.pes > 1 || job->region_of[k] != job->region_of[k - 1];
+      }
+      sequencer_.begin_frame(design_.pes, job->slices, job->start,
+                             design_.timing.sequencer * period, std::move(moves));
+      part_barrier_.begin_frame(design_.pes, sc_core::SC_ZERO_TIME);
+      job_ = std::move(job);
+      // Unsectioned the fetcher reads whole slices; a strip, the rows its rays reach.
+      fetcher_.begin_frame(regs_.get(), job_->start, job_->slice_base,
+                           sections > 1 ? strip_rows(*regs_) : std::vector<host::RowSpan>{});
+      for (auto& pe : pes_) pe->begin_frame(job_.get(), s == 0);
+      end = job_->start;
+      for (auto& pe : pes_) end = std::max(end, pe->await_done(qk));
+      if (regs_->front_to_back) end = combine_.combine(*job_, end, qk, combine_busy);
+      advance_to(qk, end);
+      qk.sync();
+      slices_done_ += job_->slices;
+      c.fetcher.slices += fetcher_.counters().slices;
+      c.fetcher.slabs += fetcher_.counters().slabs;
+      c.fetcher.voxels += fetcher_.counters().voxels;
+      c.fetcher.busy += fetcher_.counters().busy;
+      c.fetcher.slab_high_water_bits =
+          std::max(c.fetcher.slab_high_water_bits, fetcher_.counters().slab_high_water_bits);
+    }
     c.start = frame_start;
     c.end = end;
     c.combine = combine_busy;
     c.dram = dram_.counters();
-    c.fetcher = fetcher_.counters();
     c.distributor = distributor_->counters();
     c.links = ring_->links();
     c.max_hop = ring_->max_hop();
     c.non_neighbour_words = ring_->non_neighbour_words();
     c.fault_fired = ring_->fault_fired();
     for (auto& pe : pes_) {
-      const PeCounters& pc = pe->counters();
-      c.pes.push_back(pc);
+      c.pes.push_back(pe->counters());  // a PE keeps its counters over a frame's strips
+      const PeCounters& pc = c.pes.back();
       c.pes.back().mailbox_high_water = pe->mailbox.high_water();
       c.pes.back().mailbox_capacity = pe->mailbox.capacity();
       c.samples += pc.samples;
@@ -134,7 +158,6 @@ void PeArray::control_thread() {
     }
     if (on_done) on_done(frame_, c);
     ++frame_;
-    slices_done_ += job_->slices;
     control_.set_done();
   }
 }

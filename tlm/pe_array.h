@@ -79,7 +79,7 @@ class PeArray : public sc_core::sc_module {
   std::unique_ptr<hw::FrameRegisters> regs_;
   std::unique_ptr<hw::ShaderTables> tables_;
   long long table_bits_ = 0;  // what the frame's table load wrote into each PE's tables
-  int frame_ = 0;
+  int frame_ = 0, jobs_ = 0;  // frames, and strips of frames, started
   long long slices_done_ = 0;
   sc_core::sc_signal<int> slice_{"slice"};
   sc_core::sc_signal<double> samples_{"samples"};

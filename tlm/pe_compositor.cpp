@@ -239,26 +239,33 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent
   return end;
 }
 
-Pe::PartOut Pe::write_columns(int region, tlm_utils::tlm_quantumkeeper& qk) {
+Pe::PartOut Pe::write_columns(int region, bool baseplane, tlm_utils::tlm_quantumkeeper& qk) {
   RayBank& bank = banks_[bank_];
   const sc_time start = clock_of(qk);
   const int bits = job_->regs->formats.accum_bits, bytes = design_.ray_bytes();
+  // A region's part goes whole to its place; the baseplane, the strip's own rows of it.
+  const FrameJob::BaseplaneOut& out = job_->out;
+  const int from = baseplane ? out.rows_from : 0, rows = baseplane ? out.rows : bank.rows();
   std::vector<Gather::Run> runs;
   std::vector<unsigned char> data;
   std::vector<const RayColumn*> held;
   for (int kx = 0; kx < bank.columns(); ++kx) {
     if (const RayColumn* c = bank.find(kx)) held.push_back(c);
   }
-  data.resize(held.size() * static_cast<std::size_t>(bank.rows()) * bytes);
+  data.resize(held.size() * static_cast<std::size_t>(rows) * bytes);
   std::size_t at = 0;
   for (const RayColumn* c : held) {
-    runs.push_back({job_->part_base[static_cast<std::size_t>(region)] +
-                        static_cast<std::uint64_t>(c->column) * bank.rows() * bytes,
-                    static_cast<std::uint32_t>(bank.rows() * bytes)});
-    for (const hw::Rgba16& r : c->rays) pack_ray(r, bits, &data[at], bytes), at += bytes;
+    const std::uint64_t address =
+        baseplane ? out.address(c->column, bytes)
+                  : job_->part_base[static_cast<std::size_t>(region)] +
+                        static_cast<std::uint64_t>(c->column) * bank.rows() * bytes;
+    runs.push_back({address, static_cast<std::uint32_t>(rows * bytes)});
+    for (int k = from; k < from + rows; ++k) {
+      pack_ray(c->rays[static_cast<std::size_t>(k)], bits, &data[at], bytes), at += bytes;
+    }
   }
   // The columns leave the bank a ray a clock, streaming to DRAM as they are read.
-  const sc_time read = start + cycles(static_cast<long long>(held.size()) * bank.rows());
+  const sc_time read = start + cycles(static_cast<long long>(held.size()) * rows);
   return {read, std::max(read, dram_access(tlm::TLM_WRITE_COMMAND, std::move(runs), data, qk))};
 }
 
@@ -276,7 +283,7 @@ Pe::PartOut Pe::end_region_f2b(int region, tlm_utils::tlm_quantumkeeper& qk) {
   // the resample lane, which needs that port, starts once every PE's part has left.
   part_barrier_.arrive(2 * region, clock_of(qk));
   advance_to(qk, part_barrier_.await(2 * region, qk));
-  PartOut out = write_columns(region, qk);
+  PartOut out = write_columns(region, false, qk);
   part_barrier_.arrive(2 * region + 1, out.read);
   out.read = part_barrier_.await(2 * region + 1, qk);
   return out;
@@ -392,7 +399,7 @@ void Pe::compositor_thread() {
     // The frame's result in DRAM: back to front the baseplane, front to back the last part
     // (the combine unit beside the PEs takes the parts from there).
     const sc_time end =
-        f2b ? end_region_f2b(plan->region, qk).written : write_columns(0, qk).written;
+        f2b ? end_region_f2b(plan->region, qk).written : write_columns(0, true, qk).written;
     advance_to(qk, end);
     counters_.done = end;
     note_high_water("row_fifos", rows_.high_water_bits());

@@ -119,14 +119,18 @@ void Pe::sampler_thread() {
         if (current == job.slices - 1) break;
         continue;
       }
-      const std::vector<std::uint16_t>& own = own_[current % 3].v;
-      const std::vector<std::uint16_t>& right = right_[current % design_.right_column_slots()].v;
-      const std::vector<Gradient>& grad = gradient_[current % planes];
-      const std::vector<Gradient>& right_grad = right_gradient_[current % planes];
+      const VoxelSlot& own = own_[current % 3];
+      const VoxelSlot& right = right_[current % design_.right_column_slots()];
+      const GradientPlane& grad = gradient_[current % planes];
+      const GradientPlane& right_grad = right_gradient_[current % planes];
       const std::size_t n = plan.own.size();
       SampleBurst out{b.plan, b.ky, false, std::vector<std::uint16_t>(n), {}};
       if (phong) out.gradients.resize(n);
       const hw::AxisTap ty = hw::axis_tap(plan.y[static_cast<std::size_t>(b.ky)].weighted, ny, f);
+      // A strip's slot holds the rows its rays reach: a footprint outside it is a model error.
+      if (own.at(0, ty.index) < 0 || own.at(0, ty.index + 1) < 0) {
+        SC_REPORT_FATAL("erp/pe", "sampler: a footprint's rows are not in the column banks");
+      }
       if (bank_fault_pending && current >= job.fault.slice) {
         // One bit of one column-bank word flips: the voxel a ray of this burst weighs most
         // (within a tenth of a voxel of it on both axes), so the sample it feeds changes.
@@ -135,7 +139,7 @@ void Pe::sampler_thread() {
           const hw::AxisTap tx =
               hw::axis_tap(plan.x[static_cast<std::size_t>(plan.own[i])].weighted, nx, f);
           if (10 * tx.weight >= one || 10 * ty.weight >= one) continue;
-          own_[current % 3].v[static_cast<std::size_t>(tx.index / P) * ny + ty.index] ^=
+          own_[current % 3].v[static_cast<std::size_t>(own.at(tx.index / P, ty.index))] ^=
               static_cast<std::uint16_t>(1u << (f.voxel_bits - 1));
           bank_fault_pending = false;
           counters_.bank_fault_fired = true;
@@ -145,13 +149,15 @@ void Pe::sampler_thread() {
         const hw::AxisTap tx =
             hw::axis_tap(plan.x[static_cast<std::size_t>(plan.own[i])].weighted, nx, f);
         // Own column x (rows iy, iy + 1) and its right neighbour x + 1, lined up in the banks.
-        const std::size_t i0 = static_cast<std::size_t>(tx.index / P) * ny + ty.index, i1 = i0 + 1;
-        out.samples[i] = static_cast<std::uint16_t>(
-            hw::sample_voxels(own[i0], right[i0], own[i1], right[i1], tx.weight, ty.weight, f));
+        const std::size_t i0 = static_cast<std::size_t>(own.at(tx.index / P, ty.index)),
+                          i1 = i0 + 1;
+        out.samples[i] = static_cast<std::uint16_t>(hw::sample_voxels(
+            own.v[i0], right.v[i0], own.v[i1], right.v[i1], tx.weight, ty.weight, f));
         if (phong) {
           for (int c = 0; c < 3; ++c) {
-            out.gradients[i][c] = hw::sample_gradient(grad[i0][c], right_grad[i0][c], grad[i1][c],
-                                                      right_grad[i1][c], tx.weight, ty.weight, f);
+            out.gradients[i][c] =
+                hw::sample_gradient(grad.g[i0][c], right_grad.g[i0][c], grad.g[i1][c],
+                                    right_grad.g[i1][c], tx.weight, ty.weight, f);
           }
         }
       }

@@ -70,6 +70,30 @@ std::vector<std::uint32_t> encode_frame(const hw::FrameRegisters& r) {
   return w.words;
 }
 
+std::vector<std::uint32_t> encode_section(const SectionImage& section) {
+  std::vector<std::uint32_t> words = {static_cast<std::uint32_t>(section.baseplane),
+                                      static_cast<std::uint32_t>(section.baseplane >> 32),
+                                      static_cast<std::uint32_t>(section.rows_from),
+                                      static_cast<std::uint32_t>(section.rows_to),
+                                      static_cast<std::uint32_t>(section.rows),
+                                      static_cast<std::uint32_t>(section.window_rows)};
+  const std::vector<std::uint32_t> frame = encode_frame(section.regs);
+  words.insert(words.end(), frame.begin(), frame.end());
+  if (words.size() * 4 > kSectionStride) throw std::runtime_error("a strip's image overflows");
+  return words;
+}
+
+SectionImage decode_section(const std::vector<std::uint32_t>& words) {
+  constexpr std::size_t kHeader = 6;
+  if (words.size() < kHeader) throw std::runtime_error("strip image: too short");
+  SectionImage s;
+  s.baseplane = words[0] | static_cast<std::uint64_t>(words[1]) << 32;
+  s.rows_from = static_cast<int>(words[2]), s.rows_to = static_cast<int>(words[3]);
+  s.rows = static_cast<int>(words[4]), s.window_rows = static_cast<int>(words[5]);
+  s.regs = decode_frame(std::vector<std::uint32_t>(words.begin() + kHeader, words.end()));
+  return s;
+}
+
 hw::FrameRegisters decode_frame(const std::vector<std::uint32_t>& words) {
   Reader in(words);
   if (in.u32() != kMagic) throw std::runtime_error("frame registers: bad magic word");

@@ -145,6 +145,7 @@ nlohmann::json design_json(const DesignPoint& d) {
           {"slice_path_voxels_per_clock", d.slice_path},
           {"banks", d.double_banks ? "double" : "single"},
           {"link_bits_per_clock", d.link_bits},
+          {"sections", d.sections},
           {"dram",
            {{"type", d.dram.type()},
             {"channels", d.dram.channels},
@@ -185,6 +186,8 @@ nlohmann::json make_report(const SimResult& result, const std::map<std::string, 
                       {"dram_bytes", moved},
                       {"overfetch_bytes", moved - needed},
                       {"burst_efficiency", moved > 0 ? static_cast<double>(needed) / moved : 1.0},
+                      {"strips", f.strips},
+                      {"strip_ray_rows", f.strip_ray_rows},
                       {"content_hash", host::content_hash_json(f.frame)}});
     for (const auto& [name, bits] : f.counters.high_water_bits) {
       high_water[name] = std::max(high_water[name], bits);

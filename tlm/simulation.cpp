@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "host/registers.h"
+#include "host/sections.h"
 #include "reference/error.h"
 #include "reference/warp.h"
 #include "tlm/host_driver.h"
@@ -20,6 +21,7 @@ std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + t
 struct HostSide {
   FrameSetup setup;
   hw::FrameRegisters regs;
+  std::vector<host::Section> sections;
 };
 
 void check_design(const DesignPoint& d, const hw::PipelineParams& p, const SimOptions& sim) {
@@ -57,6 +59,23 @@ void check_windows(const hw::FrameRegisters& regs, const DesignPoint& d) {
                        std::to_string(r.y.count) + " rays; the compositing buffer holds " +
                        std::to_string(cx) + "x" + std::to_string(cy) +
                        " (window_rays_per_axis in constraints/pipeline.json)");
+    }
+  }
+}
+
+// A strip whose window (its share and its halo) the compositing buffer cannot hold, likewise.
+void check_strips(const std::vector<host::Section>& strips, const DesignPoint& d) {
+  if (strips.size() <= 1) return;
+  for (std::size_t s = 0; s < strips.size(); ++s) {
+    const hw::FrameRegisters& regs = strips[s].regs;
+    const int cy = section_ray_rows(d, regs.dims[1]);
+    for (const hw::RegionRegisters& r : regs.regions) {
+      if (r.y.count > cy) {
+        throw InputError("strip " + std::to_string(s) + " of " + std::to_string(strips.size()) +
+                         " needs " + std::to_string(r.y.count) +
+                         " ray rows; the compositing buffer holds " + std::to_string(cy) +
+                         " a strip (section_halo_rays in constraints/pipeline.json)");
+      }
     }
   }
 }
@@ -113,6 +132,7 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
   DesignPoint& design = result.design;
   design = make_design_point(sim.params, formats, scene.volume.dims);
   check_design(design, sim.params, sim);
+  resolve_sections(design);
   std::map<std::string, Capacity> caps = capacities(design);
   for (const auto& [name, bits] : sim.capacity_bits) {
     auto it = caps.find(name);
@@ -136,18 +156,35 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
     HostSide h{
         {camera, tf, make_plan(scene.volume.dims, scene.volume.spacing, camera, options.method),
          RenderVolume{}, 0.0},
+        {},
         {}};
     h.regs = host::make_registers(h.setup.plan, h.setup.camera, options, formats);
     check_windows(h.regs, design);
-    const std::vector<std::uint64_t> bases =
-        part_bases(h.regs, parts_start, design.ray_bytes(), design.dram.burst_bytes);
-    dram_bytes = std::max(dram_bytes, bases.back());
+    h.sections = host::plan_sections(h.regs, design.sections);
+    check_strips(h.sections, design);
+    // Each strip's parts from parts_start, one strip at a time; unsectioned the baseplane is
+    // region 0's part, sectioned it lies after the largest strip's parts.
+    std::uint64_t parts_end = parts_start;
+    for (const host::Section& strip : h.sections) {
+      parts_end = std::max(
+          parts_end,
+          part_bases(strip.regs, parts_start, design.ray_bytes(), design.dram.burst_bytes).back());
+    }
+    const hw::RegionRegisters& base = h.regs.regions[0];
+    const std::uint64_t baseplane = h.sections.size() == 1 ? parts_start : parts_end;
+    dram_bytes = std::max({dram_bytes, parts_end,
+                           aligned(baseplane + static_cast<std::uint64_t>(base.x.count) *
+                                                   base.y.count * design.ray_bytes(),
+                                   static_cast<std::uint64_t>(design.dram.burst_bytes))});
     HostFrame hf;
-    hf.frame_words = encode_frame(h.regs);
+    for (const host::Section& strip : h.sections) {
+      hf.section_words.push_back(encode_section(
+          {baseplane, strip.rows_from, strip.rows_to, strip.rows, base.y.count, strip.regs}));
+    }
     hf.table_words = table_words;
-    hf.columns = h.regs.regions[0].x.count;
-    hf.rows = h.regs.regions[0].y.count;
-    hf.baseplane_address = bases[0];
+    hf.columns = base.x.count;
+    hf.rows = base.y.count;
+    hf.baseplane_address = baseplane;
     frames.push_back(std::move(hf));
     host_side.push_back(std::move(h));
   }
@@ -205,6 +242,12 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
     finish_golden_frame(sf.frame, host_side[f].setup, formats, pool);
     sf.frame.frame.result.samples = counters[f].samples;
     sf.counters = counters[f];
+    sf.strips = static_cast<int>(host_side[f].sections.size());
+    for (const host::Section& strip : host_side[f].sections) {
+      for (const hw::RegionRegisters& r : strip.regs.regions) {
+        sf.strip_ray_rows = std::max(sf.strip_ray_rows, r.y.count);
+      }
+    }
     result.frames.push_back(std::move(sf));
   }
   result.wall_seconds =

@@ -36,6 +36,8 @@ struct SimFrame {
   ViewSpec view;
   host::GoldenFrame frame;  // image, baseplane words and hashes, as the golden model's
   FrameCounters counters;
+  int strips = 1;          // the strips the frame was cut into
+  int strip_ray_rows = 0;  // the most ray rows any strip's region window held
 };
 
 struct SimResult {

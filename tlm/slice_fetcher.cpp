@@ -9,8 +9,9 @@ SliceFetcher::SliceFetcher(sc_core::sc_module_name name, const DesignPoint& desi
 }
 
 void SliceFetcher::begin_frame(const hw::FrameRegisters* regs, const sc_time& start,
-                               long long slice_base) {
+                               long long slice_base, std::vector<host::RowSpan> rows) {
   regs_ = regs;
+  rows_ = std::move(rows);
   start_ = start;
   slice_base_ = slice_base;
   counters_ = {};
@@ -24,6 +25,14 @@ void SliceFetcher::index_of(int x, int y, int z, int out[3]) const {
     const int axis = regs_->axis[a];
     out[axis] = regs_->flip[a] ? layout_.dims()[axis] - 1 - r[a] : r[a];
   }
+}
+
+bool SliceFetcher::brick_in_rows(const int brick[3], const host::RowSpan& rows) const {
+  // The brick's extent along the volume axis render y maps to, in render rows.
+  const int axis = regs_->axis[1], B = layout_.brick(), n = layout_.dims()[axis];
+  int first = brick[axis] * B, last = std::min(n - 1, first + B - 1);
+  if (regs_->flip[1]) first = n - 1 - first, last = n - 1 - last, std::swap(first, last);
+  return last >= rows.first && first <= rows.last;
 }
 
 sc_time SliceFetcher::read(std::vector<Gather::Run> runs, std::uint64_t bytes,
@@ -49,8 +58,11 @@ void SliceFetcher::run() {
       const int z = b2f ? nz - 1 - k : k;
       SliceStream s;
       s.seq = slice_base_ + k;
-      s.index = k, s.z = z, s.nx = nx, s.ny = ny;
-      s.voxels.resize(static_cast<std::size_t>(nx) * ny);
+      s.index = k, s.z = z, s.nx = nx;
+      const host::RowSpan rows = rows_.empty() ? host::RowSpan{0, ny - 1} : rows_[k];
+      s.row0 = rows.empty() ? 0 : rows.first;
+      s.ny = rows.count();
+      s.voxels.resize(static_cast<std::size_t>(nx) * s.ny);
       // No slice buffer on the path: the read goes out when the distributor can stream the
       // slice, a first-word latency early (a few bursts of FIFO hide it).
       const sc_time ready = ready_for_->await(s.seq, qk);
@@ -60,8 +72,8 @@ void SliceFetcher::run() {
       int idx[3];
       if (layout_.layout() == DramLayout::kLinear) {
         std::vector<Gather::Run> runs;
-        runs.reserve(static_cast<std::size_t>(ny));
-        for (int y = 0; y < ny; ++y) {
+        runs.reserve(static_cast<std::size_t>(s.ny));
+        for (int y = s.row0; y < s.row0 + s.ny; ++y) {
           for (int x = 0; x < nx; ++x) {
             index_of(x, y, z, idx);
             const std::uint64_t a = layout_.address(idx[0], idx[1], idx[2]);
@@ -84,7 +96,21 @@ void SliceFetcher::run() {
         const int major = regs_->axis[2];
         index_of(0, 0, z, idx);
         const int slab = idx[major] / B;
-        if (slab != slab_id_) {
+        // A strip reads the bricks under the rows its slices of the slab reach.
+        host::RowSpan slab_rows{0, ny - 1};
+        if (!rows_.empty()) {
+          slab_rows = {};
+          for (int j = 0; j < nz; ++j) {
+            const int zj = b2f ? nz - 1 - j : j;
+            index_of(0, 0, zj, idx);
+            if (idx[major] / B != slab || rows_[j].empty()) continue;
+            const host::RowSpan& r = rows_[j];
+            slab_rows = slab_rows.empty() ? r
+                                          : host::RowSpan{std::min(slab_rows.first, r.first),
+                                                          std::max(slab_rows.last, r.last)};
+          }
+        }
+        if (slab != slab_id_ && !slab_rows.empty()) {
           // The slab buffer is free once its last slice has gone on (the slot just waited for).
           const auto& nb = layout_.bricks();
           std::vector<Gather::Run> runs;
@@ -95,7 +121,7 @@ void SliceFetcher::run() {
             for (int bj = 0; bj < nb[1]; ++bj) {
               for (int bi = 0; bi < nb[0]; ++bi) {
                 const int b[3] = {bi, bj, bk};
-                if (b[major] != slab) continue;
+                if (b[major] != slab || !brick_in_rows(b, slab_rows)) continue;
                 const std::uint64_t id = layout_.brick_index(bi, bj, bk);
                 runs.push_back({id * brick_bytes, static_cast<std::uint32_t>(brick_bytes)});
                 slab_offset_[id] = offset;
@@ -110,14 +136,14 @@ void SliceFetcher::run() {
           counters_.slab_high_water_bits =
               std::max(counters_.slab_high_water_bits, offset / vb * design_.voxel_bits());
         }
-        for (int y = 0; y < ny; ++y) {
+        for (int y = s.row0; y < s.row0 + s.ny; ++y) {
           for (int x = 0; x < nx; ++x) {
             index_of(x, y, z, idx);
             const std::uint64_t id = layout_.brick_index(idx[0] / B, idx[1] / B, idx[2] / B);
             const std::uint64_t inside =
                 (static_cast<std::uint64_t>(idx[2] % B) * B + idx[1] % B) * B + idx[0] % B;
             const unsigned char* v = &slab_[slab_offset_[id] + inside * vb];
-            s.voxels[static_cast<std::size_t>(y) * nx + x] =
+            s.voxels[static_cast<std::size_t>(y - s.row0) * nx + x] =
                 vb == 1 ? v[0] : static_cast<std::uint16_t>(v[0] | (v[1] << 8));
           }
         }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hls/golden/golden.h"
+#include "host/sections.h"
 #include "tlm/design_point.h"
 #include "tlm/dram.h"
 #include "tlm/slice_stream.h"
@@ -37,8 +38,10 @@ class SliceFetcher : public sc_core::sc_module {
   SliceFetcher(sc_core::sc_module_name name, const DesignPoint& design, const VolumeLayout& layout,
                TimedFifo<SliceStream>& out);
 
-  // Starts a frame at `start`: the registers say which axis and order.
-  void begin_frame(const hw::FrameRegisters* regs, const sc_time& start, long long slice_base);
+  // Starts a frame at `start`: the registers say which axis and order; `rows`, per slice in
+  // processing order, the rows a strip reads (empty: every row of every slice).
+  void begin_frame(const hw::FrameRegisters* regs, const sc_time& start, long long slice_base,
+                   std::vector<host::RowSpan> rows = {});
   // The distributor's readiness per slice: each DRAM read is timed to it.
   void set_path(TimedSignal* ready_for) { ready_for_ = ready_for; }
   const FetcherCounters& counters() const { return counters_; }
@@ -49,6 +52,8 @@ class SliceFetcher : public sc_core::sc_module {
   sc_time read(std::vector<Gather::Run> runs, std::uint64_t bytes, std::vector<unsigned char>& data,
                tlm_utils::tlm_quantumkeeper& qk);
   void index_of(int x, int y, int z, int out[3]) const;
+  // Whether brick (by volume brick coordinates) holds any of render rows `rows`.
+  bool brick_in_rows(const int brick[3], const host::RowSpan& rows) const;
 
   const DesignPoint& design_;
   const VolumeLayout& layout_;
@@ -56,6 +61,7 @@ class SliceFetcher : public sc_core::sc_module {
   const hw::FrameRegisters* regs_ = nullptr;
   sc_time start_;
   long long slice_base_ = 0;
+  std::vector<host::RowSpan> rows_;
   TimedSignal* ready_for_ = nullptr;
   sc_core::sc_event go_;
   FetcherCounters counters_;

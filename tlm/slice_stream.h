@@ -13,12 +13,14 @@ struct SliceStream {
   int index = 0;      // in processing order
   int z = 0;          // render-frame slice
   int nx = 0, ny = 0;
+  int row0 = 0;                       // the first row (a strip's window starts past 0)
   std::vector<std::uint16_t> voxels;  // ny rows of nx
 };
 
 struct ColumnShare {
   int index = 0, z = 0;
   int columns = 0, rows = 0;          // the PE's voxel columns x = p, p + P, ..., each `rows` long
+  int row0 = 0;                       // from row row0 of the slice
   std::vector<std::uint16_t> voxels;  // column-major
 };
 

@@ -540,8 +540,8 @@ class RtlArray : public sc_core::sc_module {
     while (true) {
       sc_core::wait(control_.start);
       // On the heap: a SystemC thread's stack is small.
-      const auto frame =
-          std::make_unique<hw::FrameRegisters>(tlm_model::decode_frame(control_.frame_words()));
+      const auto frame = std::make_unique<hw::FrameRegisters>(
+          tlm_model::decode_section(control_.section_words(0)).regs);
       const hw::FrameRegisters& regs = *frame;
       const auto tables = std::make_unique<hw::ShaderTables>();
       tlm_model::decode_tables(control_.table_words(), regs.formats, *tables);
@@ -593,6 +593,9 @@ std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + t
 // What the verilated array cannot take, named before anything runs.
 void check_frame(const hw::FrameRegisters& regs, const tlm_model::DesignPoint& d,
                  const hw::PipelineParams& params) {
+  if (d.sections != 1) {
+    throw InputError("--rtl array renders unsectioned frames: the constraints' sections must be 1");
+  }
   if (d.pes < 1 || d.pes > kArrayMaxPes) {
     throw InputError("--rtl array is verilated for 1 to " + std::to_string(kArrayMaxPes) +
                      " PEs; --pes " + std::to_string(d.pes) + " is not one of them");
@@ -649,7 +652,9 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
       design.ray_bytes(), design.dram.burst_bytes);
   const hw::RegionRegisters& last = regs.regions[0];  // region 0's part is the baseplane
   tlm_model::HostFrame hf;
-  hf.frame_words = tlm_model::encode_frame(regs);
+  // One strip, the whole frame (the RTL array is not sectioned).
+  hf.section_words = {
+      tlm_model::encode_section({part_bases[0], 0, 0, last.y.count, last.y.count, regs})};
   hf.table_words = tlm_model::encode_tables(*tables, formats);
   hf.columns = last.x.count;
   hf.rows = last.y.count;
