@@ -11,6 +11,25 @@
 namespace erp {
 namespace {
 
+TEST(RegisterMap, StripImageRoundTrip) {
+  const Camera cam = test::camera_at({10.3, 80.7, -7.1}, {31, 31, 31});
+  const RenderPlan plan = make_plan({64, 50, 70}, {1, 1.5, 0.8}, cam, Method::kEr);
+  tlm_model::SectionImage strip;
+  strip.regs = host::make_registers(plan, cam, {}, hw::kDefaultFormats);
+  strip.baseplane = 0x123456789abcull;  // past 4 GiB: both address words carry bits
+  strip.rows_from = 3, strip.rows_to = 17, strip.rows = 21, strip.window_rows = 90;
+  const tlm_model::SectionImage back = tlm_model::decode_section(tlm_model::encode_section(strip));
+  EXPECT_EQ(back.baseplane, strip.baseplane);
+  EXPECT_EQ(back.rows_from, 3);
+  EXPECT_EQ(back.rows_to, 17);
+  EXPECT_EQ(back.rows, 21);
+  EXPECT_EQ(back.window_rows, 90);
+  ASSERT_EQ(back.regs.regions.size(), strip.regs.regions.size());
+  EXPECT_EQ(back.regs.regions.back().step_y.first_position,
+            strip.regs.regions.back().step_y.first_position);
+  EXPECT_THROW(tlm_model::decode_section({1, 2, 3}), std::runtime_error);
+}
+
 TEST(RegisterMap, FrameRegistersRoundTrip) {
   for (Order o : {Order::kBackToFront, Order::kFrontToBack}) {
     const Camera cam = test::camera_at({10.3, 80.7, -7.1}, {31, 31, 31});
