@@ -15,6 +15,7 @@
 #include "app/scene_options.h"
 #include "estimate/dram_types.h"
 #include "estimate/estimate.h"
+#include "estimate/sram_macros.h"
 #include "host/formats_text.h"
 #include "reference/error.h"
 #include "reference/stats.h"
@@ -29,7 +30,7 @@ struct EstimateArgs {
   ModelOptions model;
   SectionOptions sections;
   std::string volume_size = "256", view = "paper", eye, look_at, dram, dram_layout, liberty,
-              sram_timing, units = "all", out, csv, html, cache_dir;
+              sram_timing, sram_macros, units = "all", out, csv, html, cache_dir;
   std::vector<std::string> sweep;
   int pes = -1, slice_path = -1, dram_channels = 0, threads = 0;
   double clock_mhz = -1, fps = 30, fov = 0;
@@ -137,10 +138,11 @@ estimate::EstimateRequest base_request(const EstimateArgs& a) {
     while (std::getline(in, unit, ',')) r.units.push_back(unit);
     for (const std::string& u : r.units) {
       const auto& all = estimate::all_units();
-      if (u != "all" && std::find(all.begin(), all.end(), u) == all.end()) {
+      if (u != "all" && u != "memories" && std::find(all.begin(), all.end(), u) == all.end()) {
         std::string known;
         for (const std::string& k : all) known += (known.empty() ? "" : ", ") + k;
-        throw InputError("--units: '" + u + "' is not a unit (all, none or some of " + known + ")");
+        throw InputError("--units: '" + u + "' is not a unit (all, none, memories or some of " +
+                         known + ")");
       }
     }
   }
@@ -154,6 +156,10 @@ estimate::EstimateRequest base_request(const EstimateArgs& a) {
     throw InputError("--sram-timing '" + r.synthesis.sram_timing + "' cannot be read");
   }
   if (!a.cache_dir.empty()) r.synthesis.cache_dir = a.cache_dir;
+  if (!a.sram_macros.empty()) {
+    r.sram_model = a.sram_macros;
+    if (!r.units.empty()) estimate::read_sram_model(r.sram_model);  // a bad file fails first
+  }
   r.sram_um2_per_bit = r.params.sram_um2_per_bit;
   r.sram_density_source = "constraints/pipeline.json sram_um2_per_bit";
   return r;
@@ -334,11 +340,15 @@ void add_estimate_command(CLI::App& app) {
   cmd->add_option("--dram-channels", a->dram_channels, "DRAM channels (default constraints/)");
   cmd->add_option("--dram-layout", a->dram_layout, "linear or bricked");
   cmd->add_option("--liberty", a->liberty, "Standard-cell library (default osu018, 180 nm)");
+  cmd->add_option("--sram-macros", a->sram_macros,
+                  "The macro model each RTL memory is priced with, by its ports (default "
+                  "constraints/sram.json, 180 nm)");
   cmd->add_option("--sram-timing", a->sram_timing,
                   "The SRAM macros' pin timing, a liberty of the cells of "
                   "constraints/sram_timing.lib (default: that file, 180 nm)");
   cmd->add_option("--units", a->units,
-                  "RTL units to synthesise: all (the design's area and clock), none, or a list")
+                  "RTL units to synthesise: all (the design's area and clock), none, memories (the "
+                  "RTL's memories priced by port, no logic synthesised), or a list")
       ->capture_default_str();
   cmd->add_option("--view", a->view,
                   "paper, or worst-case (an orbit, the eyes beyond +-y and the 8 corners)")

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "erp/rtl_units.h"
+#include "estimate/sram_macros.h"
 #include "host/formats_text.h"
 #include "reference/error.h"
 #include "reference/phantom.h"
@@ -172,6 +173,31 @@ json simulate(const EstimateRequest& r, const Scene& base, const std::string& st
   return worst;
 }
 
+// The model's structure an RTL memory holds (by its instance path in pe.sv), or "" for one the
+// model's capacities do not name.
+std::string structure_of(const std::string& memory) {
+  static const std::vector<std::pair<std::string, std::string>> kParts = {
+      {"bank.g_memory", "compositing_buffer"},
+      {".own.words", "column_banks"},
+      {".right.words", "neighbour_columns"},
+      {".left.words", "neighbour_columns"},
+      {".right_gradients.words", "neighbour_gradients"},
+      {".gradients.words", "gradient_planes"},
+      {"shading.", "shader_tables"}};
+  for (const auto& [part, structure] : kParts) {
+    if (memory.find(part) != std::string::npos) return structure;
+  }
+  return "";
+}
+
+// The units of the whole array and how many of each: a PE with its three link ports (x - 1,
+// x + 1 and the gradients) P times, the distributor and the combine unit once.
+long long instances_of(const std::string& unit, int pes) {
+  if (unit == "pe" || unit == "gradient_link_port") return pes;
+  if (unit == "link_port") return 2LL * pes;
+  return 1;
+}
+
 double sram_um2(const json& memory, double per_bit) {
   double total = 0;
   for (const auto& [name, m] : memory.items()) total += m["bits_total"].get<double>() * per_bit;
@@ -265,26 +291,43 @@ const hw::RtlUnit& rtl_unit(const std::string& name) {
 
 // Area and clock of the units asked for; the design's totals once the PE and the shared units
 // are among them.
+UnitRequest unit_request(const std::string& name, const EstimateRequest& r,
+                         const tlm_model::DesignPoint& d) {
+  const hw::RtlUnit& unit = rtl_unit(name);
+  UnitRequest q;
+  q.top = unit.name;
+  q.sources = unit.sources;
+  q.parameters = unit_parameters(name, d);
+  // The PE's ring position (pe.sv's id, strapped by pe_array) as PE 0's.
+  if (name == "pe") q.strapped = {{"id", "8'd0"}};
+  q.formats = r.formats;
+  q.clock_mhz = d.clock_mhz;
+  return q;
+}
+
 void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& d, json& report,
                         const json& frame) {
   std::vector<std::string> units = r.units;
-  if (std::find(units.begin(), units.end(), "all") != units.end()) units = all_units();
-  if (units.empty()) return;
+  bool price_memories = false;
+  if (std::find(units.begin(), units.end(), "all") != units.end()) {
+    units = all_units();
+    price_memories = true;
+  }
+  // "memories": the RTL's memories priced without synthesising any logic.
+  const auto memories_at = std::find(units.begin(), units.end(), "memories");
+  if (memories_at != units.end()) {
+    units.erase(memories_at);
+    price_memories = true;
+  }
+  if (units.empty() && !price_memories) return;
+  // The PE's area comes with the array's memories: the design's totals need both.
+  if (std::find(units.begin(), units.end(), "pe") != units.end()) price_memories = true;
   json area = {{"kernels", json::object()}, {"units", json::object()}};
   std::map<std::string, UnitResult> results;
   int n = 0;
   for (const std::string& name : units) {
     if (r.progress) r.progress("synthesis", n++, static_cast<int>(units.size()));
-    const hw::RtlUnit& unit = rtl_unit(name);
-    UnitRequest q;
-    q.top = unit.name;
-    q.sources = unit.sources;
-    q.parameters = unit_parameters(name, d);
-    // The PE's ring position (pe.sv's id, strapped by pe_array) as PE 0's.
-    if (name == "pe") q.strapped = {{"id", "8'd0"}};
-    q.formats = r.formats;
-    q.clock_mhz = d.clock_mhz;
-    results[name] = synthesise(q, r.synthesis);
+    results[name] = synthesise(unit_request(name, r, d), r.synthesis);
     const bool kernel = std::find(kKernels.begin(), kKernels.end(), name) != kKernels.end();
     area[kernel ? "kernels" : "units"][name] = unit_json(results[name]);
   }
@@ -292,16 +335,61 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
   for (const auto& [name, k] : area["kernels"].items())
     kernels_logic += k["logic_um2"].get<double>();
   area["kernels_logic_um2"] = kernels_logic;
-  const double sram = sram_um2(report["memory"], r.sram_um2_per_bit);
-  area["sram_um2"] = sram;
+  // The RTL's memories as Yosys infers them, priced by port, over every unit of the array; the
+  // capacities' bits at one single-port density beside them.
+  double port_aware = 0;
+  if (price_memories) {
+    const SramModel macros =
+        read_sram_model(r.sram_model.empty() ? default_sram_model_path() : r.sram_model);
+    json rtl_memories = json::array();
+    std::map<std::string, long long> rtl_bits;  // by the model's structure
+    long long rtl_total_bits = 0;
+    for (const char* unit :
+         {"pe", "link_port", "gradient_link_port", "distributor", "combine_unit"}) {
+      const long long instances = instances_of(unit, d.pes);
+      for (const RtlMemory& m : memory_inventory(unit_request(unit, r, d), r.synthesis)) {
+        const PricedMemory priced = price(macros, m);
+        port_aware += static_cast<double>(instances) * priced.um2;
+        rtl_total_bits += instances * m.bits();
+        const std::string structure = structure_of(m.name);
+        rtl_bits[structure.empty() ? "(not in the capacities)" : structure] += instances * m.bits();
+        rtl_memories.push_back({{"unit", unit},
+                                {"instance", m.name},
+                                {"instances", instances},
+                                {"words", m.words},
+                                {"width", m.width},
+                                {"read_ports", m.read_ports},
+                                {"write_ports", m.write_ports},
+                                {"bits", m.bits()},
+                                {"macro", priced.kind->name},
+                                {"um2_each", priced.um2},
+                                {"structure", structure}});
+      }
+    }
+    area["memories"] = rtl_memories;
+    area["sram_model"] = macros.source;
+    area["sram_bits_rtl"] = rtl_total_bits;
+    json by_structure = json::object();
+    for (const auto& [structure, bits] : rtl_bits) {
+      by_structure[structure] = {{"rtl_bits", bits}};
+      if (report["memory"].contains(structure)) {
+        by_structure[structure]["capacity_bits"] = report["memory"][structure]["bits_total"];
+      }
+    }
+    area["rtl_memory_by_structure"] = by_structure;
+    area["sram_um2"] = port_aware;
+  } else {
+    area["sram_um2"] = nullptr;
+  }
+  area["sram_um2_capacities_single_port"] = sram_um2(report["memory"], r.sram_um2_per_bit);
   area["sram_um2_per_bit"] = r.sram_um2_per_bit;
   area["sram_density_source"] = r.sram_density_source;
   area["liberty"] = r.synthesis.liberty;
   area["estimate"] =
-      "logic: the RTL mapped by Yosys onto the liberty's cells; SRAM: memory bits_total times "
-      "the macro density, an estimate";
+      "logic: the RTL mapped by Yosys onto the liberty's cells; SRAM: each RTL memory (Yosys' "
+      "$mem cells) priced by its ports with the macro model, an estimate";
   // The array's units besides the PE: the shared ones, and the combine unit (also a kernel).
-  const bool whole = results.count("combine_unit") != 0 &&
+  const bool whole = price_memories && results.count("combine_unit") != 0 &&
                      std::all_of(kShared.begin(), kShared.end(),
                                  [&](const std::string& u) { return results.count(u) != 0; });
   if (whole) {
@@ -312,15 +400,18 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
     const double logic =
         d.pes * per_pe + results["distributor"].logic_um2 + results["combine_unit"].logic_um2;
     area["logic_um2"] = logic;
-    area["total_um2"] = logic + sram;
+    area["sram_um2"] = port_aware;
+    area["total_um2"] = logic + port_aware;
     area["per_pe_logic_um2"] = per_pe;
   } else {
     area["logic_um2"] = nullptr;
     area["total_um2"] = nullptr;
     area["partial"] =
-        "the design's totals need pe, link_port, gradient_link_port, distributor and combine_unit";
+        "the design's totals need memories, pe, link_port, gradient_link_port, distributor and "
+        "combine_unit";
   }
   report["area"] = area;
+  if (results.empty()) return;
 
   // The clock: the slowest unit synthesised sets fmax.
   std::string slowest;

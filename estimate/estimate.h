@@ -4,7 +4,9 @@
 // and the high-water marks from a run of the structural model (tlm/simulation.h) over the view,
 // so they are erp sim's own accounting; logic area and clock from the RTL mapped onto a
 // standard-cell library (synthesis.h); SRAM area from the memory bits and a macro density
-// (constraints/sram.json). The report is ARCHITECTURE.md's schema with `area` and `clock`.
+// (constraints/pipeline.json's sram_um2_per_bit) for comparison, and the RTL's own memories
+// (Yosys' $mem cells: words, width, ports) priced by port (constraints/sram.json). The report is
+// ARCHITECTURE.md's schema with `area` and `clock`.
 
 #include <array>
 #include <functional>
@@ -35,9 +37,10 @@ struct EstimateRequest {
   // Units to synthesise: empty for none; "all" for every kernel, the PE and the shared units.
   std::vector<std::string> units;
   SynthesisSetup synthesis;
-  double sram_um2_per_bit = 0;
+  double sram_um2_per_bit = 0;  // the capacities' single-port figure, for comparison
   std::string sram_density_source;
-  int threads = 0;  // the model's host side; 0: all cores
+  std::string sram_model;  // the port-aware macro model (constraints/sram.json); empty: that one
+  int threads = 0;         // the model's host side; 0: all cores
   std::function<void(const std::string& stage, int done, int total)> progress;
 };
 

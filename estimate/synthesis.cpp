@@ -105,9 +105,8 @@ void require_tool(const std::string& tool, const std::string& package) {
 // `stat` is taken with the memories still in as $mem cells (costed apart); the timing
 // netlist has each memory's pins as the SRAM timing cells instead
 // (constraints/yosys/sram_timing_map.v), so paths into and out of a macro are timed.
-std::string yosys_script(const UnitRequest& r, const std::string& package,
-                         const std::string& liberty, const std::string& abc_script,
-                         const std::string& sram_timing, const std::string& sram_map) {
+// The flow's front, up to the memories inferred and left as $mem cells.
+std::string front_script(const UnitRequest& r, const std::string& package) {
   std::ostringstream s;
   s << "read_verilog -sv " << package;
   for (const std::string& f : r.sources) s << ' ' << f;
@@ -124,8 +123,15 @@ std::string yosys_script(const UnitRequest& r, const std::string& package,
       s << "connect -set " << port << ' ' << value << "\n";
     s << "select -clear\n";
   }
-  s << "flatten\nopt_expr\nopt_clean\nwreduce\nalumacc\nmemory -nomap\nopt -fast\n"
-    << "techmap\nopt_clean\n"
+  s << "flatten\nopt_expr\nopt_clean\nwreduce\nalumacc\nmemory -nomap\nopt -fast\n";
+  return s.str();
+}
+
+std::string yosys_script(const UnitRequest& r, const std::string& package,
+                         const std::string& liberty, const std::string& abc_script,
+                         const std::string& sram_timing, const std::string& sram_map) {
+  std::ostringstream s;
+  s << front_script(r, package) << "techmap\nopt_clean\n"
     << "dfflibmap -liberty " << liberty << "\n"
     << "abc -script " << abc_script << " -liberty " << liberty << "\n"
     << "opt_clean\n"
@@ -305,6 +311,72 @@ fs::path timing_netlist(const fs::path& dir, const std::string& top, const Synth
 }
 
 }  // namespace
+
+std::vector<RtlMemory> parse_memory_dump(const std::string& rtlil) {
+  std::vector<RtlMemory> out;
+  std::istringstream lines(rtlil);
+  bool in_cell = false;
+  for (std::string line; std::getline(lines, line);) {
+    const std::vector<std::string> w = words_of(line);
+    if (w.size() >= 3 && w[0] == "cell" && w[1] == "$mem_v2") {
+      in_cell = true;
+      out.emplace_back();
+      out.back().name = w[2];
+    } else if (in_cell && w.size() == 1 && w[0] == "end") {
+      in_cell = false;
+    } else if (in_cell && w.size() >= 3 && w[0] == "parameter") {
+      RtlMemory& m = out.back();
+      double v = 0;
+      const bool number = is_number(w[2], v);
+      if (w[1] == "\\MEMID") {
+        // "\\name": the RTL's path of the memory, without RTLIL's escapes.
+        std::string id = w[2];
+        id.erase(std::remove(id.begin(), id.end(), '"'), id.end());
+        while (!id.empty() && id.front() == '\\') id.erase(id.begin());
+        m.name = id;
+      } else if (w[1] == "\\SIZE" && number) {
+        m.words = static_cast<long long>(v);
+      } else if (w[1] == "\\WIDTH" && number) {
+        m.width = static_cast<long long>(v);
+      } else if (w[1] == "\\RD_PORTS" && number) {
+        m.read_ports = static_cast<int>(v);
+      } else if (w[1] == "\\WR_PORTS" && number) {
+        m.write_ports = static_cast<int>(v);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<RtlMemory> memory_inventory(const UnitRequest& request, const SynthesisSetup& setup) {
+  const std::string package = formats_package(request.formats);
+  // A memory's initial contents are a SIZE x WIDTH parameter: dropped before the dump prints it.
+  const std::string tail =
+      "setparam -set INIT 1'x t:$mem_v2\ntee -q -o memories.il dump t:$mem_v2\n";
+  std::uint64_t key = hash_text(kFlowVersion, 1469598103934665603ull);
+  key = hash_text(front_script(request, "pkg") + tail, key);
+  key = hash_text(package, key);
+  for (const std::string& f : request.sources) key = hash_text(read_text(f), key);
+  const fs::path dir = fs::absolute(setup.cache_dir).lexically_normal() / "memories" /
+                       (request.top + "-" + hex(key));
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("cannot create the cache folder '" + dir.string() + "'");
+  const CacheLock lock(dir.string(), 3600.0, [] {});
+  const fs::path dump = dir / "memories.il";
+  if (!fs::exists(dump)) {
+    require_tool("yosys", "yosys");
+    write_text(dir / "erp_formats_pkg.sv", package);
+    write_text(dir / "memories.ys",
+               front_script(request, (dir / "erp_formats_pkg.sv").string()) + tail);
+    const fs::path log = dir / "yosys.log";
+    if (!run_tool({"sh", "-c", "cd '" + dir.string() + "' && exec yosys -q -s memories.ys"}, log) ||
+        !fs::exists(dump)) {
+      throw InputError("Yosys failed to list " + request.top + "'s memories: see " + log.string());
+    }
+  }
+  return parse_memory_dump(read_text(dump.string()));
+}
 
 std::string formats_package(const hw::Formats& formats) {
   std::ostringstream s;

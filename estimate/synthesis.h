@@ -58,6 +58,22 @@ struct UnitResult {
   double synthesis_seconds = 0;  // of the run that made it
 };
 
+// One memory as the RTL declares it, from Yosys' $mem_v2 cell after `memory -nomap`: the
+// instance path (its MEMID), words, width and ports.
+struct RtlMemory {
+  std::string name;
+  long long words = 0, width = 0;
+  int read_ports = 0, write_ports = 0;
+  long long bits() const { return words * width; }
+};
+
+// The $mem_v2 cells of a Yosys `dump` (RTLIL), in order.
+std::vector<RtlMemory> parse_memory_dump(const std::string& rtlil);
+
+// Every memory of a unit as the RTL declares it: the front of the synthesis flow (elaborate,
+// flatten, infer memories) alone, cached like a synthesis. Seconds even for a PE at 512^3.
+std::vector<RtlMemory> memory_inventory(const UnitRequest& request, const SynthesisSetup& setup);
+
 // True if `tool` (a name, or a path) is an executable file, looked up on the PATH.
 bool on_path(const std::string& tool);
 

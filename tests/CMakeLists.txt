@@ -84,11 +84,13 @@ endforeach()
 erp_unit_test(test_axis_words erp_hls)
 erp_unit_test(test_constraints erp_host)
 erp_unit_test(test_sections erp_host)
+erp_unit_test(test_sram_macros erp_estimate)
 target_compile_definitions(test_constraints PRIVATE ERP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The estimate's Yosys flow with a strapped input (pe.sv's ring position), in osu018.
 add_executable(test_synthesis test_synthesis.cpp)
 target_link_libraries(test_synthesis PRIVATE erp_estimate erp_warnings GTest::gtest_main)
+target_compile_definitions(test_synthesis PRIVATE ERP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_synthesis PROPERTIES LABELS "estimate" DISCOVERY_TIMEOUT 60)
 
 # Everything the "unit" label runs, and nothing else: what the sanitizer tree builds.

@@ -10,6 +10,9 @@
 #   repeated estimate reads the synthesis back from the cache, 200 MHz does not close in
 #   osu018 where 50 MHz does, and --liberty osu035 gives a larger, slower compositor;
 # - a three-point sweep writes its JSON and CSV;
+# - --units memories lists every RTL memory with its words, width and ports (the compositing
+#   buffer's six 1R1W memories, the column banks' 2R1W ones), prices each, and sums them;
+#   a dearer 2R1W cell in --sram-macros costs more; a kernel alone prices no memory;
 # - bad design points: one line, exit 2, no file.
 set -u
 erp=$1
@@ -129,10 +132,12 @@ rtl = open('$here/../hls/rtl/compositor.sv').read()
 names = {re.split(r'[\[.]', p[e])[0] for p in paths for e in ('from', 'to')}
 print(sorted(names))
 sys.exit(len(paths) < 3 or any(re.search(r'\b' + n + r'\b', rtl) is None for n in names))"
-  same "SRAM area: memory bits times the density" "$(python3 -c "
+  same "single-port SRAM area: the capacities' bits times the density" "$(python3 -c "
 import json; r = json.load(open('$work/wide.json'))
 bits = sum(m['bits_total'] for m in r['memory'].values())
-print(abs(r['area']['sram_um2'] - bits * r['area']['sram_um2_per_bit']) < 1e-6 * bits)")" True
+a = r['area']
+print(abs(a['sram_um2_capacities_single_port'] - bits * a['sram_um2_per_bit']) < 1e-6 * bits)")" True
+  same "a kernel alone prices no memory of the array" "$(json "$work/wide.json" area.sram_um2)" None
 }
 if run_ok "again, from the cache, at 50 MHz" "$erp" estimate --volume-size 32 --pes 1 \
   --units compositor --clock-mhz 50 --cache-dir "$cache" --out "$work/slow.json"; then
@@ -230,6 +235,7 @@ import csv, sys
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if r['volume_x'] == '32']
 for r in rows:
     r['logic_um2'] = str(1e6 * float(r['pes']))
+    r['sram_um2'] = r['sram_um2'] or str(2e6 * float(r['pes']))  # no memories priced: made up too
     r['total_um2'] = str(float(r['sram_um2']) + float(r['logic_um2']))
 with open(sys.argv[2], 'w', newline='') as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -245,6 +251,42 @@ assert open(sys.argv[1] + '/area_vs_pes.png', 'rb').read(8) == b'\x89PNG\r\n\x1a
 PY
   }
   check "area against P with synthesised logic: its parts drawn" area_parts_plot
+fi
+
+# --- memories as the RTL declares them, priced by port -------------------------------------------
+if run_ok "RTL memories at 32^3, P = 2" "$erp" estimate --volume-size 32 --pes 2 --units memories \
+  --cache-dir "$cache" --out "$work/mem.json"; then
+  check "every RTL memory listed with its ports, priced, summed" python3 - "$work/mem.json" <<'PY'
+import json, sys
+a = json.load(open(sys.argv[1]))["area"]
+mems = a["memories"]
+assert all(m["bits"] == m["words"] * m["width"] for m in mems)
+assert abs(sum(m["um2_each"] * m["instances"] for m in mems) - a["sram_um2"]) < 1e-6 * a["sram_um2"]
+assert sum(m["bits"] * m["instances"] for m in mems) == a["sram_bits_rtl"]
+bank = [m for m in mems if m["structure"] == "compositing_buffer"]
+# ray_bank.sv: six memories, a read and a write port each, 2 PEs.
+assert len(bank) == 6 and all(m["instances"] == 2 and m["read_ports"] == 1 and
+                              m["write_ports"] == 1 and m["macro"] == "1R1W" for m in bank), bank
+own = [m for m in mems if m["structure"] == "column_banks"]
+assert own and all(m["read_ports"] == 2 and m["macro"] == "2R1W" for m in own), own
+assert a["logic_um2"] is None and "partial" in a
+PY
+  # A costlier 2R1W cell: the column banks (two read ports each) cost more, the rest no less.
+  python3 - "$(dirname "$0")/../constraints/sram.json" "$work/dear.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+for k in m["macros"]:
+    if k["name"] == "2R1W":
+        k["um2_per_bit"] *= 2
+json.dump(m, open(sys.argv[2], "w"))
+PY
+  if run_ok "the same, 2R1W twice as dear" "$erp" estimate --volume-size 32 --pes 2 \
+    --units memories --sram-macros "$work/dear.json" --cache-dir "$cache" --out "$work/dear_mem.json"; then
+    check "dearer 2R1W: more SRAM area" python3 -c "
+import json, sys
+a, b = (json.load(open(f))['area']['sram_um2'] for f in sys.argv[1:])
+sys.exit(0 if b > a else 1)" "$work/mem.json" "$work/dear_mem.json"
+  fi
 fi
 
 # --- bad design points -------------------------------------------------------------------------
@@ -265,5 +307,7 @@ o="--units none --out $work/out/e.json"
     --out "$work/out/e.json"
   expect_error "missing SRAM timing" "sram-timing" estimate --units compositor \
     --sram-timing /nonexistent.lib --out "$work/out/e.json"
+  expect_error "missing SRAM macro model" "SRAM macro model" estimate --units memories \
+    --sram-macros /nonexistent.json --out "$work/out/e.json"
 }
 finish

@@ -79,4 +79,21 @@ TEST_F(Synthesis, StrappedValueMatters) {
   EXPECT_EQ(zero.cells, run("parameter_unit", {{"OFFSET", 0}}, {}).cells);
 }
 
+TEST_F(Synthesis, MemoryInventoryIsTheRtlsDeclaration) {
+  // The column banks' memory as slice_store.sv instantiates it: one write port, two reads.
+  UnitRequest r;
+  r.top = "bank_memory";
+  r.sources = {ERP_SOURCE_DIR "/hls/rtl/bank_memory.sv"};
+  r.parameters = {{"WIDTH", 12}, {"WORDS", 300}};
+  const std::vector<erp::estimate::RtlMemory> m = erp::estimate::memory_inventory(r, setup_);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].name, "words");
+  EXPECT_EQ(m[0].words, 300);
+  EXPECT_EQ(m[0].width, 12);
+  EXPECT_EQ(m[0].read_ports, 2);
+  EXPECT_EQ(m[0].write_ports, 1);
+  // Cached: the same request reads the same list back.
+  EXPECT_EQ(erp::estimate::memory_inventory(r, setup_)[0].bits(), 3600);
+}
+
 }  // namespace
