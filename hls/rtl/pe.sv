@@ -414,6 +414,7 @@ module pe #(
   always_ff @(posedge ap_clk) single_memory <= memory_of(single_address);
   ray_bank #(
       .SA(SA),
+      .DEPTH((MAX_RAYS + 5) / 6 + MAX_WINDOW),
       .WIDTH(5 * F)
   ) bank (
       .ap_clk,
