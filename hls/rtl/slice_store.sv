@@ -167,8 +167,15 @@ module slice_store #(
   end
 
   // ---------------------------------------------------------------- memories
-  logic [15:0] own_a[3][2], own_b[3][2], right_a[3][2], right_b[3][2];
-  logic [15:0] left_b[2][2];
+  // The voxel banks are VOXEL_BITS wide: a voxel stream word carries its voxel in the low bits.
+  logic [V-1:0] own_a[3][2], own_b[3][2], right_a[3][2], right_b[3][2];
+  logic [V-1:0] left_b[2][2];
+  if (V < 16) begin : g_voxel_padding
+    /* verilator lint_off UNUSEDSIGNAL */  // the stream word's bits above a voxel are zero
+    logic unused_padding;
+    assign unused_padding = ^{own_TDATA[15:V], left_TDATA[15:V], right_TDATA[15:V]};
+    /* verilator lint_on UNUSEDSIGNAL */
+  end
   logic [3*G-1:0] grad_a[2][2], rgrad_a[2][2];
   logic [3*G-1:0] gradient_word;
   logic gradient_out;
@@ -180,11 +187,11 @@ module slice_store #(
       assign stencil_read = g_issue && g_y[0] == b[0] && (32'(s) == 32'(here) ||
           (32'(s) == 32'(before_slot) && !before_border) ||
           (32'(s) == 32'(after_slot) && !after_border));
-      bank_memory #(.WIDTH(16), .WORDS(SW)) own (
+      bank_memory #(.WIDTH(V), .WORDS(SW)) own (
           .ap_clk,
           .we(own_we && 32'(own_slot) == s && own_y[0] == b[0]),
           .waddr(address(own_x, own_y)),
-          .wdata(own_TDATA),
+          .wdata(own_TDATA[V-1:0]),
           .re_a(advance && 32'(sample_slot3) == s),
           .raddr_a(sample_address[b]),
           .rdata_a(own_a[s][b]),
@@ -193,11 +200,11 @@ module slice_store #(
           .raddr_b(g_y[0] == b[0] ? address(g_lx, g_y) : address(g_lx, g_y + 1)),
           .rdata_b(own_b[s][b])
       );
-      bank_memory #(.WIDTH(16), .WORDS(SW)) right (
+      bank_memory #(.WIDTH(V), .WORDS(SW)) right (
           .ap_clk,
           .we(right_we && 32'(right_slot) == s && right_y[0] == b[0]),
           .waddr(address(right_x, right_y)),
-          .wdata(right_TDATA),
+          .wdata(right_TDATA[V-1:0]),
           .re_a(advance && 32'(sample_slot3) == s),
           .raddr_a(sample_address[b]),
           .rdata_a(right_a[s][b]),
@@ -209,11 +216,11 @@ module slice_store #(
   end
   for (genvar s = 0; s < 2; s++) begin : g_slot2
     for (genvar b = 0; b < 2; b++) begin : g_parity
-      bank_memory #(.WIDTH(16), .WORDS(SW)) left (
+      bank_memory #(.WIDTH(V), .WORDS(SW)) left (
           .ap_clk,
           .we(left_we && left_slot == s[0] && left_y[0] == b[0]),
           .waddr(address(left_x, left_y)),
-          .wdata(left_TDATA),
+          .wdata(left_TDATA[V-1:0]),
           .re_a(1'b0),
           .raddr_a('0),
           .rdata_a(),
@@ -301,10 +308,10 @@ module slice_store #(
       .ap_rst_n,
       .advance,
       .in_valid(s1_valid),
-      .v00(own_a[s1_slot3][s1_odd]),
-      .v10(right_a[s1_slot3][s1_odd]),
-      .v01(own_a[s1_slot3][!s1_odd]),
-      .v11(right_a[s1_slot3][!s1_odd]),
+      .v00(16'(own_a[s1_slot3][s1_odd])),
+      .v10(16'(right_a[s1_slot3][s1_odd])),
+      .v01(16'(own_a[s1_slot3][!s1_odd])),
+      .v11(16'(right_a[s1_slot3][!s1_odd])),
       .wx(s1_wx),
       .wy(s1_wy),
       .out_valid(samples_TVALID),
