@@ -17,7 +17,7 @@ near() { check "$1: $2 within 2% of $3" awk -v g="$2" -v w="$3" 'BEGIN { d = g -
 expected=(
   "ray_stepper 3662 292"
   "sampler 13160 313"
-  "shader 175743 11576"
+  "shader 171462 11548"
   "compositor 7603 202"
   "resampler 2960 134"
   "gradient_unit 316 43"

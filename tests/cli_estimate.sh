@@ -12,7 +12,8 @@
 # - a three-point sweep writes its JSON and CSV;
 # - --units memories lists every RTL memory with its words, width and ports (the compositing
 #   buffer's six 1R1W memories, the column banks' 2R1W ones), prices each, and sums them; the
-#   slice stores declare the capacities' bits exactly, the bank at most a window row more;
+#   slice stores and shader tables declare the capacities' bits exactly, the bank at most a
+#   window row more;
 #   a dearer 2R1W cell in --sram-macros costs more; a kernel alone prices no memory;
 # - bad design points: one line, exit 2, no file.
 set -u
@@ -271,10 +272,12 @@ assert len(bank) == 6 and all(m["instances"] == 2 and m["read_ports"] == 1 and
 own = [m for m in mems if m["structure"] == "column_banks"]
 assert own and all(m["read_ports"] == 2 and m["macro"] == "2R1W" for m in own), own
 assert a["logic_um2"] is None and "partial" in a
-# The slice stores declare the capacities' bits exactly; the bank at most a window row of slack
+# The slice stores and the shader's tables declare the capacities' bits exactly; the bank at most
+# a window row of slack
 # in each of its six memories, two windows each (MAX_WINDOW = ceil(2.5 * 32) + 4 = 84).
 by = a["rtl_memory_by_structure"]
-for s in ("column_banks", "neighbour_columns", "gradient_planes", "neighbour_gradients"):
+for s in ("column_banks", "neighbour_columns", "gradient_planes", "neighbour_gradients",
+          "shader_tables"):
     assert by[s]["rtl_bits"] == by[s]["capacity_bits"], (s, by[s])
 slack = by["compositing_buffer"]["rtl_bits"] - by["compositing_buffer"]["capacity_bits"]
 assert 0 <= slack <= 2 * 6 * 2 * (84 + 1) * 80, by["compositing_buffer"]

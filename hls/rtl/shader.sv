@@ -52,13 +52,19 @@ module shader (
   assign requests_TREADY = advance;
 
   // ---------------------------------------------------------------- tables
-  logic [63:0] rgba_table[1 << VB];
-  logic [15:0] reflect_shade[1 << N], reflect_highlight[1 << N];  // read at facing and at |N.L|
+  // Entries as wide as the formats (rule 7): r, g, b of COLOUR_BITS and alpha of ALPHA_BITS from
+  // the table port's 16-bit lanes; shade and highlight of REFLECTANCE_BITS.
+  localparam int Entry = 3 * C + A;
+  logic [Entry-1:0] rgba_table[1 << VB];
+  logic [R-1:0] reflect_shade[1 << N], reflect_highlight[1 << N];  // read at facing and at |N.L|
   always_ff @(posedge ap_clk) begin
-    if (table_we && !table_select) rgba_table[table_address[VB-1:0]] <= table_data;
+    if (table_we && !table_select) begin
+      rgba_table[table_address[VB-1:0]] <=
+          {table_data[48+:A], table_data[32+:C], table_data[16+:C], table_data[0+:C]};
+    end
     if (table_we && table_select) begin
-      reflect_shade[table_address[N-1:0]] <= table_data[15:0];
-      reflect_highlight[table_address[N-1:0]] <= table_data[31:16];
+      reflect_shade[table_address[N-1:0]] <= table_data[0+:R];
+      reflect_highlight[table_address[N-1:0]] <= table_data[16+:R];
     end
   end
 
@@ -303,9 +309,9 @@ module shader (
     strength = ds_zero_out ? '0 : (g_divide[Quotient].s_full || s > NOne ? NOne[N:0] : s[N:0]);
   end
   logic t_valid;
-  logic [63:0] t_entry;
+  logic [Entry-1:0] t_entry;
   logic [N:0] t_strength;
-  logic [15:0] t_shade, t_highlight;
+  logic [R-1:0] t_shade, t_highlight;
   // facing = ndotl + (1 - ndotl) * (1 - strength), rounded: below 2^N, so N bits.
   logic [N:0] towards, weakness;
   /* verilator lint_off UNUSEDSIGNAL */  // rounding drops the low N bits; the top two stay 0
@@ -339,11 +345,11 @@ module shader (
       logic [63:0] shade, highlight;
       shade = 64'(t_shade);
       highlight = (64'(t_highlight) * 64'(t_strength) + (64'd1 << (N - 1))) >> N;
-      l_alpha <= t_entry[63:48];
+      l_alpha <= 16'(t_entry[3*C+:A]);
       for (int c = 0; c < 3; c++) begin
         logic [63:0] lit;
-        lit = (64'(t_entry[16*c+:16]) * shade + (highlight << C) + (64'd1 << (R - 1))) >> R;
-        l_lit[c] <= !phong ? t_entry[16*c+:16] : (lit > 64'((1 << C) - 1) ? 16'((1 << C) - 1) : lit[15:0]);
+        lit = (64'(t_entry[C*c+:C]) * shade + (highlight << C) + (64'd1 << (R - 1))) >> R;
+        l_lit[c] <= !phong ? 16'(t_entry[C*c+:C]) : (lit > 64'((1 << C) - 1) ? 16'((1 << C) - 1) : lit[15:0]);
       end
     end
   end
