@@ -11,17 +11,7 @@ set -u
 erp=$1
 source "$(dirname "$0")/lib.sh"
 
-ch2=/usr/share/mricron/templates/ch2.nii.gz
-eyes=(
-  "+z|--eye 15.5,14,-12"
-  "-z|--eye 15.5,17,44"
-  "+x|--eye -12,15.5,17"
-  "-x|--eye 44,14,15.5"
-  "+y|--eye 15,-12,17 --up 0,0,1"
-  "-y|--eye 16,44,15 --up 0,0,1"
-)
-checker="--phantom checker:32 --size 64x64 --look-at 15.5,15.5,15.5 --fov 70"
-mri="--volume $ch2 --crop 74,92,74,32,32,32 --size 64x64 --look-at 15.5,15.5,15.5 --fov 70"
+source "$(dirname "$0")/scenes32.sh"
 
 sections=(2 3 5 8 1 3)
 orders=(b2f f2b)
