@@ -152,12 +152,14 @@ void run_sim(const SimArgs& args) {
     throw;
   }
   const nlohmann::json& f = report["frame"];
+  const std::string strips =
+      r.design.sections > 1 ? ", " + std::to_string(r.design.sections) + " strips" : "";
   std::fprintf(stderr,
-               "erp sim: %d PE(s) at %.0f MHz, W %d, %s banks, %s DRAM: %lld cycles, %.2f frames/s "
-               "(%s bound), %lld samples (%.2f per cycle); %.2f s wall -> %s\n",
+               "erp sim: %d PE(s) at %.0f MHz, W %d, %s banks, %s DRAM%s: %lld cycles, %.2f "
+               "frames/s (%s bound), %lld samples (%.2f per cycle); %.2f s wall -> %s\n",
                r.design.pes, r.design.clock_mhz, r.design.slice_path,
                r.design.double_banks ? "double" : "single", tlm_model::layout_name(r.design.layout),
-               f["cycles"].get<long long>(), f["fps"].get<double>(),
+               strips.c_str(), f["cycles"].get<long long>(), f["fps"].get<double>(),
                f["bound"].get<std::string>().c_str(), f["samples"].get<long long>(),
                f["samples_per_cycle"].get<double>(), r.wall_seconds, args.out.c_str());
   // What an architect reads first: on-chip memory, DRAM and the ring (the report has the rest).
