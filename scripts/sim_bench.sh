@@ -2,8 +2,9 @@
 # The structural model on the 256^3 paper scene at 200 MHz, double banks, W = P: for each P
 # and DRAM layout, the paper view and an orbit of 8 frames (its worst frame), with cycles,
 # frames/s, what bounds the frame, samples per cycle, DRAM and link traffic, and the
-# simulator's own speed (simulated samples per wall second). A measurement: it prints, it
-# asserts nothing. PES="1 2 4 8 16", LAYOUTS="linear bricked" and ORBIT=8 override.
+# simulator's own speed (simulated samples per wall second); then the frame in S strips, and
+# the design point's worst view at P = 8 and 16. A measurement: it prints, it asserts nothing.
+# PES="1 2 4 8 16", LAYOUTS="linear bricked", ORBIT=8, SECTIONS and PES_WORST override.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/release/app/erp ] || bash scripts/build.sh release
@@ -54,5 +55,26 @@ dram, dram1 = r["dram"]["bytes_per_frame"], whole["dram"]["bytes_per_frame"]
 cyc, cyc1 = r["frame"]["cycles"], whole["frame"]["cycles"]
 print(f"{sys.argv[3]:<4} {bits:>12.1f} {comp:>13.1f} {dram / 1e6:>12.1f} {dram / dram1:>8.3f} "
       f"{cyc:>11,} {cyc / cyc1:>8.3f}")
+PY
+done
+
+# The worst view of the design point (erp estimate --view worst-case: an orbit every 45°, the
+# eyes beyond -y and +y and beyond the eight corners, the worst frame's figures). PES_WORST="8 16"
+# overrides.
+echo
+printf "%-5s %11s %9s %-10s %11s\n" P cycles "frames/s" bound "DRAM MB/fr"
+for pes in ${PES_WORST:-8 16}; do
+  # A view past a capacity is refused: say which, and go on.
+  if ! ./build/release/app/erp estimate --volume-size 256 --pes "$pes" --fps 30 --units none \
+    --view worst-case --out "$work/w.json" 2>"$work/w.err"; then
+    printf "%-5s refused: %s\n" "$pes" "$(tail -1 "$work/w.err")"
+    continue
+  fi
+  python3 - "$work/w.json" "$pes" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+f = r["frame"]
+print(f"{sys.argv[2]:<5} {f['cycles']:>11,} {f['fps']:>9.2f} {f['bound']:<10} "
+      f"{r['dram']['bytes_per_frame'] / 1e6:>11.1f}")
 PY
 done
