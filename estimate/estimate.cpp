@@ -190,12 +190,18 @@ std::string structure_of(const std::string& memory) {
   return "";
 }
 
-// The units of the whole array and how many of each: a PE with its three link ports (x - 1,
-// x + 1 and the gradients) P times, the distributor and the combine unit once.
-long long instances_of(const std::string& unit, int pes) {
-  if (unit == "pe" || unit == "gradient_link_port") return pes;
-  if (unit == "link_port") return 2LL * pes;
-  return 1;
+// The array's units: each PE's own, P times (the PE and its three link ports: x - 1, x + 1 and
+// the gradients), and those it has once.
+const std::vector<std::pair<std::string, int>> kPerPe = {
+    {"pe", 1}, {"link_port", 2}, {"gradient_link_port", 1}};
+const std::vector<std::string> kOnce = {"distributor", "combine_unit"};
+
+// Every unit of the array with its instances.
+std::vector<std::pair<std::string, long long>> array_units(int pes) {
+  std::vector<std::pair<std::string, long long>> units;
+  for (const auto& [unit, n] : kPerPe) units.emplace_back(unit, static_cast<long long>(n) * pes);
+  for (const std::string& unit : kOnce) units.emplace_back(unit, 1);
+  return units;
 }
 
 double sram_um2(const json& memory, double per_bit) {
@@ -344,9 +350,7 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
     json rtl_memories = json::array();
     std::map<std::string, long long> rtl_bits;  // by the model's structure
     long long rtl_total_bits = 0;
-    for (const char* unit :
-         {"pe", "link_port", "gradient_link_port", "distributor", "combine_unit"}) {
-      const long long instances = instances_of(unit, d.pes);
+    for (const auto& [unit, instances] : array_units(d.pes)) {
       for (const RtlMemory& m : memory_inventory(unit_request(unit, r, d), r.synthesis)) {
         const PricedMemory priced = price(macros, m);
         port_aware += static_cast<double>(instances) * priced.um2;
@@ -389,16 +393,15 @@ void add_area_and_clock(const EstimateRequest& r, const tlm_model::DesignPoint& 
       "logic: the RTL mapped by Yosys onto the liberty's cells; SRAM: each RTL memory (Yosys' "
       "$mem cells) priced by its ports with the macro model, an estimate";
   // The array's units besides the PE: the shared ones, and the combine unit (also a kernel).
-  const bool whole = price_memories && results.count("combine_unit") != 0 &&
-                     std::all_of(kShared.begin(), kShared.end(),
-                                 [&](const std::string& u) { return results.count(u) != 0; });
+  const auto units_of_array = array_units(d.pes);
+  const bool whole =
+      price_memories && std::all_of(units_of_array.begin(), units_of_array.end(),
+                                    [&](const auto& u) { return results.count(u.first) != 0; });
   if (whole) {
-    // One PE with its three link ports (x - 1, x + 1 and the gradients), P times; the
-    // distributor and the combine unit once.
-    const double per_pe = results["pe"].logic_um2 + 2 * results["link_port"].logic_um2 +
-                          results["gradient_link_port"].logic_um2;
-    const double logic =
-        d.pes * per_pe + results["distributor"].logic_um2 + results["combine_unit"].logic_um2;
+    double per_pe = 0;
+    for (const auto& [unit, n] : kPerPe) per_pe += n * results[unit].logic_um2;
+    double logic = d.pes * per_pe;
+    for (const std::string& unit : kOnce) logic += results[unit].logic_um2;
     area["logic_um2"] = logic;
     area["sram_um2"] = port_aware;
     area["total_um2"] = logic + port_aware;

@@ -8,19 +8,17 @@
 namespace erp::host {
 namespace {
 
-int floor_half(int v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
+RowSpan within(const RowSpan& s, const hw::WindowAxis& w) {
+  return {std::max(s.first, w.first), std::min(s.last, w.first + w.count - 1)};
+}
+
+}  // namespace
 
 RowSpan hull(const RowSpan& a, const RowSpan& b) {
   if (a.empty()) return b;
   if (b.empty()) return a;
   return {std::min(a.first, b.first), std::max(a.last, b.last)};
 }
-
-RowSpan within(const RowSpan& s, const hw::WindowAxis& w) {
-  return {std::max(s.first, w.first), std::min(s.last, w.first + w.count - 1)};
-}
-
-}  // namespace
 
 RowSpan merge_taps(const RowSpan& front, int shift) {
   // Front ray j is centred on ray 2j - shift behind, with taps one either side.
@@ -29,10 +27,12 @@ RowSpan merge_taps(const RowSpan& front, int shift) {
 }
 
 RowSpan split_parents(const RowSpan& back, int shift) {
-  // Child k continues parent (k + shift) / 2, or averages it with the next when k + shift is odd.
+  // The resampler's own rule: the first child's first parent to the last child's last.
   if (back.empty()) return back;
-  const int last = back.last + shift;
-  return {floor_half(back.first + shift), floor_half(last) + (last & 1)};
+  int first[2], last[2];
+  hw::split_parents(back.first, shift, first);
+  hw::split_parents(back.last, shift, last);
+  return {first[0], last[1]};
 }
 
 std::vector<RowSpan> section_rows(const hw::FrameRegisters& regs, const RowSpan& out) {

@@ -26,6 +26,9 @@ struct RowSpan {
   int count() const { return empty() ? 0 : last - first + 1; }
 };
 
+// The smallest span holding both (an empty one adds nothing).
+RowSpan hull(const RowSpan& a, const RowSpan& b);
+
 // The rays a Bartlett merge into rows `front` of region i - 1 reads in region i (`shift`: region
 // i's shift_y); and the parents a bilinear split into rows `back` of region i reads in region
 // i - 1.

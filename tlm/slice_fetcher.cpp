@@ -96,18 +96,13 @@ void SliceFetcher::run() {
         const int major = regs_->axis[2];
         index_of(0, 0, z, idx);
         const int slab = idx[major] / B;
-        // A strip reads the bricks under the rows its slices of the slab reach.
+        // A new slab: a strip reads the bricks under the rows its slices of the slab reach.
         host::RowSpan slab_rows{0, ny - 1};
-        if (!rows_.empty()) {
+        if (slab != slab_id_ && !rows_.empty()) {
           slab_rows = {};
           for (int j = 0; j < nz; ++j) {
-            const int zj = b2f ? nz - 1 - j : j;
-            index_of(0, 0, zj, idx);
-            if (idx[major] / B != slab || rows_[j].empty()) continue;
-            const host::RowSpan& r = rows_[j];
-            slab_rows = slab_rows.empty() ? r
-                                          : host::RowSpan{std::min(slab_rows.first, r.first),
-                                                          std::max(slab_rows.last, r.last)};
+            index_of(0, 0, b2f ? nz - 1 - j : j, idx);
+            if (idx[major] / B == slab) slab_rows = host::hull(slab_rows, rows_[j]);
           }
         }
         if (slab != slab_id_ && !slab_rows.empty()) {

@@ -5,15 +5,6 @@
 #include "hls/sampler/sampler.h"
 
 namespace erp::tlm_model {
-namespace {
-
-host::RowSpan hull(const host::RowSpan& a, const host::RowSpan& b) {
-  if (a.empty()) return b;
-  if (b.empty()) return a;
-  return {std::min(a.first, b.first), std::max(a.last, b.last)};
-}
-
-}  // namespace
 
 std::vector<host::RowSpan> strip_rows(const hw::FrameRegisters& regs) {
   const int ny = regs.dims[1], nz = regs.dims[2];
@@ -22,15 +13,11 @@ std::vector<host::RowSpan> strip_rows(const hw::FrameRegisters& regs) {
   for (const hw::RegionRegisters& r : regs.regions) {
     hw::AxisStepper sx(r.step_x), sy(r.step_y);
     hw::SliceWork work;
-    work.x.resize(static_cast<std::size_t>(r.x.count));
-    work.y.resize(static_cast<std::size_t>(r.y.count));
     const int slices = r.slice_last - r.slice_first + 1;
     for (int n = 0; n < slices; ++n) {
       if (n > 0) sx.next_slice(r.step_x), sy.next_slice(r.step_y);
-      hw::step_axis(r.step_x, sx, f, work.x.data());
-      hw::step_axis(r.step_y, sy, f, work.y.data());
-      hw::find_in_volume_window(work);
       const int z = regs.front_to_back ? r.slice_first + n : r.slice_last - n;
+      hw::prepare_slice(r, sx, sy, f, z, work);
       const int index = regs.front_to_back ? z : nz - 1 - z;
       if (work.rows() == 0 || work.columns() == 0) continue;
       // Positions rise or fall along the window: the footprints of both ends bound the rest.
@@ -45,8 +32,8 @@ std::vector<host::RowSpan> strip_rows(const hw::FrameRegisters& regs) {
   std::vector<host::RowSpan> rows(footprint.size());
   for (int k = 0; k < nz; ++k) {
     host::RowSpan span = footprint[static_cast<std::size_t>(k)];
-    if (k > 0) span = hull(span, footprint[static_cast<std::size_t>(k - 1)]);
-    if (k + 1 < nz) span = hull(span, footprint[static_cast<std::size_t>(k + 1)]);
+    if (k > 0) span = host::hull(span, footprint[static_cast<std::size_t>(k - 1)]);
+    if (k + 1 < nz) span = host::hull(span, footprint[static_cast<std::size_t>(k + 1)]);
     if (!span.empty()) span = {std::max(0, span.first - 1), std::min(ny - 1, span.last + 1)};
     rows[static_cast<std::size_t>(k)] = span;
   }
