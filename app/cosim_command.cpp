@@ -7,6 +7,7 @@
 #include "app/scene_options.h"
 #include "reference/error.h"
 #include "reference/image.h"
+#include "tlm/design_point.h"
 #include "tlm/staged_frame.h"
 #ifdef ERP_HAVE_RTL
 #include "testbench/cosim/rtl_array.h"
@@ -19,7 +20,8 @@ namespace {
 struct CosimArgs {
   SceneOptions scene;
   ModelOptions model;
-  std::string out = "erp_cosim.png", baseplane, report, trace, rtl, fault;
+  SectionOptions sections;
+  std::string out = "erp_cosim.png", baseplane, report, trace, rtl, fault, dram_layout;
   int pes = 1, threads = 0;
   double clock_mhz = 0, pin_rate = 1;
   unsigned long long seed = 1;
@@ -98,7 +100,16 @@ void run_cosim(const CosimArgs& args) {
     }
     staged.params.clock_mhz = args.clock_mhz;
   }
+  if (!array && (!args.sections.sections.empty() || args.sections.sram_budget_mbit != 0 ||
+                 !args.dram_layout.empty())) {
+    throw InputError("--sections, --sram-budget-mbit and --dram-layout need --rtl array");
+  }
   if (array) {
+    args.sections.apply(staged.params);
+    if (!args.dram_layout.empty()) {
+      staged.params.dram_layout =
+          tlm_model::parse_layout(args.dram_layout) == tlm_model::DramLayout::kBricked;
+    }
     run_array_cosim(args, options, formats, staged.params);
     return;
   }
@@ -157,7 +168,7 @@ void add_cosim_command(CLI::App& app) {
   cmd->add_option("--rtl", args->rtl,
                   "Kernels to run as RTL: stepper, sampler, shader, compositor, resampler "
                   "(comma-separated) or all; or array: the whole PE array as one RTL model "
-                  "(1 to 4 PEs, both orders)")
+                  "(1 to 4 or 8 PEs, both orders; --sections S strips)")
       ->required();
   cmd->add_option("--pin-rate", args->pin_rate,
                   "Random back-pressure on the RTL's stream pins: each cycle a transactor offers a "
@@ -165,6 +176,10 @@ void add_cosim_command(CLI::App& app) {
       ->capture_default_str();
   args->scene.add_to(*cmd);
   args->model.add_to(*cmd);
+  args->sections.add_to(*cmd);
+  cmd->add_option("--dram-layout", args->dram_layout,
+                  "With --rtl array: the volume in DRAM, linear or bricked (default "
+                  "constraints/pipeline.json)");
   cmd->add_option("--pes", args->pes, "Kernel instances per stage (PEs)")->capture_default_str();
   cmd->add_option("--clock-mhz", args->clock_mhz, "Clock (default constraints/pipeline.json)");
   cmd->add_option("--seed", args->seed, "Seed of the pin back-pressure")->capture_default_str();

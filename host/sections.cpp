@@ -61,8 +61,11 @@ hw::FrameRegisters cut_rows(const hw::FrameRegisters& regs, const std::vector<Ro
   hw::FrameRegisters cut = regs;
   for (std::size_t i = 0; i < cut.regions.size(); ++i) {
     hw::RegionRegisters& r = cut.regions[i];
-    const RowSpan& keep = rows[i];
-    const int skip = keep.empty() ? 0 : keep.first - r.y.first;
+    // A region the strip needs nothing of keeps its window's first row: the ray issuer, the
+    // resample lanes and the combine unit walk windows of one row or more, and a row of rays
+    // costs a few samples a slice.
+    const RowSpan keep = rows[i].empty() ? RowSpan{r.y.first, r.y.first} : rows[i];
+    const int skip = keep.first - r.y.first;
     // Ray k of the cut window is ray skip + k of the whole one, on every slice of the region.
     r.step_y.first_position += static_cast<std::int64_t>(skip) * r.step_y.first_spacing;
     r.step_y.position_step += static_cast<std::int64_t>(skip) * r.step_y.spacing_step;

@@ -46,7 +46,8 @@ std::vector<RowSpan> section_rows(const hw::FrameRegisters& regs, const RowSpan&
 std::vector<Section> plan_sections(const hw::FrameRegisters& regs, int sections);
 
 // The frame with each region's window cut to `rows` (absolute, within the window): the y
-// stepper's first position moved to the first row kept, exactly.
+// stepper's first position moved to the first row kept, exactly. A region with no rows to keep
+// keeps its first row: no window is empty.
 hw::FrameRegisters cut_rows(const hw::FrameRegisters& regs, const std::vector<RowSpan>& rows);
 
 }  // namespace erp::host

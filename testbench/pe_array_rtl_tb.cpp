@@ -131,6 +131,7 @@ class ArrayBench {
     }
 
     m.ap_rst_n = 0;
+    m.window_TVALID = 0;
     m.slice_TVALID = 0;
     m.ap_start = 0;
     m.region_we = 0;
@@ -182,6 +183,7 @@ class ArrayBench {
     // Every slice of the frame in processing order: its beats on the slice path and each PE's
     // rays. The overlapped schedule of PE 0: a slice's rays run while the next slice loads.
     std::deque<rtl::Words> beats_in;
+    std::deque<std::uint32_t> windows_in;  // each slice's row window, a beat a slice
     std::vector<Slice> slices;
     const long long load = static_cast<long long>((nx + P - 1) / P) * ny;
     long long bound = kLatencyClocks + (shader.phong ? 2 * load : 0), last_rays = 0;
@@ -198,6 +200,7 @@ class ArrayBench {
         hw::SliceWork work;
         hw::prepare_slice(r, sx, sy, f, s.z, work);
         const std::uint16_t* v = volume.slice(s.z);
+        windows_in.push_back(static_cast<std::uint32_t>(ny) << 16);  // the whole slice
         for (int y = 0; y < ny; ++y) {
           for (int x0 = 0; x0 < nx; x0 += P) {
             rtl::Words beat(words_of(16 * P), 0);
@@ -252,14 +255,19 @@ class ArrayBench {
       rtl::SimulationTimer timer(h.result);
       while (slowest() < target) {
         if (cycles > limit) return false;
+        m.window_TVALID = !windows_in.empty() && coin(rng) < valid;
+        if (m.window_TVALID) m.window_TDATA = windows_in.front();
         m.slice_TVALID = !beats_in.empty() && coin(rng) < valid;
         if (m.slice_TVALID) rtl::write_port(m.slice_TDATA, beats_in.front());
         m.eval();
+        const bool window = m.window_TVALID && m.window_TREADY;
         const bool beat = m.slice_TVALID && m.slice_TREADY;
         h.tick();
         ++cycles;
+        if (window) windows_in.pop_front();
         if (beat) beats_in.pop_front();
       }
+      m.window_TVALID = 0;
       m.slice_TVALID = 0;
       m.buffer_select = 1;
       return true;

@@ -220,12 +220,62 @@ for entry in "${oblique[@]}"; do
   done
 done
 
+# Sectioned frames (--sections S): the strips one after another through the RTL, each its own
+# ap_start, its slices' row windows on the window port, its rows of the baseplane out of the
+# banks. Each factor at least once: S 2, 3, 5 and 8 (strips that do not divide the window
+# evenly, regions a strip needs nothing of), every major axis, both orders, P 1, 3, 4 and 8,
+# both DRAM layouts, the checker and a Colin27 crop. The golden frame byte for byte.
+sectioned=(
+  "s-paper|2|1|b2f|--phantom checker:32"
+  "s-paper|3|3|b2f|--phantom checker:32"
+  "s-paper|5|4|f2b|--phantom checker:32"
+  "s-paper|8|3|b2f|--phantom checker:32 --dram-layout bricked"
+  "s-paper|3|8|f2b|--phantom checker:32"
+  "s--x|3|3|b2f|--phantom checker:32 --eye -20,14,12 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "s-+x|8|1|f2b|--phantom checker:32 --eye 52,18,20 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "s--y|2|4|b2f|--phantom checker:32 --eye 14,-20,18 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60"
+  "s-+y|5|4|f2b|--phantom checker:32 --eye 18,52,14 --up 0,0,1 --look-at 15.5,15.5,15.5 --fov 60 --dram-layout bricked"
+  "s-+z|3|4|b2f|--phantom checker:32 --eye 14,18,52 --up 0,-1,0 --look-at 15.5,15.5,15.5 --fov 60"
+  "s-mri|3|3|b2f|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10"
+  "s-mri|5|4|f2b|--volume $ch2 --crop 74,92,74,32,32,32 --eye 15.5,15.5,-10"
+)
+for entry in "${sectioned[@]}"; do
+  IFS='|' read -r name strips pes order args <<<"$entry"
+  golden_args=${args/--dram-layout bricked/}
+  # shellcheck disable=SC2086
+  [[ -f "$work/$name.$order.golden.png" ]] || golden "$name.$order" $golden_args $small --order $order
+  run="$name.$order.s$strips.p$pes"
+  # shellcheck disable=SC2086
+  run_ok "$run: erp cosim --rtl array --sections $strips" "$erp" cosim --rtl array $args $small \
+    --order $order --pes $pes --sections $strips --report "$work/$run.json" --out "$work/$run.png" &&
+    equals_golden "$name.$order" "$run" &&
+    same "$run: the report names the strips" "$(json "$work/$run.json" design.sections)" "$strips"
+done
+# A fault in the middle strip changes the frame: a bank bit, and a ray on the wire.
+for case in bank.3 link.4; do
+  kind=${case%.*}
+  pes=${case#*.}
+  run_ok "paper in 3 strips, $pes PE(s), $kind fault: erp cosim" "$erp" cosim --rtl array \
+    --phantom checker:32 $small --pes $pes --sections 3 --inject-fault $kind \
+    --report "$work/s-fault.$case.json" --out "$work/s-fault.$case.png" &&
+    check "paper in 3 strips, $pes PE(s), $kind fault: it fired and the frame differs" python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))
+g = json.load(open(sys.argv[2]))
+print('    ', r['fault'])
+sys.exit(0 if r['fault']['fired'] and
+         r['content_hash']['baseplane_fnv1a64'] != g['content_hash']['baseplane_fnv1a64'] else 1)" \
+      "$work/s-fault.$case.json" "$work/paper.golden.json"
+done
+
 O="$work/out/image.png"
-expect_error "a P not verilated" "verilated for 1 to 4 PEs" cosim --rtl array --phantom checker:32 --pes 5 --out "$O"
+expect_error "a P not verilated" "verilated for 1, 2, 3, 4 or 8 PEs" cosim --rtl array --phantom checker:32 --pes 5 --out "$O"
 expect_error "other widths" "built for alpha_bits" cosim --rtl array --phantom checker:32 --bits alpha_bits=8 --out "$O"
 expect_error "a fault the array does not take" "takes bank" cosim --rtl array --phantom checker:32 --inject-fault owner --out "$O"
 expect_error "a link fault with one PE" "one PE has no links" cosim --rtl array --phantom checker:32 --pes 1 --inject-fault link --out "$O"
 expect_error "a fault without the array" "needs --rtl array" cosim --rtl all --phantom checker:32 --inject-fault bank --out "$O"
 expect_error "slices beyond the column banks" "column banks hold 128 columns" cosim --rtl array --phantom checker:200 --size 16x16 --out "$O"
+expect_error "strips beyond the 8-PE array's banks" "compositing buffer holds windows of 65536 rays" cosim --rtl array --phantom checker --pes 8 --sections 8 --out "$O"
+expect_error "sections without the array" "need --rtl array" cosim --rtl all --phantom checker:32 --sections 2 --out "$O"
 
 finish

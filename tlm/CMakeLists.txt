@@ -6,6 +6,7 @@ add_library(erp_tlm
   design_point.cpp
   distributor.cpp
   dram.cpp
+  frame_placement.cpp
   host_driver.cpp
   pe.cpp
   pe_array.cpp

@@ -8,6 +8,7 @@
 #include "host/sections.h"
 #include "reference/error.h"
 #include "reference/warp.h"
+#include "tlm/frame_placement.h"
 #include "tlm/host_driver.h"
 #include "tlm/register_map.h"
 #include "tlm/report.h"
@@ -59,23 +60,6 @@ void check_windows(const hw::FrameRegisters& regs, const DesignPoint& d) {
                        std::to_string(r.y.count) + " rays; the compositing buffer holds " +
                        std::to_string(cx) + "x" + std::to_string(cy) +
                        " (window_rays_per_axis in constraints/pipeline.json)");
-    }
-  }
-}
-
-// A strip whose window (its share and its halo) the compositing buffer cannot hold, likewise.
-void check_strips(const std::vector<host::Section>& strips, const DesignPoint& d) {
-  if (strips.size() <= 1) return;
-  for (std::size_t s = 0; s < strips.size(); ++s) {
-    const hw::FrameRegisters& regs = strips[s].regs;
-    const int cy = section_ray_rows(d, regs.dims[1]);
-    for (const hw::RegionRegisters& r : regs.regions) {
-      if (r.y.count > cy) {
-        throw InputError("strip " + std::to_string(s) + " of " + std::to_string(strips.size()) +
-                         " needs " + std::to_string(r.y.count) +
-                         " ray rows; the compositing buffer holds " + std::to_string(cy) +
-                         " a strip (section_halo_rays in constraints/pipeline.json)");
-      }
     }
   }
 }
@@ -160,32 +144,10 @@ SimResult run_simulation(const Scene& scene, const RenderOptions& options,
         {}};
     h.regs = host::make_registers(h.setup.plan, h.setup.camera, options, formats);
     check_windows(h.regs, design);
-    h.sections = host::plan_sections(h.regs, design.sections);
-    check_strips(h.sections, design);
-    // Each strip's parts from parts_start, one strip at a time; unsectioned the baseplane is
-    // region 0's part, sectioned it lies after the largest strip's parts.
-    std::uint64_t parts_end = parts_start;
-    for (const host::Section& strip : h.sections) {
-      parts_end = std::max(
-          parts_end,
-          part_bases(strip.regs, parts_start, design.ray_bytes(), design.dram.burst_bytes).back());
-    }
-    const hw::RegionRegisters& base = h.regs.regions[0];
-    const std::uint64_t baseplane = h.sections.size() == 1 ? parts_start : parts_end;
-    dram_bytes = std::max({dram_bytes, parts_end,
-                           aligned(baseplane + static_cast<std::uint64_t>(base.x.count) *
-                                                   base.y.count * design.ray_bytes(),
-                                   static_cast<std::uint64_t>(design.dram.burst_bytes))});
-    HostFrame hf;
-    for (const host::Section& strip : h.sections) {
-      hf.section_words.push_back(encode_section(
-          {baseplane, strip.rows_from, strip.rows_to, strip.rows, base.y.count, strip.regs}));
-    }
-    hf.table_words = table_words;
-    hf.columns = base.x.count;
-    hf.rows = base.y.count;
-    hf.baseplane_address = baseplane;
-    frames.push_back(std::move(hf));
+    FramePlacement placed = place_frame(h.regs, design, parts_start, table_words);
+    h.sections = std::move(placed.sections);
+    dram_bytes = std::max(dram_bytes, placed.end);
+    frames.push_back(std::move(placed.host));
     host_side.push_back(std::move(h));
   }
   const hw::VoxelMemory volume = host::quantise_index_volume(scene.volume, scene.window, formats);

@@ -64,8 +64,12 @@ module pe #(
     input  logic [31:0]                              slices_allowed,
     output logic                                     ready,  // for the slice barrier
     input  logic                                     go,
-    // voxel columns: the distributor's share of this PE, and its neighbours' over the ring;
-    // the right neighbour's gradient planes in, this PE's out to the left neighbour
+    // each slice's row window (slice_store.sv), then its voxel columns: the distributor's share
+    // of this PE, and its neighbours' over the ring; the right neighbour's gradient planes in,
+    // this PE's out to the left neighbour
+    input  logic [31:0]                              window_TDATA,
+    input  logic                                     window_TVALID,
+    output logic                                     window_TREADY,
     input  logic [15:0]                              own_TDATA,
     input  logic                                     own_TVALID,
     output logic                                     own_TREADY,
@@ -259,6 +263,10 @@ module pe #(
       .slices,
       .descending,
       .phong,
+      .frame_start(ap_start && issuer_idle),
+      .window_TDATA,
+      .window_TVALID,
+      .window_TREADY,
       .own_TDATA,
       .own_TVALID,
       .own_TREADY,
@@ -660,7 +668,8 @@ module pe #(
       slices_done <= 0;
     end else begin
       j1_valid <= colour_valid && colour_ready;
-      if (head_is_end && !tail_busy) slices_done <= slices_done + 1;
+      if (ap_start && issuer_idle) slices_done <= 0;
+      else if (head_is_end && !tail_busy) slices_done <= slices_done + 1;
     end
     j1_colour <= colour;
     j1_address <= ray_head[RA+1:2];

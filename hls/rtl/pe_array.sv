@@ -66,7 +66,11 @@ module pe_array #(
     input  logic [3:0]           region_field,
     input  logic [63:0]          region_data,
     input  logic [31:0]          slices_allowed,
-    // the slice path: P voxels of a row per beat
+    // the slice path: each slice's row window (slice_store.sv) to every PE, a beat a slice
+    // before its voxels; then P voxels of a row per beat
+    input  logic [31:0]          window_TDATA,
+    input  logic                 window_TVALID,
+    output logic                 window_TREADY,
     input  logic [16*P-1:0]      slice_TDATA,
     input  logic                 slice_TVALID,
     output logic                 slice_TREADY,
@@ -136,6 +140,8 @@ module pe_array #(
     columns_of = (nx_q - 32'(p) + 32'(P) - 1) / 32'(P);
   endfunction
 
+  logic [P-1:0] window_ready;  // every PE takes each window together
+  assign window_TREADY = &window_ready;
   logic [16*P-1:0] voxel;
   logic [P-1:0] own_valid, own_ready, to_left_valid, to_left_ready, to_right_valid, to_right_ready;
   distributor #(.P(P)) distribute (
@@ -342,6 +348,9 @@ module pe_array #(
         .slices_allowed(slices_allowed_q),
         .ready(pe_ready[p]),
         .go(&pe_ready),
+        .window_TDATA,
+        .window_TVALID(window_TVALID && window_TREADY),
+        .window_TREADY(window_ready[p]),
         .own_TDATA(voxel[16*p+:16]),
         .own_TVALID(own_valid[p]),
         .own_TREADY(own_ready[p]),

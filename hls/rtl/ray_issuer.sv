@@ -407,6 +407,9 @@ module ray_issuer #(
         far_migrations <= 0;
         expected <= 0;
         frame_slices <= total_slices;
+        // The last frame's last slice is no longer held: the new frame's lane clears its window.
+        held <= 1'b0;
+        full <= 3'b000;
       end
       if (running && !stepping && region < regions && !start_steppers) begin
         stepping <= 1'b1;

@@ -15,6 +15,11 @@
 // its arrival, while the sampler works on slice g - 1: every memory has a sampler read port and
 // a gradient-unit read port.
 // Without Phong the left columns and gradients are not used and the gradient is zero.
+// A slot holds a row window of its slice (a sectioned frame's strip reads only the rows its rays
+// reach): the window stream gives each slice's first row and row count, in slice order, before
+// its voxels. A slot stores rows first .. first + rows - 1 from word 0; a row's bank is the parity
+// of its absolute row, so every slot puts a row in the same bank. A slice of no rows takes no
+// beats. Unsectioned, every window is the whole slice. frame_start clears the slice counters.
 // Voxel streams: voxel words row after row, as the slice leaves DRAM, lx fastest. Gradient
 // streams: x, y, z, G bits each (two's complement), in the same order.
 // requests_TDATA: x position (bits 31:0), y position (63:32), 2^-WEIGHT_BITS voxels, of a ray
@@ -35,6 +40,10 @@ module slice_store #(
     input  logic [31:0]   slices,      // slices in the frame, the volume's whole depth
     input  logic          descending,  // z falls slice after slice (back to front)
     input  logic          phong,
+    input  logic          frame_start,
+    input  logic [31:0]   window_TDATA,  // a slice's rows: its first (15:0), how many (31:16)
+    input  logic          window_TVALID,
+    output logic          window_TREADY,
     input  logic [15:0]   own_TDATA,
     input  logic          own_TVALID,
     output logic          own_TREADY,
@@ -65,20 +74,42 @@ module slice_store #(
   localparam int CW = $clog2(MAX_COLUMNS);
   localparam int RW = $clog2(HalfRows);
 
-  // Column lx, row y of a slot: in the bank of y's parity at (lx, y / 2).
+  // Column lx, row y of a slot: in the bank of y's parity at lx * HalfRows + y / 2, so a slot of
+  // any row count is its words and no more (HalfRows is a constant: shifts and adds).
   /* verilator lint_off UNUSEDSIGNAL */  // the columns and rows fit the address's fields
   function automatic logic [AW-1:0] address(input logic [31:0] lx, input logic [31:0] y);
-    address = AW'({lx[CW-1:0], y[RW:1]});
+    address = AW'(lx[CW-1:0]) * AW'(HalfRows) + AW'(y[RW:1]);
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
-  // The next word of a stream's share: {last word of the slice, x, y}.
-  function automatic logic [64:0] next_word(input logic [31:0] x, input logic [31:0] y);
-    if (x == columns - 1) next_word = {y == ny - 1, 32'd0, y + 32'd1};
+  // The next word of a stream's share of a slice of `rows` rows: {last word of the slice, x, y},
+  // y counted from the window's first row.
+  function automatic logic [64:0] next_word(input logic [31:0] x, input logic [31:0] y,
+                                            input logic [15:0] rows);
+    if (x == columns - 1) next_word = {y == 32'(rows) - 1, 32'd0, y + 32'd1};
     else next_word = {1'b0, x + 32'd1, y};
   endfunction
   function automatic logic [1:0] next3(input logic [1:0] s);
     next3 = s == 2'd2 ? 2'd0 : s + 2'd1;
   endfunction
+
+  // ---------------------------------------------------------------- row windows
+  // Slices in use run from the stencil's z neighbour before the sampler's slice to the streams'
+  // loading slice, at most five; the table holds eight, each until its slice is out of use.
+  localparam int Windows = 8;
+  logic [15:0] window_first[Windows], window_rows[Windows];
+  logic [31:0] windows_loaded;
+  /* verilator lint_off UNUSEDSIGNAL */  // a slice's place in the table is its count mod 8
+  function automatic logic [15:0] first_of(input logic [31:0] k);
+    first_of = window_first[k[2:0]];
+  endfunction
+  function automatic logic [15:0] rows_of(input logic [31:0] k);
+    rows_of = window_rows[k[2:0]];
+  endfunction
+  // Whether row y of slice k's window is an odd row of the slice.
+  function automatic logic odd_row(input logic [31:0] y, input logic [31:0] k);
+    odd_row = y[0] ^ window_first[k[2:0]][0];
+  endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
 
   // ---------------------------------------------------------------- counters
   logic [31:0] sampled, grad_done;  // slices the sampler and the gradient unit are done with
@@ -87,17 +118,40 @@ module slice_store #(
   logic left_slot, rgrad_slot, sample_slot2, plane;
   logic [31:0] own_x, own_y, right_x, right_y, left_x, left_y, rgrad_x, rgrad_y;
   logic [64:0] own_step, right_step, left_step, rgrad_step;
-  assign own_step = next_word(own_x, own_y);
-  assign right_step = next_word(right_x, right_y);
-  assign left_step = next_word(left_x, left_y);
-  assign rgrad_step = next_word(rgrad_x, rgrad_y);
+  assign own_step = next_word(own_x, own_y, rows_of(own_loaded));
+  assign right_step = next_word(right_x, right_y, rows_of(right_loaded));
+  assign left_step = next_word(left_x, left_y, rows_of(left_loaded));
+  assign rgrad_step = next_word(rgrad_x, rgrad_y, rows_of(rgrad_loaded));
+  assign window_TREADY = windows_loaded < sampled + 6;
+  logic window_we;
+  assign window_we = window_TVALID && window_TREADY;
 
-  // A slot is free once every reader of the slice it holds is done with it.
-  assign own_TREADY = own_loaded < 3 ||
-      (sampled + 2 >= own_loaded && (!phong || grad_done + 1 >= own_loaded));
-  assign right_TREADY = right_loaded < 3 || sampled + 2 >= right_loaded;
-  assign left_TREADY = phong && (left_loaded < 2 || grad_done + 1 >= left_loaded);
-  assign right_gradients_TREADY = phong && (rgrad_loaded < 2 || sampled + 1 >= rgrad_loaded);
+  // A slot is free once every reader of the slice it holds is done with it, and a stream takes
+  // a slice's words once its window is known; a slice of no rows it passes in a clock.
+  logic own_free, right_free, left_free, rgrad_free;
+  assign own_free = windows_loaded > own_loaded && (own_loaded < 3 ||
+      (sampled + 2 >= own_loaded && (!phong || grad_done + 1 >= own_loaded)));
+  assign right_free = windows_loaded > right_loaded &&
+      (right_loaded < 3 || sampled + 2 >= right_loaded);
+  assign left_free = phong && windows_loaded > left_loaded &&
+      (left_loaded < 2 || grad_done + 1 >= left_loaded);
+  assign rgrad_free = phong && windows_loaded > rgrad_loaded &&
+      (rgrad_loaded < 2 || sampled + 1 >= rgrad_loaded);
+  logic own_skip, right_skip, left_skip, rgrad_skip;
+  assign own_skip = own_free && rows_of(own_loaded) == 0;
+  assign right_skip = right_free && rows_of(right_loaded) == 0;
+  assign left_skip = left_free && rows_of(left_loaded) == 0;
+  assign rgrad_skip = rgrad_free && rows_of(rgrad_loaded) == 0;
+  assign own_TREADY = own_free && !own_skip;
+  assign right_TREADY = right_free && !right_skip;
+  assign left_TREADY = left_free && !left_skip;
+  assign right_gradients_TREADY = rgrad_free && !rgrad_skip;
+  // Each word's bank: the parity of its absolute row.
+  logic own_odd, right_odd, left_odd, rgrad_odd;
+  assign own_odd = odd_row(own_y, own_loaded);
+  assign right_odd = odd_row(right_y, right_loaded);
+  assign left_odd = odd_row(left_y, left_loaded);
+  assign rgrad_odd = odd_row(rgrad_y, rgrad_loaded);
   logic own_we, right_we, left_we, rgrad_we;
   assign own_we = own_TVALID && own_TREADY;
   assign right_we = right_TVALID && right_TREADY;
@@ -108,8 +162,15 @@ module slice_store #(
   logic g_reading, g_busy;
   logic [31:0] g_lx, g_y, w_lx, w_y;
   logic [64:0] g_step, w_step;
-  assign g_step = next_word(g_lx, g_y);
-  assign w_step = next_word(w_lx, w_y);
+  assign g_step = next_word(g_lx, g_y, rows_of(grad_done));
+  assign w_step = next_word(w_lx, w_y, rows_of(grad_done));
+  // The stencil's row, absolute, and each z neighbour's slot's first row (slot next holds slice
+  // grad_done + 1, slot prev grad_done - 1).
+  logic [31:0] g_row, n_row;
+  assign g_row = g_y + 32'(first_of(grad_done));
+  logic g_odd, w_odd;
+  assign g_odd = g_row[0];
+  assign w_odd = odd_row(w_y, grad_done);
   logic [1:0] prev, next;
   assign prev = here == 2'd0 ? 2'd2 : here - 2'd1;
   assign next = next3(here);
@@ -118,12 +179,16 @@ module slice_store #(
   assign has_next = grad_done + 1 < slices;
   // The stencil of slice grad_done streams behind the arrival of the slice after it: it starts
   // once that slice has begun to arrive, and reads each voxel of it only once it is written.
-  logic g_start;
+  logic g_start, g_empty;
   assign g_start = phong && !g_busy && grad_done < slices && own_loaded > grad_done &&
       left_loaded > grad_done && right_loaded > grad_done && sampled + 1 >= grad_done;
+  assign g_empty = rows_of(grad_done) == 0;  // a slice of no rows has no gradients
   logic stencil_in;  // the z neighbour after the stencil's voxel is in its bank
+  logic [31:0] own_row;
+  assign own_row = own_y + 32'(first_of(own_loaded));
   assign stencil_in = !has_next || own_loaded > grad_done + 1 ||
-      (own_loaded == grad_done + 1 && (own_y > g_y || (own_y == g_y && own_x > g_lx)));
+      (own_loaded == grad_done + 1 && windows_loaded > own_loaded &&
+       (own_row > g_row || (own_row == g_row && own_x > g_lx)));
   logic gu_ready, n_valid, g_advance;
   assign g_advance = !n_valid || gu_ready;
   logic g_issue;
@@ -163,7 +228,10 @@ module slice_store #(
   assign lx = (ix - 32'(id)) / 32'(P);  // the column within this PE's share
   logic [AW-1:0] sample_address[2];  // per parity: the footprint's row of that parity
   always_comb begin
-    for (int b = 0; b < 2; b++) sample_address[b] = address(lx, iy + 32'((iy[0] != b[0]) ? 1 : 0));
+    for (int b = 0; b < 2; b++) begin
+      sample_address[b] =
+          address(lx, iy + 32'((iy[0] != b[0]) ? 1 : 0) - 32'(first_of(sampled)));
+    end
   end
 
   // ---------------------------------------------------------------- memories
@@ -182,33 +250,37 @@ module slice_store #(
   assign gradient_out = gradients_TVALID && gradients_TREADY;
   /* verilator lint_off PINCONNECTEMPTY */
   for (genvar s = 0; s < 3; s++) begin : g_slot3
+    // The slice this slot holds for the stencil, and so the stencil row's place in it.
+    logic [31:0] stencil_y;
+    assign stencil_y = 32'(s) == 32'(here) ? g_y :
+        g_row - 32'(first_of(32'(s) == 32'(next) ? grad_done + 1 : grad_done - 1));
     for (genvar b = 0; b < 2; b++) begin : g_parity
       logic stencil_read;
-      assign stencil_read = g_issue && g_y[0] == b[0] && (32'(s) == 32'(here) ||
+      assign stencil_read = g_issue && g_odd == b[0] && (32'(s) == 32'(here) ||
           (32'(s) == 32'(before_slot) && !before_border) ||
           (32'(s) == 32'(after_slot) && !after_border));
       bank_memory #(.WIDTH(V), .WORDS(SW)) own (
           .ap_clk,
-          .we(own_we && 32'(own_slot) == s && own_y[0] == b[0]),
+          .we(own_we && 32'(own_slot) == s && own_odd == b[0]),
           .waddr(address(own_x, own_y)),
           .wdata(own_TDATA[V-1:0]),
           .re_a(advance && 32'(sample_slot3) == s),
           .raddr_a(sample_address[b]),
           .rdata_a(own_a[s][b]),
           // the stencil row y from every slot it needs, and row y + 1 from its own slice
-          .re_b(stencil_read || (g_issue && 32'(s) == 32'(here) && g_y[0] != b[0])),
-          .raddr_b(g_y[0] == b[0] ? address(g_lx, g_y) : address(g_lx, g_y + 1)),
+          .re_b(stencil_read || (g_issue && 32'(s) == 32'(here) && g_odd != b[0])),
+          .raddr_b(g_odd == b[0] ? address(g_lx, stencil_y) : address(g_lx, g_y + 1)),
           .rdata_b(own_b[s][b])
       );
       bank_memory #(.WIDTH(V), .WORDS(SW)) right (
           .ap_clk,
-          .we(right_we && 32'(right_slot) == s && right_y[0] == b[0]),
+          .we(right_we && 32'(right_slot) == s && right_odd == b[0]),
           .waddr(address(right_x, right_y)),
           .wdata(right_TDATA[V-1:0]),
           .re_a(advance && 32'(sample_slot3) == s),
           .raddr_a(sample_address[b]),
           .rdata_a(right_a[s][b]),
-          .re_b(g_issue && 32'(s) == 32'(here) && g_y[0] == b[0]),
+          .re_b(g_issue && 32'(s) == 32'(here) && g_odd == b[0]),
           .raddr_b(address(g_lx, g_y)),
           .rdata_b(right_b[s][b])
       );
@@ -218,19 +290,19 @@ module slice_store #(
     for (genvar b = 0; b < 2; b++) begin : g_parity
       bank_memory #(.WIDTH(V), .WORDS(SW)) left (
           .ap_clk,
-          .we(left_we && left_slot == s[0] && left_y[0] == b[0]),
+          .we(left_we && left_slot == s[0] && left_odd == b[0]),
           .waddr(address(left_x, left_y)),
           .wdata(left_TDATA[V-1:0]),
           .re_a(1'b0),
           .raddr_a('0),
           .rdata_a(),
-          .re_b(g_issue && plane == s[0] && g_y[0] == b[0]),
+          .re_b(g_issue && plane == s[0] && g_odd == b[0]),
           .raddr_b(address(g_lx, g_y)),
           .rdata_b(left_b[s][b])
       );
       bank_memory #(.WIDTH(3 * G), .WORDS(SW)) gradients (
           .ap_clk,
-          .we(gradient_out && plane == s[0] && w_y[0] == b[0]),
+          .we(gradient_out && plane == s[0] && w_odd == b[0]),
           .waddr(address(w_lx, w_y)),
           .wdata(gradient_word),
           .re_a(advance && sample_slot2 == s[0]),
@@ -242,7 +314,7 @@ module slice_store #(
       );
       bank_memory #(.WIDTH(3 * G), .WORDS(SW)) right_gradients (
           .ap_clk,
-          .we(rgrad_we && rgrad_slot == s[0] && rgrad_y[0] == b[0]),
+          .we(rgrad_we && rgrad_slot == s[0] && rgrad_odd == b[0]),
           .waddr(address(rgrad_x, rgrad_y)),
           .wdata(right_gradients_TDATA),
           .re_a(advance && sample_slot2 == s[0]),
@@ -257,7 +329,7 @@ module slice_store #(
   /* verilator lint_on PINCONNECTEMPTY */
 
   // ---------------------------------------------------------------- the stencil
-  logic [31:0] n_lx, n_y;
+  logic [31:0] n_lx;
   logic [1:0] n_here, n_before, n_after;
   logic n_before_border, n_after_border, n_odd, n_plane;
   // Row y - 1 of the stencil's slice: each row's voxels, kept for the row after it.
@@ -275,9 +347,9 @@ module slice_store #(
     x_border = n_x == 0 || n_x == nx - 1;
     x_before = n_x == 0 ? here_y : left_b[n_plane][n_odd][V-1:0];
     x_after = n_x == nx - 1 ? here_y : right_b[n_here][n_odd][V-1:0];
-    y_border = n_y == 0 || n_y == ny - 1;
-    y_before = n_y == 0 ? here_y : above;
-    y_after = n_y == ny - 1 ? here_y : here_y1;
+    y_border = n_row == 0 || n_row == ny - 1;
+    y_before = n_row == 0 ? here_y : above;
+    y_after = n_row == ny - 1 ? here_y : here_y1;
     z_border = n_before_border || n_after_border;
   end
   /* verilator lint_off UNUSEDSIGNAL */  // each exact component fits G bits
@@ -332,7 +404,14 @@ module slice_store #(
   assign samples_TDATA = {phong ? gradient : 96'b0, sample};
 
   always_ff @(posedge ap_clk) begin
-    if (!ap_rst_n) begin
+    if (window_we) begin
+      window_first[windows_loaded[2:0]] <= window_TDATA[15:0];
+      window_rows[windows_loaded[2:0]] <= window_TDATA[31:16];
+    end
+  end
+  always_ff @(posedge ap_clk) begin
+    if (!ap_rst_n || frame_start) begin
+      windows_loaded <= 0;
       sampled <= 0;
       grad_done <= 0;
       own_loaded <= 0;
@@ -360,7 +439,24 @@ module slice_store #(
       n_valid <= 1'b0;
       s1_valid <= 1'b0;
     end else begin
+      if (window_we) windows_loaded <= windows_loaded + 1;
       // Loading: each stream's position in its share of the slice, and its slot.
+      if (own_skip) begin
+        own_loaded <= own_loaded + 1;
+        own_slot <= next3(own_slot);
+      end
+      if (right_skip) begin
+        right_loaded <= right_loaded + 1;
+        right_slot <= next3(right_slot);
+      end
+      if (left_skip) begin
+        left_loaded <= left_loaded + 1;
+        left_slot <= !left_slot;
+      end
+      if (rgrad_skip) begin
+        rgrad_loaded <= rgrad_loaded + 1;
+        rgrad_slot <= !rgrad_slot;
+      end
       if (own_we) begin
         if (own_step[64]) begin
           {own_x, own_y} <= 64'd0;
@@ -390,7 +486,11 @@ module slice_store #(
         end else {rgrad_x, rgrad_y} <= rgrad_step[63:0];
       end
       // The gradient unit: a pass of reads over its slice, and its writes as they leave.
-      if (g_start) begin
+      if (g_start && g_empty) begin
+        grad_done <= grad_done + 1;
+        here <= next3(here);
+        plane <= !plane;
+      end else if (g_start) begin
         g_busy <= 1'b1;
         g_reading <= 1'b1;
         {g_lx, g_y} <= 64'd0;
@@ -421,19 +521,19 @@ module slice_store #(
   always_ff @(posedge ap_clk) begin
     if (g_advance) begin
       n_lx <= g_lx;
-      n_y <= g_y;
+      n_row <= g_row;
       n_here <= here;
       n_before <= before_slot;
       n_after <= after_slot;
       n_before_border <= before_border;
       n_after_border <= after_border;
-      n_odd <= g_y[0];
+      n_odd <= g_odd;
       n_plane <= plane;
     end
     if (g_issue) above <= row_above[g_lx[CW-1:0]];
     if (n_valid && gu_ready) row_above[n_lx[CW-1:0]] <= here_y;
     if (advance) begin
-      s1_odd <= iy[0];
+      s1_odd <= iy[0];  // absolute, as the banks are
       s1_wx <= wx;
       s1_wy <= wy;
       s1_slot3 <= sample_slot3;

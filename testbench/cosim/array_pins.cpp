@@ -1,14 +1,12 @@
 #include "testbench/cosim/array_pins.h"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
-#include "Vsc_pe_array_p1.h"
-#include "Vsc_pe_array_p2.h"
-#include "Vsc_pe_array_p3.h"
-#include "Vsc_pe_array_p4.h"
+#include "array_models.h"
 #include "hls/golden/golden.h"
 #include "testbench/array_layout.h"
 #include "testbench/cosim/rtl_array.h"
@@ -16,8 +14,11 @@
 namespace erp::cosim {
 namespace {
 
-constexpr int kAddressBits =
-    rtl::bank_memory_bits(kArrayMaxRays, kArrayMaxWindow) + 4;  // pe_array.sv's RA
+constexpr ArrayModel kModels[] = {
+#define ERP_ARRAY_MODEL_ENTRY(P, COLUMNS, ROWS, RAYS, WINDOW) {P, COLUMNS, ROWS, RAYS, WINDOW},
+    ERP_ARRAY_MODELS(ERP_ARRAY_MODEL_ENTRY)
+#undef ERP_ARRAY_MODEL_ENTRY
+};
 constexpr int kWordBits = 5 * hw::kDefaultFormats.accum_bits;
 
 // PE p's 32-bit count in a packed port.
@@ -30,10 +31,11 @@ std::uint32_t count_of(const T& counts, int p) {
   }
 }
 
-template <int P, typename Model>
+// The array verilated for P with bank addresses of AddressBits (pe_array.sv's RA).
+template <int P, int AddressBits, typename Model>
 class PinsOf final : public ArrayPins {
  public:
-  explicit PinsOf(const char* name) : model(name) {
+  PinsOf(const char* name, const ArrayModel& geometry) : geometry_(geometry), model(name) {
     model.ap_clk(clk), model.ap_rst_n(rst_n), model.ap_start(start_), model.ap_done(done_);
     model.ap_idle(idle_), model.ap_ready(ready_);
     model.nx(nx), model.ny(ny), model.slices(slices), model.descending(descending);
@@ -46,6 +48,8 @@ class PinsOf final : public ArrayPins {
     model.table_data(table_data), model.regions(regions), model.region_we(region_we);
     model.region_address(region_address), model.region_field(region_field);
     model.region_data(region_data), model.slices_allowed(allowed);
+    model.window_TDATA(window_data), model.window_TVALID(window_valid);
+    model.window_TREADY(window_ready_);
     model.slice_TDATA(slice_data), model.slice_TVALID(slice_valid);
     model.slice_TREADY(slice_ready_);
     model.buffer_select(buffer_select), model.buffer_we(buffer_we);
@@ -61,7 +65,7 @@ class PinsOf final : public ArrayPins {
     model.combined_TDATA(combined_data), model.combined_TVALID(combined_valid_);
     model.combined_TREADY(combined_ready_);
   }
-  int pes() const override { return P; }
+  const ArrayModel& geometry() const override { return geometry_; }
   void clock(bool level) override { clk.write(level); }
   void reset_n(bool level) override { rst_n.write(level); }
   void start(bool level) override { start_.write(level); }
@@ -88,6 +92,11 @@ class PinsOf final : public ArrayPins {
     table_we.write(enable), table_select.write(reflectance);
     table_address.write(static_cast<std::uint32_t>(address)), table_data.write(data);
   }
+  void window(bool valid, std::uint32_t data) override {
+    window_valid.write(valid);
+    if (valid) window_data.write(data);
+  }
+  bool window_ready() const override { return window_ready_.read(); }
   void slice(bool valid, const Words& data) override {
     slice_valid.write(valid);
     if (valid) slice_data.write(PortValue<SliceData>::from(data));
@@ -143,7 +152,7 @@ class PinsOf final : public ArrayPins {
 
  private:
   using SliceData = PortType<16 * P>;
-  using Address = PortType<kAddressBits * P>;
+  using Address = PortType<AddressBits * P>;
   using Data = PortType<kWordBits * P>;
   using Counts = PortType<32 * P>;
   using Words64 = PortType<64 * P>;
@@ -164,6 +173,8 @@ class PinsOf final : public ArrayPins {
   sc_core::sc_signal<std::uint32_t> region_address{"region_address"}, region_field{"region_field"};
   sc_core::sc_signal<std::uint64_t> region_data{"region_data"};
   sc_core::sc_signal<std::uint32_t> allowed{"slices_allowed"};
+  sc_core::sc_signal<std::uint32_t> window_data{"window_TDATA"};
+  sc_core::sc_signal<bool> window_valid{"window_TVALID"}, window_ready_{"window_TREADY"};
   sc_core::sc_signal<SliceData> slice_data{"slice_TDATA"};
   sc_core::sc_signal<bool> slice_valid{"slice_TVALID"}, slice_ready_{"slice_TREADY"};
   sc_core::sc_signal<bool> buffer_select{"buffer_select"};
@@ -181,25 +192,39 @@ class PinsOf final : public ArrayPins {
   sc_core::sc_signal<bool> behind_valid{"behind_TVALID"}, behind_ready_{"behind_TREADY"};
   sc_core::sc_signal<bool> front_valid{"front_TVALID"}, front_ready_{"front_TREADY"};
   sc_core::sc_signal<bool> combined_valid_{"combined_TVALID"}, combined_ready_{"combined_TREADY"};
+  ArrayModel geometry_;
   Model model;
 };
 
 }  // namespace
 
-std::unique_ptr<ArrayPins> make_array_pins(int pes, const char* name) {
-  switch (pes) {
-    case 1:
-      return std::make_unique<PinsOf<1, Vsc_pe_array_p1>>(name);
-    case 2:
-      return std::make_unique<PinsOf<2, Vsc_pe_array_p2>>(name);
-    case 3:
-      return std::make_unique<PinsOf<3, Vsc_pe_array_p3>>(name);
-    case 4:
-      return std::make_unique<PinsOf<4, Vsc_pe_array_p4>>(name);
-    default:
-      throw std::logic_error("make_array_pins: no array verilated for " + std::to_string(pes) +
-                             " PEs");
+const ArrayModel* find_array_model(int pes) {
+  for (const ArrayModel& m : kModels) {
+    if (m.pes == pes) return &m;
   }
+  return nullptr;
+}
+
+std::string array_model_pes() {
+  std::string list;
+  const std::size_t n = std::size(kModels);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) list += i + 1 == n ? " or " : ", ";
+    list += std::to_string(kModels[i].pes);
+  }
+  return list;
+}
+
+std::unique_ptr<ArrayPins> make_array_pins(const ArrayModel& m, const char* name) {
+#define ERP_ARRAY_MODEL_PINS(P, COLUMNS, ROWS, RAYS, WINDOW)                             \
+  if (m.pes == P) {                                                                      \
+    return std::make_unique<                                                             \
+        PinsOf<P, rtl::bank_memory_bits(RAYS, WINDOW) + 4, Vsc_pe_array_p##P>>(name, m); \
+  }
+  ERP_ARRAY_MODELS(ERP_ARRAY_MODEL_PINS)
+#undef ERP_ARRAY_MODEL_PINS
+  throw std::logic_error("make_array_pins: no array verilated for " + std::to_string(m.pes) +
+                         " PEs");
 }
 
 }  // namespace erp::cosim

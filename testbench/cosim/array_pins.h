@@ -3,8 +3,10 @@
 // and read through one interface whatever P made the packed ports' widths.
 
 #include <memory>
+#include <string>
 #include <systemc>
 
+#include "testbench/array_layout.h"
 #include "testbench/cosim/axis_transactor.h"
 
 namespace erp::cosim {
@@ -17,15 +19,24 @@ struct ArrayScalars {
   std::uint64_t fade_length = 0;
 };
 
-// As verilated (testbench/CMakeLists.txt): banks for slices of 128 x 128 voxels per PE and
-// windows of 65536 rays, at most 256 along an axis.
-constexpr int kArrayMaxColumns = 128, kArrayMaxRows = 128, kArrayMaxRays = 65536;
-constexpr int kArrayMaxWindow = 256, kArrayMaxRegions = 16;
+// One verilated array (testbench/CMakeLists.txt lists them): its P, each PE's column banks
+// (columns, and rows a slot) and compositing buffer (rays a window, at most `max_window` along
+// an axis).
+struct ArrayModel {
+  int pes = 0, max_columns = 0, max_rows = 0, max_rays = 0, max_window = 0;
+  int memory_bits() const { return rtl::bank_memory_bits(max_rays, max_window); }
+  int address_bits() const { return memory_bits() + 4; }  // pe_array.sv's RA
+};
+constexpr int kArrayMaxRegions = 16;
+// The array verilated for `pes` PEs, or nullptr; and the Ps there are, as a phrase ("1, 2 or 4").
+const ArrayModel* find_array_model(int pes);
+std::string array_model_pes();
 
 class ArrayPins {
  public:
   virtual ~ArrayPins() = default;
-  virtual int pes() const = 0;
+  virtual const ArrayModel& geometry() const = 0;
+  int pes() const { return geometry().pes; }
   virtual void clock(bool level) = 0;
   virtual void reset_n(bool level) = 0;
   virtual void start(bool level) = 0;
@@ -35,7 +46,10 @@ class ArrayPins {
   virtual void slices_allowed(std::uint32_t n) = 0;
   virtual void region_write(bool enable, int address, int field, std::uint64_t data) = 0;
   virtual void table_write(bool enable, bool reflectance, int address, std::uint64_t data) = 0;
-  // The slice path: P voxels a beat, voxel p in bits 16 p.
+  // The slice path: each slice's row window (its first row, bits 15:0, and its rows, 31:16) a
+  // beat before its voxels, P voxels a beat, voxel p in bits 16 p.
+  virtual void window(bool valid, std::uint32_t data) = 0;
+  virtual bool window_ready() const = 0;
   virtual void slice(bool valid, const Words& data) = 0;
   virtual bool slice_ready() const = 0;
   // The buffer banks' host port (the array idle): PE p's address in bits p * address width; its
@@ -65,7 +79,7 @@ class ArrayPins {
   virtual void trace(sc_core::sc_trace_file* f) const = 0;
 };
 
-// The array verilated for `pes` PEs (1 .. kArrayMaxPes), named `name`.
-std::unique_ptr<ArrayPins> make_array_pins(int pes, const char* name);
+// The verilated array `model`, named `name`.
+std::unique_ptr<ArrayPins> make_array_pins(const ArrayModel& model, const char* name);
 
 }  // namespace erp::cosim

@@ -20,10 +20,12 @@
 #include "tlm/design_point.h"
 #include "tlm/dram.h"
 #include "tlm/frame_job.h"
+#include "tlm/frame_placement.h"
 #include "tlm/host_driver.h"
 #include "tlm/ray_words.h"
 #include "tlm/register_map.h"
 #include "tlm/slice_fetcher.h"
+#include "tlm/strip_rows.h"
 #include "tlm/volume_layout.h"
 
 namespace erp::cosim {
@@ -35,8 +37,6 @@ using rtl::get_bits;
 using rtl::put_bits;
 using rtl::words_of;
 
-constexpr int kMemoryBits = rtl::bank_memory_bits(kArrayMaxRays, kArrayMaxWindow);
-constexpr int kAddressBits = kMemoryBits + 4;
 constexpr int kWordBits = 5 * hw::kDefaultFormats.accum_bits;
 // A frame that moves no slice beat and finishes no slice for this long has stopped.
 constexpr long long kStallLimit = 4000000;
@@ -75,6 +75,7 @@ struct InjectedFault {
 
 struct ArrayCounters {
   long long cycles = 0, clocked = 0, link_words = 0, far_migrations = 0;
+  int strips = 0;
   bool done = false;
   std::vector<long long> slice_end_cycles;  // per slice, when every PE had composited it
 };
@@ -87,17 +88,18 @@ class RtlArray : public sc_core::sc_module {
   SC_HAS_PROCESS(RtlArray);
   RtlArray(sc_core::sc_module_name name, const tlm_model::DesignPoint& design,
            const tlm_model::VolumeLayout& layout, tlm_model::ControlBlock& control,
-           tlm_model::Dram& memory, std::vector<std::uint64_t> part_bases, double pin_rate,
-           std::uint64_t seed)
+           tlm_model::Dram& memory, std::uint64_t parts_start, double pin_rate, std::uint64_t seed)
       : sc_core::sc_module(name),
         design_(design),
         control_(control),
-        part_bases_(std::move(part_bases)),
+        parts_start_(parts_start),
         period_(design.period_ns(), sc_core::SC_NS),
         stream_("slice_stream", 1),
         fetcher_("fetcher", design, layout, stream_),
         pacer_(pin_rate, seed),
-        pins_(make_array_pins(design.pes, "pe_array")) {
+        pins_(make_array_pins(*find_array_model(design.pes), "pe_array")),
+        memory_bits_(pins_->geometry().memory_bits()),
+        address_bits_(pins_->geometry().address_bits()) {
     fetcher_.dram.bind(memory.socket);
     fetcher_.set_path(&ready_for_);
     SC_THREAD(run);
@@ -124,7 +126,17 @@ class RtlArray : public sc_core::sc_module {
     cycle([] {});
   }
 
-  void write_registers(const hw::FrameRegisters& regs, const hw::ShaderTables& tables) {
+  // The shader's tables, an entry a clock through its table port: once a frame.
+  void write_tables(const hw::ShaderTables& tables) {
+    for (const rtl::TableWrite& w : rtl::shader_table_writes(tables)) {
+      pins_->table_write(true, w.reflectance, static_cast<int>(w.address), w.data);
+      cycle();
+    }
+    pins_->table_write(false, false, 0, 0);
+  }
+
+  // A strip's registers: the scalars, then its regions a field a clock.
+  void write_registers(const hw::FrameRegisters& regs) {
     ArrayScalars s;
     s.nx = static_cast<std::uint32_t>(regs.dims[0]);
     s.ny = static_cast<std::uint32_t>(regs.dims[1]);
@@ -141,11 +153,6 @@ class RtlArray : public sc_core::sc_module {
     s.fade_length = static_cast<std::uint64_t>(regs.shader.fade_length);
     pins_->scalars(s);
     pins_->slices_allowed(s.slices);
-    for (const rtl::TableWrite& w : rtl::shader_table_writes(tables)) {
-      pins_->table_write(true, w.reflectance, static_cast<int>(w.address), w.data);
-      cycle();
-    }
-    pins_->table_write(false, false, 0, 0);
     const int regions = static_cast<int>(regs.regions.size());
     for (int step = 0; step < regions; ++step) {
       const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region_at(regs, step))];
@@ -167,6 +174,8 @@ class RtlArray : public sc_core::sc_module {
     std::vector<sc_core::sc_time> due;
     std::size_t next = 0;
     int taken = 0;
+    std::uint32_t window = 0;     // the slice's row window, as the array takes it
+    bool window_pending = false;  // offered until the array takes it
     bool offering = false;
     bool awaiting_ready = false;  // the slice's first beat not yet timed to the path's ready
     Words offered;
@@ -180,16 +189,22 @@ class RtlArray : public sc_core::sc_module {
   // drives): they arrive no earlier than that, at the pace DRAM delivered them. Without this the
   // adapter would hold a whole slice the path does not have.
   // Returns whether a beat moved.
+  // A sectioned frame's slice is its strip's rows (SliceStream::row0, ny): its row window goes
+  // to the array first, and a slice of no rows is played once its window is taken.
   bool step(SlicePath& path) {
-    const int P = design_.pes, nx = path.regs->dims[0], ny = path.regs->dims[1];
-    if (path.next == path.due.size() && path.taken < path.regs->dims[2] && !stream_.empty()) {
+    const int P = design_.pes, nx = path.regs->dims[0];
+    if (path.next == path.due.size() && !path.window_pending && path.taken < path.regs->dims[2] &&
+        !stream_.empty()) {
       tlm_utils::tlm_quantumkeeper qk;
       Stamp stamp;
       const tlm_model::SliceStream s = stream_.get(stamp, qk);
+      const int ny = s.ny;
       ++path.taken;
       path.beats.clear();
       path.due.clear();
       path.next = 0;
+      path.window = static_cast<std::uint32_t>(ny) << 16 | static_cast<std::uint32_t>(s.row0);
+      path.window_pending = true;
       const double total = static_cast<double>((nx + P - 1) / P) * ny;
       for (int y = 0; y < ny; ++y) {
         for (int x0 = 0; x0 < nx; x0 += P) {
@@ -202,7 +217,7 @@ class RtlArray : public sc_core::sc_module {
           path.due.push_back(stamp.first + (stamp.last - stamp.first) * (k / total));
         }
       }
-      path.awaiting_ready = true;
+      path.awaiting_ready = !path.due.empty();
     }
     if (path.awaiting_ready && pins_->slice_ready()) {
       path.awaiting_ready = false;
@@ -218,8 +233,16 @@ class RtlArray : public sc_core::sc_module {
       path.offered = path.beats[path.next];
     }
     pins_->slice(path.offering, path.offered);
-    bool moved = false;
-    cycle([&] { moved = path.offering && pins_->slice_ready(); });
+    pins_->window(path.window_pending, path.window);
+    bool moved = false, window_taken = false;
+    cycle([&] {
+      moved = path.offering && pins_->slice_ready();
+      window_taken = path.window_pending && pins_->window_ready();
+    });
+    if (window_taken) {
+      path.window_pending = false;
+      if (path.due.empty()) ready_for_.publish(path.base + path.taken, sc_core::sc_time_stamp());
+    }
     if (moved) {
       path.offering = false;
       ++path.next;
@@ -232,7 +255,9 @@ class RtlArray : public sc_core::sc_module {
 
   // The frame: slices from the fetcher onto the slice path until ap_done; with a bank fault,
   // the array held at the slice barrier after slice `fault_slice` while a bit flips.
-  void stream_frame(const hw::FrameRegisters& regs, long long slice_base) {
+  // `slices_before`: the slices of the frame's earlier strips (slice_end_cycles counts on).
+  void stream_frame(const hw::FrameRegisters& regs, long long slice_base,
+                    std::size_t slices_before) {
     const int slices = regs.dims[2];
     SlicePath path;
     path.regs = &regs;
@@ -275,7 +300,7 @@ class RtlArray : public sc_core::sc_module {
       const bool moved = step(path);
       if (pins_->done()) break;
       const long long done = pins_->least_slices_done();
-      while (static_cast<long long>(counters_.slice_end_cycles.size()) < done) {
+      while (static_cast<long long>(counters_.slice_end_cycles.size() - slices_before) < done) {
         counters_.slice_end_cycles.push_back(
             static_cast<long long>((sc_core::sc_time_stamp() - frame_start_) / period_ + 0.5));
       }
@@ -302,11 +327,15 @@ class RtlArray : public sc_core::sc_module {
       quiet = moved || done != last_done ? 0 : quiet + 1;
       last_done = done;
       if (quiet > kStallLimit) {
-        throw std::runtime_error("RTL pe_array stopped after " + std::to_string(done) + " of " +
-                                 std::to_string(slices) + " slices");
+        throw std::runtime_error(
+            "RTL pe_array stopped after " + std::to_string(done) + " of " + std::to_string(slices) +
+            " slices" +
+            (strips_ > 1 ? " of strip " + std::to_string(strip_) + " of " + std::to_string(strips_)
+                         : std::string()));
       }
     }
     pins_->slice(false, path.offered);
+    pins_->window(false, path.window);
   }
 
   // A fault's slice: near the eye (a few before the last), inside a region, so that a ray the
@@ -342,11 +371,11 @@ class RtlArray : public sc_core::sc_module {
     const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
     const std::vector<int> now = owners_at(regs, region, n, P);
     const std::vector<int> next = owners_at(regs, region, n + 1, P);
-    const Words none(words_of(kAddressBits * P), 0);
+    const Words none(words_of(address_bits_ * P), 0);
     auto address_of = [&](int p, int kx, int ky) {
       Words address = none;
-      put_bits(address, kAddressBits * p, rtl::buffer_address(kMemoryBits, half, kx, ky, r.x.count),
-               kAddressBits);
+      put_bits(address, address_bits_ * p,
+               rtl::buffer_address(memory_bits_, half, kx, ky, r.x.count), address_bits_);
       return address;
     };
     int best_kx = -1, best_ky = -1;
@@ -383,22 +412,24 @@ class RtlArray : public sc_core::sc_module {
   // A window out of the banks (processing step `step_index`'s, in its half), each column from the
   // PE that held it on the region's last slice, all PEs a ray a clock, column by column as in DRAM.
   // `path`: the slice path, kept running while the array is held at a barrier.
+  // `rows`: only those rows of it (a strip's own rows of the baseplane), as they lie in DRAM.
   std::vector<unsigned char> read_window(const hw::FrameRegisters& regs, int step_index,
-                                         SlicePath* path) {
+                                         SlicePath* path, host::RowSpan rows = {0, -2}) {
     const int P = design_.pes, half = step_index & 1;
     const int region = region_at(regs, step_index);
     const hw::RegionRegisters& r = regs.regions[static_cast<std::size_t>(region)];
+    if (rows.last == -2) rows = {0, r.y.count - 1};
     const std::vector<int> owner = owners_at(regs, region, slice_count(r) - 1, P);
     std::vector<std::vector<std::pair<int, int>>> rays(static_cast<std::size_t>(P));
     for (int kx = 0; kx < r.x.count; ++kx) {
-      for (int ky = 0; ky < r.y.count; ++ky) {
+      for (int ky = rows.first; ky <= rows.last; ++ky) {
         rays[static_cast<std::size_t>(owner[static_cast<std::size_t>(kx)])].push_back({kx, ky});
       }
     }
     std::size_t longest = 0;
     for (const auto& list : rays) longest = std::max(longest, list.size());
     const int bytes = design_.ray_bytes(), bits = regs.formats.accum_bits;
-    std::vector<unsigned char> data(static_cast<std::size_t>(r.x.count) * r.y.count * bytes);
+    std::vector<unsigned char> data(static_cast<std::size_t>(r.x.count) * rows.count() * bytes);
     const std::size_t latency = rtl::kBufferReadClocks;
     for (std::size_t i = 0; i < longest + latency; ++i) {
       if (i >= latency) {  // the words addressed `latency` clocks before
@@ -410,17 +441,19 @@ class RtlArray : public sc_core::sc_module {
           const hw::Rgba16 ray = rtl::unpack_rgba(get_bits(all, kWordBits * p, kWordBits), bits);
           const auto [kx, ky] = list[n];
           tlm_model::pack_ray(
-              ray, bits, &data[(static_cast<std::size_t>(kx) * r.y.count + ky) * bytes], bytes);
+              ray, bits,
+              &data[(static_cast<std::size_t>(kx) * rows.count() + ky - rows.first) * bytes],
+              bytes);
         }
       }
       if (i + 1 == longest + latency) break;
-      Words address(words_of(kAddressBits * P), 0);
+      Words address(words_of(address_bits_ * P), 0);
       for (int p = 0; p < P; ++p) {
         const auto& list = rays[static_cast<std::size_t>(p)];
         if (i >= list.size()) continue;
-        put_bits(address, kAddressBits * p,
-                 rtl::buffer_address(kMemoryBits, half, list[i].first, list[i].second, r.x.count),
-                 kAddressBits);
+        put_bits(address, address_bits_ * p,
+                 rtl::buffer_address(memory_bits_, half, list[i].first, list[i].second, r.x.count),
+                 address_bits_);
       }
       pins_->buffer(true, address);
       if (path) {
@@ -429,7 +462,7 @@ class RtlArray : public sc_core::sc_module {
         cycle();
       }
     }
-    pins_->buffer(false, Words(words_of(kAddressBits * P), 0));
+    pins_->buffer(false, Words(words_of(address_bits_ * P), 0));
     return data;
   }
 
@@ -448,7 +481,10 @@ class RtlArray : public sc_core::sc_module {
   // of the part behind it, through the combine unit, both parts read from DRAM before it starts
   // and the combined part written back over the front one. Returns when part 0, the baseplane,
   // is in DRAM.
-  sc_core::sc_time combine_parts(const hw::FrameRegisters& regs, sc_core::sc_time all_written) {
+  // The last combine leaves the strip's own rows of the baseplane.
+  sc_core::sc_time combine_parts(const tlm_model::SectionImage& strip,
+                                 sc_core::sc_time all_written) {
+    const hw::FrameRegisters& regs = strip.regs;
     const int bytes = design_.ray_bytes(), bits = regs.formats.accum_bits;
     sc_core::sc_time ready = all_written;
     for (int i = static_cast<int>(regs.regions.size()) - 1; i >= 1; --i) {
@@ -515,10 +551,23 @@ class RtlArray : public sc_core::sc_module {
                                  " returned " + std::to_string(received) + " of " +
                                  std::to_string(front_rays) + " rays");
       }
-      ready = tlm_model::gathered_transport(
-          dram, tlm::TLM_WRITE_COMMAND,
-          {{part_bases_[static_cast<std::size_t>(i - 1)], static_cast<std::uint32_t>(front_bytes)}},
-          out.data(), out.size(), sc_core::SC_ZERO_TIME, "erp/rtl_array");
+      if (i > 1) {
+        ready = tlm_model::gathered_transport(dram, tlm::TLM_WRITE_COMMAND,
+                                              {{part_bases_[static_cast<std::size_t>(i - 1)],
+                                                static_cast<std::uint32_t>(front_bytes)}},
+                                              out.data(), out.size(), sc_core::SC_ZERO_TIME,
+                                              "erp/rtl_array");
+        continue;
+      }
+      // Part 0: the strip's rows of each column (the combined part lies column by column).
+      std::vector<unsigned char> rows;
+      for (int kx = 0; kx < front.x.count; ++kx) {
+        const std::size_t column = static_cast<std::size_t>(kx) * front.y.count + strip.rows_from;
+        rows.insert(rows.end(), out.begin() + static_cast<long>(column * bytes),
+                    out.begin() + static_cast<long>((column + strip.rows) * bytes));
+      }
+      const sc_core::sc_time now = sc_core::sc_time_stamp();
+      ready = write_baseplane(strip, front.x.count, rows, now);
     }
     return ready;
   }
@@ -530,6 +579,65 @@ class RtlArray : public sc_core::sc_module {
     sc_core::wait(period_ * std::ceil((t - now) / period_));
   }
 
+  // The strip's own rows of the baseplane, column by column as they were read, into their
+  // places in DRAM (unsectioned, the whole window: one run); returns as write_window does.
+  sc_core::sc_time write_baseplane(const tlm_model::SectionImage& strip, int columns,
+                                   std::vector<unsigned char>& data, sc_core::sc_time read_from) {
+    const int bytes = design_.ray_bytes();
+    const tlm_model::FrameJob::BaseplaneOut out{strip.baseplane, strip.rows_from, strip.rows_to,
+                                                strip.rows, strip.window_rows};
+    std::vector<tlm_model::Gather::Run> runs;
+    for (int kx = 0; kx < columns; ++kx) {
+      const std::uint64_t at = out.address(kx, bytes);
+      const auto length = static_cast<std::uint32_t>(strip.rows * bytes);
+      if (!runs.empty() && runs.back().address + runs.back().bytes == at) {
+        runs.back().bytes += length;
+      } else {
+        runs.push_back({at, length});
+      }
+    }
+    const sc_core::sc_time reads_done = sc_core::sc_time_stamp();
+    const sc_core::sc_time written =
+        tlm_model::gathered_transport(dram, tlm::TLM_WRITE_COMMAND, std::move(runs), data.data(),
+                                      data.size(), sc_core::SC_ZERO_TIME, "erp/rtl_array");
+    return std::max(reads_done, read_from + (written - reads_done));
+  }
+
+  // One strip (unsectioned, the frame) through the array: its registers, ap_start, its slices,
+  // and its rows of the baseplane into DRAM. Returns when they are there.
+  sc_core::sc_time run_strip(const tlm_model::SectionImage& strip, bool sectioned,
+                             long long slice_base) {
+    const hw::FrameRegisters& regs = strip.regs;
+    part_bases_ =
+        tlm_model::part_bases(regs, parts_start_, design_.ray_bytes(), design_.dram.burst_bytes);
+    parts_written_ = sc_core::sc_time_stamp();
+    write_registers(regs);
+    fetcher_.begin_frame(&regs, sc_core::sc_time_stamp(), slice_base,
+                         sectioned ? tlm_model::strip_rows(regs) : std::vector<host::RowSpan>{});
+    ready_for_.publish(slice_base, sc_core::sc_time_stamp());
+    const std::size_t slices_before = counters_.slice_end_cycles.size();
+    stream_frame(regs, slice_base, slices_before);
+    // The last window out of the banks: back to front the baseplane; front to back the last
+    // region's part, then the combine from the back once every part is in DRAM.
+    const int last_step = static_cast<int>(regs.regions.size()) - 1;
+    const int last_region = region_at(regs, last_step);
+    const sc_core::sc_time strip_end = sc_core::sc_time_stamp();
+    sc_core::sc_time end;
+    if (last_region == 0) {
+      std::vector<unsigned char> rows = read_window(
+          regs, last_step, nullptr, {strip.rows_from, strip.rows_from + strip.rows - 1});
+      end = write_baseplane(strip, regs.regions[0].x.count, rows, strip_end);
+    } else {
+      std::vector<unsigned char> window = read_window(regs, last_step, nullptr);
+      end = write_window(part_bases_[static_cast<std::size_t>(last_region)], window, strip_end);
+      end = combine_parts(strip, std::max(parts_written_, end));
+    }
+    const Words far = pins_->far_migrations();  // the issuer counts a strip's
+    for (int p = 0; p < design_.pes; ++p)
+      counters_.far_migrations += far[static_cast<std::size_t>(p)];
+    return end;
+  }
+
   void run() {
     for (int i = 0; i < 4; ++i) {
       pins_->reset_n(false);
@@ -539,91 +647,109 @@ class RtlArray : public sc_core::sc_module {
     long long slice_base = 0;
     while (true) {
       sc_core::wait(control_.start);
+      const int sections = control_.sections();
       // On the heap: a SystemC thread's stack is small.
-      const auto frame = std::make_unique<hw::FrameRegisters>(
-          tlm_model::decode_section(control_.section_words(0)).regs);
-      const hw::FrameRegisters& regs = *frame;
+      std::vector<std::unique_ptr<tlm_model::SectionImage>> strips;
+      for (int s = 0; s < sections; ++s) {
+        strips.push_back(std::make_unique<tlm_model::SectionImage>(
+            tlm_model::decode_section(control_.section_words(s))));
+      }
       const auto tables = std::make_unique<hw::ShaderTables>();
-      tlm_model::decode_tables(control_.table_words(), regs.formats, *tables);
+      tlm_model::decode_tables(control_.table_words(), strips.front()->regs.formats, *tables);
       frame_start_ = sc_core::sc_time_stamp();  // the table load is part of the frame
       parts_written_ = frame_start_;
-      write_registers(regs, *tables);
-      fetcher_.begin_frame(&regs, sc_core::sc_time_stamp(), slice_base);
-      ready_for_.publish(slice_base, sc_core::sc_time_stamp());
-      stream_frame(regs, slice_base);
-      // The last window out of the banks: back to front the baseplane; front to back the last
-      // region's part, then the combine from the back once every part is in DRAM.
-      const int last_step = static_cast<int>(regs.regions.size()) - 1;
-      const sc_core::sc_time frame_end = sc_core::sc_time_stamp();
-      std::vector<unsigned char> window = read_window(regs, last_step, nullptr);
-      sc_core::sc_time end = write_window(
-          part_bases_[static_cast<std::size_t>(region_at(regs, last_step))], window, frame_end);
-      if (regs.front_to_back) end = combine_parts(regs, std::max(parts_written_, end));
-      const sc_core::sc_time now = sc_core::sc_time_stamp();
-      if (end > now) sc_core::wait(end - now);
+      write_tables(*tables);
+      // The strips one after another, each once the last one's rows are in DRAM; a fault in the
+      // middle one, as erp sim puts it.
+      const ArrayCosimOptions::Fault fault = fault_kind_;
+      sc_core::sc_time end = sc_core::sc_time_stamp();
+      strips_ = sections;
+      for (int s = 0; s < sections; ++s) {
+        strip_ = s;
+        fault_kind_ = s == sections / 2 ? fault : ArrayCosimOptions::Fault::kNone;
+        end = run_strip(*strips[static_cast<std::size_t>(s)], sections > 1, slice_base);
+        const sc_core::sc_time now = sc_core::sc_time_stamp();
+        if (end > now) sc_core::wait(end - now);
+        slice_base += strips[static_cast<std::size_t>(s)]->regs.dims[2];
+      }
+      fault_kind_ = fault;
       counters_.cycles = static_cast<long long>((end - frame_start_) / period_ + 0.5);
-      const Words links = pins_->link_words(), far = pins_->far_migrations();
+      const Words links = pins_->link_words();  // the link ports count the whole frame
       for (int p = 0; p < design_.pes; ++p) {
         counters_.link_words += static_cast<long long>(links[2 * static_cast<std::size_t>(p)]) |
                                 static_cast<long long>(links[2 * static_cast<std::size_t>(p) + 1])
                                     << 32;
-        counters_.far_migrations += far[static_cast<std::size_t>(p)];
       }
+      counters_.strips = sections;
       counters_.done = true;
-      slice_base += regs.dims[2];
       control_.set_done();
     }
   }
 
   const tlm_model::DesignPoint& design_;
   tlm_model::ControlBlock& control_;
-  std::vector<std::uint64_t> part_bases_;  // DRAM: each region's part, part 0 the baseplane
+  std::uint64_t parts_start_;              // DRAM: where each strip's parts start
+  std::vector<std::uint64_t> part_bases_;  // the strip's: each region's part
   sc_core::sc_time period_, frame_start_, parts_written_;
   tlm_model::TimedFifo<tlm_model::SliceStream> stream_;
   tlm_model::SliceFetcher fetcher_;
   tlm_model::TimedSignal ready_for_;
   Pacer pacer_;
   std::unique_ptr<ArrayPins> pins_;
+  int memory_bits_, address_bits_;  // of the model's bank addresses
   ArrayCounters counters_;
+  int strip_ = 0, strips_ = 1;  // the strip running, of how many
   InjectedFault fault_;
 };
 
 std::uint64_t aligned(std::uint64_t bytes, std::uint64_t to) { return (bytes + to - 1) / to * to; }
 
 // What the verilated array cannot take, named before anything runs.
-void check_frame(const hw::FrameRegisters& regs, const tlm_model::DesignPoint& d,
-                 const hw::PipelineParams& params) {
-  if (d.sections != 1) {
-    throw InputError("--rtl array renders unsectioned frames: the constraints' sections must be 1");
-  }
-  if (d.pes < 1 || d.pes > kArrayMaxPes) {
-    throw InputError("--rtl array is verilated for 1 to " + std::to_string(kArrayMaxPes) +
-                     " PEs; --pes " + std::to_string(d.pes) + " is not one of them");
+// `strips`: the frame's (one, unsectioned): each one's slices and windows must fit the banks.
+void check_frame(const hw::FrameRegisters& regs, const std::vector<host::Section>& strips,
+                 const tlm_model::DesignPoint& d, const hw::PipelineParams& params) {
+  const ArrayModel* model = find_array_model(d.pes);
+  if (!model) {
+    throw InputError("--rtl array is verilated for " + array_model_pes() + " PEs; --pes " +
+                     std::to_string(d.pes) + " is not one of them");
   }
   if (params.slice_path_voxels_per_clock != 0 && d.slice_path != d.pes) {
     throw InputError("--rtl array: the RTL slice path takes P voxels a clock; --slice-path " +
                      std::to_string(d.slice_path) + " is not P = " + std::to_string(d.pes));
   }
   check_rtl_formats(regs.formats);
-  const int columns = (regs.dims[0] + d.pes - 1) / d.pes;
-  if (columns > kArrayMaxColumns || regs.dims[1] > kArrayMaxRows) {
-    throw InputError("--rtl array: each PE's column banks hold " +
-                     std::to_string(kArrayMaxColumns) + " columns of " +
-                     std::to_string(kArrayMaxRows) + " voxels; this view's slices are " +
-                     std::to_string(regs.dims[0]) + "x" + std::to_string(regs.dims[1]) +
-                     " at P = " + std::to_string(d.pes));
-  }
   if (static_cast<int>(regs.regions.size()) > kArrayMaxRegions) {
     throw InputError("--rtl array holds " + std::to_string(kArrayMaxRegions) +
                      " regions' registers; this view has " + std::to_string(regs.regions.size()));
   }
-  for (const hw::RegionRegisters& r : regs.regions) {
-    const long long rays = static_cast<long long>(r.x.count) * r.y.count;
-    if (rays > kArrayMaxRays || r.x.count > kArrayMaxWindow || r.y.count > kArrayMaxWindow) {
-      throw InputError("--rtl array: the compositing buffer holds windows of " +
-                       std::to_string(kArrayMaxRays) + " rays, at most " +
-                       std::to_string(kArrayMaxWindow) + " along an axis; this view needs " +
-                       std::to_string(r.x.count) + "x" + std::to_string(r.y.count));
+  const int columns = (regs.dims[0] + d.pes - 1) / d.pes;
+  const std::string strip_of =
+      strips.size() > 1 ? " in " + std::to_string(strips.size()) + " strips" : "";
+  for (const host::Section& strip : strips) {
+    int rows = regs.dims[1];
+    if (strips.size() > 1) {
+      rows = 0;
+      for (const host::RowSpan& span : tlm_model::strip_rows(strip.regs)) {
+        rows = std::max(rows, span.count());
+      }
+    }
+    if (columns > model->max_columns || rows > model->max_rows) {
+      throw InputError("--rtl array: at P = " + std::to_string(d.pes) +
+                       " each PE's column banks hold " + std::to_string(model->max_columns) +
+                       " columns of " + std::to_string(model->max_rows) +
+                       " voxels; this view's slices" + strip_of + " need " +
+                       std::to_string(columns) + " of " + std::to_string(rows));
+    }
+    for (const hw::RegionRegisters& r : strip.regs.regions) {
+      const long long rays = static_cast<long long>(r.x.count) * r.y.count;
+      if (rays > model->max_rays || r.x.count > model->max_window ||
+          r.y.count > model->max_window) {
+        throw InputError(
+            "--rtl array: at P = " + std::to_string(d.pes) +
+            " the compositing buffer holds windows of " + std::to_string(model->max_rays) +
+            " rays, at most " + std::to_string(model->max_window) + " along an axis; this view" +
+            strip_of + " needs " + std::to_string(r.x.count) + "x" + std::to_string(r.y.count));
+      }
     }
   }
 }
@@ -634,8 +760,9 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                                  const hw::Formats& formats, const ArrayCosimOptions& opts,
                                  ThreadPool& pool) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const tlm_model::DesignPoint design =
+  tlm_model::DesignPoint design =
       tlm_model::make_design_point(opts.params, formats, scene.volume.dims);
+  tlm_model::resolve_sections(design);
   const TransferFunction tf = TransferFunction::from_spec(scene.tf);
   const auto tables = host::make_tables(tf, options.phong, formats);
   const Camera camera = make_camera(scene.view);
@@ -643,34 +770,26 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                    make_plan(scene.volume.dims, scene.volume.spacing, camera, options.method),
                    RenderVolume{}, 0.0};
   const hw::FrameRegisters regs = host::make_registers(setup.plan, setup.camera, options, formats);
-  check_frame(regs, design, opts.params);
 
   tlm_model::VolumeLayout layout(scene.volume.dims, design.layout, design.brick,
                                  design.dram_voxel_bytes());
-  const std::vector<std::uint64_t> part_bases = tlm_model::part_bases(
-      regs, aligned(layout.bytes(), static_cast<std::uint64_t>(design.dram.burst_bytes)),
-      design.ray_bytes(), design.dram.burst_bytes);
-  const hw::RegionRegisters& last = regs.regions[0];  // region 0's part is the baseplane
-  tlm_model::HostFrame hf;
-  // One strip, the whole frame (the RTL array is not sectioned).
-  hf.section_words = {
-      tlm_model::encode_section({part_bases[0], 0, 0, last.y.count, last.y.count, regs})};
-  hf.table_words = tlm_model::encode_tables(*tables, formats);
-  hf.columns = last.x.count;
-  hf.rows = last.y.count;
-  hf.baseplane_address = part_bases[0];
+  const std::uint64_t parts_start =
+      aligned(layout.bytes(), static_cast<std::uint64_t>(design.dram.burst_bytes));
+  tlm_model::FramePlacement placed =
+      tlm_model::place_frame(regs, design, parts_start, tlm_model::encode_tables(*tables, formats));
+  check_frame(regs, placed.sections, design, opts.params);
   const hw::VoxelMemory volume = host::quantise_index_volume(scene.volume, scene.window, formats);
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(100, sc_core::SC_US));
-  tlm_model::Dram dram("dram", part_bases.back(), design.dram);
+  tlm_model::Dram dram("dram", placed.end, design.dram);
   tlm_model::ControlBlock control("control");
-  RtlArray array("array", design, layout, control, dram, part_bases, opts.pin_rate, opts.seed);
+  RtlArray array("array", design, layout, control, dram, parts_start, opts.pin_rate, opts.seed);
   array.dram.bind(dram.socket);
   array.fault_kind_ = opts.fault;
   std::vector<tlm_model::HostFrame> frames;
-  frames.push_back(std::move(hf));
+  frames.push_back(std::move(placed.host));
   tlm_model::HostDriver host_driver("host", volume, layout, std::move(frames), formats.accum_bits,
                                     design.ray_bytes(), control);
   host_driver.dram.bind(dram.socket);
@@ -708,6 +827,7 @@ ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& option
                    {"clock_mhz", 1e3 / design.period_ns()},
                    {"volume", {scene.volume.dims[0], scene.volume.dims[1], scene.volume.dims[2]}},
                    {"slice_path_voxels_per_clock", design.slice_path},
+                   {"sections", c.strips},
                    {"dram", {{"layout", tlm_model::layout_name(design.layout)}}}};
   rep["frame"] = {{"cycles", c.cycles},
                   {"seconds", seconds},

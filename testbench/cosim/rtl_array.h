@@ -37,9 +37,6 @@ struct ArrayCosimResult {
   nlohmann::json report;
 };
 
-// The P values the array is verilated for.
-constexpr int kArrayMaxPes = 4;
-
 // Throws InputError on what the verilated array cannot take (front to back, a P it is not built
 // for, other widths, slices or windows beyond its banks) before anything runs.
 ArrayCosimResult run_array_cosim(const Scene& scene, const RenderOptions& options,

@@ -10,7 +10,7 @@
 
 namespace {
 constexpr int kClocks = 400000, kRegion = 20000;
-constexpr int kWords = (161 + 31) / 32;
+constexpr int kWords = (162 + 31) / 32;
 }  // namespace
 
 int main() {
@@ -32,6 +32,11 @@ int main() {
   for (int clock = 0; clock < kClocks; ++clock) {
     if (clock % kRegion == 0) top.descending = rng() & 1;
     top.rst_n = clock % kRegion > 4;
+    // Row windows inside the slice, now and then of no rows.
+    const int first = static_cast<int>(rng() % LOCKSTEP_NY);
+    const int rows = rng() % 8 == 0 ? 0 : 1 + static_cast<int>(rng() % (LOCKSTEP_NY - first));
+    top.window_data = static_cast<std::uint32_t>(rows) << 16 | static_cast<std::uint32_t>(first);
+    top.window_valid = rng() & 1;
     top.own_valid = rng() & 1;
     top.left_valid = rng() & 1;
     top.right_valid = rng() & 1;

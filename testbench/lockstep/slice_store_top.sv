@@ -15,6 +15,8 @@ module slice_store_top #(
     input  logic [31:0]    ny,
     input  logic [31:0]    columns,
     input  logic [31:0]    slices,
+    input  logic [31:0]    window_data,
+    input  logic           window_valid,
     input  logic [15:0]    own_data,
     input  logic [15:0]    left_data,
     input  logic [15:0]    right_data,
@@ -27,16 +29,17 @@ module slice_store_top #(
     input  logic [64:0]    requests_data,
     input  logic           requests_valid,
     input  logic           samples_ready,
-    output logic [160:0]   rtl,
-    output logic [160:0]   netlist
+    output logic [161:0]   rtl,
+    output logic [161:0]   netlist
 );
   logic [3*G-1:0] gradients[2];
   logic [111:0] samples[2];
-  logic [6:0] handshakes[2];
+  logic [7:0] handshakes[2];
   // One port list for both sides: the same inputs, each side's own outputs.
 `define SLICE_STORE_PORTS(side) \
       .ap_clk(clk), .ap_rst_n(rst_n), .id(8'(ID)), .nx, .ny, .columns, .slices, .descending, \
-      .phong, \
+      .phong, .frame_start(1'b0), .window_TDATA(window_data), .window_TVALID(window_valid), \
+      .window_TREADY(handshakes[side][7]), \
       .own_TDATA(own_data), .own_TVALID(own_valid), .own_TREADY(handshakes[side][0]), \
       .left_TDATA(left_data), .left_TVALID(left_valid), .left_TREADY(handshakes[side][1]), \
       .right_TDATA(right_data), .right_TVALID(right_valid), \
