@@ -39,10 +39,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 erp_rtl_sources(pe_array array_sources)
 # The arrays verilated: P, then each PE's column banks (columns, rows a slot), its compositing
 # buffer (rays a window) and the longest window axis. P = 1 to 4 hold small volumes whole; P = 8
-# is the headline design point, 256^3 in 16 strips: the capacities erp sim gives it (32 columns
-# of 104 rows a slot, strip windows within 65,536 rays, 644 rays along an axis).
+# is the headline design point, 256^3 in 16 strips, as erp estimate prices it: 32 columns of 104
+# rows a slot, and a strip's whole window, 644 rays wide and 98 rows, in every PE's buffer.
 set(array_models "1 128 128 65536 256" "2 128 128 65536 256" "3 128 128 65536 256"
-                 "4 128 128 65536 256" "8 32 104 65536 644")
+                 "4 128 128 65536 256" "8 32 104 63112 644")
 set(array_model_list "")
 set(array_model_includes "")
 foreach(model IN LISTS array_models)

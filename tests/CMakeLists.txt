@@ -67,6 +67,9 @@ if(ERP_BUILD_RTL)
   add_test(NAME cli_cosim_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cosim_array.sh
                                         $<TARGET_FILE:erp>)
   set_tests_properties(cli_cosim_array PROPERTIES LABELS "cosim")
+  add_test(NAME cli_cosim_headline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cosim_headline.sh
+                                           $<TARGET_FILE:erp>)
+  set_tests_properties(cli_cosim_headline PROPERTIES LABELS "cosim")
 endif()
 
 # A unit test over one library: label "unit", and built by the sanitizer tree.

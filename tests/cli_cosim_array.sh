@@ -126,11 +126,12 @@ for entry in "${faces[@]:1}"; do
 done
 # agrees RUN ARGS...: erp sim on RUN's design point, its frame within 1% of the RTL's cycles
 # and its median slice within 1% of the RTL's time for it.
+# AGREE_FRAME and AGREE_SLICE (percent) loosen it for the strips' runs below.
 agrees() {
-  local run=$1
+  local run=$1 frame_pct=${AGREE_FRAME:-1} slice_pct=${AGREE_SLICE:-1}
   shift
   run_ok "$run: erp sim" "$erp" sim "$@" --report "$work/$run.sim.json" --out "$work/$run.sim.png" &&
-    check "$run: erp sim within 1% of the RTL's cycles, frame and median slice" python3 -c "
+    check "$run: erp sim within $frame_pct% of the RTL's frame cycles, $slice_pct% the median slice" python3 -c "
 import json, statistics, sys
 rtl = json.load(open(sys.argv[1]))['frame']
 tlm = json.load(open(sys.argv[2]))['frame']
@@ -142,7 +143,8 @@ median = statistics.median(abs(y - x) / x for x, y in zip(a, b)) if ok else 1
 frame = tlm['cycles'] / rtl['cycles'] - 1
 print(f'     RTL {rtl[\"cycles\"]}, TLM {tlm[\"cycles\"]} ({100 * frame:+.2f}%), {len(a)} slices, '
       f'median slice {100 * median:.2f}% apart')
-sys.exit(0 if ok and abs(frame) <= 0.01 and median <= 0.01 else 1)" "$work/$run.json" "$work/$run.sim.json"
+sys.exit(0 if ok and abs(frame) <= $frame_pct / 100 and median <= $slice_pct / 100 else 1)" \
+      "$work/$run.json" "$work/$run.sim.json"
 }
 for entry in "${agreement[@]}"; do
   IFS='|' read -r run pes args <<<"$entry"
@@ -222,7 +224,11 @@ done
 
 # Sectioned frames (--sections S): the strips one after another through the RTL, each its own
 # ap_start, its slices' row windows on the window port, its rows of the baseplane out of the
-# banks. Each factor at least once: S 2, 3, 5 and 8 (strips that do not divide the window
+# banks. erp sim is within 1.5% of its frame cycles and 2% of its median slice: a 32^3 strip's
+# slices are 100 to 400 clocks, where two clocks are a percent, and front to back each strip
+# pays its combine (measured: -1.33% on +x in 8 strips, P = 1; 1.17% the median slice). P = 8
+# here (4 columns a PE) is held byte for byte only: erp sim is 2.8% over; at 256^3 in 16 strips
+# tests/cli_cosim_headline.sh holds it within 1%. Each factor at least once: S 2, 3, 5 and 8 (strips that do not divide the window
 # evenly, regions a strip needs nothing of), every major axis, both orders, P 1, 3, 4 and 8,
 # both DRAM layouts, the checker and a Colin27 crop. The golden frame byte for byte.
 sectioned=(
@@ -249,7 +255,12 @@ for entry in "${sectioned[@]}"; do
   run_ok "$run: erp cosim --rtl array --sections $strips" "$erp" cosim --rtl array $args $small \
     --order $order --pes $pes --sections $strips --report "$work/$run.json" --out "$work/$run.png" &&
     equals_golden "$name.$order" "$run" &&
-    same "$run: the report names the strips" "$(json "$work/$run.json" design.sections)" "$strips"
+    same "$run: the report names the strips" "$(json "$work/$run.json" design.sections)" "$strips" &&
+    if [[ $pes != 8 ]]; then
+      # shellcheck disable=SC2086
+      AGREE_FRAME=1.5 AGREE_SLICE=2 agrees "$run" $args $small --order $order --pes $pes \
+        --sections $strips
+    fi
 done
 # A fault in the middle strip changes the frame: a bank bit, and a ray on the wire.
 for case in bank.3 link.4; do
@@ -275,7 +286,7 @@ expect_error "a fault the array does not take" "takes bank" cosim --rtl array --
 expect_error "a link fault with one PE" "one PE has no links" cosim --rtl array --phantom checker:32 --pes 1 --inject-fault link --out "$O"
 expect_error "a fault without the array" "needs --rtl array" cosim --rtl all --phantom checker:32 --inject-fault bank --out "$O"
 expect_error "slices beyond the column banks" "column banks hold 128 columns" cosim --rtl array --phantom checker:200 --size 16x16 --out "$O"
-expect_error "strips beyond the 8-PE array's banks" "compositing buffer holds windows of 65536 rays" cosim --rtl array --phantom checker --pes 8 --sections 8 --out "$O"
+expect_error "strips beyond the 8-PE array's banks" "compositing buffer holds windows of 63112 rays" cosim --rtl array --phantom checker --pes 8 --sections 8 --out "$O"
 expect_error "sections without the array" "need --rtl array" cosim --rtl all --phantom checker:32 --sections 2 --out "$O"
 
 finish

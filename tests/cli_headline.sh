@@ -22,8 +22,8 @@ sys.exit(0 if abs(got - $want) <= $tolerance * abs($want) else 1)" "$file"
 run_ok "paper view: erp sim --phantom checker --pes 8 --fps 30" "$erp" sim --phantom checker \
   --pes 8 --fps 30 --out "$work/paper.png" --report "$work/paper.json"
 paper=$work/paper.json
-near "$paper" "frame cycles" "r['frame']['cycles']" 5372729 0.001
-near "$paper" "frames/s at 200 MHz" "r['frame']['fps']" 37.23 0.001
+near "$paper" "frame cycles" "r['frame']['cycles']" 5395659 0.001
+near "$paper" "frames/s at 200 MHz" "r['frame']['fps']" 37.07 0.001
 check "bound: compute" test "$(json "$paper" frame.bound)" = compute
 near "$paper" "on-chip Mbit" "sum(m['bits_total'] for m in r['memory'].values()) / 1e6" 89.81 0.001
 near "$paper" "compositing buffer Mbit" "r['memory']['compositing_buffer']['bits_total'] / 1e6" \
@@ -38,8 +38,8 @@ run_ok "paper view in 16 strips: erp sim --phantom checker --pes 8 --sections 16
   --phantom checker --pes 8 --sections 16 --out "$work/strips.png" --report "$work/strips.json"
 strips=$work/strips.json
 same "16 strips: the unsectioned baseplane" "$(hash_of "$strips")" "$(hash_of "$paper")"
-near "$strips" "16 strips: frame cycles" "r['frame']['cycles']" 6644891 0.001
-near "$strips" "16 strips: frames/s" "r['frame']['fps']" 30.10 0.001
+near "$strips" "16 strips: frame cycles" "r['frame']['cycles']" 7174809 0.001
+near "$strips" "16 strips: frames/s" "r['frame']['fps']" 27.88 0.001
 near "$strips" "16 strips: on-chip Mbit" "sum(m['bits_total'] for m in r['memory'].values()) / 1e6" \
   20.16 0.001
 near "$strips" "16 strips: compositing buffer Mbit" \
@@ -49,8 +49,8 @@ near "$strips" "16 strips: DRAM MB a frame" "r['dram']['bytes_per_frame'] / 1e6"
 run_ok "orbit: erp sim --phantom checker --pes 8 --orbit 8" "$erp" sim --phantom checker \
   --pes 8 --orbit 8 --out "$work/orbit.png" --report "$work/orbit.json"
 orbit=$work/orbit.json
-near "$orbit" "worst frame's cycles" "max(f['cycles'] for f in r['frames'])" 12311779 0.001
-near "$orbit" "worst frame's frames/s" "min(f['fps'] for f in r['frames'])" 16.24 0.001
+near "$orbit" "worst frame's cycles" "max(f['cycles'] for f in r['frames'])" 12410965 0.001
+near "$orbit" "worst frame's frames/s" "min(f['fps'] for f in r['frames'])" 16.11 0.001
 check "worst frame: link bound" python3 -c "
 import json, sys
 frames = json.load(open(sys.argv[1]))['frames']

@@ -121,11 +121,13 @@ class Pe : public sc_core::sc_module {
   int owner_of(const hw::AxisPosition& x) const;
   // compositor
   void begin_window(const SlicePlan& plan);
-  // Sends ray columns (migrating, or taps) to their PEs, `sent` the rows' write-back.
-  void send_rows(std::map<int, Message> out, Stamp sent);
+  // Sends ray columns (migrating, or taps) to their PEs, `sent` the rows' write-back; none
+  // leaves before `listed`, when the issuer's scan has listed them (then the rows already
+  // written back go a word a clock).
+  void send_rows(std::map<int, Message> out, Stamp sent, sc_time listed = sc_core::SC_ZERO_TIME);
   // Between two slices of a region: the columns that change owner, out and in; the stamp of
   // what came in.
-  Stamp migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
+  Stamp migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent, sc_time listed,
                 tlm_utils::tlm_quantumkeeper& qk);
   // Between regions: the resampler lane's merge (b2f) or split (f2b) into the other bank;
   // when the new window is ready. The taps a neighbour reads leave as the region's last slice

@@ -28,20 +28,26 @@ void Pe::begin_window(const SlicePlan& plan) {
   }
 }
 
-void Pe::send_rows(std::map<int, Message> out, Stamp sent) {
+void Pe::send_rows(std::map<int, Message> out, Stamp sent, sc_time listed) {
   // A sender per direction sends its columns row by row as the rows are written back: the last
-  // row's words leave after the slice's end, one a clock.
-  long long per_row[2] = {0, 0};
+  // row's words leave after the slice's end, one a clock. Nothing leaves before the list is
+  // made; the rows written back by then leave from that clock, a word a clock.
+  long long per_row[2] = {0, 0}, words[2] = {0, 0};
   for (const auto& [to, m] : out) {
-    per_row[ring_.steps_between(id_, to) > 0] += static_cast<long long>(m.columns.size());
+    const int way = ring_.steps_between(id_, to) > 0;
+    per_row[way] += static_cast<long long>(m.columns.size());
+    for (const RayColumn& c : m.columns) words[way] += static_cast<long long>(c.rays.size());
   }
   for (auto& [to, m] : out) {
     const int steps = ring_.steps_between(id_, to);
-    ring_.send(id_, steps, std::move(m), {sent.first, sent.last + cycles(per_row[steps > 0])});
+    const int way = steps > 0;
+    ring_.send(id_, steps, std::move(m),
+               {std::max(sent.first, listed),
+                std::max(sent.last + cycles(per_row[way]), listed + cycles(words[way]))});
   }
 }
 
-Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
+Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent, sc_time listed,
                   tlm_utils::tlm_quantumkeeper& qk) {
   const FrameJob& job = *job_;
   RayBank& bank = banks_[bank_];
@@ -83,7 +89,7 @@ Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent,
       }
     }
   }
-  send_rows(std::move(out), sent);
+  send_rows(std::move(out), sent, listed);
   Stamp in{clock_of(qk), clock_of(qk)};
   for (int q : from) {
     Stamp s;
@@ -377,7 +383,11 @@ void Pe::compositor_thread() {
       }
       PlanPtr next = plans_.get(ps, qk);
       if (next->region == plan->region) {
-        incoming = migrate(*plan, *next, {first_row, done}, qk);
+        // The issuer lists the columns leaving once this slice has started and the next one's
+        // positions are in: a column a clock through the new window (pe.sv's ray_issuer).
+        const sc_time listed = std::max(sequencer_.go(k, qk), ps.first) +
+                               cycles(static_cast<long long>(next->x.size()) * ii);
+        incoming = migrate(*plan, *next, {first_row, done}, listed, qk);
         // (One PE moves nothing: the sequencer does not wait for this within a region.)
         sequencer_.moved(k + 1, std::max(incoming.last, done));
       } else {

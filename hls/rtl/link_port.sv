@@ -6,6 +6,9 @@
 // Sender words beyond the row are dropped, output words beyond the sender's row are zero (the
 // volume's edge, never read). The output is registered: a hop costs a clock. `words` counts
 // what crossed the link.
+// The two ends keep their own place in the row, one row apart at most: a word dropped from
+// one row and a zero given in the other take the same clock, so a row costs no more clocks
+// than the longer of its two ends.
 module link_port #(
     parameter int WIDTH = 16,
     parameter bit INSERT_FIRST = 1'b0,
@@ -23,38 +26,52 @@ module link_port #(
     input  logic             out_TREADY,
     output logic [63:0]      words
 );
-  logic [31:0] emitted, taken;  // this row's words out and in
-  logic signed [32:0] source;   // the sender's word the next output is
+  logic [31:0] emitted, taken;  // the output's place in its row, the input's in its own
+  logic in_ahead, out_ahead;    // the input (output) is a row ahead of the other end
+  logic signed [32:0] source, target;
+  // The sender's word the next output is, and the output the next sender word is.
   assign source = $signed({1'b0, emitted}) - 33'(INSERT_FIRST) + 33'(DROP_FIRST);
-  logic row_out, pad, pass, skip, advance, emit;
+  assign target = $signed({1'b0, taken}) + 33'(INSERT_FIRST) - 33'(DROP_FIRST);
+  logic in_last, out_last, needed, pad, pass, skip, advance, emit, live;
   assign advance = !out_TVALID || out_TREADY;
+  assign live = columns != 0 && sender_columns != 0;  // rows to line up: the registers are set
   always_comb begin
-    row_out = emitted == columns;
-    pad = !row_out && (source < 0 || source >= $signed({1'b0, sender_columns}));
-    skip = taken < sender_columns && (row_out || (!pad && $signed({1'b0, taken}) < source));
-    pass = !row_out && !pad && !skip;
+    in_last = taken == sender_columns - 1;
+    out_last = emitted == columns - 1;
+    needed = target >= 0 && target < $signed({1'b0, columns});
+    pad = source < 0 || source >= $signed({1'b0, sender_columns});
+    pass = !pad && !in_ahead && !out_ahead && $signed({1'b0, taken}) == source;
+    // A word no output of its row takes (or of a row the output has left) is dropped, but the
+    // input goes no further than a row ahead.
+    skip = live && (out_ahead || !needed) && !(in_ahead && in_last);
   end
   assign in_TREADY = skip || (pass && advance);
-  assign emit = advance && (pad || (pass && in_TVALID));
-  logic next_row;
-  assign next_row = row_out && taken == sender_columns;
+  assign emit = live && advance && ((pad && !(out_ahead && out_last)) || (pass && in_TVALID));
+  logic in_wrap, out_wrap;
+  assign in_wrap = in_TVALID && in_TREADY && in_last;
+  assign out_wrap = emit && out_last;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       emitted <= 0;
       taken <= 0;
+      in_ahead <= 1'b0;
+      out_ahead <= 1'b0;
       words <= 0;
       out_TVALID <= 1'b0;
     end else begin
       if (advance) out_TVALID <= emit;
-      if (next_row) begin
-        emitted <= 0;
-        taken <= 0;
-      end else begin
-        if (emit) emitted <= emitted + 1;
-        if (in_TVALID && in_TREADY) begin
-          taken <= taken + 1;
-          words <= words + 1;
-        end
+      if (emit) emitted <= out_last ? 0 : emitted + 1;
+      if (in_TVALID && in_TREADY) begin
+        taken <= in_last ? 0 : taken + 1;
+        words <= words + 1;
+      end
+      // A row ahead: whichever end finished its row while the other had not.
+      if (in_wrap && !out_wrap) begin
+        if (out_ahead) out_ahead <= 1'b0;
+        else in_ahead <= 1'b1;
+      end else if (out_wrap && !in_wrap) begin
+        if (in_ahead) in_ahead <= 1'b0;
+        else out_ahead <= 1'b1;
       end
     end
   end
