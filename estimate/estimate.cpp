@@ -236,7 +236,11 @@ json min_pes(const EstimateRequest& r, double fmax_mhz, int pes, double cycles) 
   return lo;
 }
 
-// Each unit's parameters at this design point: the PE's memories sized as the capacities are.
+// Each unit's parameters at this design point, as the RTL needs them to render its frames (the
+// 8-PE array erp cosim runs at 256^3 in 16 strips is these): a slot holds a strip's voxel rows;
+// the compositing buffer a strip's whole window, since ray_bank.sv addresses a ray by its window
+// column in every PE (the capacities count the columns a PE owns: area.rtl_memory_by_structure
+// gives both).
 std::map<std::string, long long> unit_parameters(const std::string& unit,
                                                  const tlm_model::DesignPoint& d) {
   const int side = std::max({d.volume[0], d.volume[1], d.volume[2]});
@@ -244,8 +248,9 @@ std::map<std::string, long long> unit_parameters(const std::string& unit,
   if (unit == "pe") {
     return {{"P", d.pes},
             {"MAX_COLUMNS", tlm_model::own_columns(d, side)},
-            {"MAX_ROWS", side},
-            {"MAX_RAYS", static_cast<long long>(tlm_model::bank_columns(d, window)) * window},
+            {"MAX_ROWS", tlm_model::section_voxel_rows(d, side)},
+            {"MAX_RAYS",
+             static_cast<long long>(window) * tlm_model::section_ray_rows(d, side)},
             {"MAX_WINDOW", window}};
   }
   if (unit == "distributor") return {{"P", d.pes}};

@@ -272,15 +272,17 @@ assert len(bank) == 6 and all(m["instances"] == 2 and m["read_ports"] == 1 and
 own = [m for m in mems if m["structure"] == "column_banks"]
 assert own and all(m["read_ports"] == 2 and m["macro"] == "2R1W" for m in own), own
 assert a["logic_um2"] is None and "partial" in a
-# The slice stores and the shader's tables declare the capacities' bits exactly; the bank at most
-# a window row of slack
-# in each of its six memories, two windows each (MAX_WINDOW = ceil(2.5 * 32) + 4 = 84).
+# The slice stores and the shader's tables declare the capacities' bits exactly. The bank holds
+# the whole window in every PE, as ray_bank.sv addresses it (MAX_WINDOW = ceil(2.5 * 32) + 4 =
+# 84, MAX_RAYS = 84 x 84): six memories of two windows of (MAX_RAYS + 5) / 6 + MAX_WINDOW words
+# of 80 bits, in each of 2 PEs; more than the capacities, which count the columns a PE owns.
 by = a["rtl_memory_by_structure"]
 for s in ("column_banks", "neighbour_columns", "gradient_planes", "neighbour_gradients",
           "shader_tables"):
     assert by[s]["rtl_bits"] == by[s]["capacity_bits"], (s, by[s])
-slack = by["compositing_buffer"]["rtl_bits"] - by["compositing_buffer"]["capacity_bits"]
-assert 0 <= slack <= 2 * 6 * 2 * (84 + 1) * 80, by["compositing_buffer"]
+bank_bits = by["compositing_buffer"]
+assert bank_bits["rtl_bits"] == 2 * 6 * 2 * ((84 * 84 + 5) // 6 + 84) * 80, bank_bits
+assert bank_bits["rtl_bits"] > bank_bits["capacity_bits"], bank_bits
 PY
   # A costlier 2R1W cell: the column banks (two read ports each) cost more, the rest no less.
   python3 - "$(dirname "$0")/../constraints/sram.json" "$work/dear.json" <<'PY'
