@@ -29,6 +29,19 @@ equals_golden() {
   check "$run: image bytes equal golden" cmp -s "$work/$run.png" "$work/$name.golden.png"
 }
 
+# fault_changes NAME RUN_JSON: the injected fault fired and the baseplane is not the golden
+# paper view's.
+fault_changes() {
+  check "$1: it fired and the baseplane differs from golden" python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))
+g = json.load(open(sys.argv[2]))
+print('    ', r['fault'])
+sys.exit(0 if r['fault']['fired'] and
+         r['content_hash']['baseplane_fnv1a64'] != g['content_hash']['baseplane_fnv1a64'] else 1)" \
+    "$2" "$work/paper.golden.json"
+}
+
 small="--size 64x64"
 faces=(
   "paper|--phantom checker:32"
@@ -81,14 +94,7 @@ for case in bank.1 bank.3 link.2 link.3 link.4; do
   pes=${case#*.}
   run_ok "paper, $pes PE(s), $kind fault: erp cosim" "$erp" cosim --rtl array --phantom checker:32 $small \
     --pes $pes --inject-fault $kind --report "$work/fault.$case.json" --out "$work/fault.$case.png" &&
-    check "paper, $pes PE(s), $kind fault: it fired and the baseplane differs from golden" python3 -c "
-import json, sys
-r = json.load(open(sys.argv[1]))
-g = json.load(open(sys.argv[2]))
-print('    ', r['fault'])
-sys.exit(0 if r['fault']['fired'] and
-         r['content_hash']['baseplane_fnv1a64'] != g['content_hash']['baseplane_fnv1a64'] else 1)" \
-      "$work/fault.$case.json" "$work/paper.golden.json"
+    fault_changes "paper, $pes PE(s), $kind fault" "$work/fault.$case.json"
 done
 
 # The array's frame cycles on the paper view (ap_start's table load to the baseplane in DRAM) as
@@ -125,26 +131,14 @@ for entry in "${faces[@]:1}"; do
   for pes in 1 2 3 4; do agreement+=("${entry%%|*}.$pes|$pes|${entry#*|} $small"); done
 done
 # agrees RUN ARGS...: erp sim on RUN's design point, its frame within 1% of the RTL's cycles
-# and its median slice within 1% of the RTL's time for it.
-# AGREE_FRAME and AGREE_SLICE (percent) loosen it for the strips' runs below.
+# and its median slice within 1% of the RTL's time for it. AGREE_FRAME and AGREE_SLICE
+# (percent) loosen it for the strips' runs below.
 agrees() {
-  local run=$1 frame_pct=${AGREE_FRAME:-1} slice_pct=${AGREE_SLICE:-1}
+  local run=$1
   shift
   run_ok "$run: erp sim" "$erp" sim "$@" --report "$work/$run.sim.json" --out "$work/$run.sim.png" &&
-    check "$run: erp sim within $frame_pct% of the RTL's frame cycles, $slice_pct% the median slice" python3 -c "
-import json, statistics, sys
-rtl = json.load(open(sys.argv[1]))['frame']
-tlm = json.load(open(sys.argv[2]))['frame']
-def times(ends):
-    return [e - (ends[k - 1] if k else 0) for k, e in enumerate(ends)]
-a, b = times(rtl['slice_end_cycles']), times(tlm['slice_end_cycles'])
-ok = len(a) == len(b) > 0 and min(a) > 0 and min(b) > 0
-median = statistics.median(abs(y - x) / x for x, y in zip(a, b)) if ok else 1
-frame = tlm['cycles'] / rtl['cycles'] - 1
-print(f'     RTL {rtl[\"cycles\"]}, TLM {tlm[\"cycles\"]} ({100 * frame:+.2f}%), {len(a)} slices, '
-      f'median slice {100 * median:.2f}% apart')
-sys.exit(0 if ok and abs(frame) <= $frame_pct / 100 and median <= $slice_pct / 100 else 1)" \
-      "$work/$run.json" "$work/$run.sim.json"
+    cycles_agree "$run" "$work/$run.json" "$work/$run.sim.json" "${AGREE_FRAME:-1}" \
+      "${AGREE_SLICE:-1}"
 }
 for entry in "${agreement[@]}"; do
   IFS='|' read -r run pes args <<<"$entry"
@@ -269,14 +263,7 @@ for case in bank.3 link.4; do
   run_ok "paper in 3 strips, $pes PE(s), $kind fault: erp cosim" "$erp" cosim --rtl array \
     --phantom checker:32 $small --pes $pes --sections 3 --inject-fault $kind \
     --report "$work/s-fault.$case.json" --out "$work/s-fault.$case.png" &&
-    check "paper in 3 strips, $pes PE(s), $kind fault: it fired and the frame differs" python3 -c "
-import json, sys
-r = json.load(open(sys.argv[1]))
-g = json.load(open(sys.argv[2]))
-print('    ', r['fault'])
-sys.exit(0 if r['fault']['fired'] and
-         r['content_hash']['baseplane_fnv1a64'] != g['content_hash']['baseplane_fnv1a64'] else 1)" \
-      "$work/s-fault.$case.json" "$work/paper.golden.json"
+    fault_changes "paper in 3 strips, $pes PE(s), $kind fault" "$work/s-fault.$case.json"
 done
 
 O="$work/out/image.png"

@@ -21,17 +21,9 @@ run_ok "256^3 paper view, 8 PEs, 16 strips: erp cosim --rtl array" "$erp" cosim 
 # shellcheck disable=SC2086
 run_ok "256^3 paper view, 8 PEs, 16 strips: erp sim" "$erp" sim $view --pes 8 --sections 16 \
   --report "$work/sim.json" --out "$work/sim.png"
-check "erp sim within 1% of the RTL's cycles, frame and median slice" python3 -c "
-import json, statistics, sys
-rtl = json.load(open(sys.argv[1]))['frame']
-tlm = json.load(open(sys.argv[2]))['frame']
-def times(ends):
-    return [e - (ends[k - 1] if k else 0) for k, e in enumerate(ends)]
-a, b = times(rtl['slice_end_cycles']), times(tlm['slice_end_cycles'])
-ok = len(a) == len(b) == 16 * 256 and min(a) > 0 and min(b) > 0
-median = statistics.median(abs(y - x) / x for x, y in zip(a, b)) if ok else 1
-frame = tlm['cycles'] / rtl['cycles'] - 1
-print(f'     RTL {rtl[\"cycles\"]}, TLM {tlm[\"cycles\"]} ({100 * frame:+.2f}%), {len(a)} slices, '
-      f'median slice {100 * median:.2f}% apart')
-sys.exit(0 if ok and abs(frame) <= 0.01 and median <= 0.01 else 1)" "$work/rtl.json" "$work/sim.json"
+# 16 strips of 256 slices: every strip slice compared.
+same "RTL: 16 x 256 strip slices" "$(python3 -c "
+import json, sys
+print(len(json.load(open(sys.argv[1]))['frame']['slice_end_cycles']))" "$work/rtl.json")" 4096
+cycles_agree "256^3, 8 PEs, 16 strips" "$work/rtl.json" "$work/sim.json" 1 1
 finish

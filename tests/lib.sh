@@ -112,6 +112,28 @@ assert max(dev) > 10, dev  # of 255
 " "$work/shot.png"
 }
 
+# cycles_agree NAME RTL_JSON SIM_JSON FRAME_PCT SLICE_PCT: erp sim's report (SIM_JSON) within
+# FRAME_PCT% of the RTL array's frame cycles (RTL_JSON), and its median slice
+# (frame.slice_end_cycles) within SLICE_PCT% of the RTL's time for it.
+cycles_agree() {
+  local name=$1 rtl=$2 sim=$3 frame_pct=$4 slice_pct=$5
+  check "$name: erp sim within $frame_pct% of the RTL's frame cycles, $slice_pct% the median slice" \
+    python3 -c "
+import json, statistics, sys
+rtl = json.load(open(sys.argv[1]))['frame']
+tlm = json.load(open(sys.argv[2]))['frame']
+def times(ends):
+    return [e - (ends[k - 1] if k else 0) for k, e in enumerate(ends)]
+a, b = times(rtl['slice_end_cycles']), times(tlm['slice_end_cycles'])
+ok = len(a) == len(b) > 0 and min(a) > 0 and min(b) > 0
+median = statistics.median(abs(y - x) / x for x, y in zip(a, b)) if ok else 1
+frame = tlm['cycles'] / rtl['cycles'] - 1
+print(f'     RTL {rtl[\"cycles\"]}, TLM {tlm[\"cycles\"]} ({100 * frame:+.2f}%), {len(a)} slices, '
+      f'median slice {100 * median:.2f}% apart')
+sys.exit(0 if ok and abs(frame) <= $frame_pct / 100 and median <= $slice_pct / 100 else 1)" \
+    "$rtl" "$sim"
+}
+
 finish() {
   echo "$((cases - failures)) passed, $failures failed"
   [ "$failures" -eq 0 ] && [ "$cases" -gt 0 ]
