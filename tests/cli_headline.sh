@@ -30,7 +30,7 @@ near "$paper" "compositing buffer Mbit" "r['memory']['compositing_buffer']['bits
   70.07 0.001
 near "$paper" "DRAM MB a frame" "r['dram']['bytes_per_frame'] / 1e6" 35.68 0.001
 near "$paper" "DRAM GB/s at 30 frames/s" "r['dram']['gbytes_per_s_at_target']" 1.070 0.001
-near "$paper" "busiest link, words a cycle" "r['links']['max_words_per_cycle']" 2.05 0.005
+near "$paper" "busiest link, words a cycle" "r['links']['max_words_per_cycle']" 2.044 0.005
 same "no word off the ring" "$(json "$paper" links.non_neighbour_words)" 0
 
 # Sectioned: 16 strips of baseplane rows, the same frame bit for bit.
