@@ -249,8 +249,7 @@ std::map<std::string, long long> unit_parameters(const std::string& unit,
     return {{"P", d.pes},
             {"MAX_COLUMNS", tlm_model::own_columns(d, side)},
             {"MAX_ROWS", tlm_model::section_voxel_rows(d, side)},
-            {"MAX_RAYS",
-             static_cast<long long>(window) * tlm_model::section_ray_rows(d, side)},
+            {"MAX_RAYS", static_cast<long long>(window) * tlm_model::section_ray_rows(d, side)},
             {"MAX_WINDOW", window}};
   }
   if (unit == "distributor") return {{"P", d.pes}};
