@@ -38,8 +38,8 @@ run_ok "paper view in 16 strips: erp sim --phantom checker --pes 8 --sections 16
   --phantom checker --pes 8 --sections 16 --out "$work/strips.png" --report "$work/strips.json"
 strips=$work/strips.json
 same "16 strips: the unsectioned baseplane" "$(hash_of "$strips")" "$(hash_of "$paper")"
-near "$strips" "16 strips: frame cycles" "r['frame']['cycles']" 7174809 0.001
-near "$strips" "16 strips: frames/s" "r['frame']['fps']" 27.88 0.001
+near "$strips" "16 strips: frame cycles" "r['frame']['cycles']" 7185663 0.001
+near "$strips" "16 strips: frames/s" "r['frame']['fps']" 27.83 0.001
 near "$strips" "16 strips: on-chip Mbit" "sum(m['bits_total'] for m in r['memory'].values()) / 1e6" \
   20.16 0.001
 near "$strips" "16 strips: compositing buffer Mbit" \

@@ -131,8 +131,9 @@ class Pe : public sc_core::sc_module {
                 tlm_utils::tlm_quantumkeeper& qk);
   // Between regions: the resampler lane's merge (b2f) or split (f2b) into the other bank;
   // when the new window is ready. The taps a neighbour reads leave as the region's last slice
-  // is written back, `sent` (as migrating columns do).
-  sc_time resample(const SlicePlan& before, const SlicePlan& after, Stamp sent,
+  // is written back, `sent` (as migrating columns do), but not before the issuer's scan has
+  // listed them, `listed`; the lane starts after it too.
+  sc_time resample(const SlicePlan& before, const SlicePlan& after, Stamp sent, sc_time listed,
                    tlm_utils::tlm_quantumkeeper& qk);
   // A window out of the bank, a ray a clock, to DRAM as it is read: when the last ray was read
   // and when the write is done.

@@ -114,7 +114,7 @@ Stamp Pe::migrate(const SlicePlan& before, const SlicePlan& after, Stamp sent, s
   return in;
 }
 
-sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent,
+sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent, sc_time listed,
                      tlm_utils::tlm_quantumkeeper& qk) {
   const FrameJob& job = *job_;
   const hw::FrameRegisters& regs = *job.regs;
@@ -171,7 +171,7 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent
       }
     }
   }
-  send_rows(std::move(out), sent);
+  send_rows(std::move(out), sent, listed);
   // The neighbours' columns, streamed into the lane's line buffers.
   std::map<int, RayColumn> received;
   Stamp in{now, now};
@@ -234,12 +234,13 @@ sc_time Pe::resample(const SlicePlan& before, const SlicePlan& after, Stamp sent
   note_high_water("compositing_buffer", (old_bank.rays_held() + new_bank.rays_held()) * slot_bits);
   old_bank.reset(0, 0, f2b);
   bank_ = 1 - bank_;
-  // The lane starts once every tap it reads is in; it walks the new window's columns, passing
+  // The lane starts once the scan has counted the taps it needs and every one is in; it walks
+  // the new window's columns, passing
   // one it does not own in a clock and filling one it owns a ray a clock plus its turn.
   const long long clocks = own * (static_cast<long long>(dst.y.count) * design_.timing.ii +
                                   design_.timing.column_turn(f2b)) +
                            (dst.x.count - own) + design_.timing.resampler;
-  const sc_time start = std::max(now, in.last);
+  const sc_time start = std::max({now, in.last, listed});
   const sc_time end = start + cycles(clocks);
   counters_.resample += end - now;
   return end;
@@ -399,7 +400,13 @@ void Pe::compositor_thread() {
           advance_to(qk, out);
           taps_from = {out, out};
         }
-        const sc_time ready = resample(*plan, *next, taps_from, qk);
+        // The issuer's scan at a boundary looks at each old column once for each new column
+        // that may tap it: twice for a merge, three times for a split.
+        const sc_time listed =
+            std::max(sequencer_.go(k, qk), ps.first) +
+            cycles(static_cast<long long>(f2b ? 3 : 2) * static_cast<long long>(plan->x.size()) *
+                   ii);
+        const sc_time ready = resample(*plan, *next, taps_from, listed, qk);
         incoming = {ready, ready};
         sequencer_.moved(k + 1, ready);
       }
