@@ -88,9 +88,9 @@ hw::FrameRegisters make_registers(const RenderPlan& plan, const Camera& camera,
   }
   // The fixed gradient is 2 * (2^voxel_bits - 1) * 2^gradient_frac_bits * min spacing times
   // the physical one, so the fade length scales the same way.
-  s.fade_length = std::max<std::int64_t>(
+  s.fade_reciprocal = hw::fade_reciprocal_of(std::max<std::int64_t>(
       1, to_fixed(options.phong.gradient_fade * 2.0 * ((1 << f.voxel_bits) - 1) * min_spacing,
-                  f.gradient_frac_bits));
+                  f.gradient_frac_bits)));
   return regs;
 }
 

@@ -152,7 +152,7 @@ class ArrayBench {
     m.light_x = shader.light[0], m.light_y = shader.light[1], m.light_z = shader.light[2];
     m.anisotropy_x = shader.anisotropy[0], m.anisotropy_y = shader.anisotropy[1];
     m.anisotropy_z = shader.anisotropy[2];
-    m.fade_length = static_cast<std::uint64_t>(shader.fade_length);
+    m.fade_reciprocal = static_cast<std::uint64_t>(shader.fade_reciprocal);
     for (const rtl::TableWrite& w : rtl::shader_table_writes(*tables)) {
       m.table_we = 1, m.table_select = w.reflectance, m.table_address = w.address;
       m.table_data = w.data;

@@ -66,11 +66,11 @@ int main(int argc, char** argv) {
           trial % 3 == 0 ? (1 << hw::kAnisotropyFracBits)
                          : uniform(1 << 12, 1 << hw::kAnisotropyFracBits));
     }
-    // Fade lengths up to 2^33: shifted by the normalising shift, the strength's divisor then
-    // reaches 2^63, where the divisor shifted up by a step's bit would not fit 64 bits.
-    regs.fade_length = trial % 4 == 0   ? 1
-                       : trial % 4 == 2 ? uniform(1 << 16, std::int64_t{1} << 33)
-                                        : uniform(1, 1 << 16);
+    // Fade lengths up to 2^33: their reciprocals' shifts reach 57, past the strength's width.
+    regs.fade_reciprocal =
+        hw::fade_reciprocal_of(trial % 4 == 0   ? 1
+                               : trial % 4 == 2 ? uniform(1 << 16, std::int64_t{1} << 33)
+                                                : uniform(1, 1 << 16));
     regs.phong = trial % 4 != 3;
     std::vector<hw::ShaderRequest> requests;
     const int count = 15000;
@@ -127,7 +127,7 @@ erp::rtl::BenchResult run_shader(const char* name, const erp::hw::ShaderTables& 
     m.light_x = regs.light[0], m.light_y = regs.light[1], m.light_z = regs.light[2];
     m.anisotropy_x = regs.anisotropy[0], m.anisotropy_y = regs.anisotropy[1];
     m.anisotropy_z = regs.anisotropy[2];
-    m.fade_length = static_cast<std::uint64_t>(regs.fade_length);
+    m.fade_reciprocal = regs.fade_reciprocal;
     m.phong = regs.phong;
     m.table_we = 1;
     for (const rtl::TableWrite& w : rtl::shader_table_writes(tables)) {

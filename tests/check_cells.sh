@@ -2,7 +2,7 @@
 # The Yosys statistics of every kernel (<dir>/<kernel>_cells.txt, written at configure time):
 # the cell and flip-flop counts docs/results.md lists (#synthesis), each within 2% (Yosys 0.23,
 # Debian 12), and the sampler and shader keep their memories as $mem cells (1 slice-bank memory;
-# the RGBA and two reflectance tables). A change of the RTL that moves a count past 2% must update
+# the RGBA and two reflectance tables, and the seed ROM). A change of the RTL that moves a count past 2% must update
 # the table here and in docs/results.md together.
 set -u
 dir=$1
@@ -17,7 +17,7 @@ near() { check "$1: $2 within 2% of $3" awk -v g="$2" -v w="$3" 'BEGIN { d = g -
 expected=(
   "ray_stepper 3662 292"
   "sampler 13160 313"
-  "shader 171462 11548"
+  "shader 45936 1278"
   "compositor 7603 202"
   "resampler 2960 134"
   "gradient_unit 316 43"
@@ -34,7 +34,7 @@ for row in "${expected[@]}"; do
   near "$kernel flip-flops" "$(flops "$kernel")" "$want_flops"
 done
 same "sampler: one slice-bank memory" "$(mems sampler)" 1
-same "shader: three table memories" "$(mems shader)" 3
+same "shader: three table memories and the seed ROM" "$(mems shader)" 4
 same "merge_unit: two line-buffer memories" "$(mems merge_unit)" 2
 same "split_unit: two line-buffer memories" "$(mems split_unit)" 2
 same "combine_unit: the merge unit's two line buffers" "$(mems combine_unit)" 2

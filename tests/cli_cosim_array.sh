@@ -99,7 +99,7 @@ done
 
 # The array's frame cycles on the paper view (ap_start's table load to the baseplane in DRAM) as
 # measured when this was written: a change of the RTL's timing updates them deliberately.
-measured=(0 98498 60669 42064 35443)
+measured=(0 98385 60055 41108 34692)
 for pes in 1 2 3 4; do
   check "paper, $pes PE(s): RTL frame cycles within 0.5% of ${measured[$pes]}" python3 -c "
 import json, sys
@@ -181,7 +181,7 @@ check "f2b paper, 30% pin rate: the stalls cost cycles" test \
   "$(json "$work/f2b-paced.json" frame.cycles)" -gt "$(json "$work/f2b-paper.2.json" frame.cycles)"
 # The paper view's frame cycles front to back as measured when the combine unit's clock was
 # gated (its registered start: a clock more per region boundary).
-measured=(0 143540 102069 81640 74058)
+measured=(0 143431 101411 80725 73271)
 for pes in 1 2 3 4; do
   check "f2b paper, $pes PE(s): RTL frame cycles within 0.5% of ${measured[$pes]}" python3 -c "
 import json, sys
@@ -220,11 +220,11 @@ done
 # ap_start, its slices' row windows on the window port, its rows of the baseplane out of the
 # banks. erp sim is within 1.5% of its frame cycles and 2% of its median slice: a 32^3 strip's
 # slices are 100 to 400 clocks, where two clocks are a percent, and front to back each strip
-# pays its combine (measured: -1.33% on +x in 8 strips, P = 1; 1.17% the median slice). P = 8
-# here (4 columns a PE) is held byte for byte only: erp sim is 2.8% over; at 256^3 in 16 strips
-# tests/cli_cosim_headline.sh holds it within 1%. Each factor at least once: S 2, 3, 5 and 8 (strips that do not divide the window
-# evenly, regions a strip needs nothing of), every major axis, both orders, P 1, 3, 4 and 8,
-# both DRAM layouts, the checker and a Colin27 crop. The golden frame byte for byte.
+# pays its combine (measured: -1.42% on +x in 8 strips, P = 1; 1.19% the median slice), P = 8
+# (4 columns a PE) included; at 256^3 in 16 strips tests/cli_cosim_headline.sh holds it within
+# 1%. Each factor at least once: S 2, 3, 5 and 8 (strips that do not divide the window evenly,
+# regions a strip needs nothing of), every major axis, both orders, P 1, 3, 4 and 8, both DRAM
+# layouts, the checker and a Colin27 crop. The golden frame byte for byte.
 sectioned=(
   "s-paper|2|1|b2f|--phantom checker:32"
   "s-paper|3|3|b2f|--phantom checker:32"
@@ -250,11 +250,9 @@ for entry in "${sectioned[@]}"; do
     --order $order --pes $pes --sections $strips --report "$work/$run.json" --out "$work/$run.png" &&
     equals_golden "$name.$order" "$run" &&
     same "$run: the report names the strips" "$(json "$work/$run.json" design.sections)" "$strips" &&
-    if [[ $pes != 8 ]]; then
-      # shellcheck disable=SC2086
-      AGREE_FRAME=1.5 AGREE_SLICE=2 agrees "$run" $args $small --order $order --pes $pes \
-        --sections $strips
-    fi
+    # shellcheck disable=SC2086
+    AGREE_FRAME=1.5 AGREE_SLICE=2 agrees "$run" $args $small --order $order --pes $pes \
+      --sections $strips
 done
 # A fault in the middle strip changes the frame: a bank bit, and a ray on the wire.
 for case in bank.3 link.4; do

@@ -22,10 +22,10 @@ sys.exit(0 if abs(got - $want) <= $tolerance * abs($want) else 1)" "$file"
 run_ok "paper view: erp sim --phantom checker --pes 8 --fps 30" "$erp" sim --phantom checker \
   --pes 8 --fps 30 --out "$work/paper.png" --report "$work/paper.json"
 paper=$work/paper.json
-near "$paper" "frame cycles" "r['frame']['cycles']" 5395659 0.001
-near "$paper" "frames/s at 200 MHz" "r['frame']['fps']" 37.07 0.001
+near "$paper" "frame cycles" "r['frame']['cycles']" 5388289 0.001
+near "$paper" "frames/s at 200 MHz" "r['frame']['fps']" 37.12 0.001
 check "bound: compute" test "$(json "$paper" frame.bound)" = compute
-near "$paper" "on-chip Mbit" "sum(m['bits_total'] for m in r['memory'].values()) / 1e6" 89.81 0.001
+near "$paper" "on-chip Mbit" "sum(m['bits_total'] for m in r['memory'].values()) / 1e6" 89.85 0.001
 near "$paper" "compositing buffer Mbit" "r['memory']['compositing_buffer']['bits_total'] / 1e6" \
   70.07 0.001
 near "$paper" "DRAM MB a frame" "r['dram']['bytes_per_frame'] / 1e6" 35.68 0.001
@@ -38,8 +38,8 @@ run_ok "paper view in 16 strips: erp sim --phantom checker --pes 8 --sections 16
   --phantom checker --pes 8 --sections 16 --out "$work/strips.png" --report "$work/strips.json"
 strips=$work/strips.json
 same "16 strips: the unsectioned baseplane" "$(hash_of "$strips")" "$(hash_of "$paper")"
-near "$strips" "16 strips: frame cycles" "r['frame']['cycles']" 7185663 0.001
-near "$strips" "16 strips: frames/s" "r['frame']['fps']" 27.83 0.001
+near "$strips" "16 strips: frame cycles" "r['frame']['cycles']" 7118313 0.001
+near "$strips" "16 strips: frames/s" "r['frame']['fps']" 28.10 0.001
 near "$strips" "16 strips: on-chip Mbit" "sum(m['bits_total'] for m in r['memory'].values()) / 1e6" \
   20.16 0.001
 near "$strips" "16 strips: compositing buffer Mbit" \
@@ -49,7 +49,7 @@ near "$strips" "16 strips: DRAM MB a frame" "r['dram']['bytes_per_frame'] / 1e6"
 run_ok "orbit: erp sim --phantom checker --pes 8 --orbit 8" "$erp" sim --phantom checker \
   --pes 8 --orbit 8 --out "$work/orbit.png" --report "$work/orbit.json"
 orbit=$work/orbit.json
-near "$orbit" "worst frame's cycles" "max(f['cycles'] for f in r['frames'])" 12410965 0.001
+near "$orbit" "worst frame's cycles" "max(f['cycles'] for f in r['frames'])" 12414083 0.001
 near "$orbit" "worst frame's frames/s" "min(f['fps'] for f in r['frames'])" 16.11 0.001
 check "worst frame: link bound" python3 -c "
 import json, sys

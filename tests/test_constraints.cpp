@@ -59,7 +59,7 @@ TEST(Constraints, BadFilesAreRefusedByName) {
   expect_refused(edited(formats, "\"voxel_bits\"", "\"voxel_bitz\""), true,
                  "voxel_bits is missing");
   expect_refused(edited(formats, "\"default\": 12", "\"default\": 12.5"), true, "whole number");
-  expect_refused(edited(formats, "\"default\": 16", "\"default\": 99"), true, "accum_bits = 99");
+  expect_refused(edited(formats, "\"default\": 16", "\"default\": 99"), true, "rsqrt_bits = 99");
   expect_refused(edited(formats, "\"default\": 12", "\"default\": \"12\""), true, "numeric");
   expect_refused(edited(pipeline, "\"value\": 200", "\"value\": -5"), false, "clock_mhz = -5");
   expect_refused(edited(pipeline, "\"value\": 8,", "\"value\": 8.5,"), false,

@@ -41,7 +41,7 @@ TEST(RegisterMap, FrameRegistersRoundTrip) {
     EXPECT_EQ(std::memcmp(&back.formats, &regs.formats, sizeof regs.formats), 0);
     EXPECT_EQ(back.front_to_back, regs.front_to_back);
     EXPECT_EQ(back.termination_opacity, regs.termination_opacity);
-    EXPECT_EQ(back.shader.fade_length, regs.shader.fade_length);
+    EXPECT_EQ(back.shader.fade_reciprocal, regs.shader.fade_reciprocal);
     ASSERT_EQ(back.regions.size(), regs.regions.size());
     for (std::size_t i = 0; i < regs.regions.size(); ++i) {
       const hw::RegionRegisters &a = regs.regions[i], &b = back.regions[i];

@@ -160,8 +160,10 @@ std::map<std::string, Capacity> capacities(const DesignPoint& d) {
   c["row_fifos"] = {P, burst_beats * kRowBeatBits};
   c["sample_fifos"] = {P, burst_beats * d.sample_beat_bits()};
   c["colour_fifos"] = {P, burst_beats * d.colour_beat_bits()};
+  // The RGBA and reflectance tables, and the reciprocal square root's seed ROM.
   c["shader_tables"] = {P, (1LL << d.formats.voxel_bits) * d.rgba_entry_bits() +
-                               (1LL << d.formats.normal_bits) * d.reflectance_entry_bits()};
+                               (1LL << d.formats.normal_bits) * d.reflectance_entry_bits() +
+                               (1LL << d.formats.rsqrt_index_bits) * (d.formats.rsqrt_bits + 1)};
   if (d.layout == DramLayout::kBricked) {
     c["slab_buffer"] = {1, static_cast<long long>(d.brick) * slice_area * d.voxel_bits()};
   }

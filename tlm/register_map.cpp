@@ -58,7 +58,7 @@ std::vector<std::uint32_t> encode_frame(const hw::FrameRegisters& r) {
   w.u32(r.termination_opacity);
   for (int a = 0; a < 3; ++a) w.i32(r.shader.light[a]);
   for (int a = 0; a < 3; ++a) w.i32(r.shader.anisotropy[a]);
-  w.i64(r.shader.fade_length);
+  w.i64(static_cast<std::int64_t>(r.shader.fade_reciprocal));
   w.u32(r.shader.phong ? 1 : 0);
   w.u32(static_cast<std::uint32_t>(r.regions.size()));
   for (const hw::RegionRegisters& g : r.regions) {
@@ -110,7 +110,7 @@ hw::FrameRegisters decode_frame(const std::vector<std::uint32_t>& words) {
   r.termination_opacity = in.u32();
   for (int a = 0; a < 3; ++a) r.shader.light[a] = in.i32();
   for (int a = 0; a < 3; ++a) r.shader.anisotropy[a] = in.i32();
-  r.shader.fade_length = in.i64();
+  r.shader.fade_reciprocal = static_cast<std::uint64_t>(in.i64());
   r.shader.phong = in.u32() != 0;
   const std::uint32_t count = in.u32();
   if (count == 0 || count > 64) throw std::runtime_error("frame registers: bad region count");

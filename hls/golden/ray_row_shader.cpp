@@ -26,19 +26,6 @@ V Saturate(D d, V x, int bits) {
   return hn::Min(hn::Max(x, hn::Zero(d)), hn::Set(d, full_scale(bits)));
 }
 
-// num / den, truncated, for 0 <= num < 2^62, 0 < den and a quotient below 2^50 (the shader's
-// stay below 2^32): the quotient of the doubles is within one of it (each operand and the
-// division round by 2^-53 relative), and the integer remainder puts it right.
-template <class D, class V>
-V Divide(D d, V num, V den) {
-  const hn::RebindToFloat<D> df;
-  const auto one = hn::Set(d, 1);
-  auto q = hn::ConvertTo(d, hn::Div(hn::ConvertTo(df, num), hn::ConvertTo(df, den)));
-  const auto rem = hn::Sub(num, hn::Mul(q, den));
-  q = hn::IfThenElse(hn::Lt(rem, hn::Zero(d)), hn::Sub(q, one), q);
-  return hn::IfThenElse(hn::Gt(rem, hn::Sub(den, one)), hn::Add(q, one), q);
-}
-
 // highest_bit() lane-wise for 0 < x < 2^63: the double's exponent, less one where rounding
 // carried into the next power of two.
 template <class D, class V>
@@ -48,18 +35,6 @@ V HighestBit(D d, V x) {
   const auto top =
       hn::Sub(hn::ShiftRight<52>(hn::BitCast(d, hn::ConvertTo(df, x))), hn::Set(d, 1023));
   return hn::IfThenElse(hn::Gt(one << top, x), hn::Sub(top, one), top);
-}
-
-// isqrt() lane-wise for 0 <= x < 2^63: the double root is within one of floor(sqrt(x)).
-template <class D, class V>
-V SquareRoot(D d, V x) {
-  const hn::RebindToFloat<D> df;
-  const auto one = hn::Set(d, 1), limit = hn::Set(d, 0xFFFFFFFFll);
-  auto root = hn::Min(hn::ConvertTo(d, hn::Sqrt(hn::ConvertTo(df, x))), limit);
-  root = hn::IfThenElse(hn::Gt(hn::Mul(root, root), x), hn::Sub(root, one), root);
-  const auto next = hn::Add(root, one);
-  return hn::IfThenElse(hn::And(hn::Lt(root, limit), hn::Not(hn::Gt(hn::Mul(next, next), x))), next,
-                        root);
 }
 
 // 32-bit words of a table at the lanes' indices (the lanes hold 64-bit integers).
@@ -89,34 +64,51 @@ void ShadeRayRow(const ShadeBatch& batch, const ShaderTables& tables, const Shad
   const auto* reflectance = reinterpret_cast<const std::uint32_t*>(&tables.reflectance[0][0]);
   const auto* rgba = reinterpret_cast<const std::int64_t*>(&tables.rgba[0][0]);
   const int to_accum = f.colour_bits + f.alpha_bits - f.accum_bits;
+  const int index_bits = f.rsqrt_index_bits, bits = f.rsqrt_bits, u_bits = bits + 2;
+  const std::uint32_t* seeds = rsqrt_seeds(f).seed;
+  const auto v_three = hn::Set(d, std::int64_t{3} << bits);
+  const int cosine_bits = nb + kCosineGuardBits;
+  const int cosine_shift = kLightFracBits + 1 + kDotGuardBits + bits - cosine_bits;
+  const auto v_cosine_half = hn::Set(d, std::int64_t{1} << (cosine_bits - 1));
+  const auto v_fade = hn::Set(
+      d, static_cast<std::int64_t>(regs.fade_reciprocal & ((1ull << kFadeMantissaBits) - 1)));
+  const auto v_fade_shift =
+      hn::Set(d, static_cast<std::int64_t>((regs.fade_reciprocal >> 32) & 0xFF) + bits - nb);
   std::size_t k = 0;
   for (; k + lanes <= n; k += lanes) {
-    auto scaled = [&](int axis) {
+    auto scaled_axis = [&](int axis) {
       const auto g = hn::PromoteTo(d, hn::LoadU(d32, batch.gradient[axis] + k));
       return RoundShift(d, hn::Mul(g, hn::Set(d, regs.anisotropy[axis])), kAnisotropyFracBits);
     };
-    const auto gx = scaled(0), gy = scaled(1), gz = scaled(2);
-    // normal_terms: the squared length shifted up by an even amount to fill 61-62 bits.
+    const auto gx = scaled_axis(0), gy = scaled_axis(1), gz = scaled_axis(2);
+    // normal_terms: the squared length normalised to u in [1/4, 1), its reciprocal square
+    // root from the seed table and one Newton step, and the two products with it.
     const auto length2 = hn::Add(hn::Add(hn::Mul(gx, gx), hn::Mul(gy, gy)), hn::Mul(gz, gz));
     const auto flat = hn::Eq(length2, zero);
     const auto safe = hn::IfThenElse(flat, one, length2);
-    const auto top = HighestBit(d, safe);
-    const auto shift = hn::IfThenElseZero(hn::Lt(top, hn::Set(d, 61)),
-                                          hn::And(hn::Sub(hn::Set(d, 61), top), hn::Set(d, ~1)));
-    const auto half_shift = hn::ShiftRight<1>(shift);
-    const auto root = SquareRoot(d, safe << shift);
+    const auto half = hn::Add(hn::ShiftRight<1>(HighestBit(d, safe)), one);
+    const auto down = hn::Sub(hn::ShiftLeft<1>(half), hn::Set(d, u_bits));
+    const auto u = hn::IfThenElse(hn::Lt(down, zero), hn::Shl(safe, hn::Neg(down)),
+                                  hn::Shr(safe, hn::Max(down, zero)));
+    const auto y0 = GatherWords(d, seeds, hn::ShiftRightSame(u, u_bits - index_bits));
+    const auto square = hn::ShiftRightSame(hn::Mul(y0, y0), bits);
+    const auto product = hn::ShiftRightSame(hn::Mul(u, square), u_bits);
+    const auto y1 = hn::ShiftRightSame(hn::Mul(y0, hn::Sub(v_three, product)), bits + 1);
     auto dot = hn::Add(
         hn::Add(hn::Mul(gx, hn::Set(d, regs.light[0])), hn::Mul(gy, hn::Set(d, regs.light[1]))),
         hn::Mul(gz, hn::Set(d, regs.light[2])));
     dot = hn::IfThenElse(hn::Lt(dot, zero), hn::Neg(dot), dot);
-    const auto numerator = hn::Mul((dot << half_shift), v_max);
-    const auto denominator = hn::ShiftLeft<kLightFracBits>(root);
-    auto ndotl = Divide(d, hn::Add(numerator, hn::ShiftRight<1>(denominator)), denominator);
+    const auto near = hn::Shr(hn::ShiftLeft<kDotGuardBits>(dot), hn::Sub(half, one));
+    const auto cosine = hn::ShiftRightSame(hn::Mul(near, y1), cosine_shift);
+    auto ndotl = hn::ShiftRightSame(hn::Add(hn::Mul(cosine, v_max), v_cosine_half), cosine_bits);
     ndotl = hn::IfThenElseZero(hn::Not(flat), hn::Min(ndotl, v_max));
-    const auto reference = (hn::Set(d, regs.fade_length) << half_shift);
-    auto strength =
-        Divide(d, hn::Add(hn::ShiftLeftSame(root, nb), hn::ShiftRight<1>(reference)), reference);
-    strength = hn::IfThenElseZero(hn::Not(flat), hn::Min(strength, v_full));
+    const auto root = hn::ShiftRightSame(hn::Mul(u, y1), u_bits);
+    const auto scaled = hn::Mul(root, v_fade);
+    const auto shift = hn::Sub(v_fade_shift, half);
+    const auto clamped = hn::Min(hn::Max(shift, one), hn::Set(d, 62));
+    auto strength = hn::Shr(hn::Add(scaled, hn::Shl(one, hn::Sub(clamped, one))), clamped);
+    strength = hn::IfThenElse(hn::Gt(shift, zero), hn::Min(strength, v_full), v_full);
+    strength = hn::IfThenElseZero(hn::Not(flat), strength);
     // shading_terms: the shade table's index.
     const auto weak = hn::Sub(v_full, strength);
     const auto facing = hn::Add(ndotl, RoundShift(d, hn::Mul(hn::Sub(v_max, ndotl), weak), nb));
@@ -151,35 +143,24 @@ void ShadeRayRow(const ShadeBatch& batch, const ShaderTables& tables, const Shad
   }
 }
 
-// The integer steps alone, over arrays (for tests of their corrections).
-void IntegerSteps(const std::uint64_t* x, const std::uint64_t* den, std::int64_t* top,
-                  std::uint64_t* root, std::uint64_t* quotient, std::size_t n) {
+// The highest set bit alone, over arrays (for tests of its correction).
+void HighestBits(const std::uint64_t* x, std::int64_t* top, std::size_t n) {
   const hn::ScalableTag<std::int64_t> d;
   const std::size_t lanes = hn::Lanes(d);
   std::size_t k = 0;
   for (; k + lanes <= n; k += lanes) {
     const auto v_x = hn::LoadU(d, reinterpret_cast<const std::int64_t*>(x + k));
-    const auto v_den = hn::LoadU(d, reinterpret_cast<const std::int64_t*>(den + k));
     hn::StoreU(HighestBit(d, v_x), d, top + k);
-    hn::StoreU(SquareRoot(d, v_x), d, reinterpret_cast<std::int64_t*>(root + k));
-    hn::StoreU(Divide(d, v_x, v_den), d, reinterpret_cast<std::int64_t*>(quotient + k));
   }
   // The tail through a full vector padded with harmless operands.
   constexpr std::size_t kMostLanes = 32;  // 2048-bit vectors
-  std::int64_t pad_x[kMostLanes], pad_den[kMostLanes], out_top[kMostLanes];
-  std::uint64_t out_root[kMostLanes], out_q[kMostLanes];
+  std::int64_t pad_x[kMostLanes], out_top[kMostLanes];
   if (k == n || lanes > kMostLanes) return;
   for (std::size_t i = 0; i < lanes; ++i) {
     pad_x[i] = k + i < n ? static_cast<std::int64_t>(x[k + i]) : 1;
-    pad_den[i] = k + i < n ? static_cast<std::int64_t>(den[k + i]) : 1;
   }
   hn::StoreU(HighestBit(d, hn::LoadU(d, pad_x)), d, out_top);
-  hn::StoreU(SquareRoot(d, hn::LoadU(d, pad_x)), d, reinterpret_cast<std::int64_t*>(out_root));
-  hn::StoreU(Divide(d, hn::LoadU(d, pad_x), hn::LoadU(d, pad_den)), d,
-             reinterpret_cast<std::int64_t*>(out_q));
-  for (std::size_t i = 0; k + i < n; ++i) {
-    top[k + i] = out_top[i], root[k + i] = out_root[i], quotient[k + i] = out_q[i];
-  }
+  for (std::size_t i = 0; k + i < n; ++i) top[k + i] = out_top[i];
 }
 
 }  // namespace HWY_NAMESPACE
@@ -190,11 +171,10 @@ HWY_AFTER_NAMESPACE();
 namespace erp::hw {
 
 HWY_EXPORT(ShadeRayRow);
-HWY_EXPORT(IntegerSteps);
+HWY_EXPORT(HighestBits);
 
-void shading_integer_steps(const std::uint64_t* x, const std::uint64_t* den, std::int64_t* top,
-                           std::uint64_t* root, std::uint64_t* quotient, std::size_t n) {
-  HWY_DYNAMIC_DISPATCH(IntegerSteps)(x, den, top, root, quotient, n);
+void shading_highest_bits(const std::uint64_t* x, std::int64_t* top, std::size_t n) {
+  HWY_DYNAMIC_DISPATCH(HighestBits)(x, top, n);
 }
 
 void shade_ray_row(const ShadeBatch& batch, const ShaderTables& tables, const ShaderRegisters& regs,

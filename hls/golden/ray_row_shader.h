@@ -24,10 +24,8 @@ struct ShadeBatch {
 void shade_ray_row(const ShadeBatch& batch, const ShaderTables& tables, const ShaderRegisters& regs,
                    const Formats& f, std::size_t n);
 
-// The batch's corrected double estimates alone, lane-wise over n values (for tests): top[k] =
-// highest_bit(x[k]) for 0 < x < 2^63, root[k] = isqrt(x[k]) for x < 2^63, and quotient[k] =
-// x[k] / den[k] for x < 2^62, den > 0 and a quotient below 2^50.
-void shading_integer_steps(const std::uint64_t* x, const std::uint64_t* den, std::int64_t* top,
-                           std::uint64_t* root, std::uint64_t* quotient, std::size_t n);
+// The batch's corrected double estimate of the highest set bit alone, lane-wise over n values
+// (for tests): top[k] = highest_bit(x[k]) for 0 < x < 2^63.
+void shading_highest_bits(const std::uint64_t* x, std::int64_t* top, std::size_t n);
 
 }  // namespace erp::hw

@@ -53,7 +53,7 @@ module pe_array #(
     input  logic signed [31:0]   anisotropy_x,
     input  logic signed [31:0]   anisotropy_y,
     input  logic signed [31:0]   anisotropy_z,
-    input  logic [63:0]          fade_length,
+    input  logic [63:0]          fade_reciprocal,
     input  logic                 front_to_back,
     input  logic [31:0]          termination_opacity,
     input  logic                 table_we,
@@ -109,7 +109,7 @@ module pe_array #(
   logic descending_q, phong_q, front_to_back_q;
   logic signed [31:0] light_x_q, light_y_q, light_z_q;
   logic signed [31:0] anisotropy_x_q, anisotropy_y_q, anisotropy_z_q;
-  logic [63:0] fade_length_q;
+  logic [63:0] fade_reciprocal_q;
   logic buffer_select_q;
   logic [P-1:0] buffer_we_q;
   logic [RA*P-1:0] buffer_address_q;
@@ -126,7 +126,7 @@ module pe_array #(
     anisotropy_x_q <= anisotropy_x;
     anisotropy_y_q <= anisotropy_y;
     anisotropy_z_q <= anisotropy_z;
-    fade_length_q <= fade_length;
+    fade_reciprocal_q <= fade_reciprocal;
     front_to_back_q <= front_to_back;
     termination_opacity_q <= termination_opacity;
     regions_q <= regions;
@@ -333,7 +333,7 @@ module pe_array #(
         .anisotropy_x(anisotropy_x_q),
         .anisotropy_y(anisotropy_y_q),
         .anisotropy_z(anisotropy_z_q),
-        .fade_length(fade_length_q),
+        .fade_reciprocal(fade_reciprocal_q),
         .front_to_back(front_to_back_q),
         .termination_opacity(termination_opacity_q),
         .table_we,

@@ -1,11 +1,14 @@
 // Shader/classifier, as hw::shade_sample: the RGBA table classifies the sample; with Phong, the
-// interpolated gradient is scaled per axis, normalised exactly (even shift to fill 62 bits,
-// a 32-step square root, then two restoring divisions: |N.L| and the shading strength), the
-// reflectance table gives shade and highlight, and the colour leaves premultiplied in
-// ACCUM_BITS. Fully pipelined, one sample per clock, the whole pipeline holding while the
-// output waits. Tables load through a simple write port, between frames: the RGBA table is
-// read beside the reflectance table at the end, so the sample's VOXEL_BITS wait out the
-// normalisation rather than its 64-bit entry. Scalars are plain ports.
+// interpolated gradient is scaled per axis and normalised without a square root or a divider
+// (hw::normal_terms): its squared length, brought by an even shift to [1/4, 1), indexes a ROM
+// of reciprocal-square-root seeds, one Newton step refines the seed, and |N.L| and the shading
+// strength are products with it (the strength through the fade length's reciprocal, a
+// register). The reflectance table gives shade and highlight, and the colour leaves
+// premultiplied in ACCUM_BITS. Every operand is as wide as the formats make it. Fully
+// pipelined, one sample per clock, the whole pipeline holding while the output waits. Tables
+// load through a simple write port, between frames: the RGBA table is read beside the
+// reflectance table at the end, so the sample's VOXEL_BITS wait out the normalisation rather
+// than its entry. Scalars are plain ports.
 // requests_TDATA: sample (bits 15:0), gradient x, y, z (32 bits each, signed) above it.
 // colours_TDATA: r, g, b, a, ACCUM_BITS each.
 module shader (
@@ -15,7 +18,7 @@ module shader (
     // entry {highlight, shade} x 16 bits
     input  logic                                     table_we,
     input  logic                                     table_select,
-    /* verilator lint_off UNUSEDSIGNAL */  // 16-bit ports; the widths use their low bits
+    /* verilator lint_off UNUSEDSIGNAL */  // wide ports; the formats use their low bits
     input  logic [15:0]                              table_address,
     input  logic [63:0]                              table_data,
     input  logic signed [31:0]                       light_x,
@@ -24,7 +27,7 @@ module shader (
     input  logic signed [31:0]                       anisotropy_x,
     input  logic signed [31:0]                       anisotropy_y,
     input  logic signed [31:0]                       anisotropy_z,
-    input  logic [63:0]                              fade_length,
+    input  logic [63:0]                              fade_reciprocal,  // mantissa 24:0, shift 39:32
     input  logic                                     phong,
     input  logic [111:0]                             requests_TDATA,
     /* verilator lint_on UNUSEDSIGNAL */
@@ -40,12 +43,25 @@ module shader (
   localparam int C = erp_formats_pkg::COLOUR_BITS;
   localparam int A = erp_formats_pkg::ALPHA_BITS;
   localparam int F = erp_formats_pkg::ACCUM_BITS;
+  localparam int GF = erp_formats_pkg::GRADIENT_FRAC_BITS;
+  localparam int I = erp_formats_pkg::RSQRT_INDEX_BITS;
+  localparam int Y = erp_formats_pkg::RSQRT_BITS;
   localparam int LightFrac = 14;
   localparam int AnisoFrac = 15;
-  localparam int Roots = 32;     // square-root steps
-  localparam int Quotient = N + 2;  // division steps (quotients below 2^(N+1))
-  localparam logic [63:0] NMax = (64'd1 << N) - 64'd1;
-  localparam logic [63:0] NOne = 64'd1 << N;
+  localparam int DotGuard = 8;  // hw::kDotGuardBits
+  localparam int K = N + 6;  // the cosine's fraction bits (hw::kCosineGuardBits)
+  localparam int FadeMantissa = 25;  // hw::kFadeMantissaBits
+  // Widths: a gradient component (2 x a voxel difference, GF fraction bits, and a bit for the
+  // interpolation's full scale), the squared length, |g.L|, u, and the products after it.
+  localparam int GI = VB + 3 + GF;
+  localparam int LW = 2 * GI + 1;
+  localparam int DW = GI + 16;
+  localparam int UB = Y + 2;
+  localparam int HW = $clog2(GI + 2);  // half: up to GI + 1
+  localparam int NearW = 25;  // below 2^(23 + 1), plus the light's rounding
+  localparam int ScaledW = Y + 2 + FadeMantissa;
+  localparam logic [N:0] NMax = (N + 1)'((1 << N) - 1);
+  localparam logic [N:0] NOne = (N + 1)'(1 << N);
 
   logic advance;
   assign advance = !colours_TVALID || colours_TREADY;
@@ -68,246 +84,266 @@ module shader (
     end
   end
 
-  // ---------------------------------------------------------------- stage 1: scale
-  function automatic logic signed [63:0] scale(input logic signed [31:0] g,
-                                               input logic signed [31:0] k);
-    logic signed [63:0] p;
-    p = 64'(g) * 64'(k) + (64'sd1 <<< (AnisoFrac - 1));
-    scale = p >>> AnisoFrac;
+  // ---------------------------------------------------------------- the seed ROM
+  // Entry i = floor(2^Y / sqrt((i + 1/2) / 2^I)) for i >= 2^(I-2) (hw::rsqrt_seed), built at
+  // elaboration; the lowest quarter is never read.
+  function automatic logic [63:0] root_of(input logic [63:0] x);
+    logic [63:0] root, rest, step;
+    root = 0;
+    rest = x;
+    step = 64'd1 << 62;
+    for (int k = 0; k < 32; k++) begin
+      if (rest >= root + step) begin
+        rest = rest - (root + step);
+        root = (root >> 1) + step;
+      end else begin
+        root = root >> 1;
+      end
+      step = step >> 2;
+    end
+    root_of = root;
   endfunction
-  logic s1_valid;
-  logic [VB-1:0] s1_sample;
-  logic signed [63:0] s1_g[3];
+  function automatic logic [Y:0] seed_of(input int i);
+    seed_of = i < (1 << (I - 2)) ? '0 :
+        (Y + 1)'(root_of((64'd1 << (2 * Y + I + 1)) / 64'(2 * i + 1)));
+  endfunction
+  logic [Y:0] seeds[1 << I];
+  initial begin
+    for (int i = 0; i < (1 << I); i++) seeds[i] = seed_of(i);
+  end
+
   // Every valid bit of the pipeline is reset; the data beside it need not be. A stage's data
   // registers load only with a valid beat, so an idle stage holds still (less switching, and a
-  // simulator skips it).
+  // simulator skips it). valid[k] is stage k's.
+  localparam int Stages = 12;
+  logic [Stages:1] valid;
   always_ff @(posedge ap_clk) begin
-    if (!ap_rst_n) begin
-      s1_valid <= 1'b0;
-    end else if (advance) begin
-      s1_valid <= requests_TVALID;
-    end
+    if (!ap_rst_n) valid <= '0;
+    else if (advance) valid <= {valid[Stages-1:1], requests_TVALID};
   end
+  logic [Stages:1] load;  // stage k takes a beat this clock
+  assign load = advance ? {valid[Stages-1:1], requests_TVALID} : '0;
+
+  // ---------------------------------------------------------------- 1: scale
+  function automatic logic signed [GI-1:0] scale(input logic signed [GI-1:0] g,
+                                                 input logic signed [16:0] k);
+    logic signed [GI+16:0] p;
+    p = (GI + 17)'(g) * (GI + 17)'(k) +
+        ((GI + 17)'(1) <<< (AnisoFrac - 1));
+    scale = GI'(p >>> AnisoFrac);
+  endfunction
+  logic [VB-1:0] s1_sample;
+  logic signed [GI-1:0] s1_g[3];
   always_ff @(posedge ap_clk) begin
-    if (advance && requests_TVALID) begin
+    if (load[1]) begin
       s1_sample <= requests_TDATA[VB-1:0];
-      s1_g[0] <= scale(requests_TDATA[47:16], anisotropy_x);
-      s1_g[1] <= scale(requests_TDATA[79:48], anisotropy_y);
-      s1_g[2] <= scale(requests_TDATA[111:80], anisotropy_z);
+      s1_g[0] <= scale(requests_TDATA[16+:GI], anisotropy_x[16:0]);
+      s1_g[1] <= scale(requests_TDATA[48+:GI], anisotropy_y[16:0]);
+      s1_g[2] <= scale(requests_TDATA[80+:GI], anisotropy_z[16:0]);
     end
   end
 
-  // ---------------------------------------------------------------- stage 2: the products
-  // (a stage of their own: multiplies and the sums behind them do not fit one clock)
-  logic p2_valid;
-  logic [VB-1:0] p2_sample;
-  logic signed [63:0] p2_square[3], p2_lit[3];
-  always_ff @(posedge ap_clk) begin
-    if (!ap_rst_n) p2_valid <= 1'b0;
-    else if (advance) p2_valid <= s1_valid;
-  end
-  always_ff @(posedge ap_clk) begin
-    if (advance && s1_valid) begin
-      p2_sample <= s1_sample;
-      p2_square[0] <= s1_g[0] * s1_g[0];
-      p2_square[1] <= s1_g[1] * s1_g[1];
-      p2_square[2] <= s1_g[2] * s1_g[2];
-      p2_lit[0] <= s1_g[0] * 64'(light_x);
-      p2_lit[1] <= s1_g[1] * 64'(light_y);
-      p2_lit[2] <= s1_g[2] * 64'(light_z);
-    end
-  end
-
-  // ---------------------------------------------------------------- stage 3: length^2 and N.L
-  logic s2_valid;
+  // ---------------------------------------------------------------- 2: the products
   logic [VB-1:0] s2_sample;
-  logic [63:0] s2_length2, s2_dot;
+  logic [2*GI-2:0] s2_square[3];
+  logic signed [GI+15:0] s2_lit[3];
+  function automatic logic signed [GI+15:0] lit_of(input logic signed [GI-1:0] g,
+                                                   input logic signed [15:0] l);
+    lit_of = (GI + 16)'(g) * (GI + 16)'(l);
+  endfunction
+  function automatic logic [2*GI-2:0] square(input logic signed [GI-1:0] g);
+    logic signed [2*GI-2:0] p;  // a square below 2^(2 GI - 2): read unsigned
+    p = (2 * GI - 1)'(g) * (2 * GI - 1)'(g);
+    square = p;
+  endfunction
   always_ff @(posedge ap_clk) begin
-    if (!ap_rst_n) s2_valid <= 1'b0;
-    else if (advance) s2_valid <= p2_valid;
-  end
-  always_ff @(posedge ap_clk) begin
-    if (advance && p2_valid) begin
-      logic signed [63:0] dot;
-      s2_sample <= p2_sample;
-      s2_length2 <= 64'(p2_square[0]) + 64'(p2_square[1]) + 64'(p2_square[2]);
-      dot = p2_lit[0] + p2_lit[1] + p2_lit[2];
-      s2_dot <= dot < 0 ? 64'(-dot) : 64'(dot);
+    if (load[2]) begin
+      s2_sample <= s1_sample;
+      for (int a = 0; a < 3; a++) s2_square[a] <= square(s1_g[a]);
+      s2_lit[0] <= lit_of(s1_g[0], light_x[15:0]);
+      s2_lit[1] <= lit_of(s1_g[1], light_y[15:0]);
+      s2_lit[2] <= lit_of(s1_g[2], light_z[15:0]);
     end
   end
 
-  // ---------------------------------------------------------------- stage 4: even normalising shift
-  // The highest set bit of length^2 (0 for 0), a halving search: six levels of logic, where a
-  // scan of the 64 bits would chain 64 (and cost a simulator 64 tests a clock).
-  logic [6:0] top;
-  always_comb begin
-    logic [63:0] v;
-    v = s2_length2;
-    top = 0;
-    for (int level = 5; level >= 0; level--) begin
-      if ((v >> (1 << level)) != 0) begin
-        top[level] = 1'b1;
-        v = v >> (1 << level);
-      end
+  // ---------------------------------------------------------------- 3: length^2 and |g.L|
+  logic [VB-1:0] s3_sample;
+  logic [LW-1:0] s3_length2;
+  logic [DW-1:0] s3_dot;
+  always_ff @(posedge ap_clk) begin
+    if (load[3]) begin
+      logic signed [GI+17:0] dot;
+      s3_sample <= s2_sample;
+      s3_length2 <= LW'(s2_square[0]) + LW'(s2_square[1]) + LW'(s2_square[2]);
+      dot = (GI + 18)'(s2_lit[0]) + (GI + 18)'(s2_lit[1]) + (GI + 18)'(s2_lit[2]);
+      s3_dot <= DW'(dot < 0 ? -dot : dot);
     end
   end
-  // Each step's registers are its own, in the step's generate block (g_root[i], g_divide[j]),
-  // each step reading the block before: a simulator keeps each as a plain word, where slices of
-  // one wide vector (Yosys 0.23 reads no packed 2-D arrays) or elements of an unpacked array
-  // cost it copies and flags every clock.
-  logic [Roots:0] rs_valid;
-  logic [6:0] s2_shift;
-  assign s2_shift = top < 61 ? ((7'd61 - top) & 7'b1111110) : 7'd0;
-  // What the steps only carry waits in delay lines: the dot product and the half shift until
-  // after the square root, the sample and whether the gradient is zero until after the
-  // divisions (the square root's steps, the shift stage, the divisions' first stage and steps).
-  logic [63:0] rs_dot_out;
-  logic [5:0] rs_half_shift_out;
-  delay_line #(
-      .WIDTH  (70),
-      .LATENCY(Roots)
-  ) root_side (
-      .ap_clk  (ap_clk),
-      .ap_rst_n(ap_rst_n),
-      .advance (advance),
-      .write   (s2_valid),
-      .in      ({6'(s2_shift >> 1), s2_dot}),
-      .out     ({rs_half_shift_out, rs_dot_out})
-  );
-  logic [VB-1:0] ds_sample_out;
-  logic ds_zero_out;
+  // The sample and whether the gradient is zero wait beside stages 4 to 12 (out mirrors 12).
+  logic [VB-1:0] sample_out;
+  logic zero_out;
   delay_line #(
       .WIDTH  (VB + 1),
-      .LATENCY(Roots + 2 + Quotient)
+      .LATENCY(Stages - 4)
   ) sample_side (
       .ap_clk  (ap_clk),
       .ap_rst_n(ap_rst_n),
       .advance (advance),
-      .write   (s2_valid),
-      .in      ({s2_length2 == 0, s2_sample}),
-      .out     ({ds_zero_out, ds_sample_out})
+      .write   (valid[3]),
+      .in      ({s3_length2 == 0, s3_sample}),
+      .out     ({zero_out, sample_out})
   );
 
-  always_ff @(posedge ap_clk) begin
-    if (!ap_rst_n) rs_valid <= '0;
-    else if (advance) rs_valid <= {rs_valid[Roots-1:0], s2_valid};
+  // ---------------------------------------------------------------- 4: half = top / 2 + 1
+  // The highest set bit of length^2 (0 for 0), a halving search: a few levels of logic.
+  logic [HW-1:0] top_half;
+  always_comb begin
+    logic [LW-1:0] v;
+    logic [7:0] top;
+    v = s3_length2;
+    top = 0;
+    for (int level = 5; level >= 0; level--) begin
+      if ((1 << level) < LW && (v >> (1 << level)) != 0) begin
+        top[level] = 1'b1;
+        v = v >> (1 << level);
+      end
+    end
+    top_half = HW'(top >> 1) + 1'b1;
   end
-
-  // ---------------------------------------------------------------- 32 square-root steps
-  // g_root[0] holds the shifted length^2; g_root[i] the remainder and root after step i.
-  for (genvar i = 0; i <= Roots; i++) begin : g_root
-    /* verilator lint_off UNUSEDSIGNAL */  // the remainder after the last step is not needed
-    logic [63:0] x;  // remainder
-    /* verilator lint_on UNUSEDSIGNAL */
-    logic [63:0] root;
-    if (i == 0) begin : g_load
-      always_ff @(posedge ap_clk) begin
-        if (advance && s2_valid) begin
-          x <= s2_length2 << s2_shift;
-          root <= 0;
-        end
-      end
-    end else begin : g_step
-      localparam logic [63:0] Bit = 64'd1 << (62 - 2 * (i - 1));
-      always_ff @(posedge ap_clk) begin
-        if (advance && rs_valid[i-1]) begin
-          if (g_root[i-1].x >= g_root[i-1].root + Bit) begin
-            x <= g_root[i-1].x - (g_root[i-1].root + Bit);
-            root <= (g_root[i-1].root >> 1) + Bit;
-          end else begin
-            x <= g_root[i-1].x;
-            root <= g_root[i-1].root >> 1;
-          end
-        end
-      end
+  logic [LW-1:0] s4_length2;
+  logic [DW-1:0] s4_dot;
+  logic [HW-1:0] s4_half;
+  always_ff @(posedge ap_clk) begin
+    if (load[4]) begin
+      s4_length2 <= s3_length2;
+      s4_dot <= s3_dot;
+      s4_half <= top_half;
     end
   end
 
-  // ---------------------------------------------------------------- two restoring divisions
-  // n: |N.L|, s: the shading strength (saturating at one): remainder, divisor, quotient each.
-  // 64 bits, the golden model's arithmetic: its operands are formed modulo 2^64 as here. A step
-  // compares the remainder shifted down with the divisor, never the divisor shifted up, so no
-  // step needs more than the operands' 64 bits.
-  logic [Quotient:0] ds_valid;
-  // The shifts first, a stage of their own; then the operands.
-  logic dp_valid;
-  logic [63:0] dp_root;
-  logic [63:0] dp_dot, dp_reference, dp_strength_num;
+  // ---------------------------------------------------------------- 5: u and the dot's scale
+  // u = length^2 / 4^half in UB fraction bits; near = |g.L| 2^(8 - half), below 2^24.
+  logic [UB-1:0] s5_u;
+  logic [NearW-1:0] s5_near;
+  logic [HW-1:0] s5_half;
   always_ff @(posedge ap_clk) begin
-    if (!ap_rst_n) dp_valid <= 1'b0;
-    else if (advance) dp_valid <= rs_valid[Roots];
-  end
-  always_ff @(posedge ap_clk) begin
-    if (advance && rs_valid[Roots]) begin
-      logic [63:0] reference;
-      reference = fade_length << rs_half_shift_out;
-      dp_root <= g_root[Roots].root;
-      dp_dot <= rs_dot_out << rs_half_shift_out;
-      dp_reference <= reference;
-      dp_strength_num <= (g_root[Roots].root << N) + (reference >> 1);
-    end
-  end
-  always_ff @(posedge ap_clk) begin
-    if (!ap_rst_n) ds_valid <= '0;
-    else if (advance) ds_valid <= {ds_valid[Quotient-1:0], dp_valid};
-  end
-  // g_divide[0] holds the operands; g_divide[j] the remainders and quotients after step j.
-  for (genvar j = 0; j <= Quotient; j++) begin : g_divide
-    /* verilator lint_off UNUSEDSIGNAL */  // the last step's remainders and divisors are not needed
-    logic [63:0] n_rem, n_div, s_rem, s_div;
-    /* verilator lint_on UNUSEDSIGNAL */
-    logic [N+1:0] n_q, s_q;
-    logic s_full;
-    if (j == 0) begin : g_load
-      always_ff @(posedge ap_clk) begin
-        if (advance && dp_valid) begin
-          logic [63:0] denominator;
-          denominator = dp_root << LightFrac;
-          n_rem <= dp_dot * NMax + (denominator >> 1);
-          n_div <= denominator;
-          n_q <= '0;
-          s_rem <= dp_strength_num;
-          s_div <= dp_reference;
-          s_q <= '0;
-          s_full <= (dp_strength_num >> (N + 1)) >= dp_reference;
-        end
-      end
-    end else begin : g_step
-      localparam int Bit = Quotient - j;
-      always_ff @(posedge ap_clk) begin
-        if (advance && ds_valid[j-1]) begin
-          s_full <= g_divide[j-1].s_full;
-          n_div <= g_divide[j-1].n_div;
-          s_div <= g_divide[j-1].s_div;
-          if ((g_divide[j-1].n_rem >> Bit) >= g_divide[j-1].n_div) begin
-            n_rem <= g_divide[j-1].n_rem - (g_divide[j-1].n_div << Bit);
-            n_q <= g_divide[j-1].n_q | ((N + 2)'(1) << Bit);
-          end else begin
-            n_rem <= g_divide[j-1].n_rem;
-            n_q <= g_divide[j-1].n_q;
-          end
-          if (!g_divide[j-1].s_full && (g_divide[j-1].s_rem >> Bit) >= g_divide[j-1].s_div) begin
-            s_rem <= g_divide[j-1].s_rem - (g_divide[j-1].s_div << Bit);
-            s_q <= g_divide[j-1].s_q | ((N + 2)'(1) << Bit);
-          end else begin
-            s_rem <= g_divide[j-1].s_rem;
-            s_q <= g_divide[j-1].s_q;
-          end
-        end
-      end
+    if (load[5]) begin
+      logic [LW+UB-1:0] wide;
+      logic [DW+DotGuard-1:0] dot;
+      wide = (LW + UB)'(s4_length2) << UB;
+      s5_u <= UB'(wide >> (32'(2 * s4_half)));
+      dot = (DW + DotGuard)'(s4_dot) << DotGuard;
+      s5_near <= NearW'(dot >> (s4_half - 1'b1));
+      s5_half <= s4_half;
     end
   end
 
+  // ---------------------------------------------------------------- 6: the seed
+  logic [Y:0] s6_y0;
+  logic [UB-1:0] s6_u;
+  logic [NearW-1:0] s6_near;
+  logic [HW-1:0] s6_half;
+  always_ff @(posedge ap_clk) begin
+    if (load[6]) begin
+      s6_y0 <= seeds[s5_u[UB-1-:I]];
+      s6_u <= s5_u;
+      s6_near <= s5_near;
+      s6_half <= s5_half;
+    end
+  end
+
+  // ---------------------------------------------------------------- 7, 8, 9: one Newton step
+  // y1 = y0 (3 - u y0^2) / 2: y0^2, then u y0^2, then the step, each Y fraction bits.
+  logic [Y+1:0] s7_square, s8_product;
+  logic [Y:0] s7_y0, s8_y0;
+  logic [UB-1:0] s7_u, s8_u, s9_u;
+  logic [NearW-1:0] s7_near, s8_near, s9_near;
+  logic [HW-1:0] s7_half, s8_half, s9_half;
+  logic [Y+1:0] s9_y1;
+  always_ff @(posedge ap_clk) begin
+    if (load[7]) begin
+      logic [2*Y+1:0] p;
+      p = (2 * Y + 2)'(s6_y0) * (2 * Y + 2)'(s6_y0);
+      s7_square <= (Y + 2)'(p >> Y);
+      s7_y0 <= s6_y0;
+      s7_u <= s6_u;
+      s7_near <= s6_near;
+      s7_half <= s6_half;
+    end
+    if (load[8]) begin
+      logic [UB+Y+1:0] p;
+      p = (UB + Y + 2)'(s7_u) * (UB + Y + 2)'(s7_square);
+      s8_product <= (Y + 2)'(p >> UB);
+      s8_y0 <= s7_y0;
+      s8_u <= s7_u;
+      s8_near <= s7_near;
+      s8_half <= s7_half;
+    end
+    if (load[9]) begin
+      logic [2*Y+2:0] p;
+      logic [Y+1:0] step;
+      step = ((Y + 2)'(3) << Y) - s8_product;
+      p = (2 * Y + 3)'(s8_y0) * (2 * Y + 3)'(step);
+      s9_y1 <= (Y + 2)'(p >> (Y + 1));
+      s9_u <= s8_u;
+      s9_near <= s8_near;
+      s9_half <= s8_half;
+    end
+  end
+
+  // ---------------------------------------------------------------- 10: cosine and sqrt(u)
+  logic [K+1:0] s10_cosine;
+  logic [Y+1:0] s10_root;
+  logic [HW-1:0] s10_half;
+  always_ff @(posedge ap_clk) begin
+    if (load[10]) begin
+      logic [NearW+Y+1:0] c;
+      logic [UB+Y+1:0] r;
+      c = (NearW + Y + 2)'(s9_near) * (NearW + Y + 2)'(s9_y1);
+      s10_cosine <= (K + 2)'(c >> (LightFrac + 1 + DotGuard + Y - K));
+      r = (UB + Y + 2)'(s9_u) * (UB + Y + 2)'(s9_y1);
+      s10_root <= (Y + 2)'(r >> UB);
+      s10_half <= s9_half;
+    end
+  end
+
+  // ---------------------------------------------------------------- 11: |N.L|, |g| / fade
+  logic [N:0] s11_ndotl;
+  logic [ScaledW-1:0] s11_scaled;
+  logic signed [9:0] s11_shift;
+  always_ff @(posedge ap_clk) begin
+    if (load[11]) begin
+      logic [K+N+1:0] n;
+      n = (K + N + 2)'(s10_cosine) * (K + N + 2)'(NMax) + ((K + N + 2)'(1) << (K - 1));
+      s11_ndotl <= (n >> K) > (K + N + 2)'(NMax) ? NMax : (N + 1)'(n >> K);
+      s11_scaled <= ScaledW'(s10_root) * ScaledW'(fade_reciprocal[FadeMantissa-1:0]);
+      s11_shift <= $signed({2'b0, fade_reciprocal[39:32]}) + $signed(10'(Y - N)) -
+                   $signed({{(10 - HW){1'b0}}, s10_half});
+    end
+  end
+
+  // ---------------------------------------------------------------- 12: the strength
+  logic [N:0] ndotl, strength;
+  always_ff @(posedge ap_clk) begin
+    if (load[12]) begin
+      logic [ScaledW:0] rounded;
+      ndotl <= s11_ndotl;
+      if (s11_shift <= 0) begin
+        strength <= NOne;
+      end else if (s11_shift > $signed(10'(ScaledW))) begin
+        strength <= '0;
+      end else begin
+        rounded = ((ScaledW + 1)'(s11_scaled) + ((ScaledW + 1)'(1) << (s11_shift - 1))) >>
+                  s11_shift;
+        strength <= rounded > (ScaledW + 1)'(NOne) ? NOne : (N + 1)'(rounded);
+      end
+    end
+  end
 
   // ---------------------------------------------------------------- facing, table reads
-  logic [N:0] ndotl, strength;
-  always_comb begin
-    logic [63:0] n, s;
-    n = 64'(g_divide[Quotient].n_q);
-    s = 64'(g_divide[Quotient].s_q);
-    ndotl = ds_zero_out ? '0 : (n > NMax ? NMax[N:0] : n[N:0]);
-    strength = ds_zero_out ? '0 : (g_divide[Quotient].s_full || s > NOne ? NOne[N:0] : s[N:0]);
-  end
+  logic [N:0] t_ndotl, t_strength_in;
+  assign t_ndotl = zero_out ? '0 : ndotl;
+  assign t_strength_in = zero_out ? '0 : strength;
   logic t_valid;
   logic [Entry-1:0] t_entry;
   logic [N:0] t_strength;
@@ -319,37 +355,43 @@ module shader (
   /* verilator lint_on UNUSEDSIGNAL */
   logic [N-1:0] facing;
   always_comb begin
-    towards = NMax[N:0] - ndotl;
-    weakness = NOne[N:0] - strength;
+    towards = NMax - t_ndotl;
+    weakness = NOne - t_strength_in;
     blend = (2 * N + 2)'(towards) * (2 * N + 2)'(weakness) + ((2 * N + 2)'(1) << (N - 1));
-    facing = ndotl[N-1:0] + blend[2*N-1:N];
+    facing = t_ndotl[N-1:0] + blend[2*N-1:N];
   end
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) t_valid <= 1'b0;
-    else if (advance) t_valid <= ds_valid[Quotient];
+    else if (advance) t_valid <= valid[Stages];
   end
   always_ff @(posedge ap_clk) begin
-    if (advance && ds_valid[Quotient]) begin
-      t_entry <= rgba_table[ds_sample_out];
-      t_strength <= strength;
+    if (advance && valid[Stages]) begin
+      t_entry <= rgba_table[sample_out];
+      t_strength <= t_strength_in;
       t_shade <= reflect_shade[facing];
-      t_highlight <= reflect_highlight[ndotl[N-1:0]];
+      t_highlight <= reflect_highlight[t_ndotl[N-1:0]];
     end
   end
 
   // ---------------------------------------------------------------- light the colour
+  // highlight = highlight entry x strength (a fraction of 2^N), then each channel
+  // lit = entry x shade + highlight (fractions of 2^R), saturated to COLOUR_BITS.
   logic l_valid;
-  logic [15:0] l_lit[3], l_alpha;
+  logic [C-1:0] l_lit[3];
+  logic [A-1:0] l_alpha;
   always_ff @(posedge ap_clk) begin
     if (advance && t_valid) begin
-      logic [63:0] shade, highlight;
-      shade = 64'(t_shade);
-      highlight = (64'(t_highlight) * 64'(t_strength) + (64'd1 << (N - 1))) >> N;
-      l_alpha <= 16'(t_entry[3*C+:A]);
+      logic [R+N:0] h;
+      logic [R-1:0] highlight;
+      h = (R + N + 1)'(t_highlight) * (R + N + 1)'(t_strength) + ((R + N + 1)'(1) << (N - 1));
+      highlight = R'(h >> N);
+      l_alpha <= t_entry[3*C+:A];
       for (int c = 0; c < 3; c++) begin
-        logic [63:0] lit;
-        lit = (64'(t_entry[C*c+:C]) * shade + (highlight << C) + (64'd1 << (R - 1))) >> R;
-        l_lit[c] <= !phong ? 16'(t_entry[C*c+:C]) : (lit > 64'((1 << C) - 1) ? 16'((1 << C) - 1) : lit[15:0]);
+        logic [C+R+1:0] sum, lit;
+        sum = (C + R + 2)'(t_entry[C*c+:C]) * (C + R + 2)'(t_shade) +
+              ((C + R + 2)'(highlight) << C) + ((C + R + 2)'(1) << (R - 1));
+        lit = sum >> R;
+        l_lit[c] <= !phong ? t_entry[C*c+:C] : (lit > (C + R + 2)'((1 << C) - 1) ? C'((1 << C) - 1) : C'(lit));
       end
     end
   end
@@ -360,13 +402,15 @@ module shader (
   end
 
   // ---------------------------------------------------------------- premultiply, out
+  // Each channel lit x alpha rounded into ACCUM_BITS (C + A - F fraction bits dropped, or
+  // F - C - A appended), saturated; alpha likewise from its A bits.
   localparam int ToAccum = C + A - F;
-  // Functions assign their result to their name (no `return`): Yosys reads them too.
-  function automatic logic [F-1:0] saturate(input logic [63:0] v);
-    saturate = v > 64'((1 << F) - 1) ? {F{1'b1}} : v[F-1:0];
+  localparam int PW = C + A + 1 + (ToAccum < 0 ? -ToAccum : 0);
+  function automatic logic [F-1:0] saturate(input logic [PW-1:0] v);
+    saturate = v > PW'((1 << F) - 1) ? {F{1'b1}} : v[F-1:0];
   endfunction
-  function automatic logic [63:0] round_shift(input logic [63:0] v, input int s);
-    if (s > 0) round_shift = (v + (64'd1 << (s - 1))) >> s;
+  function automatic logic [PW-1:0] round_shift(input logic [PW-1:0] v, input int s);
+    if (s > 0) round_shift = (v + (PW'(1) << (s - 1))) >> s;
     else round_shift = v << (-s);
   endfunction
   always_ff @(posedge ap_clk) begin
@@ -376,9 +420,9 @@ module shader (
       colours_TVALID <= l_valid;
       if (l_valid) begin
         for (int c = 0; c < 3; c++) begin
-          colours_TDATA[c*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(64'(l_lit[c]) * 64'(l_alpha), ToAccum));
+          colours_TDATA[c*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(PW'(l_lit[c]) * PW'(l_alpha), ToAccum));
         end
-        colours_TDATA[3*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(64'(l_alpha), A - F));
+        colours_TDATA[3*F+:F] <= l_alpha == 0 ? '0 : saturate(round_shift(PW'(l_alpha), A - F));
       end
     end
   end

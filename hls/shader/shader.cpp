@@ -5,7 +5,7 @@ namespace erp::hw {
 void shader(bool table_we, bool table_select, std::uint16_t table_address, std::uint64_t table_data,
             std::int32_t light_x, std::int32_t light_y, std::int32_t light_z,
             std::int32_t anisotropy_x, std::int32_t anisotropy_y, std::int32_t anisotropy_z,
-            std::int64_t fade_length, bool phong, hls::stream<ShaderRequest>& requests,
+            std::uint64_t fade_reciprocal, bool phong, hls::stream<ShaderRequest>& requests,
             hls::stream<Rgba16>& colours) {
   // clang-format off
 #pragma HLS INTERFACE mode=ap_none port=table_we
@@ -18,7 +18,7 @@ void shader(bool table_we, bool table_select, std::uint16_t table_address, std::
 #pragma HLS INTERFACE mode=ap_none port=anisotropy_x
 #pragma HLS INTERFACE mode=ap_none port=anisotropy_y
 #pragma HLS INTERFACE mode=ap_none port=anisotropy_z
-#pragma HLS INTERFACE mode=ap_none port=fade_length
+#pragma HLS INTERFACE mode=ap_none port=fade_reciprocal
 #pragma HLS INTERFACE mode=ap_none port=phong
 #pragma HLS INTERFACE mode=axis port=requests
 #pragma HLS INTERFACE mode=axis port=colours
@@ -39,7 +39,7 @@ void shader(bool table_we, bool table_select, std::uint16_t table_address, std::
   regs.light[0] = light_x, regs.light[1] = light_y, regs.light[2] = light_z;
   regs.anisotropy[0] = anisotropy_x, regs.anisotropy[1] = anisotropy_y;
   regs.anisotropy[2] = anisotropy_z;
-  regs.fade_length = fade_length;
+  regs.fade_reciprocal = fade_reciprocal;
   regs.phong = phong;
   ShaderRequest r;
   if (requests.read_nb(r)) colours.write(shade_sample(r.sample, r.gradient, tables, regs, f));
@@ -50,7 +50,7 @@ void load_shader_tables(const ShaderTables& tables) {
   hls::stream<ShaderRequest> no_requests("no requests");
   hls::stream<Rgba16> no_colours("no colours");
   auto write = [&](bool select, int address, std::uint64_t data) {
-    shader(true, select, static_cast<std::uint16_t>(address), data, 0, 0, 0, 0, 0, 0, 1, false,
+    shader(true, select, static_cast<std::uint16_t>(address), data, 0, 0, 0, 0, 0, 0, 0, false,
            no_requests, no_colours);
   };
   for (int i = 0; i < (1 << f.voxel_bits); ++i) {
@@ -67,7 +67,8 @@ void shade_through_top(const ShaderRegisters& regs, hls::stream<ShaderRequest>& 
                        hls::stream<Rgba16>& colours, int count) {
   for (int i = 0; i < count; ++i) {
     shader(false, false, 0, 0, regs.light[0], regs.light[1], regs.light[2], regs.anisotropy[0],
-           regs.anisotropy[1], regs.anisotropy[2], regs.fade_length, regs.phong, requests, colours);
+           regs.anisotropy[1], regs.anisotropy[2], regs.fade_reciprocal, regs.phong, requests,
+           colours);
   }
 }
 

@@ -29,11 +29,23 @@ struct ShaderTables {
 struct ShaderRegisters {
   std::int32_t light[3] = {0, 0, 0};       // unit headlight in the render frame, Q1.14
   std::int32_t anisotropy[3] = {0, 0, 0};  // min spacing / axis spacing, Q1.15
-  // Scaled gradient length (gradient_frac_bits units) above which shading is at full strength;
-  // below it the sample fades towards "facing the light" in proportion to the length.
-  std::int64_t fade_length = 1;
+  // The scaled gradient length (gradient_frac_bits units) above which shading is at full
+  // strength, as its reciprocal: below it the sample fades towards "facing the light" in
+  // proportion to the length. Mantissa in bits 24:0, shift in bits 39:32 (fade_reciprocal_of).
+  std::uint64_t fade_reciprocal = (1ull << 24) | (24ull << 32);  // fade_reciprocal_of(1)
   bool phong = true;
 };
+
+// 1 / fade_length as mantissa * 2^-shift, the mantissa in [2^23, 2^24] rounded to nearest: the
+// shader multiplies by it where it would divide by the length (fade_length >= 1).
+inline std::uint64_t fade_reciprocal_of(std::int64_t fade_length) {
+  const auto length = static_cast<unsigned __int128>(fade_length < 1 ? 1 : fade_length);
+  const int top = 63 - __builtin_clzll(static_cast<std::uint64_t>(length));
+  const int shift = 24 + top;
+  const auto mantissa = ((static_cast<unsigned __int128>(1) << shift) + length / 2) / length;
+  return static_cast<std::uint64_t>(mantissa) | (static_cast<std::uint64_t>(shift) << 32);
+}
+constexpr int kFadeMantissaBits = 25;
 
 // The gradient scaled by the per-axis anisotropy, still in gradient_frac_bits units: g * a
 // rounded to the nearest unit.
@@ -45,15 +57,55 @@ inline void scaled_gradient(const std::int32_t gradient[3], const ShaderRegister
   }
 }
 
+// The reciprocal square root's seeds, a ROM (the RTL builds it at elaboration from the same
+// formula): entry i, for 2^(I-2) <= i < 2^I, is 2^Y / sqrt((i + 1/2) / 2^I) floored, in
+// [2^Y, 2^(Y+1)), I = rsqrt_index_bits and Y = rsqrt_bits; the lowest quarter is never read.
+constexpr int kMaxRsqrtEntries = 1 << 10;  // rsqrt_index_bits <= 10
+inline std::uint32_t rsqrt_seed(int i, const Formats& f) {
+  const int index_bits = f.rsqrt_index_bits, bits = f.rsqrt_bits;
+  if (i < (1 << (index_bits - 2))) return 0;
+  return static_cast<std::uint32_t>(isqrt((std::uint64_t{1} << (2 * bits + index_bits + 1)) /
+                                          static_cast<std::uint64_t>(2 * i + 1)));
+}
+struct RsqrtSeeds {
+  int index_bits = 0, bits = 0;
+  std::uint32_t seed[kMaxRsqrtEntries] = {};
+};
+inline RsqrtSeeds make_rsqrt_seeds(const Formats& f) {
+  RsqrtSeeds table;
+  table.index_bits = f.rsqrt_index_bits, table.bits = f.rsqrt_bits;
+  for (int i = 0; i < (1 << f.rsqrt_index_bits); ++i) table.seed[i] = rsqrt_seed(i, f);
+  return table;
+}
+// The seeds of these formats. Synthesis builds the default formats' table once, a ROM; C
+// simulation keeps the last table built, per thread (a sweep of widths changes it).
+inline const RsqrtSeeds& rsqrt_seeds(const Formats& f) {
+#ifdef __SYNTHESIS__
+  static const RsqrtSeeds kRom = make_rsqrt_seeds(kDefaultFormats);
+  (void)f;
+  return kRom;
+#else
+  thread_local RsqrtSeeds table;
+  if (table.index_bits != f.rsqrt_index_bits || table.bits != f.rsqrt_bits) {
+    table = make_rsqrt_seeds(f);
+  }
+  return table;
+#endif
+}
+
 // |N.L| and the shading strength of a scaled gradient, both as normal_bits fractions: |N.L| in
-// [0, 2^n - 1] (the reflectance-table index), strength in [0, 2^n]. The gradient is normalised
-// exactly: shifted up by an even amount so its squared length fills 62 bits, square-rooted,
-// then divided; each result is the nearest integer to its exact value but for the square
-// root's 2^-30 relative error.
+// [0, 2^n - 1] (the reflectance-table index), strength in [0, 2^n]. No square root and no
+// division: the squared length L, normalised by an even power of two to u in [1/4, 1), indexes
+// the seed table, one Newton step y1 = y0 (3 - u y0^2) / 2 refines 1/sqrt(u), and both terms
+// are products with it (the strength through the fade length's reciprocal). Each term is
+// within half an LSB of its exact value, plus 1.5 x 2^-2I + 2^-(Y-3) of it relative (the seed's
+// error squared, the step's truncations) and 2^-5 LSB (the operands' truncations).
 struct NormalTerms {
   std::uint32_t ndotl = 0;
   std::uint32_t strength = 0;
 };
+constexpr int kCosineGuardBits = 6;  // the cosine's fraction bits beyond normal_bits
+constexpr int kDotGuardBits = 8;     // the dot product's bits kept below 2^-14 |g|
 
 inline NormalTerms normal_terms(const std::int64_t g[3], const ShaderRegisters& regs,
                                 const Formats& f) {
@@ -61,20 +113,39 @@ inline NormalTerms normal_terms(const std::int64_t g[3], const ShaderRegisters& 
   for (int i = 0; i < 3; ++i) length2 += static_cast<std::uint64_t>(g[i] * g[i]);
   NormalTerms t;
   if (length2 == 0) return t;
-  const int top = highest_bit(length2);
-  const int shift = top < 61 ? (61 - top) & ~1 : 0;
-  const std::uint64_t root = isqrt(length2 << shift);  // |g| * 2^(shift/2)
+  const int index_bits = f.rsqrt_index_bits, bits = f.rsqrt_bits, u_bits = bits + 2;
+  // L in [4^(half-1), 4^half): u = L / 4^half with u_bits fraction bits, truncated.
+  const int half = highest_bit(length2) / 2 + 1;
+  const int down = 2 * half - u_bits;
+  const std::uint64_t u = down >= 0 ? length2 >> down : length2 << -down;
+  const std::uint64_t y0 = rsqrt_seeds(f).seed[u >> (u_bits - index_bits)];
+  const std::uint64_t square = (y0 * y0) >> bits;
+  const std::uint64_t product = (u * square) >> u_bits;
+  const std::uint64_t y1 = (y0 * ((std::uint64_t{3} << bits) - product)) >> (bits + 1);
+  // |N.L| = |g.L| / (2^14 |g|), |g| = sqrt(u) 2^half: the dot product is brought to 2^(9 - half)
+  // of itself first (below 2^24), so the cosine's product stays narrow.
   std::int64_t dot = 0;
   for (int i = 0; i < 3; ++i) dot += g[i] * regs.light[i];
   if (dot < 0) dot = -dot;
+  const std::uint64_t near = (static_cast<std::uint64_t>(dot) << kDotGuardBits) >> (half - 1);
+  const int cosine_bits = f.normal_bits + kCosineGuardBits;
+  const std::uint64_t cosine =
+      (near * y1) >> (kLightFracBits + 1 + kDotGuardBits + bits - cosine_bits);
   const std::uint64_t max = static_cast<std::uint64_t>(full_scale(f.normal_bits));
-  const std::uint64_t numerator = (static_cast<std::uint64_t>(dot) << (shift / 2)) * max;
-  const std::uint64_t denominator = root << kLightFracBits;
-  const std::uint64_t ndotl = (numerator + denominator / 2) / denominator;
+  const std::uint64_t ndotl =
+      (cosine * max + (std::uint64_t{1} << (cosine_bits - 1))) >> cosine_bits;
   t.ndotl = static_cast<std::uint32_t>(ndotl > max ? max : ndotl);
+  // strength = |g| 2^n / fade_length: sqrt(u) = u / sqrt(u), times the fade's reciprocal.
   const std::uint64_t one = std::uint64_t{1} << f.normal_bits;
-  const std::uint64_t reference = static_cast<std::uint64_t>(regs.fade_length) << (shift / 2);
-  const std::uint64_t strength = ((root << f.normal_bits) + reference / 2) / reference;
+  const std::uint64_t root = (u * y1) >> u_bits;
+  const std::uint64_t scaled = root * (regs.fade_reciprocal & ((1ull << kFadeMantissaBits) - 1));
+  const int shift =
+      static_cast<int>((regs.fade_reciprocal >> 32) & 0xFF) + bits - f.normal_bits - half;
+  std::uint64_t strength = one;
+  if (shift > 0) {
+    const int s = shift > 62 ? 62 : shift;  // scaled < 2^50: any larger shift gives 0 too
+    strength = (scaled + (std::uint64_t{1} << (s - 1))) >> s;
+  }
   t.strength = static_cast<std::uint32_t>(strength > one ? one : strength);
   return t;
 }
@@ -144,7 +215,7 @@ struct ShaderRequest {
 void shader(bool table_we, bool table_select, std::uint16_t table_address, std::uint64_t table_data,
             std::int32_t light_x, std::int32_t light_y, std::int32_t light_z,
             std::int32_t anisotropy_x, std::int32_t anisotropy_y, std::int32_t anisotropy_z,
-            std::int64_t fade_length, bool phong, hls::stream<ShaderRequest>& requests,
+            std::uint64_t fade_reciprocal, bool phong, hls::stream<ShaderRequest>& requests,
             hls::stream<Rgba16>& colours);
 
 // The host's upload of both tables through the top's table port, one entry a call (C

@@ -3,8 +3,8 @@
 // - the Vitis top streams exactly what shade_sample() computes (bit for bit);
 // - every quantity the kernel rounds is within the bound it promises of the exact value of its
 //   definition, computed in rationals from that stage's own inputs: the scaled gradient, the
-//   table index and strength of the normal terms (nearest integer but for the square root's
-//   2^-30 error: 1/2 + 2^-12 LSB), the shade-table index (1/2), and the premultiplied colour
+//   table index and strength of the normal terms (nearest integer but for the reciprocal square
+//   root's error, normal_slack), the shade-table index (1/2), and the premultiplied colour
 //   (1/2 LSB, plus the lit colour's two roundings scaled by alpha) and alpha (1/2).
 #include <cmath>
 #include <memory>
@@ -21,26 +21,17 @@ using erp::tb::i128;
 namespace {
 
 const Exact kHalf = Exact::ratio(1, 2);
-// Nearest integer but for a relative error far below 2^-12 of the integer's size.
-const Exact kNormalBound = Exact::ratio((1 << 11) + 1, 1 << 12);
-
-// q is within kNormalBound of x / (y * sqrt(m)) for x >= 0 and y, m > 0 (an upper clamp
-// waives the upper side). Scaled by 2^13 so each side is an integer; compared squared.
-bool ratio_near(i128 q, bool clamped_high, i128 x, i128 y, i128 m) {
-  const i128 hi = 8192 * q + 4096 + 2, lo = 8192 * q - 4096 - 2;
-  const i128 x2 = (8192 * x) * (8192 * x);
-  const bool below = clamped_high || x2 <= (hi * y) * (hi * y) * m;
-  const bool above = lo <= 0 || x2 >= (lo * y) * (lo * y) * m;
-  return below && above;
+// The normal terms' promise (shader.h): within half an LSB of the exact value, plus 2^-5 LSB,
+// plus 1.5 x 2^-2I + 2^-(Y-3) of the value relative (and the fade reciprocal's 2^-24). A clamp
+// at the top (|N.L| at 2^n - 1, the strength at 2^n) waives the side above it.
+double normal_slack(const Formats& f) {
+  return 1.5 * std::ldexp(1.0, -2 * f.rsqrt_index_bits) + std::ldexp(1.0, 3 - f.rsqrt_bits) +
+         std::ldexp(1.0, -23);
 }
-
-// q is within kNormalBound of c * sqrt(m) for c = num / den, num, den > 0.
-bool root_near(i128 q, bool clamped_high, i128 num, i128 den, i128 m) {
-  const i128 hi = 8192 * q + 4096 + 2, lo = 8192 * q - 4096 - 2;
-  // (num/den) sqrt m <= hi / 8192  <=>  8192 num sqrt m <= hi den
-  const bool below = clamped_high || (8192 * num) * (8192 * num) * m <= (hi * den) * (hi * den);
-  const bool above = lo <= 0 || (8192 * num) * (8192 * num) * m >= (lo * den) * (lo * den);
-  return below && above;
+bool near_value(i128 q, bool clamped_high, long double exact, const Formats& f) {
+  const long double bound = 0.5L + 1.0L / 32 + exact * normal_slack(f);
+  const long double got = static_cast<long double>(q);
+  return (clamped_high || exact <= got + bound) && got <= exact + bound;
 }
 
 struct Tally {
@@ -54,7 +45,8 @@ struct Tally {
 
 // Every rounded quantity of one request against its exact definition.
 void check_bounds(const ShaderRequest& q, const Rgba16& got, const ShaderTables& t,
-                  const ShaderRegisters& regs, const Formats& f, Tally& tally) {
+                  const ShaderRegisters& regs, std::int64_t fade_length, const Formats& f,
+                  Tally& tally) {
   const std::uint16_t* e = t.rgba[q.sample];
   const i128 alpha = e[3];
   const int n = f.normal_bits;
@@ -70,7 +62,7 @@ void check_bounds(const ShaderRequest& q, const Rgba16& got, const ShaderTables&
       tally.check(erp::tb::within(g[i], exact, kHalf), "scaled gradient", q);
     }
     // |N.L| = |g.L| / (|g| |L|) as an n-bit fraction of 2^n - 1, |L| = 2^14; the strength
-    // |g| / fade_length as a fraction of 2^n.
+    // |g| / fade_length as a fraction of 2^n (exact enough in long double: the slack is 2^-5).
     const ShadingTerms terms = shading_terms(q.gradient, regs, f);
     i128 m = 0, dot = 0;
     for (int i = 0; i < 3; ++i) m += static_cast<i128>(g[i]) * g[i], dot += g[i] * regs.light[i];
@@ -79,12 +71,17 @@ void check_bounds(const ShaderRequest& q, const Rgba16& got, const ShaderTables&
       tally.check(terms.normal.ndotl == 0 && terms.normal.strength == 0, "no gradient: no terms",
                   q);
     } else {
-      tally.check(ratio_near(terms.normal.ndotl, terms.normal.ndotl == max_n, dot * max_n,
-                             static_cast<i128>(1) << kLightFracBits, m),
+      const long double length = std::sqrt(static_cast<long double>(m));
+      tally.check(near_value(terms.normal.ndotl, terms.normal.ndotl == max_n,
+                             static_cast<long double>(dot * max_n) /
+                                 (std::ldexp(1.0L, kLightFracBits) * length),
+                             f),
                   "|N.L| index " + std::to_string(terms.normal.ndotl), q);
-      tally.check(root_near(terms.normal.strength, terms.normal.strength == one_n, one_n,
-                            regs.fade_length, m),
-                  "strength " + std::to_string(terms.normal.strength), q);
+      tally.check(
+          near_value(
+              terms.normal.strength, terms.normal.strength == one_n,
+              static_cast<long double>(one_n) * length / static_cast<long double>(fade_length), f),
+          "strength " + std::to_string(terms.normal.strength), q);
     }
     // facing = ndotl + (1 - ndotl)(1 - strength), from the kernel's terms, to the nearest entry.
     const Exact facing =
@@ -172,7 +169,8 @@ int main() {
           trial % 3 == 0 ? (1 << kAnisotropyFracBits)
                          : bench.uniform(1 << 12, 1 << kAnisotropyFracBits));
     }
-    regs.fade_length = trial % 4 == 0 ? 1 : bench.uniform(1, 1 << 16);
+    const std::int64_t fade_length = trial % 4 == 0 ? 1 : bench.uniform(1, 1 << 16);
+    regs.fade_reciprocal = fade_reciprocal_of(fade_length);
     regs.phong = trial % 5 != 4;
     hls::stream<ShaderRequest> requests("requests");
     hls::stream<Rgba16> colours("colours");
@@ -199,7 +197,7 @@ int main() {
       const Rgba16 want = shade_sample(r.sample, r.gradient, *tables, regs, f);
       tally.check(got.r == want.r && got.g == want.g && got.b == want.b && got.a == want.a,
                   "top differs from shade_sample()", r);
-      check_bounds(r, got, *tables, regs, f, tally);
+      check_bounds(r, got, *tables, regs, fade_length, f, tally);
     }
   }
   return bench.finish();

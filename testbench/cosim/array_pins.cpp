@@ -42,7 +42,7 @@ class PinsOf final : public ArrayPins {
     model.phong(phong), model.light_x(light[0]), model.light_y(light[1]);
     model.light_z(light[2]), model.anisotropy_x(anisotropy[0]);
     model.anisotropy_y(anisotropy[1]), model.anisotropy_z(anisotropy[2]);
-    model.fade_length(fade_length), model.front_to_back(front_to_back);
+    model.fade_reciprocal(fade_reciprocal), model.front_to_back(front_to_back);
     model.termination_opacity(termination_opacity), model.table_we(table_we);
     model.table_select(table_select), model.table_address(table_address);
     model.table_data(table_data), model.regions(regions), model.region_we(region_we);
@@ -79,7 +79,7 @@ class PinsOf final : public ArrayPins {
       light[i].write(static_cast<std::uint32_t>(s.light[i]));
       anisotropy[i].write(static_cast<std::uint32_t>(s.anisotropy[i]));
     }
-    fade_length.write(s.fade_length);
+    fade_reciprocal.write(s.fade_reciprocal);
   }
   void slices_allowed(std::uint32_t n) override { allowed.write(n); }
   void region_write(bool enable, int address, int field, std::uint64_t data) override {
@@ -162,7 +162,7 @@ class PinsOf final : public ArrayPins {
   sc_core::sc_signal<std::uint32_t> nx{"nx"}, ny{"ny"}, slices{"slices"};
   sc_core::sc_signal<bool> descending{"descending"}, phong{"phong"};
   sc_core::sc_signal<std::uint32_t> light[3], anisotropy[3];
-  sc_core::sc_signal<std::uint64_t> fade_length{"fade_length"};
+  sc_core::sc_signal<std::uint64_t> fade_reciprocal{"fade_reciprocal"};
   sc_core::sc_signal<bool> front_to_back{"front_to_back"};
   sc_core::sc_signal<std::uint32_t> termination_opacity{"termination_opacity"};
   sc_core::sc_signal<bool> table_we{"table_we"}, table_select{"table_select"};

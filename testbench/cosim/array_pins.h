@@ -16,7 +16,7 @@ struct ArrayScalars {
   std::uint32_t nx = 0, ny = 0, slices = 0, regions = 0, termination_opacity = 0;
   bool descending = false, phong = false, front_to_back = false;
   std::int32_t light[3] = {0, 0, 0}, anisotropy[3] = {0, 0, 0};
-  std::uint64_t fade_length = 0;
+  std::uint64_t fade_reciprocal = 0;
 };
 
 // One verilated array (testbench/CMakeLists.txt lists them): its P, each PE's column banks

@@ -150,7 +150,7 @@ class RtlArray : public sc_core::sc_module {
       s.light[i] = static_cast<std::int32_t>(regs.shader.light[i]);
       s.anisotropy[i] = static_cast<std::int32_t>(regs.shader.anisotropy[i]);
     }
-    s.fade_length = static_cast<std::uint64_t>(regs.shader.fade_length);
+    s.fade_reciprocal = static_cast<std::uint64_t>(regs.shader.fade_reciprocal);
     pins_->scalars(s);
     pins_->slices_allowed(s.slices);
     const int regions = static_cast<int>(regs.regions.size());

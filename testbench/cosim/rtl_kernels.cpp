@@ -253,7 +253,7 @@ class ShaderLane : public Lane {
         anisotropy_y(signal<std::uint32_t>(name, "anisotropy_y")),
         anisotropy_z(signal<std::uint32_t>(name, "anisotropy_z")),
         table_data(signal<std::uint64_t>(name, "table_data")),
-        fade_length(signal<std::uint64_t>(name, "fade_length")),
+        fade_reciprocal(signal<std::uint64_t>(name, "fade_reciprocal")),
         requests(name + "_requests"),
         colours(name + "_colours"),
         model((name + "_rtl").c_str()) {
@@ -261,7 +261,7 @@ class ShaderLane : public Lane {
     model.table_select(table_select), model.table_address(table_address);
     model.table_data(table_data), model.light_x(light_x), model.light_y(light_y);
     model.light_z(light_z), model.anisotropy_x(anisotropy_x), model.anisotropy_y(anisotropy_y);
-    model.anisotropy_z(anisotropy_z), model.fade_length(fade_length), model.phong(phong);
+    model.anisotropy_z(anisotropy_z), model.fade_reciprocal(fade_reciprocal), model.phong(phong);
     model.requests_TDATA(requests.data), model.requests_TVALID(requests.valid);
     model.requests_TREADY(requests.ready);
     model.colours_TDATA(colours.data), model.colours_TVALID(colours.valid);
@@ -277,7 +277,7 @@ class ShaderLane : public Lane {
     anisotropy_x.write(static_cast<std::uint32_t>(regs.anisotropy[0]));
     anisotropy_y.write(static_cast<std::uint32_t>(regs.anisotropy[1]));
     anisotropy_z.write(static_cast<std::uint32_t>(regs.anisotropy[2]));
-    fade_length.write(static_cast<std::uint64_t>(regs.fade_length));
+    fade_reciprocal.write(static_cast<std::uint64_t>(regs.fade_reciprocal));
     phong.write(regs.phong);
     requests.load({});
     colours.expect(0);
@@ -330,7 +330,7 @@ class ShaderLane : public Lane {
   sc_core::sc_signal<bool> table_we, table_select, phong;
   sc_core::sc_signal<std::uint32_t> table_address, light_x, light_y, light_z, anisotropy_x,
       anisotropy_y, anisotropy_z;
-  sc_core::sc_signal<std::uint64_t> table_data, fade_length;
+  sc_core::sc_signal<std::uint64_t> table_data, fade_reciprocal;
   TypedSource<PortType<112>> requests;
   TypedSink<RgbaPort> colours;
   Vsc_shader model;
