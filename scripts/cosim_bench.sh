@@ -109,12 +109,20 @@ if len(binaries) > 1:
     print(f"array, {pes} PE(s): this build / baseline {medians[1] / medians[0]:.3f}")
 PY
   [ "$instructions" = 1 ] || continue
+  counted=1
   for b in "${!binaries[@]}"; do
     # shellcheck disable=SC2086
-    valgrind --tool=callgrind --collect-atstart=no --toggle-collect="Vsc_pe_array_p$pes::eval*" \
+    if ! valgrind --tool=callgrind --collect-atstart=no --toggle-collect="Vsc_pe_array_p$pes::eval*" \
       --callgrind-out-file="$work/i$b.out" "$work/erp-sim-$b-1" cosim --rtl array $scene \
-      --pes "$pes" --report "$work/i$b.json" --out "$work/a.png" >/dev/null 2>&1
+      --pes "$pes" --report "$work/i$b.json" --out "$work/a.png" >/dev/null 2>"$work/valgrind.txt"; then
+      # Some hosts' instructions are beyond valgrind (RDTSCP, say): say so and go on.
+      echo "array: callgrind could not run here ($(grep -m1 -E 'unhandled|Illegal|error' \
+        "$work/valgrind.txt" || tail -1 "$work/valgrind.txt")); no instruction counts"
+      counted=0 instructions=0
+      break
+    fi
   done
+  [ "$counted" = 1 ] || continue
   python3 - "$work" "$pes" "${binaries[@]}" <<'PY'
 import json, sys
 work, pes, binaries = sys.argv[1], sys.argv[2], sys.argv[3:]
