@@ -14,7 +14,8 @@ target_link_libraries(erp_cosim PUBLIC erp_tlm PkgConfig::SYSTEMC)
 foreach(kernel ray_stepper sampler shader compositor resampler)
   erp_rtl_sources(${kernel} sources)
   verilate(erp_cosim SYSTEMC SOURCES ${sources} OPT_SLOW ${ERP_VERILATED_SLOW_OPT}
-           TOP_MODULE ${kernel} PREFIX Vsc_${kernel} VERILATOR_ARGS --no-timing -O3 -Wall)
+           TOP_MODULE ${kernel} PREFIX Vsc_${kernel} VERILATOR_ARGS --no-timing --assert -O3
+                                                                    -Wall)
   target_include_directories(erp_cosim SYSTEM PRIVATE
                              ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/erp_cosim.dir/Vsc_${kernel}.dir)
 endforeach()
@@ -58,7 +59,7 @@ foreach(model IN LISTS array_models)
   endif()
   verilate(erp_cosim SYSTEMC SOURCES ${pe_shared} ${array_sources}
            OPT_SLOW ${ERP_VERILATED_SLOW_OPT} TOP_MODULE pe_array PREFIX Vsc_pe_array_p${pes}
-           VERILATOR_ARGS --no-timing -O3 -Wall -GP=${pes} -GMAX_COLUMNS=${max_columns}
+           VERILATOR_ARGS --no-timing --assert -O3 -Wall -GP=${pes} -GMAX_COLUMNS=${max_columns}
                           -GMAX_ROWS=${max_rows} -GMAX_RAYS=${max_rays}
                           -GMAX_WINDOW=${max_window})
   target_include_directories(erp_cosim SYSTEM PRIVATE
@@ -166,7 +167,8 @@ function(erp_rtl_bench kernel variant top sources extra_args)
   # Unreset state starts random at run time (axis_bench.h), so no bench can lean on zeros.
   verilate(${bench} SOURCES ${sources} TOP_MODULE ${top} PREFIX V${top} TRACE
            OPT_SLOW ${ERP_VERILATED_SLOW_OPT} ${fast_opt}
-           VERILATOR_ARGS --no-timing -O3 --x-assign unique --x-initial unique ${extra_args})
+           VERILATOR_ARGS --no-timing --assert -O3 --x-assign unique --x-initial unique
+                          ${extra_args})
   # The waves' per-clock code runs only under +trace.
   get_target_property(bench_sources ${bench} SOURCES)
   list(FILTER bench_sources INCLUDE REGEX "__Trace__[0-9]+\\.cpp$")

@@ -126,6 +126,19 @@ module pe #(
   logic [31:0] send_rows, received;
   logic send_half, quiet;
   logic issuing;
+  // The resample lane's side of the issuer, and the bank words it reads.
+  logic lane_start, lane_clear, lane_done, lane_idle, lane_src_half, lane_dst_half;
+  logic signed [31:0] lane_src_x_first, lane_src_x_count, lane_src_y_first, lane_src_y_count;
+  logic signed [31:0] lane_dst_x_first, lane_dst_x_count, lane_dst_y_first, lane_dst_y_count;
+  logic signed [31:0] lane_shift_x, lane_shift_y;
+  logic [31:0] lane_src_thirds, lane_dst_thirds;
+  logic [$clog2(MAX_WINDOW)-1:0] lane_column;
+  logic [7:0] lane_owner;
+  logic lane_read, lane_write;
+  logic [6*(SA+1)-1:0] lane_read_address;
+  logic [RA-1:0] lane_write_address;
+  logic [5*F-1:0] lane_write_data;
+  logic [30*F-1:0] bank_data;
   /* verilator lint_off PINCONNECTEMPTY */
   ray_issuer #(
       .P(P),
@@ -195,17 +208,6 @@ module pe #(
   assign ap_idle = issuer_idle && slices_done == issued && lane_idle;
 
   // ---------------------------------------------------------------- resample lane
-  logic lane_start, lane_clear, lane_done, lane_idle, lane_src_half, lane_dst_half;
-  logic signed [31:0] lane_src_x_first, lane_src_x_count, lane_src_y_first, lane_src_y_count;
-  logic signed [31:0] lane_dst_x_first, lane_dst_x_count, lane_dst_y_first, lane_dst_y_count;
-  logic signed [31:0] lane_shift_x, lane_shift_y;
-  logic [31:0] lane_src_thirds, lane_dst_thirds;
-  logic [$clog2(MAX_WINDOW)-1:0] lane_column;
-  logic [7:0] lane_owner;
-  logic lane_read, lane_write;
-  logic [6*(SA+1)-1:0] lane_read_address;
-  logic [RA-1:0] lane_write_address;
-  logic [5*F-1:0] lane_write_data;
   resample_lane #(
       .SA(SA),
       .MAX_WINDOW(MAX_WINDOW)
@@ -340,6 +342,10 @@ module pe #(
   assign take_ray = (colour_valid && colour_ready) || (head_is_end && !tail_busy);
 
   logic [5*F-1:0] partial;
+  // The compositor's result and, beside it, where it goes (written back below).
+  logic [4*F-1:0] composited;
+  logic composited_valid;
+  logic [RA+F+1:0] pending;
   logic j1_valid, j1_row_end;
   logic [4*F-1:0] j1_colour;
   logic [RA-1:0] j1_address;
@@ -367,13 +373,23 @@ module pe #(
   assign single_read = buffer_select || take_ray;
   assign write_enable = buffer_select ? buffer_we :
       lane_write || (composited_valid && pending[0]);
+`ifndef SYNTHESIS
+  // The bank's one write port has one writer a clock: the lane runs between regions, once every
+  // ray issued is written back, so a compositor write beside it would be lost.
+  always_ff @(posedge ap_clk) begin
+    if (ap_rst_n && !buffer_select) begin
+      assert (!(lane_write && composited_valid && pending[0]))
+      else $error("pe %0d: the resample lane and the compositor write the bank in one clock", id);
+    end
+  end
+`endif
   assign write_address = buffer_select ? buffer_address : lane_write ? lane_write_address :
       pending[RA+F:F+1];
   assign write_data = buffer_select ? buffer_wdata : lane_write ? lane_write_data :
       {pending[F:1], composited};
   logic [6*(SA+1)-1:0] bank_read_address, bank_write_address;
   logic [5:0] bank_write_enable;
-  logic [30*F-1:0] bank_data, bank_write_data;
+  logic [30*F-1:0] bank_write_data;
   // The memories a sender may read this clock: those the others leave free, and for the
   // rightward sender not the one the leftward sender reads. A sender reads only a memory it was
   // told is free, so a read it wants is granted.
@@ -460,8 +476,6 @@ module pe #(
   logic [8*F-1:0] over_beat;
   assign over_beat = front_to_back ? {gated[4*F-1:0], j2_partial[4*F-1:0]} :
                                      {j2_partial[4*F-1:0], gated[4*F-1:0]};
-  logic [4*F-1:0] composited;
-  logic composited_valid;
   compositor over (
       .ap_clk,
       .ap_rst_n,
@@ -476,7 +490,6 @@ module pe #(
   );
   // Beside the compositor: where its result goes, whether the gate kept the sample, and the
   // opacity in front, which the region keeps.
-  logic [RA+F+1:0] pending;
   logic [$clog2(4):0] compositing;
   fifo #(
       .WIDTH(RA + F + 2),
@@ -506,7 +519,7 @@ module pe #(
   assign next_parity = issuing ? !issued[0] : issued[0];
   logic [31:0] rows_written;  // row ends written back this frame
   always_ff @(posedge ap_clk) begin
-    if (ap_start && issuer_idle) rows_written <= 0;
+    if (!ap_rst_n || (ap_start && issuer_idle)) rows_written <= 0;
     else if (composited_valid && pending[RA+F+1]) rows_written <= rows_written + 1;
   end
 

@@ -313,6 +313,7 @@ module ray_issuer #(
   logic [31:0] at, ky, row_address;  // the own-list entry and row being read
   logic [31:0] y_here;  // stage 1: the ray's y position
   logic s1_valid;    // stage 1: an own-list entry read, the row's address
+  logic s1_row_end;  // ... the last ray of its row
   logic [KW+33:0] s1_entry;
   logic s1_odd;  // the row's parity
   logic [31:0] s1_row;
@@ -363,8 +364,8 @@ module ray_issuer #(
       s1_row_end <= at + 1 == own_count[issue];
     end
   end
-  // Each row's last ray carries a row end: once it is written back, the row is final.
-  logic s1_row_end;
+  // The rows issued this frame, each closed by its last ray's row end (once that is written
+  // back, the row is final), and the count before each slice.
   logic [31:0] rows_issued, row_base[3];
   always_ff @(posedge ap_clk) begin
     if (!running && ap_start) rows_issued <= 0;
@@ -372,6 +373,7 @@ module ray_issuer #(
     if (ready && go) row_base[issue] <= rows_issued;
   end
 
+  logic lane_started, lane_finished;  // this region's lane was started, is done
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       running <= 1'b0;
@@ -567,7 +569,7 @@ module ray_issuer #(
   assign issuing = active;
   // The columns of the transition into the next slice are out and in; a region's first slice
   // also waits for the lane.
-  logic moved, lane_started, lane_finished;
+  logic moved;
   assign moved = !held || P == 1 ||
       (scanned && leaving == 0 && sender_idle && received == expected);
   assign lane_start = running && !active && full[issue] && first_of_region[issue] &&
