@@ -402,10 +402,9 @@ void Pe::compositor_thread() {
         }
         // The issuer's scan at a boundary looks at each old column once for each new column
         // that may tap it: twice for a merge, three times for a split.
-        const sc_time listed =
-            std::max(sequencer_.go(k, qk), ps.first) +
-            cycles(static_cast<long long>(f2b ? 3 : 2) * static_cast<long long>(plan->x.size()) *
-                   ii);
+        const sc_time listed = std::max(sequencer_.go(k, qk), ps.first) +
+                               cycles(static_cast<long long>(f2b ? 3 : 2) *
+                                      static_cast<long long>(plan->x.size()) * ii);
         const sc_time ready = resample(*plan, *next, taps_from, listed, qk);
         incoming = {ready, ready};
         sequencer_.moved(k + 1, ready);
