@@ -70,10 +70,8 @@ void ShadeRayRow(const ShadeBatch& batch, const ShaderTables& tables, const Shad
   const int cosine_bits = nb + kCosineGuardBits;
   const int cosine_shift = kLightFracBits + 1 + kDotGuardBits + bits - cosine_bits;
   const auto v_cosine_half = hn::Set(d, std::int64_t{1} << (cosine_bits - 1));
-  const auto v_fade = hn::Set(
-      d, static_cast<std::int64_t>(regs.fade_reciprocal & ((1ull << kFadeMantissaBits) - 1)));
-  const auto v_fade_shift =
-      hn::Set(d, static_cast<std::int64_t>((regs.fade_reciprocal >> 32) & 0xFF) + bits - nb);
+  const auto v_fade = hn::Set(d, static_cast<std::int64_t>(fade_mantissa(regs.fade_reciprocal)));
+  const auto v_fade_shift = hn::Set(d, std::int64_t{fade_shift(regs.fade_reciprocal)} + bits - nb);
   std::size_t k = 0;
   for (; k + lanes <= n; k += lanes) {
     auto scaled_axis = [&](int axis) {

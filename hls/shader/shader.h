@@ -40,12 +40,18 @@ struct ShaderRegisters {
 // shader multiplies by it where it would divide by the length (fade_length >= 1).
 inline std::uint64_t fade_reciprocal_of(std::int64_t fade_length) {
   const auto length = static_cast<unsigned __int128>(fade_length < 1 ? 1 : fade_length);
-  const int top = 63 - __builtin_clzll(static_cast<std::uint64_t>(length));
-  const int shift = 24 + top;
+  const int shift = 24 + highest_bit(static_cast<std::uint64_t>(length));
   const auto mantissa = ((static_cast<unsigned __int128>(1) << shift) + length / 2) / length;
   return static_cast<std::uint64_t>(mantissa) | (static_cast<std::uint64_t>(shift) << 32);
 }
 constexpr int kFadeMantissaBits = 25;
+// The two fields of a fade reciprocal.
+inline std::uint64_t fade_mantissa(std::uint64_t reciprocal) {
+  return reciprocal & ((std::uint64_t{1} << kFadeMantissaBits) - 1);
+}
+inline int fade_shift(std::uint64_t reciprocal) {
+  return static_cast<int>((reciprocal >> 32) & 0xFF);
+}
 
 // The gradient scaled by the per-axis anisotropy, still in gradient_frac_bits units: g * a
 // rounded to the nearest unit.
@@ -138,9 +144,8 @@ inline NormalTerms normal_terms(const std::int64_t g[3], const ShaderRegisters& 
   // strength = |g| 2^n / fade_length: sqrt(u) = u / sqrt(u), times the fade's reciprocal.
   const std::uint64_t one = std::uint64_t{1} << f.normal_bits;
   const std::uint64_t root = (u * y1) >> u_bits;
-  const std::uint64_t scaled = root * (regs.fade_reciprocal & ((1ull << kFadeMantissaBits) - 1));
-  const int shift =
-      static_cast<int>((regs.fade_reciprocal >> 32) & 0xFF) + bits - f.normal_bits - half;
+  const std::uint64_t scaled = root * fade_mantissa(regs.fade_reciprocal);
+  const int shift = fade_shift(regs.fade_reciprocal) + bits - f.normal_bits - half;
   std::uint64_t strength = one;
   if (shift > 0) {
     const int s = shift > 62 ? 62 : shift;  // scaled < 2^50: any larger shift gives 0 too
