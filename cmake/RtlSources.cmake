@@ -10,7 +10,7 @@ set(ERP_SUBMODULES_shader ${ERP_RTL_DIR}/delay_line.sv)
 set(ERP_SUBMODULES_sample_gate ${ERP_RTL_DIR}/opacity_through.sv)
 set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge_unit.sv
                                 ${ERP_RTL_DIR}/compositor.sv)
-set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv
+set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/constant_divider.sv ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv
                                ${ERP_RTL_DIR}/gradient_filter.sv
                                ${ERP_RTL_DIR}/bank_memory.sv ${ERP_RTL_DIR}/gradient_unit.sv)
 set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv

@@ -206,6 +206,14 @@ foreach(kernel ${ERP_RTL_KERNELS} sampler shader merge_unit split_unit combine_u
   erp_rtl_sources(${kernel} sources)
   erp_rtl_bench(${kernel} rtl ${kernel} "${sources}" "-Wall")
 endforeach()
+# The constant divider that replaces every runtime division by P or 3, for every 16-bit value.
+add_executable(constant_divider_tb constant_divider_rtl_tb.cpp)
+verilate(constant_divider_tb SOURCES ${ERP_RTL_DIR}/constant_divider.sv
+         ${CMAKE_CURRENT_SOURCE_DIR}/units/constant_divider_top.sv
+         TOP_MODULE constant_divider_top PREFIX Vconstant_divider_top
+         VERILATOR_ARGS --no-timing --assert -O3 -Wall)
+add_test(NAME constant_divider_tb COMMAND constant_divider_tb)
+set_tests_properties(constant_divider_tb PROPERTIES LABELS rtl)
 # The array at P = 1 to 4, its banks sized for the benches' volumes. Its sources, in order, for
 # scripts/synth_array.sh.
 erp_rtl_sources(pe_array sources)

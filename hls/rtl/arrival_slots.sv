@@ -47,6 +47,16 @@ module arrival_slots #(
   assign in_ready = has_empty;
   assign write_address = slot[pick][Word+:RA];
   assign write_data = slot[pick][Word-1:0];
+`ifndef SYNTHESIS
+  // An arriving word lands only in an empty slot: one still held would be overwritten before
+  // its memory was free, and its ray lost.
+  always_ff @(posedge ap_clk) begin
+    if (ap_rst_n && in_valid && in_ready) begin
+      assert (!held[empty])
+      else $error("%m: a word arrived into slot %0d, which still holds one", empty);
+    end
+  end
+`endif
   always_ff @(posedge ap_clk) begin
     if (in_valid && in_ready) slot[empty] <= in_data;
     if (!ap_rst_n) begin

@@ -210,6 +210,17 @@ module column_sender #(
   assign words_TVALID = queued != 0;
   assign sent = state == Sent && !read_valid && queued == 0;
 
+  // The leaving column's third of the window and its part (column mod 3).
+  logic [KW-1:0] third;
+  logic [1:0] part;
+  constant_divider #(
+      .WIDTH(KW),
+      .DIVISOR(3)
+  ) thirds_of (
+      .value(leave_data[KW-1:0]),
+      .quotient(third),
+      .remainder(part)
+  );
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) begin
       state <= Collect;
@@ -220,12 +231,6 @@ module column_sender #(
       case (state)
         Collect:
         if (leave_valid) begin
-          logic [31:0] column;
-          logic [KW-1:0] third;
-          logic [1:0] part;
-          column = 32'(leave_data[KW-1:0]);
-          third = KW'(column / 32'd3);
-          part = 2'(column % 32'd3);
           case (part)
             2'd0: part0[count[0][IW-1:0]] <= {leave_data[KW+:8], third};
             2'd1: part1[count[1][IW-1:0]] <= {leave_data[KW+:8], third};

@@ -28,4 +28,16 @@ module fifo #(
       count <= count + (AW + 1)'(push) - (AW + 1)'(pop);
     end
   end
+`ifndef SYNTHESIS
+  // A writer keeps to the count it is shown: a push into a full queue would overwrite its
+  // oldest word, and a pop of an empty one would run the count below zero.
+  always_ff @(posedge ap_clk) begin
+    if (ap_rst_n) begin
+      assert (!(push && !pop && 32'(count) == DEPTH))
+      else $error("%m: push into a full queue of %0d", DEPTH);
+      assert (!(pop && count == 0))
+      else $error("%m: pop of an empty queue");
+    end
+  end
+`endif
 endmodule

@@ -144,7 +144,8 @@ module pe #(
       .P(P),
       .SA(SA),
       .MAX_WINDOW(MAX_WINDOW),
-      .MAX_REGIONS(MAX_REGIONS)
+      .MAX_REGIONS(MAX_REGIONS),
+      .MAX_COLUMNS(MAX_COLUMNS)
   ) issuer (
       .ap_clk,
       .ap_rst_n,
@@ -691,4 +692,22 @@ module pe #(
     j2_address <= j1_address;
     j2_row_end <= j1_row_end;
   end
+`ifndef SYNTHESIS
+  // Nothing is valid while reset is held, from its second clock (every register has taken its
+  // reset value by then): a word left from before would reach a neighbour, the shader or the
+  // bank after reset.
+  logic reset_held;
+  initial reset_held = 1'b0;  // a simulation's first clock may be in reset: not yet checked
+  always_ff @(posedge ap_clk) begin
+    reset_held <= !ap_rst_n;
+    if (!ap_rst_n && reset_held) begin
+      assert (!(to_left_TVALID || to_right_TVALID || gradients_TVALID || rays_TVALID ||
+                bank_valid || colour_valid || gated_valid || composited_valid || lane_write))
+      else
+        $error("pe %0d: a stream is valid during reset (%b)", id, {to_left_TVALID,
+               to_right_TVALID, gradients_TVALID, rays_TVALID, bank_valid, colour_valid,
+               gated_valid, composited_valid, lane_write});
+    end
+  end
+`endif
 endmodule

@@ -136,8 +136,20 @@ module pe_array #(
     buffer_address_q <= buffer_address;
     buffer_wdata_q <= buffer_wdata;
   end
+  // PE p's columns of a slice, ceil((nx - p) / P): with nx = q P + r, q and one more below r.
+  localparam int NW = $clog2(P * MAX_COLUMNS + 1);
+  logic [NW-1:0] nx_quotient;
+  logic [(P > 1 ? $clog2(P) : 1)-1:0] nx_remainder;
+  constant_divider #(
+      .WIDTH(NW),
+      .DIVISOR(P)
+  ) shares (
+      .value(NW'(nx_q)),
+      .quotient(nx_quotient),
+      .remainder(nx_remainder)
+  );
   function automatic logic [31:0] columns_of(input int p);
-    columns_of = (nx_q - 32'(p) + 32'(P) - 1) / 32'(P);
+    columns_of = 32'(nx_quotient) + (32'(p) < 32'(nx_remainder) ? 32'd1 : 32'd0);
   endfunction
 
   logic [P-1:0] window_ready;  // every PE takes each window together
@@ -213,25 +225,20 @@ module pe_array #(
   end
   logic [RG-1:0] combine_front;
   assign combine_front = combine_region - RG'(1);
-  // The combine unit works only at the end of a front-to-back frame, so its clock is gated: on
-  // while in reset, starting, busy or signalling done. The enable comes from flip-flops
-  // (combine_start is registered here first, a clock of latency per boundary), and a latch
-  // holds it while the clock is high, so the gated clock has no glitch.
-  logic combine_started, combine_enable, combine_enable_held, combine_clk;
+  // The combine unit runs on the array's clock; its start is registered here, a clock of
+  // latency per region boundary, so the decode of the boundary does not reach into the unit.
+  // osu018 has no clock-gating cell, and a gate of a latch and an AND is not one a timing tool
+  // checks, so the unit is not gated.
+  logic combine_started;
   always_ff @(posedge ap_clk) begin
     if (!ap_rst_n) combine_started <= 1'b0;
     else combine_started <= combine_start;
   end
-  assign combine_enable = !ap_rst_n || combine_started || !combine_idle || combine_done;
-  always_latch begin
-    if (!ap_clk) combine_enable_held = combine_enable;
-  end
-  assign combine_clk = ap_clk && combine_enable_held;
   /* verilator lint_off PINCONNECTEMPTY */
   combine_unit #(
       .MAX_LINE(2 * MAX_WINDOW + 1)
   ) combine (
-      .ap_clk(combine_clk),
+      .ap_clk,
       .ap_rst_n,
       .ap_start(combine_started),
       .ap_done(combine_done),

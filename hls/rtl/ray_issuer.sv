@@ -33,6 +33,7 @@ module ray_issuer #(
     parameter int SA = 12,  // a window's address bits in one of the bank's memories
     parameter int MAX_WINDOW = 256,  // window rays along one axis
     parameter int MAX_REGIONS = 16,
+    parameter int MAX_COLUMNS = 256,  // a PE's columns of a slice (nx <= P * MAX_COLUMNS)
     localparam int RA = SA + 4,  // a buffer address
     localparam int RG = $clog2(MAX_REGIONS),
     localparam int KW = $clog2(MAX_WINDOW)
@@ -192,16 +193,42 @@ module ray_issuer #(
   assign y_take = y_valid && y_ready;
   // The owner of every window column: its base column (inside the volume clamped to nx - 2)
   // mod P; outside, the interleave simply continues.
-  logic signed [31:0] base, remainder;
+  // A window spans at most MAX_WINDOW voxels (a ray a voxel or more), and it meets the volume,
+  // so a base column lies within MAX_WINDOW of the volume's columns: BW bits, signed. Offset by
+  // a multiple of P to be positive, its remainder by P is the owner.
+  localparam int BW = $clog2(P * MAX_COLUMNS + 2 * MAX_WINDOW + 2) + 1;
+  localparam int Offset = P * ((1 << (BW - 1)) / P + 1);  // >= 2^(BW - 1), a multiple of P
+  localparam int OW = $clog2(Offset + (1 << (BW - 1)));
+  logic signed [31:0] base;
+  logic [OW-1:0] offset_base;
   logic [7:0] any_owner;
+  logic [(P > 1 ? $clog2(P) : 1)-1:0] base_remainder;
   logic x_owned;
   always_comb begin
     base = $signed(x_position[31:0]) >>> W;
     if (x_position[32] && base > $signed(nx - 2)) base = $signed(nx - 2);
-    remainder = base % $signed(32'(P));
-    any_owner = 8'(remainder < 0 ? remainder + $signed(32'(P)) : remainder);
+    offset_base = OW'(base + 32'(Offset));
+    any_owner = 8'(base_remainder);
     x_owned = x_position[32] && (!x_found || x_open) && any_owner == id;
   end
+  /* verilator lint_off PINCONNECTEMPTY */
+  constant_divider #(
+      .WIDTH(OW),
+      .DIVISOR(P)
+  ) owner_of (
+      .value(offset_base),
+      .quotient(),
+      .remainder(base_remainder)
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+`ifndef SYNTHESIS
+  always_ff @(posedge ap_clk) begin
+    if (ap_rst_n && x_valid) begin
+      assert (base >= -(32'sd1 <<< (BW - 1)) && base < (32'sd1 <<< (BW - 1)))
+      else $error("ray issuer %0d: base column %0d beyond %0d bits", id, base, BW);
+    end
+  end
+`endif
   always_ff @(posedge ap_clk) begin
     if (x_take && x_owned) own[fill][owning[KW-1:0]] <= {x_mod, x_third, x_position[31:0]};
     if (x_take) owners[fill][x_at[KW-1:0]] <= any_owner;
@@ -292,7 +319,7 @@ module ray_issuer #(
   logic [KW+8:0] leaving_head;
   // Rightwards when the next owner is at most half the ring away that way.
   logic [7:0] hops_right;
-  assign hops_right = 8'((32'(next_owner) + 32'(P) - 32'(id)) % 32'(P));
+  assign hops_right = next_owner >= id ? next_owner - id : next_owner + 8'(P) - id;
   logic [2:0] leaving;
   logic leave_push;
   assign leave_push = scan_valid && send_column;
@@ -511,8 +538,8 @@ module ray_issuer #(
       end
       if (scan_valid) begin
         if (send_column) begin
-          if (next_owner != 8'((32'(id) + 1) % 32'(P)) &&
-              next_owner != 8'((32'(id) + 32'(P) - 1) % 32'(P))) begin
+          if (next_owner != (id == 8'(P - 1) ? 8'd0 : id + 8'd1) &&
+              next_owner != (id == 8'd0 ? 8'(P - 1) : id - 8'd1)) begin
             far_migrations <= far_migrations + 1;
           end
         end

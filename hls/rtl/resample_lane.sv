@@ -92,6 +92,18 @@ module resample_lane #(
   logic tap_valid[3];
   logic [1:0] tap_mod[3];
   logic [KW:0] tap_third[3];
+  logic [1:0] index_mod[3];  // each tap's column / 3 and mod 3, registered as tap_third, tap_mod
+  logic [KW:0] index_third[3];
+  for (genvar k = 0; k < 3; k++) begin : g_tap_thirds
+    constant_divider #(
+        .WIDTH(KW + 1),
+        .DIVISOR(3)
+    ) thirds_of (
+        .value(tap_index[k]),
+        .quotient(index_third[k]),
+        .remainder(index_mod[k])
+    );
+  end
 
   // The walk: row pairs (a, a + 1). Back to front a = c_y(0) - 2 + 2 i for i = 0 .. rows, so
   // a's parity is the same all the way; front to back a = (y_first' + jy + shift_y) / 2 -
@@ -272,8 +284,8 @@ module resample_lane #(
           write_base <= 0;
           for (int k = 0; k < 3; k++) begin
             tap_valid[k] <= tap_column[k] >= 0 && tap_column[k] < src_x_count;
-            tap_third[k] <= tap_index[k] / (KW + 1)'(3);
-            tap_mod[k] <= 2'(tap_index[k] % (KW + 1)'(3));
+            tap_third[k] <= index_third[k];
+            tap_mod[k] <= index_mod[k];
           end
           pair_row <= first_pair;
           pair_base <= first_base;

@@ -225,7 +225,20 @@ module slice_store #(
       .index(iy),
       .weight(wy)
   );
-  assign lx = (ix - 32'(id)) / 32'(P);  // the column within this PE's share
+  // The column within this PE's share: x = lx * P + id, so x - id is a multiple of P.
+  localparam int XW = $clog2(MAX_COLUMNS * P);
+  logic [XW-1:0] share_column;
+  /* verilator lint_off PINCONNECTEMPTY */
+  constant_divider #(
+      .WIDTH(XW),
+      .DIVISOR(P)
+  ) share (
+      .value(XW'(ix - 32'(id))),
+      .quotient(share_column),
+      .remainder()
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+  assign lx = 32'(share_column);
   logic [AW-1:0] sample_address[2];  // per parity: the footprint's row of that parity
   always_comb begin
     for (int b = 0; b < 2; b++) begin
