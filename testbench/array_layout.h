@@ -39,9 +39,10 @@ inline Words buffer_address(int memory_bits, int half, int kx, int ky, int colum
   return {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32)};
 }
 
-// The buffer banks' host port is registered in pe_array.sv, and a bank reads a clock after its
-// address: a word comes out this many clocks after its address goes in.
-constexpr int kBufferReadClocks = 2;
+// The buffer banks' host port is registered both ways (the address in pe_array.sv, the word in
+// pe.sv), and a bank reads a clock after its address: a word comes out this many clocks after
+// its address goes in.
+constexpr int kBufferReadClocks = 3;
 
 // A region's registers in field order (tlm/register_map.h).
 using tlm_model::kRegionFields;

@@ -450,7 +450,8 @@ module pe #(
       .write_data(bank_write_data)
   );
   assign partial = bank_data[32'(single_memory)*5*F+:5*F];
-  assign buffer_rdata = partial;
+  // The host port's word is registered: the bank's read mux ends at a flip-flop, not a pin.
+  always_ff @(posedge ap_clk) buffer_rdata <= partial;
 
   logic [6*F-1:0] gate_beat;
   assign gate_beat = {partial[3*F+:F], partial[4*F+:F], j1_colour};
