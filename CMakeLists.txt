@@ -77,6 +77,8 @@ erp_generate_formats(${PROJECT_SOURCE_DIR}/constraints/formats.json
                      ${ERP_GENERATED_DIR}/erp/formats.h)
 erp_generate_parameters(${PROJECT_SOURCE_DIR}/constraints/pipeline.json
                         ${ERP_GENERATED_DIR}/erp/pipeline.h PipelineParams kDefaultPipeline)
+erp_generate_latency_package(${PROJECT_SOURCE_DIR}/constraints/pipeline.json
+                             ${ERP_GENERATED_DIR}/erp/erp_pipeline_pkg.sv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS constraints/formats.json
                                                                constraints/pipeline.json)
 include(cmake/RtlSources.cmake)

@@ -112,3 +112,33 @@ ${limits}};
   file(COPY_FILE "${header}.tmp" "${header}" ONLY_IF_DIFFERENT)
   file(REMOVE "${header}.tmp")
 endfunction()
+
+# Writes a SystemVerilog package of the stage latencies (every "<unit>_latency" parameter of the
+# JSON above, as <UNIT>_LATENCY): what the RTL's queues and delay lines must cover. erp cosim
+# checks each of these against the RTL's own stages, so a depth derived from them follows the
+# pipeline. Usage: erp_generate_latency_package(<json> <package file>)
+function(erp_generate_latency_package json package)
+  file(READ "${json}" text)
+  string(JSON count LENGTH "${text}" parameters)
+  math(EXPR last "${count} - 1")
+  set(params "")
+  foreach(i RANGE ${last})
+    string(JSON name MEMBER "${text}" parameters ${i})
+    if(name MATCHES "_latency$")
+      string(JSON value GET "${text}" parameters ${name} value)
+      string(TOUPPER "${name}" upper)
+      string(APPEND params "  localparam int ${upper} = ${value};\n")
+    endif()
+  endforeach()
+  cmake_path(GET json FILENAME json_name)
+  set(sv "// Generated from constraints/${json_name} by cmake/GenerateFormats.cmake; do not edit.
+package erp_pipeline_pkg;
+  // Each unit uses some of these latencies; the package holds them all.
+  /* verilator lint_off UNUSEDPARAM */
+${params}  /* verilator lint_on UNUSEDPARAM */
+endpackage
+")
+  file(WRITE "${package}.tmp" "${sv}")
+  file(COPY_FILE "${package}.tmp" "${package}" ONLY_IF_DIFFERENT)
+  file(REMOVE "${package}.tmp")
+endfunction()

@@ -3,6 +3,7 @@
 # benches, the Yosys runs and erp estimate's synthesis all read these lists.
 set(ERP_FORMATS_SV ${ERP_GENERATED_DIR}/erp/erp_formats_pkg.sv)
 set(ERP_RTL_DIR ${PROJECT_SOURCE_DIR}/hls/rtl)
+set(ERP_PIPELINE_SV ${ERP_GENERATED_DIR}/erp/erp_pipeline_pkg.sv)  # the stage latencies
 set(ERP_SUBMODULES_sampler ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv)
 set(ERP_SUBMODULES_merge_unit ${ERP_RTL_DIR}/resampler.sv)
 set(ERP_SUBMODULES_split_unit "")
@@ -13,7 +14,7 @@ set(ERP_SUBMODULES_combine_unit ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/merge
 set(ERP_SUBMODULES_slice_store ${ERP_RTL_DIR}/constant_divider.sv ${ERP_RTL_DIR}/axis_tap.sv ${ERP_RTL_DIR}/bilinear.sv
                                ${ERP_RTL_DIR}/gradient_filter.sv
                                ${ERP_RTL_DIR}/bank_memory.sv ${ERP_RTL_DIR}/gradient_unit.sv)
-set(ERP_SUBMODULES_pe ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
+set(ERP_SUBMODULES_pe ${ERP_PIPELINE_SV} ${ERP_SUBMODULES_slice_store} ${ERP_RTL_DIR}/slice_store.sv
                       ${ERP_RTL_DIR}/fifo.sv ${ERP_RTL_DIR}/ray_stepper.sv ${ERP_RTL_DIR}/ray_issuer.sv
                       ${ERP_RTL_DIR}/resampler.sv ${ERP_RTL_DIR}/ray_bank.sv
                       ${ERP_RTL_DIR}/opacity_through.sv ${ERP_RTL_DIR}/resample_lane.sv ${ERP_RTL_DIR}/column_sender.sv

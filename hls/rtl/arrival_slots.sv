@@ -53,7 +53,7 @@ module arrival_slots #(
   always_ff @(posedge ap_clk) begin
     if (ap_rst_n && in_valid && in_ready) begin
       assert (!held[empty])
-      else $error("%m: a word arrived into slot %0d, which still holds one", empty);
+      else $error("a word arrived into slot %0d, which still holds one", empty);
     end
   end
 `endif

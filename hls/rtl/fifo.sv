@@ -34,9 +34,9 @@ module fifo #(
   always_ff @(posedge ap_clk) begin
     if (ap_rst_n) begin
       assert (!(push && !pop && 32'(count) == DEPTH))
-      else $error("%m: push into a full queue of %0d", DEPTH);
+      else $error("push into a full queue of %0d", DEPTH);
       assert (!(pop && count == 0))
-      else $error("%m: pop of an empty queue");
+      else $error("pop of an empty queue");
     end
   end
 `endif

@@ -110,7 +110,11 @@ module pe #(
 );
   localparam int F = erp_formats_pkg::ACCUM_BITS;
   localparam int RA = SA + 4;  // a buffer address
-  localparam int InFlight = 64;  // at least the column banks' and the shader's stages
+  // Rays in flight from the issue to the join: the sampler's and the shader's stages and a
+  // clock either side, in a power of two. Fewer and the issue waits on the queue (at 16 the 64^3
+  // checker at P = 3 took 14% more clocks, at 32 and 64 none).
+  localparam int InFlight =
+      1 << $clog2(erp_pipeline_pkg::SAMPLER_LATENCY + erp_pipeline_pkg::SHADER_LATENCY + 2);
 
   // ---------------------------------------------------------------- rays
   // The rays this PE owns, scanline by scanline, each slice closed by an end beat: x position
@@ -492,10 +496,11 @@ module pe #(
   );
   // Beside the compositor: where its result goes, whether the gate kept the sample, and the
   // opacity in front, which the region keeps.
-  logic [$clog2(4):0] compositing;
+  localparam int Beside = 1 << $clog2(erp_pipeline_pkg::COMPOSITOR_LATENCY + 1);  // its beats
+  logic [$clog2(Beside):0] compositing;
   fifo #(
       .WIDTH(RA + F + 2),
-      .DEPTH(4)
+      .DEPTH(Beside)
   ) beside (
       .ap_clk,
       .ap_rst_n,
