@@ -1,5 +1,5 @@
-// A first-in first-out queue of DEPTH words (a power of two) with a show-ahead head: `head` is
-// valid whenever `count` is not zero. Push and pop may happen in the same clock.
+// A first-in first-out queue of DEPTH words (a power of two, at least 2) with a show-ahead
+// head: `head` is valid whenever `count` is not zero. Push and pop may happen in the same clock.
 module fifo #(
     parameter int WIDTH = 32,
     parameter int DEPTH = 16
