@@ -18,7 +18,9 @@
 # clock: each build's first copy runs once more under callgrind, counting only inside the
 # model's evaluation (its SystemC eval, the ports' reads and writes included; not the kernel,
 # the adapter or the set-up), over the clocks it ran (INSTRUCTIONS=0 skips it: a minute or two
-# a P). With BASELINE, both builds' counts and their ratio: a deterministic A/B.
+# a P). With BASELINE, both builds' counts and their ratio: a deterministic A/B. Highway's
+# library times itself with RDTSCP as it loads, an instruction valgrind cannot decode on a host
+# whose CPUID lacks it, so scripts/hwy_timer_stub.cpp is preloaded in its place.
 # Then the Yosys cell counts of one PE and of the array at P = 2 (scripts/synth_array.sh,
 # several minutes; SYNTH=0 skips them). The scene defaults to the 64^3 checker phantom;
 # SCENE="..." overrides it. A measurement: it prints, it asserts nothing.
@@ -59,6 +61,10 @@ fi
 [ -x build/release/app/erp ] || bash scripts/build.sh release
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+if [ "$instructions" = 1 ]; then
+  # Highway times itself with RDTSCP as it loads, which valgrind may not decode on this host.
+  c++ -std=c++17 -O2 -shared -fPIC -o "$work/hwy_timer_stub.so" scripts/hwy_timer_stub.cpp
+fi
 # All copies exist at once, so that none reuses the pages another one has just freed.
 for b in "${!binaries[@]}"; do
   for run in $(seq "$runs"); do cp -- "${binaries[$b]}" "$work/erp-sim-$b-$run"; done
@@ -112,7 +118,7 @@ PY
   counted=1
   for b in "${!binaries[@]}"; do
     # shellcheck disable=SC2086
-    if ! valgrind --tool=callgrind --collect-atstart=no --toggle-collect="Vsc_pe_array_p$pes::eval*" \
+    if ! LD_PRELOAD="$work/hwy_timer_stub.so" valgrind --tool=callgrind --collect-atstart=no --toggle-collect="Vsc_pe_array_p$pes::eval*" \
       --callgrind-out-file="$work/i$b.out" "$work/erp-sim-$b-1" cosim --rtl array $scene \
       --pes "$pes" --report "$work/i$b.json" --out "$work/a.png" >/dev/null 2>"$work/valgrind.txt"; then
       # Some hosts' instructions are beyond valgrind (RDTSCP, say): say so and go on.
