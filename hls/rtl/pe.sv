@@ -496,9 +496,10 @@ module pe #(
   );
   // Beside the compositor: where its result goes, whether the gate kept the sample, and the
   // opacity in front, which the region keeps.
-  // It holds the compositor's beats in flight and the one leaving, in a power of two (at a depth
-  // of 2 pe_array_p3_tb took 14.5% more clocks).
-  localparam int Beside = 1 << $clog2(erp_pipeline_pkg::COMPOSITOR_LATENCY + 1);
+  // It holds the compositor's beats in flight: a beat enters as the oldest leaves, so its
+  // latency's worth, in a power of two (a queue holds at least 2).
+  localparam int Beside = 1 << $clog2(erp_pipeline_pkg::COMPOSITOR_LATENCY > 2 ?
+                                      erp_pipeline_pkg::COMPOSITOR_LATENCY : 2);
   logic [$clog2(Beside):0] compositing;
   fifo #(
       .WIDTH(RA + F + 2),
