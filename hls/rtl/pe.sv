@@ -439,8 +439,11 @@ module pe #(
       end
     end
   end
-  logic [2:0] single_memory;  // what the single read's word comes out of
-  always_ff @(posedge ap_clk) single_memory <= memory_of(single_address);
+  // What the single read's word comes out of, one-hot: each memory's word gated by its own bit
+  // and or-ed, a select bit fanning out to one word's gates (a select by index was a 480-bit
+  // shifter, the PE's slowest path at 16.1 ns).
+  logic [5:0] single_memory;
+  always_ff @(posedge ap_clk) single_memory <= 6'd1 << memory_of(single_address);
   ray_bank #(
       .SA(SA),
       .DEPTH((MAX_RAYS + 5) / 6 + MAX_WINDOW),
@@ -453,7 +456,12 @@ module pe #(
       .write_address(bank_write_address),
       .write_data(bank_write_data)
   );
-  assign partial = bank_data[32'(single_memory)*5*F+:5*F];
+  always_comb begin
+    partial = '0;
+    for (int m = 0; m < 6; m++) begin
+      partial = partial | (bank_data[m*5*F+:5*F] & {5 * F{single_memory[m]}});
+    end
+  end
   // The host port's word is registered: the bank's read mux ends at a flip-flop, not a pin.
   always_ff @(posedge ap_clk) buffer_rdata <= partial;
 
