@@ -1,3 +1,17 @@
+# A SystemVerilog package of the localparams in `params`, written only when it changes.
+function(erp_write_sv_package path package source uses params)
+  set(sv "// Generated from ${source} by cmake/GenerateFormats.cmake; do not edit.
+package ${package};
+  // Each ${uses}; the package holds them all.
+  /* verilator lint_off UNUSEDPARAM */
+${params}  /* verilator lint_on UNUSEDPARAM */
+endpackage
+")
+  file(WRITE "${path}.tmp" "${sv}")
+  file(COPY_FILE "${path}.tmp" "${path}" ONLY_IF_DIFFERENT)
+  file(REMOVE "${path}.tmp")
+endfunction()
+
 # Writes the C++ formats header from constraints/formats.json so every width has one source.
 # Usage: erp_generate_formats(<json> <output header>)
 function(erp_generate_formats json header)
@@ -48,16 +62,8 @@ ${limits}};
   file(REMOVE "${header}.tmp")
   # The same numbers for the RTL, as a SystemVerilog package next to the header.
   get_filename_component(dir "${header}" DIRECTORY)
-  set(sv "// Generated from constraints/formats.json by cmake/GenerateFormats.cmake; do not edit.
-package erp_formats_pkg;
-  // Each kernel uses some of these widths; the package holds them all.
-  /* verilator lint_off UNUSEDPARAM */
-${sv_params}  /* verilator lint_on UNUSEDPARAM */
-endpackage
-")
-  file(WRITE "${dir}/erp_formats_pkg.sv.tmp" "${sv}")
-  file(COPY_FILE "${dir}/erp_formats_pkg.sv.tmp" "${dir}/erp_formats_pkg.sv" ONLY_IF_DIFFERENT)
-  file(REMOVE "${dir}/erp_formats_pkg.sv.tmp")
+  erp_write_sv_package("${dir}/erp_formats_pkg.sv" erp_formats_pkg constraints/formats.json
+                       "kernel uses some of these widths" "${sv_params}")
 endfunction()
 
 # Writes a header of numeric design-point constants from a {"parameters": {name: {"value": v,
@@ -131,14 +137,6 @@ function(erp_generate_latency_package json package)
     endif()
   endforeach()
   cmake_path(GET json FILENAME json_name)
-  set(sv "// Generated from constraints/${json_name} by cmake/GenerateFormats.cmake; do not edit.
-package erp_pipeline_pkg;
-  // Each unit uses some of these latencies; the package holds them all.
-  /* verilator lint_off UNUSEDPARAM */
-${params}  /* verilator lint_on UNUSEDPARAM */
-endpackage
-")
-  file(WRITE "${package}.tmp" "${sv}")
-  file(COPY_FILE "${package}.tmp" "${package}" ONLY_IF_DIFFERENT)
-  file(REMOVE "${package}.tmp")
+  erp_write_sv_package("${package}" erp_pipeline_pkg constraints/${json_name}
+                       "unit uses some of these latencies" "${params}")
 endfunction()
